@@ -1,0 +1,21 @@
+# The README demo: a small robust-hopping run that finishes in a few minutes on 2 cores.
+name: lamp_hop_quick
+seed: 1
+character: lamp
+task:
+  name: hop
+  duration: 2.0
+  hit_tolerance: 0.015
+sim:
+  dt: 1/240
+cases:
+  count: 3
+  goal_range: [0.10, 0.40]
+gp:
+  population: 120
+  generations: 10
+  selection: tournament
+  tournament_size: 6
+  crossover_rate: 0.9
+fitness:
+  phase: sqrt

@@ -1,0 +1,5 @@
+import sys
+
+from luxogp.cli import main
+
+sys.exit(main())

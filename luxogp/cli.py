@@ -1,0 +1,132 @@
+"""Command line: a thin shell over :mod:`luxogp.api`.
+
+A user's own mistake (bad config, broken character, malformed controller file)
+prints one line ``luxogp: error: <file>: <problem>`` and exits with code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from luxogp import __version__
+from luxogp.errors import LuxoError
+
+
+def _goal(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"goal distance must be a finite number >= 0 (m), got {text!r}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="luxogp", description="Evolve controllers for physically simulated characters with genetic programming.")
+    parser.add_argument("--version", action="version", version=f"luxogp {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("run", help="evolve a controller as a YAML config describes")
+    p.add_argument("config", type=Path, help="run configuration (YAML)")
+    p.add_argument("--out", type=Path, help="run folder (default: output.dir/NAME-seedS-TIME)")
+    p.add_argument("--seed", type=int, help="override the config's seed")
+    p.add_argument("--workers", type=int, help="evaluation processes (default: the config's, else the cores)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="override any config field, e.g. --set gp.population=100 (repeatable)")
+    p.add_argument("--force", action="store_true", help="replace an existing run folder")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    p = sub.add_parser("replay", help="simulate a controller for one goal and print the case's result")
+    p.add_argument("controller", type=Path, help="controller file (.sexp)")
+    p.add_argument("--goal", type=_goal, required=True, help="goal distance (m)")
+    p.add_argument("--character", help="character to use instead of the one the file names")
+    p.add_argument("--json", action="store_true", help="print JSON with the columns of best_cases.csv")
+
+    p = sub.add_parser("check", help="validate a config and print it resolved")
+    p.add_argument("config", type=Path)
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except LuxoError as exc:
+        print(f"luxogp: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("luxogp: interrupted", file=sys.stderr)
+        return 130
+
+
+def _load(args: argparse.Namespace):
+    from luxogp.config import load_config
+
+    overrides = list(args.overrides)
+    if getattr(args, "seed", None) is not None:
+        overrides.append(f"seed={args.seed}")
+    if getattr(args, "workers", None) is not None:
+        overrides.append(f"workers={args.workers}")
+    return load_config(args.config, overrides)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from luxogp.api import run
+    from luxogp.progress import ProgressBar
+
+    config = _load(args)
+    bar = ProgressBar(config.gp.generations, enabled=not args.quiet, label=config.name)
+    try:
+        result = run(config, out=args.out, force=args.force, hooks=[bar.update],
+                     base_dir=args.config.parent, source=str(args.config))
+    finally:
+        bar.close()
+    best = result.best_cases
+    print(f"best controller (generation {result.best_generation}): fitness {best['fitness'].mean():.4f}, "
+          f"mean final distance {100 * best['final_distance'].mean():.1f} cm, "
+          f"hits {int(best['hit'].sum())}/{len(best)}")
+    print(f"run folder: {result.run_dir}")
+    return 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    from luxogp.api import replay
+
+    frame = replay(args.controller, args.goal, character=args.character)
+    row = {k: _jsonable(v) for k, v in frame.iloc[0].to_dict().items()}
+    if args.json:
+        print(json.dumps(row))
+    else:
+        width = max(map(len, row))
+        for key, value in row.items():
+            print(f"{key:<{width}}  {value}")
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from luxogp.config import dump_config
+
+    print(dump_config(_load(args)), end="")
+    return 0
+
+
+def _jsonable(value):
+    if hasattr(value, "item"):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check}
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,281 @@
+"""YAML run configuration -> validated, frozen config objects.
+
+Unknown keys, wrong types and out-of-range values are errors that name the file
+and the key path.  ``--set key.path=value`` overrides any field before
+validation.
+"""
+
+from __future__ import annotations
+
+import difflib
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, Field, ValidationError, model_validator
+
+from luxogp.errors import ConfigError
+from luxogp.export.settings import ExportConfig
+from luxogp.schema import Float, NonNegFloat, PositiveFloat, Probability, Section
+
+
+class TaskConfig(Section):
+    name: Literal["hop"] = "hop"
+    duration: PositiveFloat = 3.0
+    hit_tolerance: PositiveFloat = 0.015
+
+
+class SimConfig(Section):
+    backend: Literal["pybullet"] = "pybullet"
+    dt: PositiveFloat = 1 / 240
+    gravity: PositiveFloat = 9.81
+    solver_iterations: Annotated[int, Field(ge=1, le=1000)] = 50
+    floor_friction: NonNegFloat = 0.8
+    self_collision: bool = True
+
+    @model_validator(mode="after")
+    def _dt_sane(self) -> SimConfig:
+        if self.dt > 0.05:
+            raise ValueError("sim.dt must be at most 0.05 s for a stable simulation")
+        return self
+
+
+class CasesConfig(Section):
+    count: Annotated[int, Field(ge=1, le=1000)] = 6
+    goal_range: tuple[NonNegFloat, NonNegFloat] = (0.05, 0.60)
+    min_spacing: NonNegFloat | None = None
+
+    @model_validator(mode="after")
+    def _range_ordered(self) -> CasesConfig:
+        low, high = self.goal_range
+        if high < low:
+            raise ValueError(f"goal_range must be [low, high] with low <= high, got [{low}, {high}]")
+        return self
+
+
+class GPConfig(Section):
+    population: Annotated[int, Field(ge=2, le=1_000_000)] = 400
+    generations: Annotated[int, Field(ge=1, le=100_000)] = 50
+    selection: Literal["tournament", "proportionate"] = "tournament"
+    tournament_size: Annotated[int, Field(ge=1, le=1000)] = 6
+    crossover_rate: Probability = 0.9
+    mutation_rate: Probability = 0.0
+    elitism: Annotated[int, Field(ge=0)] = 0
+    init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
+    max_depth: Annotated[int, Field(ge=1, le=60)] = 17
+    constant_range: tuple[Float, Float] = (-30.0, 30.0)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> GPConfig:
+        lo, hi = self.init_depth
+        if hi < lo:
+            raise ValueError("init_depth must be [min, max] with min <= max")
+        if hi > self.max_depth:
+            raise ValueError("init_depth max must not exceed max_depth")
+        if self.elitism >= self.population:
+            raise ValueError("elitism must be smaller than the population")
+        if self.constant_range[1] < self.constant_range[0]:
+            raise ValueError("constant_range must be [low, high] with low <= high")
+        return self
+
+
+class StyleWeights(Section):
+    early: NonNegFloat = 0.25
+    still: NonNegFloat = 0.5
+    fall: NonNegFloat = 1.0
+    neutral: NonNegFloat = 0.25
+
+
+class FitnessConfig(Section):
+    phase: Literal["sqrt", "linear", "constant"] = "sqrt"
+    distance_unit: PositiveFloat = 0.1
+    weights: StyleWeights = StyleWeights()
+    failure_penalty: PositiveFloat = 100.0
+
+
+class OutputConfig(Section):
+    dir: str = "runs"
+    plots: bool = True
+
+
+class RunConfig(Section):
+    name: str = "run"
+    seed: Annotated[int, Field(ge=0, le=2**32 - 1)] = 1
+    workers: Annotated[int, Field(ge=1, le=1024)] | None = None
+    character: str = "lamp"
+    task: TaskConfig = TaskConfig()
+    sim: SimConfig = SimConfig()
+    cases: CasesConfig = CasesConfig()
+    gp: GPConfig = GPConfig()
+    fitness: FitnessConfig = FitnessConfig()
+    output: OutputConfig = OutputConfig()
+    export: ExportConfig = ExportConfig()
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data, as written to the run folder's ``config.yaml``."""
+        return _plain(self.model_dump(mode="python"))
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def load_config(
+    path: str | Path | None = None,
+    overrides: list[str] | dict[str, Any] | None = None,
+    data: dict[str, Any] | None = None,
+) -> RunConfig:
+    """Load, override and validate a run configuration.
+
+    ``path`` is a YAML file; ``data`` a mapping used instead of (or on top of)
+    it; ``overrides`` either ``["gp.population=50", ...]`` or a dict of dotted
+    key paths.
+    """
+    source = str(path) if path is not None else "<config>"
+    raw: dict[str, Any] = {}
+    if path is not None:
+        raw = read_yaml(path)
+    if data:
+        raw = _merge(raw, data)
+    for key, value in _parse_overrides(overrides, source):
+        _set_path(raw, key, value, source)
+    return validate(raw, source)
+
+
+def read_yaml(path: str | Path) -> dict[str, Any]:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError("no such file", path) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"cannot read: {exc}", path) from None
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}: " if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"{where}invalid YAML ({problem})", path) from None
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ConfigError(f"expected a mapping of settings, got {type(raw).__name__}", path)
+    return raw
+
+
+def validate(raw: dict[str, Any], source: str = "<config>") -> RunConfig:
+    try:
+        return RunConfig.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(_describe(exc, raw), source) from None
+
+
+def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
+    """One line for the first problem (and a count of the others)."""
+    errors = exc.errors()
+    first = errors[0]
+    loc = [str(p) for p in first["loc"]]
+    key = ".".join(loc) if loc else "(top level)"
+    if first["type"] == "extra_forbidden":
+        hint = _suggest(loc)
+        message = f"unknown key '{key}'" + (f" (did you mean '{hint}'?)" if hint else "")
+    else:
+        got = _lookup(raw, loc)
+        shown = f" (got {got!r})" if got is not _MISSING else ""
+        message = f"{key}: {first['msg']}{shown}"
+    if len(errors) > 1:
+        message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
+    return message
+
+
+_MISSING = object()
+
+
+def _lookup(raw: Any, loc: list[str]) -> Any:
+    node = raw
+    for part in loc:
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+        elif isinstance(node, (list, tuple)) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            return _MISSING
+    if isinstance(node, (dict, list)) and len(repr(node)) > 60:
+        return _MISSING
+    return node
+
+
+def _suggest(loc: list[str]) -> str | None:
+    """The closest valid key path for a misspelt one."""
+    model: type[BaseModel] = RunConfig
+    prefix: list[str] = []
+    for part in loc[:-1]:
+        field = model.model_fields.get(part)
+        annotation = getattr(field, "annotation", None) if field else None
+        if not (isinstance(annotation, type) and issubclass(annotation, BaseModel)):
+            return None
+        model = annotation
+        prefix.append(part)
+    close = difflib.get_close_matches(loc[-1], list(model.model_fields), n=1, cutoff=0.6)
+    if not close and len(loc) == 1:
+        # A nested key written at the top level, e.g. 'population' for 'gp.population'.
+        for name, field in RunConfig.model_fields.items():
+            annotation = field.annotation
+            if (isinstance(annotation, type) and issubclass(annotation, BaseModel)
+                    and loc[-1] in annotation.model_fields):
+                return f"{name}.{loc[-1]}"
+        return None
+    return ".".join(prefix + close) if close else None
+
+
+def _parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):
+    if not overrides:
+        return []
+    if isinstance(overrides, dict):
+        return list(overrides.items())
+    pairs = []
+    for item in overrides:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--set expects key.path=value, got {item!r}", source)
+        try:
+            value = yaml.safe_load(text) if text.strip() else None
+        except yaml.YAMLError:
+            value = text
+        pairs.append((key.strip(), value))
+    return pairs
+
+
+def _set_path(raw: dict[str, Any], key: str, value: Any, source: str) -> None:
+    parts = key.split(".")
+    node = raw
+    for i, part in enumerate(parts[:-1]):
+        child = node.get(part)
+        if child is None:
+            child = node[part] = {}
+        if not isinstance(child, dict):
+            raise ConfigError(f"--set {key}: '{'.'.join(parts[: i + 1])}' is not a section", source)
+        node = child
+    node[parts[-1]] = value
+
+
+def _merge(base: dict[str, Any], extra: dict[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for key, value in extra.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merge(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+def dump_config(config: RunConfig) -> str:
+    return yaml.safe_dump(config.to_dict(), sort_keys=False)

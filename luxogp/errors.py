@@ -1,0 +1,32 @@
+"""The one exception type a user's own mistake turns into.
+
+The CLI prints ``str(error)`` as a single line and exits non-zero; the library
+raises it so that a notebook gets the same message.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+class LuxoError(Exception):
+    """A problem with the user's input (config, character, controller file...)."""
+
+    exit_code = 2
+
+    def __init__(self, message: str, source: str | Path | None = None) -> None:
+        self.message = message
+        self.source = str(source) if source is not None else None
+        super().__init__(f"{self.source}: {message}" if self.source else message)
+
+
+class ConfigError(LuxoError):
+    """A run configuration that does not validate."""
+
+
+class CharacterError(LuxoError):
+    """A URDF or character sidecar that cannot be used."""
+
+
+class ControllerFormatError(LuxoError):
+    """Controller text that does not parse against the primitive set."""

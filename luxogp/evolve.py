@@ -1,0 +1,248 @@
+"""The Koza-style GP loop (GP-97 §3.4, Table 1), with DEAP's tree operators.
+
+Choices the paper leaves open, made here:
+
+* An individual is a list of n trees, one per actuated joint.  Crossover picks
+  one joint at random and swaps subtrees between the two parents' trees for
+  that same joint (the other joints are copied), with Koza's 90 % bias towards
+  internal crossover points.  An offspring deeper than ``gp.max_depth`` is
+  replaced by its parent.
+* Each generation is ``round(Pc * M)`` crossover offspring and the rest
+  reproduction (copies), after ``gp.elitism`` best individuals (default 0).
+  Optional subtree mutation applies to each offspring with ``gp.mutation_rate``.
+* Fitness-proportionate selection uses Koza's adjusted fitness 1 / (1 + f).
+* Best-of-run is judged on the fully phased fitness (phi = 1), the measure the
+  run converges to, since the phased fitness of different generations is not
+  comparable.
+* Every random choice comes from Python's ``random`` module (as DEAP's
+  operators use it), seeded once per run; evaluation draws no random numbers.
+"""
+
+from __future__ import annotations
+
+import bisect
+import random
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from deap import base, gp, tools
+
+from luxogp.config import FitnessConfig, GPConfig
+from luxogp.fitness import COL, STYLE_TERMS, case_fitness, hits, phase, style
+from luxogp.gp.tree import from_deap
+
+
+class Fitness(base.Fitness):
+    """Minimised: lower is better."""
+
+    weights = (-1.0,)
+
+
+class Individual(list):
+    """A list of PrimitiveTrees, one per actuated joint, plus its per-case raw terms."""
+
+    def __init__(self, trees: Sequence[gp.PrimitiveTree] = ()) -> None:
+        super().__init__(trees)
+        self.fitness = Fitness()
+        self.cases: np.ndarray | None = None
+
+    def key(self) -> str:
+        return "\n".join(str(t) for t in self)
+
+    def tokens(self):
+        return tuple(tuple(from_deap(t)) for t in self)
+
+    @property
+    def size(self) -> int:
+        return sum(len(t) for t in self)
+
+    def clone(self) -> Individual:
+        other = Individual([gp.PrimitiveTree(t) for t in self])
+        other.cases = self.cases
+        if self.fitness.valid:
+            other.fitness.values = self.fitness.values
+        return other
+
+
+@dataclass
+class Generation:
+    """What one generation reports to hooks and the log."""
+
+    generation: int
+    individuals: int  # examined so far: M * (g + 1)
+    simulated: int  # individuals actually simulated this generation
+    reused: float  # fraction of the population whose cases were already known
+    phase: float
+    best_fitness: float
+    mean_fitness: float
+    median_fitness: float
+    best_main: float
+    best_style: float
+    best_hits: int
+    best_final_fitness: float  # best individual's fitness at phi = 1
+    mean_size: float
+    failed_cases: int
+    wall_s: float
+    best: Individual = field(repr=False)
+
+    def row(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k != "best"}
+
+
+Evaluate = Callable[[list[tuple]], list[np.ndarray]]
+Hook = Callable[[Generation, list[Individual]], None]
+
+
+class Evolution:
+    """One GP run: initialise, then evaluate / record / breed for G generations."""
+
+    def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
+                 evaluate: Evaluate, seed: int, hooks: Sequence[Hook] = ()) -> None:
+        self.pset = pset
+        self.n_trees = n_trees
+        self.cfg = gp_cfg
+        self.fitness_cfg = fitness_cfg
+        self.evaluate = evaluate
+        self.seed = seed
+        self.hooks = list(hooks)
+        self.cache: dict[str, np.ndarray] = {}
+        self.best: Individual | None = None
+        self.best_final = float("inf")
+        self.best_generation = -1
+
+    # ------------------------------------------------------------------ the loop
+
+    def run(self) -> Individual:
+        random.seed(self.seed)
+        population = self.initial_population()
+        G = self.cfg.generations
+        for g in range(G):
+            start = time.perf_counter()
+            simulated, reused = self.assess(population, g)
+            record = self.record(population, g, simulated, reused, time.perf_counter() - start)
+            for hook in self.hooks:
+                hook(record, population)
+            if g < G - 1:
+                population = self.breed(population)
+        assert self.best is not None
+        return self.best
+
+    def initial_population(self) -> list[Individual]:
+        """Ramped half-and-half, with duplicates redrawn (up to a limit) as Koza does."""
+        lo, hi = self.cfg.init_depth
+        population, seen = [], set()
+        for _ in range(self.cfg.population):
+            for _attempt in range(20):
+                ind = Individual([gp.PrimitiveTree(gp.genHalfAndHalf(self.pset, lo, hi))
+                                  for _ in range(self.n_trees)])
+                if ind.key() not in seen:
+                    break
+            seen.add(ind.key())
+            population.append(ind)
+        return population
+
+    def assess(self, population: list[Individual], g: int) -> tuple[int, float]:
+        """Fill in every individual's cases (simulating only unknown ones) and phased fitness."""
+        todo: dict[str, Individual] = {}
+        known = 0
+        for ind in population:
+            key = ind.key()
+            if key in self.cache:
+                ind.cases = self.cache[key]
+                known += 1
+            else:
+                todo.setdefault(key, ind)
+        keys = list(todo)
+        for key, cases in zip(keys, self.evaluate([todo[k].tokens() for k in keys]), strict=True):
+            self.cache[key] = cases
+        phi = phase(g, self.cfg.generations, self.fitness_cfg.phase)
+        for ind in population:
+            if ind.cases is None:
+                ind.cases = self.cache[ind.key()]
+            ind.fitness.values = (float(np.mean(case_fitness(ind.cases, self.fitness_cfg, phi))),)
+        return len(keys), known / len(population)
+
+    def record(self, population: list[Individual], g: int, simulated: int, reused: float,
+               wall: float) -> Generation:
+        values = np.array([ind.fitness.values[0] for ind in population])
+        best = population[int(np.argmin(values))]
+        final = [float(np.mean(case_fitness(ind.cases, self.fitness_cfg, 1.0))) for ind in population]
+        i_final = int(np.argmin(final))
+        if final[i_final] < self.best_final:
+            self.best_final = final[i_final]
+            self.best = population[i_final].clone()
+            self.best_generation = g
+        cases = best.cases
+        return Generation(
+            generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,
+            phase=phase(g, self.cfg.generations, self.fitness_cfg.phase),
+            best_fitness=float(values.min()), mean_fitness=float(values.mean()),
+            median_fitness=float(np.median(values)),
+            best_main=float(np.mean(cases[:, COL["main"]])),
+            best_style=float(np.mean(style(cases, self.fitness_cfg))),
+            best_hits=hits(cases), best_final_fitness=float(min(final)),
+            mean_size=float(np.mean([ind.size for ind in population])),
+            failed_cases=int(sum(np.sum(ind.cases[:, COL["failed"]]) for ind in population)),
+            wall_s=wall, best=best,
+        )
+
+    # ------------------------------------------------------------------ breeding
+
+    def breed(self, population: list[Individual]) -> list[Individual]:
+        cfg = self.cfg
+        M = cfg.population
+        ranked = sorted(population, key=lambda ind: ind.fitness.values[0])
+        offspring = [ind.clone() for ind in ranked[: cfg.elitism]]
+        n_cross = round(cfg.crossover_rate * (M - cfg.elitism))
+        made = 0
+        while made < n_cross:
+            a, b = self.select(population, 2)
+            for child in self.crossover(a, b)[: n_cross - made]:
+                offspring.append(child)
+                made += 1
+        offspring += [ind.clone() for ind in self.select(population, M - len(offspring))]
+        if cfg.mutation_rate > 0:
+            offspring = [self.mutate(ind) if i >= cfg.elitism and random.random() < cfg.mutation_rate else ind
+                         for i, ind in enumerate(offspring)]
+        return offspring
+
+    def select(self, population: list[Individual], k: int) -> list[Individual]:
+        if k <= 0:
+            return []
+        if self.cfg.selection == "tournament":
+            return tools.selTournament(population, k, tournsize=self.cfg.tournament_size)
+        return select_proportionate(population, k)
+
+    def crossover(self, a: Individual, b: Individual) -> list[Individual]:
+        c1, c2 = a.clone(), b.clone()
+        j = random.randrange(self.n_trees)
+        t1, t2 = gp.cxOnePointLeafBiased(c1[j], c2[j], termpb=0.1)
+        for child, tree, parent in ((c1, t1, a), (c2, t2, b)):
+            child[j] = tree if tree.height <= self.cfg.max_depth else gp.PrimitiveTree(parent[j])
+            child.cases = None
+            del child.fitness.values
+        return [c1, c2]
+
+    def mutate(self, ind: Individual) -> Individual:
+        child = ind.clone()
+        j = random.randrange(self.n_trees)
+        (tree,) = gp.mutUniform(child[j], expr=lambda pset, type_: gp.genGrow(pset, 0, 2, type_), pset=self.pset)
+        if tree.height <= self.cfg.max_depth:
+            child[j] = tree
+        child.cases = None
+        del child.fitness.values
+        return child
+
+
+def select_proportionate(population: list[Individual], k: int) -> list[Individual]:
+    """Fitness-proportionate (roulette) selection on Koza's adjusted fitness 1 / (1 + f)."""
+    adjusted = np.array([1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population])
+    cumulative = np.cumsum(adjusted).tolist()
+    total = cumulative[-1]
+    return [population[min(bisect.bisect_left(cumulative, random.random() * total), len(population) - 1)]
+            for _ in range(k)]
+
+
+__all__ = ["STYLE_TERMS", "Evolution", "Fitness", "Generation", "Individual", "select_proportionate"]

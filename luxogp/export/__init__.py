@@ -1,0 +1,1 @@
+"""Export: motion recording, USD and glTF writers keyed by suffix, previews."""

@@ -1,0 +1,181 @@
+"""Controller files: readable S-expression text, read back strictly.
+
+A file records the character, the terminal order, the simulation, task and
+fitness settings it was evolved with, and what produced it, so that a replay
+needs nothing else.  Reading checks every symbol against the primitive set and
+every joint against the character; nothing is ever evaluated.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from luxogp import __version__
+from luxogp.errors import ControllerFormatError
+from luxogp.gp.controller import Controller
+from luxogp.gp.primitives import FUNCTIONS
+from luxogp.gp.sexpr import SexprError, Symbol, atom_text, data_form, form_data, parse
+from luxogp.gp.tree import Const, Op, Token, Var, check
+
+HEAD = "luxogp-controller"
+FORMAT = 1
+WIDTH = 88
+
+
+def tree_text(tokens: list[Token] | tuple[Token, ...], indent: int = 0) -> str:
+    """Prefix tokens as an S-expression, broken over lines when long."""
+    pos = 0
+
+    def build() -> Any:
+        nonlocal pos
+        tok = tokens[pos]
+        pos += 1
+        if isinstance(tok, Op):
+            return [tok.name] + [build() for _ in range(tok.arity)]
+        return tok.name if isinstance(tok, Var) else atom_text(float(tok.value))
+
+    def flat(node: Any) -> str:
+        return node if isinstance(node, str) else "(" + " ".join(flat(n) for n in node) + ")"
+
+    def pretty(node: Any, col: int) -> str:
+        text = flat(node)
+        if isinstance(node, str) or col + len(text) <= WIDTH:
+            return text
+        head = f"({node[0]} "
+        inner = col + len(head)
+        return head + ("\n" + " " * inner).join(pretty(child, inner) for child in node[1:]) + ")"
+
+    return pretty(build(), indent)
+
+
+def controller_text(controller: Controller) -> str:
+    meta = controller.meta
+    lines = [
+        ";; luxogp controller: one expression per actuated joint giving its desired angle",
+        ";; in degrees relative to the joint's neutral angle, evaluated every time step.",
+        ";; Read it back with luxogp.gp.io.read_controller (a strict parser; nothing is evaluated).",
+        f"({HEAD}",
+        f"  (format {FORMAT})",
+        f"  (luxogp {atom_text(__version__)})",
+    ]
+    for key in ("character", "character_digest"):
+        if key in meta:
+            lines.append(data_form(key, meta[key]))
+    lines.append(f"  (terminals {' '.join(controller.terminals)})")
+    for key in ("task", "sim", "fitness", "origin"):
+        if key in meta:
+            lines.append(data_form(key, meta[key]))
+    for joint, tokens in zip(controller.joints, controller.trees, strict=True):
+        head = f"  (joint {joint} "
+        lines.append(head + tree_text(tokens, len(head)) + ")")
+    lines[-1] += ")"
+    return "\n".join(lines) + "\n"
+
+
+def write_controller(controller: Controller, path: str | Path) -> Path:
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    tmp.write_text(controller_text(controller), encoding="utf-8")
+    os.replace(tmp, path)
+    return path
+
+
+def parse_tree(form: Any, terminals: set[str]) -> list[Token]:
+    """One expression -> prefix tokens, against the function and terminal sets."""
+    tokens: list[Token] = []
+    stack = [form]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, list):
+            if not node:
+                raise ControllerFormatError("empty expression '()'")
+            head, args = node[0], node[1:]
+            if not isinstance(head, Symbol) or head.name not in FUNCTIONS:
+                shown = head.name if isinstance(head, Symbol) else repr(head)
+                raise ControllerFormatError(f"unknown function '{shown}' (functions: {' '.join(FUNCTIONS)})")
+            arity = FUNCTIONS[head.name]
+            if len(args) != arity:
+                raise ControllerFormatError(f"'{head.name}' takes {arity} arguments, got {len(args)}")
+            tokens.append(Op(head.name, arity))
+            stack.extend(reversed(args))
+        elif isinstance(node, Symbol):
+            if node.name not in terminals:
+                raise ControllerFormatError(f"unknown symbol '{node.name}'")
+            tokens.append(Var(node.name))
+        elif isinstance(node, (int, float)) and not isinstance(node, bool):
+            tokens.append(Const(float(node)))
+        else:
+            raise ControllerFormatError(f"unexpected {type(node).__name__} {node!r} in an expression")
+    check(tokens)
+    return tokens
+
+
+def read_controller(path: str | Path) -> Controller:
+    path = Path(path)
+    try:
+        size = path.stat().st_size
+        if size > 4_000_000:
+            raise ControllerFormatError(f"file is too large ({size} bytes)", path)
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ControllerFormatError("no such file", path) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ControllerFormatError(f"cannot read: {exc}", path) from None
+    try:
+        return controller_from_text(text)
+    except ControllerFormatError as exc:
+        raise ControllerFormatError(exc.message, path) from None
+
+
+def controller_from_text(text: str) -> Controller:
+    try:
+        forms = parse(text)
+    except SexprError as exc:
+        raise ControllerFormatError(str(exc)) from None
+    if len(forms) != 1:
+        raise ControllerFormatError(f"expected one ({HEAD} ...) form, found {len(forms)} top-level forms")
+    doc = forms[0]
+    if not (isinstance(doc, list) and doc and doc[0] == Symbol(HEAD)):
+        raise ControllerFormatError(f"not a controller file: it must start with ({HEAD} ...)")
+    meta: dict[str, Any] = {}
+    terminals: list[str] | None = None
+    joints: list[str] = []
+    trees: list[list[Token]] = []
+    for form in doc[1:]:
+        if not (isinstance(form, list) and form and isinstance(form[0], Symbol)):
+            raise ControllerFormatError(f"expected a (key ...) form, got {form!r:.60}")
+        key = form[0].name
+        if key == "joint":
+            if len(form) != 3 or not isinstance(form[1], Symbol):
+                raise ControllerFormatError("a joint form is (joint NAME EXPRESSION)")
+            if terminals is None:
+                raise ControllerFormatError("(terminals ...) must come before the joints")
+            joints.append(form[1].name)
+            try:
+                trees.append(parse_tree(form[2], set(terminals)))
+            except ControllerFormatError as exc:
+                raise ControllerFormatError(f"joint {form[1].name}: {exc.message}") from None
+            except ValueError as exc:
+                raise ControllerFormatError(f"joint {form[1].name}: {exc}") from None
+        elif key == "terminals":
+            if not form[1:] or not all(isinstance(x, Symbol) for x in form[1:]):
+                raise ControllerFormatError("(terminals ...) must list symbols")
+            terminals = [x.name for x in form[1:]]
+        elif key in ("format", "luxogp", "character", "character_digest", "task", "sim", "fitness", "origin"):
+            try:
+                meta[key] = form_data(form)
+            except SexprError as exc:
+                raise ControllerFormatError(f"({key} ...): {exc}") from None
+        else:
+            raise ControllerFormatError(f"unknown form ({key} ...)")
+    if meta.get("format") != FORMAT:
+        raise ControllerFormatError(f"unsupported format {meta.get('format')!r} (expected {FORMAT})")
+    if not trees:
+        raise ControllerFormatError("no (joint ...) forms")
+    if len(set(joints)) != len(joints):
+        raise ControllerFormatError("a joint appears twice")
+    assert terminals is not None
+    meta.pop("format")
+    return Controller(tuple(joints), tuple(terminals), tuple(tuple(t) for t in trees), meta)

@@ -1,0 +1,86 @@
+"""The run folder: resolved config, per-generation log, best controller, plots.
+
+Every file is written atomically (temporary file, then rename), so an
+interrupted run never leaves a half-written file behind.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import pandas as pd
+
+from luxogp.errors import LuxoError
+
+CONFIG = "config.yaml"
+LOG = "log.csv"
+BEST = "best_controller.sexp"
+BEST_CASES = "best_cases.csv"
+PLOT = "fitness.png"
+
+
+def atomic_write(path: Path, data: bytes | str) -> Path:
+    """Write ``data`` to ``path`` via a temporary file and a rename."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        with open(tmp, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
+
+
+def prepare_run_dir(path: Path, force: bool = False) -> Path:
+    """Create the run folder; an existing non-empty one is refused unless ``force``."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise LuxoError("exists and is not a folder", path)
+    if path.is_dir() and any(path.iterdir()):
+        if not force:
+            raise LuxoError("run folder already exists and is not empty (use --force to replace it)", path)
+        shutil.rmtree(path)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise LuxoError(f"cannot create run folder: {exc.strerror}", path) from None
+    return path
+
+
+def write_table(frame: pd.DataFrame, path: Path) -> Path:
+    return atomic_write(path, frame.to_csv(index=False, float_format="%.10g"))
+
+
+def plot_log(log: pd.DataFrame, path: Path, title: str = "") -> Path:
+    """Best/mean fitness and best main goal against individuals examined."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    x = log["individuals"]
+    ax.plot(x, log["best_fitness"], label="best of generation (phased)")
+    ax.plot(x, log["best_final_fitness"], label="best at full phase (phi = 1)")
+    ax.plot(x, log["median_fitness"], label="median", alpha=0.6)
+    ax.axhline(0.5, color="grey", lw=0.8, ls="--", label="0.5: good-looking motion (GP-97)")
+    ax.set_xlabel("individuals examined (M x g)")
+    ax.set_ylabel("fitness (lower is better)")
+    ax.set_yscale("log")
+    ax.legend(fontsize=8)
+    ax.set_title(title or "fitness")
+    ax2.plot(x, log["best_hits"], color="tab:green", marker="o", ms=3)
+    ax2.set_xlabel("individuals examined (M x g)")
+    ax2.set_ylabel("hits of the best of generation")
+    ax2.set_title("hits (within tolerance of the goal)")
+    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+    return path

@@ -1,0 +1,58 @@
+"""The small interface every physics backend implements."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
+
+if TYPE_CHECKING:
+    from luxogp.character import Character
+    from luxogp.config import SimConfig
+
+
+@dataclass(slots=True)
+class State:
+    """What the world reports after a step (SI units, world frame)."""
+
+    q: Sequence[float]  # actuated joint angles, rad
+    dq: Sequence[float]  # actuated joint velocities, rad/s
+    base_pos: Sequence[float]  # base link centre, m
+    base_vel: Sequence[float]  # base linear velocity, m/s
+    base_up_z: float  # z component of the base's up axis (1 = upright)
+    floor_force: float  # normal force of the floor on the base, N
+    fall_contact: bool  # a fall link touches the floor
+
+
+class World(Protocol):
+    """One simulated world holding one character; reset to its start for every case."""
+
+    character: Character
+    dt: float
+
+    def reset(self) -> None:
+        """Return to the start state, independent of anything simulated before."""
+
+    def read(self) -> State:
+        """The current state."""
+
+    def step(self, torques: Sequence[float]) -> None:
+        """Apply joint torques (N m) for one time step and advance."""
+
+    def link_poses(self) -> list[tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
+        """World position and xyzw quaternion of every link frame, in ``character.link_order()``."""
+
+    def close(self) -> None:
+        """Release the engine."""
+
+
+BACKENDS = {"pybullet": "luxogp.sim.pybullet_backend:PyBulletWorld"}
+
+
+def make_world(character: Character, sim: SimConfig) -> World:
+    """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
+    import importlib
+
+    module, _, attr = BACKENDS[sim.backend].partition(":")
+    cls = getattr(importlib.import_module(module), attr)
+    return cls(character, sim)

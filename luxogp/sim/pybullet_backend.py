@@ -1,0 +1,120 @@
+"""pybullet backend: one DIRECT client per world, loaded once, restored per case."""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Sequence
+
+import pybullet as pb
+
+from luxogp.character import Character
+from luxogp.config import SimConfig
+from luxogp.sim.backend import State
+
+
+class PyBulletWorld:
+    """A floor and one character in a DIRECT-mode pybullet client."""
+
+    def __init__(self, character: Character, sim: SimConfig) -> None:
+        self.character = character
+        self.dt = sim.dt
+        self._sim = sim
+        self.cid = pb.connect(pb.DIRECT)
+        try:
+            self._build()
+        except Exception:
+            pb.disconnect(self.cid)
+            raise
+
+    # ------------------------------------------------------------------ set-up
+
+    def _build(self) -> None:
+        cid, ch, sim = self.cid, self.character, self._sim
+        pb.resetSimulation(physicsClientId=cid)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=sim.dt, numSolverIterations=sim.solver_iterations, numSubSteps=0,
+            deterministicOverlappingPairs=1, physicsClientId=cid,
+        )
+        pb.setGravity(0, 0, -sim.gravity, physicsClientId=cid)
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid)
+        self.floor = pb.createMultiBody(0, plane, physicsClientId=cid)
+        pb.changeDynamics(self.floor, -1, lateralFriction=sim.floor_friction, physicsClientId=cid)
+
+        flags = pb.URDF_USE_INERTIA_FROM_FILE
+        if sim.self_collision:
+            flags |= pb.URDF_USE_SELF_COLLISION | pb.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
+        orn = pb.getQuaternionFromEuler((0, 0, ch.start_yaw))
+        self.body = pb.loadURDF(str(ch.urdf), ch.start_position, orn, useFixedBase=False,
+                                flags=flags, physicsClientId=cid)
+        if self.body < 0:
+            raise RuntimeError(f"pybullet could not load {ch.urdf}")
+
+        names = {}
+        link_index = {ch.root: -1}
+        for i in range(pb.getNumJoints(self.body, physicsClientId=cid)):
+            info = pb.getJointInfo(self.body, i, physicsClientId=cid)
+            names[info[1].decode()] = i
+            link_index[info[12].decode()] = i
+        self.joint_ids = [names[n] for n in ch.actuated]
+        self._link_ids = [link_index[n] for n in ch.link_order()]
+        self._fall_ids = frozenset(link_index[n] for n in ch.fall_links)
+
+        for link in [-1, *range(pb.getNumJoints(self.body, physicsClientId=cid))]:
+            pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
+                              lateralFriction=sim.floor_friction,
+                              activationState=pb.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=cid)
+        # The default velocity motors would fight the PD springs: switch them off.
+        pb.setJointMotorControlArray(self.body, self.joint_ids, pb.VELOCITY_CONTROL,
+                                     forces=[0.0] * len(self.joint_ids), physicsClientId=cid)
+        for jid, q in zip(self.joint_ids, ch.neutral, strict=True):
+            pb.resetJointState(self.body, jid, float(q), 0.0, physicsClientId=cid)
+        info = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)
+        identity = info[3] == (0.0, 0.0, 0.0) and info[4] == (0.0, 0.0, 0.0, 1.0)
+        self._base_inertial = None if identity else pb.invertTransform(info[3], info[4])
+        self._start = pb.saveState(physicsClientId=cid)
+
+    # ------------------------------------------------------------------ per case
+
+    def reset(self) -> None:
+        pb.restoreState(self._start, physicsClientId=self.cid)
+
+    def read(self) -> State:
+        cid, body = self.cid, self.body
+        joints = pb.getJointStates(body, self.joint_ids, physicsClientId=cid)
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+        vel, _ = pb.getBaseVelocity(body, physicsClientId=cid)
+        force, fall = 0.0, False
+        fall_ids = self._fall_ids
+        for contact in pb.getContactPoints(body, self.floor, physicsClientId=cid):
+            link = contact[3]
+            if link == -1:
+                force += contact[9]
+            elif link in fall_ids:
+                fall = True
+        x, y, _, _ = orn
+        up_z = 1.0 - 2.0 * (x * x + y * y)
+        return State([j[0] for j in joints], [j[1] for j in joints], pos, vel, up_z, force, fall)
+
+    def step(self, torques: Sequence[float]) -> None:
+        pb.setJointMotorControlArray(self.body, self.joint_ids, pb.TORQUE_CONTROL, forces=torques,
+                                     physicsClientId=self.cid)
+        pb.stepSimulation(physicsClientId=self.cid)
+
+    def link_poses(self):
+        cid, body = self.cid, self.body
+        base = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+        if self._base_inertial is not None:  # report the link frame, not the centre of mass
+            base = pb.multiplyTransforms(*base, *self._base_inertial)
+        ids = [i for i in self._link_ids if i >= 0]
+        states = pb.getLinkStates(body, ids, computeForwardKinematics=1, physicsClientId=cid) if ids else []
+        by_id = {i: (s[4], s[5]) for i, s in zip(ids, states, strict=True)}
+        return [base if i < 0 else by_id[i] for i in self._link_ids]
+
+    def close(self) -> None:
+        if pb.isConnected(self.cid):
+            pb.disconnect(self.cid)
+
+    def __del__(self) -> None:  # pragma: no cover - best effort
+        with contextlib.suppress(Exception):
+            self.close()
+

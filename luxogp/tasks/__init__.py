@@ -1,0 +1,22 @@
+"""Tasks: fitness cases, sensors, main goal, style terms and hits."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from luxogp.tasks.cases import fitness_case_goals, poisson_disk_1d
+from luxogp.tasks.hop import HopTask
+
+if TYPE_CHECKING:
+    from luxogp.character import Character
+    from luxogp.config import FitnessConfig, TaskConfig
+
+#: config ``task.name`` -> task class
+TASKS = {"hop": HopTask}
+
+
+def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) -> HopTask:
+    return TASKS[task.name](character, task, fitness)
+
+
+__all__ = ["TASKS", "HopTask", "fitness_case_goals", "make_task", "poisson_disk_1d"]
