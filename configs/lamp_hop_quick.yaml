@@ -12,8 +12,8 @@ cases:
   count: 3
   goal_range: [0.10, 0.40]
 gp:
-  population: 120
-  generations: 10
+  population: 150
+  generations: 12
   selection: tournament
   tournament_size: 6
   crossover_rate: 0.9

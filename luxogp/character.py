@@ -177,9 +177,11 @@ def load_character(spec: str | Path, relative_to: Path | None = None) -> Charact
     try:
         side = _Sidecar.model_validate(raw)
     except ValidationError as exc:
-        err = exc.errors()[0]
+        errors = exc.errors()
+        err = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
         key = ".".join(str(p) for p in err["loc"]) or "(top level)"
-        raise CharacterError(f"{key}: {err['msg']}", sidecar_path) from None
+        what = f"unknown key '{key}'" if err["type"] == "extra_forbidden" else f"{key}: {err['msg']}"
+        raise CharacterError(what, sidecar_path) from None
     folder = sidecar_path.parent.resolve()
     urdf_path = _confined(folder, side.urdf, sidecar_path)
     links, joints, root = parse_urdf(urdf_path)

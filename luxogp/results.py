@@ -54,7 +54,7 @@ def prepare_run_dir(path: Path, force: bool = False) -> Path:
 
 
 def write_table(frame: pd.DataFrame, path: Path) -> Path:
-    return atomic_write(path, frame.to_csv(index=False, float_format="%.10g"))
+    return atomic_write(path, frame.to_csv(index=False))  # shortest repr: floats read back exactly
 
 
 def plot_log(log: pd.DataFrame, path: Path, title: str = "") -> Path:

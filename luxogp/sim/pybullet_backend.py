@@ -20,10 +20,11 @@ class PyBulletWorld:
         self.dt = sim.dt
         self._sim = sim
         self.cid = pb.connect(pb.DIRECT)
+        self._closed = False
         try:
             self._build()
         except Exception:
-            pb.disconnect(self.cid)
+            self.close()
             raise
 
     # ------------------------------------------------------------------ set-up
@@ -71,7 +72,20 @@ class PyBulletWorld:
         info = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)
         identity = info[3] == (0.0, 0.0, 0.0) and info[4] == (0.0, 0.0, 0.0, 1.0)
         self._base_inertial = None if identity else pb.invertTransform(info[3], info[4])
+        self._settle(round(sim.settle_time / sim.dt))
+        # Saved after at least one step, so the state carries its contact manifolds:
+        # restoring it then replaces whatever contacts the previous case left behind
+        # (a state saved before the first step lets them leak into the next case).
         self._start = pb.saveState(physicsClientId=cid)
+
+    def _settle(self, steps: int) -> None:
+        """Let the character come to rest on the floor, its springs holding the neutral pose."""
+        ch = self.character
+        for _ in range(max(1, steps)):
+            state = pb.getJointStates(self.body, self.joint_ids, physicsClientId=self.cid)
+            torques = [min(max(kp * (q0 - s[0]) - kd * s[1], -lim), lim)
+                       for s, q0, kp, kd, lim in zip(state, ch.neutral, ch.kp, ch.kd, ch.torque_limit)]
+            self.step([float(t) for t in torques])
 
     # ------------------------------------------------------------------ per case
 
@@ -111,7 +125,10 @@ class PyBulletWorld:
         return [base if i < 0 else by_id[i] for i in self._link_ids]
 
     def close(self) -> None:
-        if pb.isConnected(self.cid):
+        # Client ids are reused after a disconnect: disconnect only once, or a later
+        # close (say from __del__) would cut off another world that got the same id.
+        if not self._closed:
+            self._closed = True
             pb.disconnect(self.cid)
 
     def __del__(self) -> None:  # pragma: no cover - best effort

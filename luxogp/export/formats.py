@@ -1,0 +1,122 @@
+"""Exporters keyed by file suffix; every one returns bytes and writes only when given a path.
+
+A writer is named ``"module:function"`` and imported when first used, so that
+``import luxogp`` loads neither pxr nor the renderer.  Formats that hold one
+clip (USD: one shot per file) write one file per clip when given several, the
+clip's name added to the file's stem.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from luxogp.errors import LuxoError
+from luxogp.export.motion import Motion
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    """What goes into an exported file beside the character's motion."""
+
+    physics: bool = False  # USD: UsdPhysics rigid bodies, masses, joints, articulation root
+    ground: bool = True  # a ground plane, off the character's prim / node
+    goal_marker: bool = True  # an X on the floor at the goal
+    width: int = 480  # preview size, pixels
+    height: int = 320
+
+
+@dataclass(frozen=True)
+class Format:
+    suffix: str
+    writer: str  # "module:function" taking (motions, options) -> bytes
+    many_clips: bool  # False: one clip per file
+    description: str
+
+    def to_bytes(self, motions: Sequence[Motion], options: ExportOptions) -> bytes:
+        module, _, attr = self.writer.partition(":")
+        fn: Callable[[Sequence[Motion], ExportOptions], bytes] = getattr(importlib.import_module(module), attr)
+        return fn(motions, options)
+
+
+_FORMATS = [
+    Format(".usda", "luxogp.export.usd:usda_bytes", False, "USD, text"),
+    Format(".usdc", "luxogp.export.usd:usdc_bytes", False, "USD, binary crate"),
+    Format(".usdz", "luxogp.export.usd:usdz_bytes", False, "USD, zip package"),
+    Format(".glb", "luxogp.export.gltf:glb_bytes", True, "glTF 2.0, binary"),
+    Format(".gltf", "luxogp.export.gltf:gltf_bytes", True, "glTF 2.0, JSON with the buffer embedded"),
+    Format(".gif", "luxogp.export.preview:gif_bytes", True, "preview animation rendered on the CPU"),
+    Format(".png", "luxogp.export.preview:filmstrip_bytes", True, "filmstrip of overlaid poses"),
+]
+
+#: file suffix -> exporter
+EXPORTERS: dict[str, Format] = {f.suffix: f for f in _FORMATS}
+
+
+def format_for(path: str | Path) -> Format:
+    suffix = Path(path).suffix.lower()
+    if suffix not in EXPORTERS:
+        known = " ".join(EXPORTERS)
+        shown = f"'{suffix}'" if suffix else "no suffix"
+        raise LuxoError(f"cannot export to {shown}: the format comes from the suffix ({known})", path)
+    return EXPORTERS[suffix]
+
+
+def export_bytes(motions: Motion | Sequence[Motion], suffix: str, options: ExportOptions | None = None) -> bytes:
+    """The file a suffix names, as bytes (single-clip formats take exactly one motion)."""
+    motions = [motions] if isinstance(motions, Motion) else list(motions)
+    fmt = format_for(f"x{suffix if suffix.startswith('.') else '.' + suffix}")
+    if not fmt.many_clips and len(motions) != 1:
+        raise LuxoError(f"{fmt.suffix} holds one clip; got {len(motions)}")
+    return fmt.to_bytes(motions, options or ExportOptions())
+
+
+def planned_paths(motions: Sequence[Motion], path: str | Path) -> list[tuple[Path, list[Motion]]]:
+    """Which file(s) exporting ``motions`` to ``path`` writes, and the clips in each."""
+    path = Path(path)
+    fmt = format_for(path)
+    if fmt.many_clips or len(motions) == 1:
+        return [(path, list(motions))]
+    return [(path.with_name(f"{path.stem}_{m.name}{path.suffix}"), [m]) for m in motions]
+
+
+def check_writable(path: str | Path) -> None:
+    """Refuse early (before simulating) an output whose folder cannot be made or written."""
+    path = Path(path)
+    format_for(path)
+    if path.is_dir():
+        raise LuxoError("is a folder; give a file name with a suffix", path)
+    folder = path.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise LuxoError(f"cannot create the output folder: {exc.strerror}", folder) from None
+    if not os.access(folder, os.W_OK):
+        raise LuxoError("output folder is not writable", folder)
+
+
+def export(motions: Motion | Sequence[Motion], path: str | Path, options: ExportOptions | None = None) -> list[Path]:
+    """Write ``motions`` in the format ``path``'s suffix names; return the files written.
+
+    Every file is complete before it appears: bytes are built in memory, written
+    to a temporary file beside the target and renamed over it.
+    """
+    motions = [motions] if isinstance(motions, Motion) else list(motions)
+    if not motions:
+        raise LuxoError("nothing to export (no clip)", path)
+    options = options or ExportOptions()
+    check_writable(path)
+    payloads = [(target, format_for(target).to_bytes(clips, options)) for target, clips in planned_paths(motions, path)]
+    return [write_atomic(target, data) for target, data in payloads]
+
+
+def write_atomic(path: Path, data: bytes) -> Path:
+    from luxogp.results import atomic_write
+
+    try:
+        return atomic_write(path, data)
+    except OSError as exc:
+        raise LuxoError(f"cannot write: {exc.strerror or exc}", path) from None

@@ -1,0 +1,186 @@
+"""Motion recording: simulate a controller for a goal and keep every link's pose per frame.
+
+Frames are sampled on exact physics steps: frame f is the state after step
+``round(f / fps / dt)``, so frame times never drift from the simulation however
+long the clip is (truncating ``t * fps`` in a loop would).  Frames run from 0 to
+the end of the time allotment.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from luxogp.character import Character
+from luxogp.errors import LuxoError
+from luxogp.export.transforms import quat_continuous, quat_normalize, relative
+
+DEFAULT_FPS = 24.0
+
+
+@dataclass(frozen=True, eq=False)
+class Motion:
+    """One clip: the world and parent-relative transform of every link at every frame.
+
+    Arrays are indexed ``[frame, link]``; positions in metres, quaternions xyzw
+    with a continuous sign along time.  ``parents[i]`` is the index of link i's
+    parent link in ``links`` (-1 for the root).
+    """
+
+    name: str
+    character: Character
+    goal: float
+    goal_point: tuple[float, float, float]
+    fps: float
+    dt: float
+    steps: np.ndarray  # (F,) physics step of each frame
+    links: tuple[str, ...]
+    parents: tuple[int, ...]
+    world_pos: np.ndarray  # (F, L, 3)
+    world_quat: np.ndarray  # (F, L, 4)
+    local_pos: np.ndarray  # (F, L, 3)
+    local_quat: np.ndarray  # (F, L, 4)
+    gravity: float = 9.81  # m/s^2, for physics-aware exports
+    stopped_at: float | None = None  # sim time the case ended early (controller failure), else None
+    summary: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_frames(self) -> int:
+        return len(self.steps)
+
+    @property
+    def times(self) -> np.ndarray:
+        """Presentation time of each frame, ``f / fps`` (s)."""
+        return np.arange(self.n_frames) / self.fps
+
+    @property
+    def sim_times(self) -> np.ndarray:
+        """Simulation time each frame was sampled at, ``step * dt`` (s)."""
+        return self.steps * self.dt
+
+    @property
+    def duration(self) -> float:
+        return (self.n_frames - 1) / self.fps
+
+    @classmethod
+    def from_world(cls, *, name: str, character: Character, goal: float, fps: float, dt: float,
+                   steps: Sequence[int], world_pos: np.ndarray, world_quat: np.ndarray,
+                   goal_point: tuple[float, float, float] = (0.0, 0.0, 0.0), **extra: Any) -> Motion:
+        """Build a motion from world poses (in ``character.link_order()``); locals are derived."""
+        links = tuple(character.link_order())
+        parents = link_parents(character, links)
+        pos = np.asarray(world_pos, dtype=float)
+        quat = quat_continuous(quat_normalize(world_quat))
+        local_pos = np.empty_like(pos)
+        local_quat = np.empty_like(quat)
+        for i, p in enumerate(parents):
+            if p < 0:
+                local_pos[:, i], local_quat[:, i] = pos[:, i], quat[:, i]
+            else:
+                local_pos[:, i], local_quat[:, i] = relative(pos[:, p], quat[:, p], pos[:, i], quat[:, i])
+        local_quat = quat_continuous(local_quat)
+        return cls(name=name, character=character, goal=float(goal), goal_point=tuple(map(float, goal_point)),
+                   fps=float(fps), dt=float(dt), steps=np.asarray(steps, dtype=int), links=links,
+                   parents=parents, world_pos=pos, world_quat=quat, local_pos=local_pos,
+                   local_quat=local_quat, **extra)
+
+
+def link_parents(character: Character, links: Sequence[str]) -> tuple[int, ...]:
+    parent_of = {j.child: j.parent for j in character.joints.values()}
+    index = {name: i for i, name in enumerate(links)}
+    return tuple(index[parent_of[name]] if name in parent_of else -1 for name in links)
+
+
+def frame_steps(duration: float, dt: float, fps: float) -> np.ndarray:
+    """The physics step of every frame from 0 to the end of the allotment."""
+    if not (math.isfinite(fps) and fps > 0):
+        raise LuxoError(f"fps must be a positive number, got {fps!r}")
+    if fps * dt > 1.0 + 1e-9:
+        raise LuxoError(f"fps {fps:g} is above the physics rate ({1 / dt:g} steps per second)")
+    n = math.floor(duration * fps + 1e-9) + 1
+    return np.array([round(f / fps / dt) for f in range(n)], dtype=int)
+
+
+def clip_name(task: str, goal: float) -> str:
+    return f"{task}_{goal:.3f}m"
+
+
+def record_motions(ctx, goals: Sequence[float], fps: float = DEFAULT_FPS,
+                   names: Sequence[str] | None = None) -> list[Motion]:
+    """Simulate ``ctx`` (a :class:`luxogp.api.ControllerContext`) for each goal and record it."""
+    from luxogp.api import cases_frame
+
+    goals = [float(g) for g in goals]
+    if not goals:
+        raise LuxoError("no goal to export (give at least one --goal)")
+    for g in goals:
+        if not (math.isfinite(g) and g >= 0):
+            raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
+    dt, duration = ctx.sim.dt, ctx.task.duration
+    steps = frame_steps(duration, dt, fps)
+    frames_at: dict[int, list[int]] = {}
+    for f, k in enumerate(steps):
+        frames_at.setdefault(int(k), []).append(f)
+    names = list(names) if names is not None else unique_names([clip_name(ctx.task.name, g) for g in goals])
+
+    runner = ctx.runner(goals)
+    motions = []
+    try:
+        n_links = len(ctx.character.link_order())
+        for goal, name in zip(goals, names, strict=True):
+            pos = np.full((len(steps), n_links, 3), np.nan)
+            quat = np.full((len(steps), n_links, 4), np.nan)
+            last = [-1]
+
+            def on_step(k: int, world, pos=pos, quat=quat, last=last) -> None:
+                for f in frames_at.get(k, ()):
+                    poses = world.link_poses()
+                    pos[f] = [p for p, _ in poses]
+                    quat[f] = [q for _, q in poses]
+                    last[0] = f
+
+            case = runner.run(ctx.controller.trees, [goal], on_step)
+            stopped_at = None
+            if last[0] < len(steps) - 1:  # the case ended early: hold the last pose to the end
+                if last[0] < 0:
+                    raise LuxoError(f"the simulation for goal {goal:g} m produced no frame")
+                stopped_at = float(steps[last[0]] * dt)
+                pos[last[0] + 1:] = pos[last[0]]
+                quat[last[0] + 1:] = quat[last[0]]
+            summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness).iloc[0].to_dict().items()}
+            motions.append(Motion.from_world(
+                name=name, character=ctx.character, goal=goal, fps=fps, dt=dt, steps=steps,
+                world_pos=pos, world_quat=quat, goal_point=goal_point(ctx, goal),
+                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary))
+    finally:
+        runner.close()
+    return motions
+
+
+def goal_point(ctx, goal: float) -> tuple[float, float, float]:
+    """Where the goal lies on the floor: ``goal`` metres ahead of the start along its heading."""
+    ch: Character = ctx.character
+    x0, y0, _ = ch.start_position
+    return (x0 + goal * math.cos(ch.start_yaw), y0 + goal * math.sin(ch.start_yaw), 0.0)
+
+
+def unique_names(names: Sequence[str]) -> list[str]:
+    seen: dict[str, int] = {}
+    out = []
+    for name in names:
+        n = seen.get(name, 0)
+        seen[name] = n + 1
+        out.append(name if n == 0 else f"{name}_{n + 1}")
+    return out
+
+
+def _plain(value: Any) -> Any:
+    if hasattr(value, "item"):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value

@@ -1,0 +1,374 @@
+"""USD writer: one clip per stage, Z-up, metres, kilograms, time codes = frames.
+
+Layout (``/lamp`` is the default prim; referencing the file brings only it)::
+
+    /lamp                 Xform, kind=component, doc names the tool
+      base                Xform: xformOp:translate (double3) + xformOp:orient (quatd), time-sampled
+                          (parent-relative; with physics, world transforms after !resetXformStack!)
+        visual            Cylinder / Cube (+ scale) / Sphere / Mesh, static, with extent
+        lower_arm         Xform, child link, relative to its parent link ...
+      Looks/<material>    UsdPreviewSurface materials from the URDF colours
+      Physics/<joint>     (optional) UsdPhysics joints
+    /Environment          (optional) ground plane and goal marker
+    /PhysicsScene         (optional) gravity
+
+Frame f is time code f; ``timeCodesPerSecond`` = ``framesPerSecond`` = fps.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, Vt
+
+from luxogp import __version__
+from luxogp.character import Visual
+from luxogp.export.formats import ExportOptions
+from luxogp.export.geometry import load_mesh
+from luxogp.export.motion import Motion
+from luxogp.export.transforms import quat_between, quat_from_rpy, quat_multiply
+
+TOOL = f"luxogp {__version__}"
+GROUND_RGBA = (0.55, 0.56, 0.58, 1.0)
+MARKER_RGBA = (0.85, 0.1, 0.1, 1.0)
+
+
+# --------------------------------------------------------------------------- public entry points
+
+
+def usda_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    (motion,) = motions
+    stage = build_stage(motion, options)  # keep the stage alive: layer handles are weak
+    return stage.GetRootLayer().ExportToString().encode("utf-8")
+
+
+def usdc_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    (motion,) = motions
+    with tempfile.TemporaryDirectory(prefix="luxogp-usd-") as tmp:
+        path = Path(tmp) / "motion.usdc"
+        _export_layer(build_stage(motion, options), path)
+        return path.read_bytes()
+
+
+def usdz_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    """A usdz package whose root layer is a binary crate (stored, 64-byte aligned)."""
+    (motion,) = motions
+    with tempfile.TemporaryDirectory(prefix="luxogp-usd-") as tmp:
+        crate = Path(tmp) / f"{_identifier(motion.character.name)}.usdc"
+        package = Path(tmp) / "motion.usdz"
+        _export_layer(build_stage(motion, options), crate)
+        writer = Sdf.ZipFileWriter.CreateNew(str(package))
+        writer.AddFile(str(crate), crate.name)
+        if not writer.Save():
+            raise RuntimeError("could not write the usdz package")
+        return package.read_bytes()
+
+
+def _export_layer(stage: Usd.Stage, path: Path) -> None:
+    if not stage.GetRootLayer().Export(str(path)):
+        raise RuntimeError(f"USD could not export {path.suffix}")
+
+
+# --------------------------------------------------------------------------- the stage
+
+
+def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Stage:
+    """An in-memory stage holding the character, its motion and (optionally) its environment."""
+    options = options or ExportOptions()
+    stage = Usd.Stage.CreateInMemory("motion.usda")
+    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.z)
+    UsdGeom.SetStageMetersPerUnit(stage, 1.0)
+    UsdPhysics.SetStageKilogramsPerUnit(stage, 1.0)
+    stage.SetTimeCodesPerSecond(motion.fps)
+    stage.SetFramesPerSecond(motion.fps)
+    stage.SetStartTimeCode(0)
+    stage.SetEndTimeCode(motion.n_frames - 1)
+    stage.GetRootLayer().documentation = _doc(motion)
+
+    ch = motion.character
+    root_name = _identifier(ch.name)
+    root = UsdGeom.Xform.Define(stage, f"/{root_name}")
+    prim = root.GetPrim()
+    stage.SetDefaultPrim(prim)
+    Usd.ModelAPI(prim).SetKind(Kind.Tokens.component)
+    prim.SetDocumentation(_doc(motion))
+    prim.SetCustomDataByKey("luxogp:clip", motion.name)
+    prim.SetCustomDataByKey("luxogp:goal", motion.goal)
+    prim.SetCustomDataByKey("luxogp:fps", motion.fps)
+    prim.SetCustomDataByKey("luxogp:tool", TOOL)
+
+    names = _Names()
+    looks = _Materials(stage, root.GetPath().AppendChild(names.take(root.GetPath(), "Looks")))
+    link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics)
+    if options.physics:
+        _define_physics(stage, motion, root.GetPath(), link_paths, names)
+    if options.ground or options.goal_marker:
+        _define_environment(stage, motion, options, root_name)
+    return stage
+
+
+def _doc(motion: Motion) -> str:
+    s = motion.summary
+    extra = ""
+    if s.get("final_distance") is not None:
+        extra = f"; final distance {100 * s['final_distance']:.1f} cm, fitness {s.get('fitness', float('nan')):.3f}"
+    return (f"{motion.character.name}: clip '{motion.name}' (goal {motion.goal:g} m), "
+            f"{motion.n_frames} frames at {motion.fps:g} fps{extra}. Exported by {TOOL}.")
+
+
+class _Names:
+    """Valid, de-duplicated prim names per parent path."""
+
+    def __init__(self) -> None:
+        self.used: dict[Sdf.Path, set[str]] = {}
+
+    def take(self, parent: Sdf.Path, wanted: str) -> str:
+        used = self.used.setdefault(parent, set())
+        base = _identifier(wanted)
+        name, n = base, 1
+        while name in used:
+            name = f"{base}_{n}"
+            n += 1
+        used.add(name)
+        return name
+
+
+def _identifier(text: str) -> str:
+    name = Tf.MakeValidIdentifier(text or "_")
+    return name if Sdf.Path.IsValidIdentifier(name) else "_" + name
+
+
+def _gf_quatd(q) -> Gf.Quatd:
+    x, y, z, w = (float(v) for v in q)
+    return Gf.Quatd(w, Gf.Vec3d(x, y, z))
+
+
+def _gf_quatf(q) -> Gf.Quatf:
+    x, y, z, w = (float(v) for v in q)
+    return Gf.Quatf(w, Gf.Vec3f(x, y, z))
+
+
+# --------------------------------------------------------------------------- links and visuals
+
+
+def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Names,
+                  looks: _Materials, world: bool = False) -> list[Sdf.Path]:
+    """One Xform per link, nested as the URDF tree; transforms parent-relative unless ``world``.
+
+    UsdPhysics forbids a rigid body under another unless it resets the xform
+    stack, so with physics every link resets it and carries its world transform.
+    """
+    paths: list[Sdf.Path] = []
+    for i, (link, parent) in enumerate(zip(motion.links, motion.parents, strict=True)):
+        parent_path = root if parent < 0 else paths[parent]
+        path = parent_path.AppendChild(names.take(parent_path, link))
+        paths.append(path)
+        xf = UsdGeom.Xform.Define(stage, path)
+        if _identifier(link) != link:
+            xf.GetPrim().SetDisplayName(link)
+        xf.GetPrim().SetCustomDataByKey("luxogp:link", link)
+        translate = xf.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)
+        orient = xf.AddOrientOp(UsdGeom.XformOp.PrecisionDouble)
+        if world:
+            xf.SetResetXformStack(True)
+            pos, quat = motion.world_pos[:, i], motion.world_quat[:, i]
+        else:
+            pos, quat = motion.local_pos[:, i], motion.local_quat[:, i]
+        translate.Set(Gf.Vec3d(*pos[0]))  # the default (static) value: the first frame
+        orient.Set(_gf_quatd(quat[0]))
+        t_attr, o_attr = translate.GetAttr(), orient.GetAttr()
+        for f in range(motion.n_frames):
+            t_attr.Set(Gf.Vec3d(*pos[f]), Usd.TimeCode(f))
+            o_attr.Set(_gf_quatd(quat[f]), Usd.TimeCode(f))
+        for visual in motion.character.links[link].visuals:
+            _define_visual(stage, path.AppendChild(names.take(path, "visual")), visual, looks)
+    return paths
+
+
+def _define_visual(stage: Usd.Stage, path: Sdf.Path, visual: Visual, looks: _Materials) -> UsdGeom.Gprim:
+    scale = None
+    if visual.kind == "box":
+        gprim = UsdGeom.Cube.Define(stage, path)
+        gprim.CreateSizeAttr(1.0)
+        scale = visual.size
+    elif visual.kind == "cylinder":
+        gprim = UsdGeom.Cylinder.Define(stage, path)
+        radius, length = visual.size
+        gprim.CreateRadiusAttr(float(radius))
+        gprim.CreateHeightAttr(float(length))
+        gprim.CreateAxisAttr(UsdGeom.Tokens.z)
+    elif visual.kind == "sphere":
+        gprim = UsdGeom.Sphere.Define(stage, path)
+        gprim.CreateRadiusAttr(float(visual.size[0]))
+    else:
+        assert visual.mesh is not None
+        points, tris = load_mesh(visual.mesh)
+        gprim = _mesh(stage, path, points, tris)
+        scale = visual.scale
+    if any(visual.xyz):
+        gprim.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*visual.xyz))
+    if any(visual.rpy):
+        gprim.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(quat_from_rpy(visual.rpy)))
+    if scale is not None and tuple(scale) != (1.0, 1.0, 1.0):
+        gprim.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*scale))
+    _finish_gprim(gprim, visual.rgba, looks.get(visual.material, visual.rgba))
+    return gprim
+
+
+def _mesh(stage: Usd.Stage, path: Sdf.Path, points: np.ndarray, triangles: np.ndarray) -> UsdGeom.Mesh:
+    mesh = UsdGeom.Mesh.Define(stage, path)
+    mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(np.asarray(points, dtype=np.float32)))
+    mesh.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(np.full(len(triangles), 3, dtype=np.int32)))
+    mesh.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(np.asarray(triangles, dtype=np.int32).ravel()))
+    mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)  # polygonal, not a subdivision surface
+    return mesh
+
+
+def _finish_gprim(gprim: UsdGeom.Gprim, rgba, material: UsdShade.Material) -> None:
+    """Extent, display colour/opacity and material binding."""
+    extent = UsdGeom.Boundable.ComputeExtentFromPlugins(gprim, Usd.TimeCode.Default())
+    gprim.CreateExtentAttr(extent)
+    gprim.CreateDisplayColorPrimvar(UsdGeom.Tokens.constant).Set(Vt.Vec3fArray([Gf.Vec3f(*rgba[:3])]))
+    if rgba[3] < 1.0:
+        gprim.CreateDisplayOpacityPrimvar(UsdGeom.Tokens.constant).Set(Vt.FloatArray([float(rgba[3])]))
+    UsdShade.MaterialBindingAPI.Apply(gprim.GetPrim()).Bind(material)
+
+
+class _Materials:
+    """One UsdPreviewSurface material per distinct (URDF material name, colour)."""
+
+    def __init__(self, stage: Usd.Stage, scope: Sdf.Path) -> None:
+        self.stage, self.scope = stage, scope
+        self.names = _Names()
+        self.cache: dict[tuple[str, tuple[float, ...]], UsdShade.Material] = {}
+
+    def get(self, name: str, rgba) -> UsdShade.Material:
+        key = (name, tuple(float(v) for v in rgba))
+        if key not in self.cache:
+            if not self.cache:
+                UsdGeom.Scope.Define(self.stage, self.scope)
+            path = self.scope.AppendChild(self.names.take(self.scope, name or "material"))
+            self.cache[key] = preview_material(self.stage, path, rgba)
+        return self.cache[key]
+
+
+def preview_material(stage: Usd.Stage, path: Sdf.Path, rgba, roughness: float = 0.6) -> UsdShade.Material:
+    material = UsdShade.Material.Define(stage, path)
+    shader = UsdShade.Shader.Define(stage, path.AppendChild("PreviewSurface"))
+    shader.CreateIdAttr("UsdPreviewSurface")
+    shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(Gf.Vec3f(*(float(c) for c in rgba[:3])))
+    shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(float(roughness))
+    shader.CreateInput("metallic", Sdf.ValueTypeNames.Float).Set(0.0)
+    if rgba[3] < 1.0:
+        shader.CreateInput("opacity", Sdf.ValueTypeNames.Float).Set(float(rgba[3]))
+    material.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
+    return material
+
+
+# --------------------------------------------------------------------------- physics
+
+
+def _define_physics(stage: Usd.Stage, motion: Motion, root: Sdf.Path, link_paths: list[Sdf.Path],
+                    names: _Names) -> None:
+    """Rigid bodies, masses, joints with limits and the PD springs as drives."""
+    ch = motion.character
+    scene = UsdPhysics.Scene.Define(stage, "/PhysicsScene")
+    scene.CreateGravityDirectionAttr(Gf.Vec3f(0.0, 0.0, -1.0))
+    scene.CreateGravityMagnitudeAttr(float(motion.gravity))
+    UsdPhysics.ArticulationRootAPI.Apply(stage.GetPrimAtPath(root))
+    by_link = dict(zip(motion.links, link_paths, strict=True))
+    for link, path in by_link.items():
+        prim = stage.GetPrimAtPath(path)
+        UsdPhysics.RigidBodyAPI.Apply(prim)
+        if ch.links[link].mass > 0:
+            UsdPhysics.MassAPI.Apply(prim).CreateMassAttr(float(ch.links[link].mass))
+        for child in prim.GetChildren():
+            if child.IsA(UsdGeom.Gprim):
+                UsdPhysics.CollisionAPI.Apply(child)
+                if child.IsA(UsdGeom.Mesh):
+                    UsdPhysics.MeshCollisionAPI.Apply(child).CreateApproximationAttr(UsdPhysics.Tokens.convexHull)
+    scope = root.AppendChild(names.take(root, "Physics"))
+    UsdGeom.Scope.Define(stage, scope)
+    actuated = {name: i for i, name in enumerate(ch.actuated)}
+    for joint in ch.joints.values():
+        path = scope.AppendChild(_identifier(joint.name))
+        rot0 = quat_from_rpy(joint.rpy)
+        if joint.type in ("revolute", "continuous", "prismatic"):
+            align = quat_between((1.0, 0.0, 0.0), joint.axis)  # USD joints turn about their local X
+            cls = UsdPhysics.PrismaticJoint if joint.type == "prismatic" else UsdPhysics.RevoluteJoint
+            usd_joint = cls.Define(stage, path)
+            usd_joint.CreateAxisAttr(UsdPhysics.Tokens.x)
+            rot0, rot1 = quat_multiply(rot0, align), align
+            if joint.type != "continuous":
+                unit = 1.0 if joint.type == "prismatic" else 180.0 / math.pi
+                usd_joint.CreateLowerLimitAttr(float(joint.lower * unit))
+                usd_joint.CreateUpperLimitAttr(float(joint.upper * unit))
+        else:
+            usd_joint = UsdPhysics.FixedJoint.Define(stage, path)
+            rot1 = np.array([0.0, 0.0, 0.0, 1.0])
+        usd_joint.CreateBody0Rel().SetTargets([by_link[joint.parent]])
+        usd_joint.CreateBody1Rel().SetTargets([by_link[joint.child]])
+        usd_joint.CreateLocalPos0Attr(Gf.Vec3f(*joint.xyz))
+        usd_joint.CreateLocalRot0Attr(_gf_quatf(rot0))
+        usd_joint.CreateLocalPos1Attr(Gf.Vec3f(0.0, 0.0, 0.0))
+        usd_joint.CreateLocalRot1Attr(_gf_quatf(rot1))
+        if joint.name in actuated and joint.type != "prismatic":
+            i = actuated[joint.name]
+            drive = UsdPhysics.DriveAPI.Apply(usd_joint.GetPrim(), UsdPhysics.Tokens.angular)
+            per_degree = math.pi / 180.0  # USD drives work in degrees
+            drive.CreateTypeAttr(UsdPhysics.Tokens.force)
+            drive.CreateStiffnessAttr(float(ch.kp[i] * per_degree))
+            drive.CreateDampingAttr(float(ch.kd[i] * per_degree))
+            drive.CreateMaxForceAttr(float(ch.torque_limit[i]))
+            drive.CreateTargetPositionAttr(float(math.degrees(ch.neutral[i])))
+
+
+# --------------------------------------------------------------------------- environment
+
+
+def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions, root_name: str) -> None:
+    env_name = "Environment" if root_name != "Environment" else "Environment_1"
+    env = UsdGeom.Xform.Define(stage, f"/{env_name}")
+    env.GetPrim().SetDocumentation("Floor and goal for looking at the motion; not part of the character asset.")
+    env_path = env.GetPath()
+    looks = _Materials(stage, env_path.AppendChild("Looks"))
+    if options.ground:
+        cx, cy, half = ground_square(motion)
+        points = np.array([[cx - half, cy - half, 0], [cx + half, cy - half, 0],
+                           [cx + half, cy + half, 0], [cx - half, cy + half, 0]], dtype=float)
+        ground = _mesh(stage, env_path.AppendChild("Ground"), points, np.array([[0, 1, 2], [0, 2, 3]]))
+        ground.CreateNormalsAttr(Vt.Vec3fArray([Gf.Vec3f(0, 0, 1)] * 4))
+        ground.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
+        _finish_gprim(ground, GROUND_RGBA, looks.get("ground", GROUND_RGBA))
+        if options.physics:
+            UsdPhysics.CollisionAPI.Apply(ground.GetPrim())
+            UsdPhysics.MeshCollisionAPI.Apply(ground.GetPrim()).CreateApproximationAttr(UsdPhysics.Tokens.none)
+    if options.goal_marker:
+        marker = UsdGeom.Xform.Define(stage, env_path.AppendChild("GoalMarker"))
+        marker.GetPrim().SetDocumentation(f"The goal, {motion.goal:g} m from the start.")
+        marker.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*motion.goal_point))
+        material = looks.get("goal", MARKER_RGBA)
+        for k, angle in enumerate((45.0, -45.0)):
+            bar = UsdGeom.Cube.Define(stage, marker.GetPath().AppendChild(f"stroke{k}"))
+            bar.CreateSizeAttr(1.0)
+            bar.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(0, 0, MARKER_SIZE[2] / 2))
+            bar.AddRotateZOp().Set(angle)
+            bar.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*MARKER_SIZE))
+            _finish_gprim(bar, MARKER_RGBA, material)
+
+
+MARKER_SIZE = (0.08, 0.008, 0.002)  # each stroke of the X, m
+
+
+def ground_square(motion: Motion) -> tuple[float, float, float]:
+    """Centre x, y and half-width of a floor square that holds the start, the goal and the motion."""
+    xy = motion.world_pos[..., :2].reshape(-1, 2)
+    pts = np.vstack([xy, [motion.goal_point[:2]]])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre = (lo + hi) / 2
+    half = max(1.0, float(np.max(hi - lo)) / 2 + 0.5)
+    return float(centre[0]), float(centre[1]), half

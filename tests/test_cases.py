@@ -1,0 +1,51 @@
+import numpy as np
+import pytest
+
+from luxogp.tasks.cases import fitness_case_goals, poisson_disk_1d
+
+
+def test_count_range_and_sorted():
+    goals = fitness_case_goals(6, (0.05, 0.60), seed=3)
+    assert len(goals) == 6
+    assert np.all((goals >= 0.05) & (goals <= 0.60))
+    assert np.all(np.diff(goals) > 0)
+
+
+def test_spacing_respected():
+    rng = np.random.default_rng(0)
+    samples = poisson_disk_1d(8, 0.0, 1.0, rng, min_spacing=0.08)
+    assert np.min(np.diff(np.sort(samples))) >= 0.08
+
+
+def test_default_spacing_is_half_the_even_spacing():
+    for seed in range(20):
+        goals = fitness_case_goals(6, (0.05, 0.60), seed=seed)
+        assert np.min(np.diff(goals)) >= 0.5 * 0.55 / 6 - 1e-12
+
+
+def test_seeded_and_not_a_grid():
+    a = fitness_case_goals(6, (0.05, 0.60), seed=11)
+    b = fitness_case_goals(6, (0.05, 0.60), seed=11)
+    c = fitness_case_goals(6, (0.05, 0.60), seed=12)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, c)
+    steps = np.diff(a)
+    assert np.ptp(steps) > 1e-3, "samples should not be a regular grid"
+
+
+def test_impossible_spacing_still_returns():
+    rng = np.random.default_rng(0)
+    samples = poisson_disk_1d(10, 0.0, 0.1, rng, min_spacing=0.5, max_tries=50)
+    assert len(samples) == 10
+
+
+def test_degenerate_range():
+    assert np.all(fitness_case_goals(3, (0.3, 0.3), seed=0) == 0.3)
+
+
+def test_rejects_bad_arguments():
+    rng = np.random.default_rng(0)
+    with pytest.raises(ValueError):
+        poisson_disk_1d(0, 0, 1, rng)
+    with pytest.raises(ValueError):
+        poisson_disk_1d(3, 1, 0, rng)

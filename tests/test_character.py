@@ -1,0 +1,117 @@
+"""Characters: the lamp is physically consistent; broken URDFs are refused before pybullet."""
+
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from luxogp.character import load_character
+from luxogp.errors import CharacterError
+
+ROOT = Path(__file__).resolve().parent.parent
+LAMP = ROOT / "characters" / "lamp"
+
+
+def test_lamp_is_a_desk_lamp(lamp):
+    assert lamp.actuated == ("j0", "j1", "j2")
+    assert lamp.link_order() == ["base", "lower_arm", "upper_arm", "head"]
+    assert len(lamp.links) == 4 and lamp.base_link == "base"
+    assert 0.5 < lamp.total_mass < 1.5
+    base = lamp.links["base"].visuals[0]
+    assert base.kind == "cylinder" and 2 * base.size[0] == pytest.approx(0.15)
+    assert np.all(lamp.lower < lamp.neutral) and np.all(lamp.neutral < lamp.upper)
+    assert set(lamp.fall_links) == {"lower_arm", "upper_arm", "head"}
+
+
+def test_lamp_masses_match_geometry(lamp):
+    # The generator derives masses from volumes and densities: check one by hand.
+    arm = lamp.links["lower_arm"]
+    assert arm.mass == pytest.approx(1200 * 0.018 * 0.018 * 0.20, rel=1e-4)
+
+
+def copy_lamp(tmp_path: Path) -> Path:
+    dest = tmp_path / "lamp"
+    shutil.copytree(LAMP, dest)
+    return dest
+
+
+def broken(tmp_path, old, new):
+    folder = copy_lamp(tmp_path)
+    urdf = folder / "lamp.urdf"
+    text = urdf.read_text()
+    assert old in text
+    urdf.write_text(text.replace(old, new, 1))
+    return folder
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ('<mass value="0.07776"/>', '<mass value="0"/>', "non-positive mass"),
+    ('<mass value="0.07776"/>', '<mass value="-1"/>', "non-positive mass"),
+    ('ixx="0.0002613"', 'ixx="-0.0002613"', "not positive definite"),
+    ('izz="4.19904e-06"', 'izz="0.01"', "triangle inequality"),
+    ('<cylinder radius="0.075" length="0.025"/></geometry>\n      <material',
+     '<mesh filename="../../etc/passwd"/></geometry>\n      <material', "leaves the character's folder"),
+    ('<cylinder radius="0.075" length="0.025"/></geometry>\n      <material',
+     '<mesh filename="/etc/passwd"/></geometry>\n      <material', "must be relative"),
+    ('<cylinder radius="0.075" length="0.025"/></geometry>\n    </collision>',
+     '<mesh filename="../x.obj"/></geometry>\n    </collision>', "leaves the character's folder"),
+    ('<robot name="lamp">', '<robot name="lamp"', "not a valid URDF"),
+    ('<child link="head"/>', '<child link="nohead"/>', "is not defined"),
+    ('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>', "zero axis"),
+    ('<mass value="0.07776"/>', '<mass value="heavy"/>', "not a list of numbers"),
+])
+def test_broken_urdf_is_refused(tmp_path, old, new, message):
+    folder = broken(tmp_path, old, new)
+    with pytest.raises(CharacterError) as info:
+        load_character(folder)
+    assert message in str(info.value) and "\n" not in str(info.value)
+    assert "lamp.urdf" in str(info.value)
+
+
+def test_reversed_limits_are_refused(tmp_path):
+    folder = copy_lamp(tmp_path)
+    urdf = folder / "lamp.urdf"
+    text = urdf.read_text()
+    lower, upper = math.radians(-60.0), math.radians(85.0)
+    old = f'lower="{lower:.9g}" upper="{upper:.9g}"'
+    assert old in text
+    urdf.write_text(text.replace(old, f'lower="{upper:.9g}" upper="{lower:.9g}"'))
+    with pytest.raises(CharacterError, match="reversed"):
+        load_character(folder)
+
+
+def test_billion_laughs_is_refused(tmp_path):
+    folder = copy_lamp(tmp_path)
+    (folder / "lamp.urdf").write_text(
+        '<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;">]>'
+        "<robot name='x'><link name='a'/></robot>")
+    with pytest.raises(CharacterError, match="not a valid URDF"):
+        load_character(folder)
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("base_link: base", "base_link: nothing", "base_link"),
+    ("actuated_joints: [j0, j1, j2]", "actuated_joints: [j0, j1, j9]", "j9"),
+    ("fall_links: [lower_arm, upper_arm, head]", "fall_links: [hat]", "hat"),
+    ("urdf: lamp.urdf", "urdf: ../lamp.urdf", "leaves the character's folder"),
+    ("urdf: lamp.urdf", "urdf: missing.urdf", "does not exist"),
+    ("  kp: 6.0", "  kp: -6.0", "pd.kp"),
+    ("  kp: 6.0", "  kpp: 6.0", "pd.kpp"),
+    ("neutral_deg: {j0: 30.0", "neutral_deg: {j0: 300.0", "outside its limits"),
+])
+def test_broken_sidecar_is_refused(tmp_path, old, new, message):
+    folder = copy_lamp(tmp_path)
+    side = folder / "character.yaml"
+    text = side.read_text()
+    assert old in text
+    side.write_text(text.replace(old, new, 1))
+    with pytest.raises(CharacterError) as info:
+        load_character(folder)
+    assert message in str(info.value)
+
+
+def test_unknown_character_lists_known_ones():
+    with pytest.raises(CharacterError, match="known: .*lamp"):
+        load_character("teapot")

@@ -1,0 +1,144 @@
+"""The GP loop: Koza's operators, seeded determinism with any number of workers."""
+
+import random
+
+import numpy as np
+import pandas as pd
+import pytest
+from deap import gp
+
+from luxogp.config import FitnessConfig, GPConfig
+from luxogp.evolve import Evolution, Individual, select_proportionate
+from luxogp.fitness import CASE_COLUMNS, COL
+from luxogp.gp import make_pset
+
+TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
+
+
+def fake_evaluate(batch):
+    """Deterministic stand-in for simulation: fitness from tree sizes."""
+    out = []
+    for trees in batch:
+        size = sum(len(t) for t in trees)
+        row = np.zeros((2, len(CASE_COLUMNS)))
+        row[:, COL["main"]] = abs(size - 20) / 10
+        row[:, COL["hit"]] = size == 20
+        out.append(row)
+    return out
+
+
+def make_evolution(evaluate=fake_evaluate, **gp_kw):
+    cfg = GPConfig(**{"population": 40, "generations": 4, **gp_kw})
+    return Evolution(make_pset(TERMS), 3, cfg, FitnessConfig(), evaluate, seed=3)
+
+
+def test_initial_population_is_ramped_and_unique():
+    evo = make_evolution()
+    random.seed(0)
+    pop = evo.initial_population()
+    assert len(pop) == 40 and len({ind.key() for ind in pop}) == 40
+    heights = [t.height for ind in pop for t in ind]
+    assert min(heights) >= 2 and max(heights) <= 6
+    assert len(set(heights)) > 2
+
+
+def test_breeding_counts_and_depth_limit():
+    evo = make_evolution(crossover_rate=0.75, max_depth=8)
+    random.seed(1)
+    pop = evo.initial_population()
+    evo.assess(pop, 0)
+    keys = {ind.key() for ind in pop}
+    children = evo.breed(pop)
+    assert len(children) == 40
+    assert all(t.height <= 8 for ind in children for t in ind)
+    copies = [c for c in children if c.cases is not None]  # reproduction keeps the known cases
+    assert len(copies) == 10
+    assert all(c.key() in keys for c in copies)
+
+
+def test_reproduction_only_never_simulates_again():
+    calls = []
+
+    def counting(batch):
+        calls.append(len(batch))
+        return fake_evaluate(batch)
+
+    evo = make_evolution(evaluate=counting, crossover_rate=0.0)
+    evo.run()
+    assert calls[0] == 40 and sum(calls[1:]) == 0
+
+
+def test_tournament_beats_random_and_proportionate_prefers_fit():
+    evo = make_evolution()
+    random.seed(2)
+    pop = evo.initial_population()
+    for i, ind in enumerate(pop):
+        ind.fitness.values = (float(i),)
+    random.seed(3)
+    chosen = [pop.index(i) for i in evo.select(pop, 400)]
+    assert np.mean(chosen) < 10
+    random.seed(4)
+    roulette = [pop.index(i) for i in select_proportionate(pop, 4000)]
+    counts = np.bincount(roulette, minlength=40)
+    assert counts[0] > counts[10] > counts[39] > 0
+
+
+def test_mutation_optional():
+    evo = make_evolution(mutation_rate=1.0, crossover_rate=0.0)
+    random.seed(5)
+    pop = evo.initial_population()
+    evo.assess(pop, 0)
+    children = evo.breed(pop)
+    assert sum(c.cases is None for c in children) >= 30  # nearly all changed
+
+
+def test_best_of_run_is_tracked_on_full_phase():
+    evo = make_evolution()
+    best = evo.run()
+    assert isinstance(best, Individual)
+    assert evo.best_final == pytest.approx(np.mean(best.cases[:, COL["main"]]))
+
+
+def test_to_and_from_deap_tokens():
+    from luxogp.gp.tree import from_deap, to_deap
+
+    pset = make_pset(TERMS)
+    random.seed(9)
+    tree = gp.PrimitiveTree(gp.genHalfAndHalf(pset, 2, 5))
+    assert str(to_deap(from_deap(tree), pset)) == str(tree)
+
+
+def _run(tiny, tmp_path, name, **over):
+    import luxogp
+
+    cfg = tiny(**over)
+    return luxogp.run(cfg, out=tmp_path / name)
+
+
+def _same_run(a, b):
+    cols = [c for c in a.log.columns if c != "wall_s"]
+    pd.testing.assert_frame_equal(a.log[cols], b.log[cols])
+    from luxogp.gp import controller_text
+
+    assert controller_text(a.controller) == controller_text(b.controller)
+    pd.testing.assert_frame_equal(a.best_cases, b.best_cases)
+
+
+def test_seeded_evolution_is_identical_twice_and_with_two_workers(tiny, tmp_path):
+    one = _run(tiny, tmp_path, "a")
+    again = _run(tiny, tmp_path, "b")
+    two = _run(tiny, tmp_path, "c", workers=2)
+    _same_run(one, again)
+    _same_run(one, two)
+    other = _run(tiny, tmp_path, "d", seed=2)
+    assert not other.log["best_fitness"].equals(one.log["best_fitness"])
+
+
+def test_replay_reproduces_best_cases(tiny, tmp_path):
+    import luxogp
+
+    result = _run(tiny, tmp_path, "r")
+    frame = luxogp.replay(tmp_path / "r" / "best_controller.sexp", list(result.goals))
+    pd.testing.assert_frame_equal(frame, result.best_cases)
+    on_disk = pd.read_csv(tmp_path / "r" / "best_cases.csv")
+    assert np.allclose(on_disk["fitness"], result.best_cases["fitness"], rtol=0, atol=0)
