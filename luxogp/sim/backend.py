@@ -3,17 +3,15 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 if TYPE_CHECKING:
     from luxogp.character import Character
     from luxogp.config import SimConfig
 
 
-@dataclass(slots=True)
-class State:
-    """What the world reports after a step (SI units, world frame)."""
+class State(NamedTuple):
+    """What the world reports after a step (SI units, world frame); a tuple, cheap to make."""
 
     q: Sequence[float]  # actuated joint angles, rad
     dq: Sequence[float]  # actuated joint velocities, rad/s

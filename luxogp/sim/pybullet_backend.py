@@ -10,6 +10,15 @@ import pybullet as pb
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import State
+from luxogp.sim.spring import make_spring
+
+_joint_states = pb.getJointStates
+_base_pose = pb.getBasePositionAndOrientation
+_base_velocity = pb.getBaseVelocity
+_contacts = pb.getContactPoints
+_set_torques = pb.setJointMotorControlArray
+_step = pb.stepSimulation
+_TORQUE = pb.TORQUE_CONTROL
 
 
 class PyBulletWorld:
@@ -19,6 +28,7 @@ class PyBulletWorld:
         self.character = character
         self.dt = sim.dt
         self._sim = sim
+        self.spring = make_spring(character)
         self.cid = pb.connect(pb.DIRECT)
         self._closed = False
         try:
@@ -93,26 +103,22 @@ class PyBulletWorld:
         pb.restoreState(self._start, physicsClientId=self.cid)
 
     def read(self) -> State:
+        # This runs every step: positional arguments (pybullet parses them faster than
+        # keywords) and no per-joint Python loops.
         cid, body = self.cid, self.body
-        joints = pb.getJointStates(body, self.joint_ids, physicsClientId=cid)
-        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-        vel, _ = pb.getBaseVelocity(body, physicsClientId=cid)
+        q, dq, _, _ = zip(*_joint_states(body, self.joint_ids, cid))
+        pos, (x, y, _, _) = _base_pose(body, cid)
         force, fall = 0.0, False
-        fall_ids = self._fall_ids
-        for contact in pb.getContactPoints(body, self.floor, physicsClientId=cid):
-            link = contact[3]
-            if link == -1:
+        for contact in _contacts(body, self.floor, -2, -2, cid):  # -2: any link
+            if contact[3] == -1:
                 force += contact[9]
-            elif link in fall_ids:
+            elif contact[3] in self._fall_ids:
                 fall = True
-        x, y, _, _ = orn
-        up_z = 1.0 - 2.0 * (x * x + y * y)
-        return State([j[0] for j in joints], [j[1] for j in joints], pos, vel, up_z, force, fall)
+        return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall)
 
     def step(self, torques: Sequence[float]) -> None:
-        pb.setJointMotorControlArray(self.body, self.joint_ids, pb.TORQUE_CONTROL, forces=torques,
-                                     physicsClientId=self.cid)
-        pb.stepSimulation(physicsClientId=self.cid)
+        _set_torques(self.body, self.joint_ids, _TORQUE, forces=torques, physicsClientId=self.cid)
+        _step(self.cid)
 
     def link_poses(self):
         cid, body = self.cid, self.body

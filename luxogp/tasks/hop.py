@@ -68,15 +68,14 @@ class HopEpisode:
         self.after_goal_path = 0.0
         self.fell = False
         self.failed = False
-        self.last_pos: tuple[float, float, float] | None = None
+        self.last_pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self.state: State | None = None
         self.sensors: tuple[float, ...] = ()
 
     def observe(self, s: State, t: float) -> bool:
         """Update from the state at time t; False if the simulation has failed."""
-        x, y, z = s.base_pos
-        vx, vy, vz = s.base_vel
-        if not (abs(vx) + abs(vy) + abs(vz) < MAX_SPEED and math.isfinite(x + y + z)):
+        q, _, (x, y, z), (vx, vy, vz), up_z, force, fall = s
+        if not (abs(vx) + abs(vy) + abs(vz) < MAX_SPEED and x - x == 0.0):
             self.failed = True
             return False
         px, py = x - self.gx, y - self.gy
@@ -84,16 +83,15 @@ class HopEpisode:
         if self.time_to_goal is None:
             if dist <= self.tolerance:
                 self.time_to_goal = t
-        elif self.last_pos is not None:
+        else:
             lx, ly, lz = self.last_pos
             self.after_goal_path += math.sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)
-        if s.fall_contact or s.base_up_z < self.min_up:
+        if fall or up_z < self.min_up:
             self.fell = True
         self.last_pos = (x, y, z)
         self.state = s
-        neutral = self.neutral
         self.sensors = (
-            t, *[(q - n) * DEG for q, n in zip(s.q, neutral)], s.floor_force / self.weight,
+            t, *[(a - n) * DEG for a, n in zip(q, self.neutral)], force / self.weight,
             px * CM, py * CM, z * CM, vx * CM, vy * CM, vz * CM,
             0.0 if self.time_to_goal is None else 1.0, dist * CM,
         )
