@@ -106,6 +106,10 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         write_table(cases, run_dir / BEST_CASES)
         if config.output.plots:
             plot_log(log, run_dir / PLOT, title=config.name)
+        if config.export.enabled:
+            from luxogp.export.cli import export_run
+
+            export_run(controller, run_dir, goals, config.export, character=str(sidecar))
     return RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation)
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from luxogp import __version__
 from luxogp.errors import LuxoError
+from luxogp.export.cli import add_export_command, cmd_export
 
 
 def _goal(text: str) -> float:
@@ -52,6 +53,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check", help="validate a config and print it resolved")
     p.add_argument("config", type=Path)
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+
+    add_export_command(sub)
     return parser
 
 
@@ -126,7 +129,7 @@ def _jsonable(value):
     return value
 
 
-COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check}
+COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check, "export": cmd_export}
 
 if __name__ == "__main__":
     sys.exit(main())

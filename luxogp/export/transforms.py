@@ -93,8 +93,8 @@ def quat_between(a: Sequence[float], b: Sequence[float]) -> np.ndarray:
 
 def quat_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Angle (rad) of the rotation between unit quaternions a and b."""
-    d = np.abs(np.sum(quat_normalize(a) * quat_normalize(b), axis=-1))
-    return 2.0 * np.arccos(np.clip(d, -1.0, 1.0))
+    d = quat_multiply(quat_conjugate(quat_normalize(a)), quat_normalize(b))
+    return 2.0 * np.arctan2(np.linalg.norm(d[..., :3], axis=-1), np.abs(d[..., 3]))  # exact for tiny angles
 
 
 def relative(parent_pos: np.ndarray, parent_quat: np.ndarray, pos: np.ndarray, quat: np.ndarray):

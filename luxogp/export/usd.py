@@ -27,14 +27,13 @@ from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, Vt
 
 from luxogp import __version__
 from luxogp.character import Visual
+from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import load_mesh
 from luxogp.export.motion import Motion
 from luxogp.export.transforms import quat_between, quat_from_rpy, quat_multiply
 
 TOOL = f"luxogp {__version__}"
-GROUND_RGBA = (0.55, 0.56, 0.58, 1.0)
-MARKER_RGBA = (0.85, 0.1, 0.1, 1.0)
 
 
 # --------------------------------------------------------------------------- public entry points
@@ -359,16 +358,3 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
             bar.AddRotateZOp().Set(angle)
             bar.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*MARKER_SIZE))
             _finish_gprim(bar, MARKER_RGBA, material)
-
-
-MARKER_SIZE = (0.08, 0.008, 0.002)  # each stroke of the X, m
-
-
-def ground_square(motion: Motion) -> tuple[float, float, float]:
-    """Centre x, y and half-width of a floor square that holds the start, the goal and the motion."""
-    xy = motion.world_pos[..., :2].reshape(-1, 2)
-    pts = np.vstack([xy, [motion.goal_point[:2]]])
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    centre = (lo + hi) / 2
-    half = max(1.0, float(np.max(hi - lo)) / 2 + 0.5)
-    return float(centre[0]), float(centre[1]), half

@@ -1,0 +1,167 @@
+"""``luxogp export`` and the export at the end of ``luxogp run``: thin shells over the exporters.
+
+    luxogp export runs/quick --goal 0.2 --goal 0.35 --goal 0.5 -o lamp.glb -o lamp.usda
+
+The format comes from each output's suffix (see :data:`luxogp.export.formats.EXPORTERS`);
+a run folder stands for its ``best_controller.sexp``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+from luxogp.errors import LuxoError
+from luxogp.export.formats import EXPORTERS, ExportOptions, check_writable, export, format_for
+from luxogp.export.motion import DEFAULT_FPS
+from luxogp.export.settings import ExportConfig
+
+PREVIEW = "preview.gif"
+FILMSTRIP = "filmstrip.png"
+
+
+# --------------------------------------------------------------------------- Python API
+
+
+def resolve_source(source: str | Path) -> Path:
+    """A controller file, or a run folder's best controller."""
+    from luxogp.results import BEST
+
+    path = Path(source)
+    if path.is_dir():
+        if not (path / BEST).is_file():
+            raise LuxoError(f"run folder has no {BEST}", path)
+        return path / BEST
+    if not path.exists():
+        raise LuxoError("no such controller file or run folder", path)
+    return path
+
+
+def case_goals(controller_path: Path) -> list[float]:
+    """The fitness-case goals of the run a controller came from (its folder's best_cases.csv), if any."""
+    from luxogp.results import BEST_CASES
+
+    table = controller_path.parent / BEST_CASES
+    if not table.is_file():
+        return []
+    try:
+        with open(table, newline="", encoding="utf-8") as fh:
+            return [float(row["goal"]) for row in csv.DictReader(fh)]
+    except (OSError, KeyError, ValueError) as exc:
+        raise LuxoError(f"cannot read the fitness-case goals: {exc}", table) from None
+
+
+def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: Sequence[float] = (), *,
+                      fps: float = DEFAULT_FPS, options: ExportOptions | None = None,
+                      character: str | None = None) -> list[Path]:
+    """Simulate a controller (file or run folder) for each goal; write every output; return the files."""
+    from luxogp.api import load_controller
+    from luxogp.export.motion import record_motions
+
+    if not outputs:
+        raise LuxoError("no output file given (-o FILE)")
+    outputs = [Path(o) for o in outputs]
+    seen = set()
+    for out in outputs:
+        key = out.resolve()
+        if key in seen:
+            raise LuxoError("is given twice as an output", out)
+        seen.add(key)
+        check_writable(out)  # before the simulation: refuse bad suffixes and folders at once
+    path = resolve_source(source)
+    goals = list(goals) or case_goals(path)
+    if not goals:
+        raise LuxoError("give at least one --goal D (metres); this controller has no run's fitness cases beside it",
+                        path)
+    ctx = load_controller(path, character=character)
+    motions = record_motions(ctx, goals, fps)
+    written: list[Path] = []
+    for out in outputs:
+        written += export(motions, out, options)
+    return written
+
+
+def export_run(controller, run_dir: str | Path, goals: Sequence[float], settings: ExportConfig | None = None, *,
+               character: str | None = None) -> list[Path]:
+    """Write the best-of-run motion into a run folder, as the config's ``export:`` section says.
+
+    ``controller`` is a :class:`luxogp.gp.Controller` (or a controller file);
+    ``goals`` are the run's fitness cases, used when ``settings.clips`` is "cases".
+    """
+    from luxogp.api import load_controller
+    from luxogp.export.motion import record_motions
+
+    settings = settings or ExportConfig()
+    run_dir = Path(run_dir)
+    clips = list(goals) if settings.clips == "cases" else list(settings.clips)
+    ctx = load_controller(controller, character=character)
+    motions = record_motions(ctx, clips, settings.fps)
+    width, height = settings.preview_size
+    options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
+                            width=width, height=height)
+    written: list[Path] = []
+    for fmt in settings.formats:
+        written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)
+    if settings.preview:
+        written += export(motions, run_dir / PREVIEW, options)
+        written += export(motions, run_dir / FILMSTRIP, options)
+    return written
+
+
+# --------------------------------------------------------------------------- command line
+
+
+def _goal(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"goal distance must be a finite number >= 0 (m), got {text!r}")
+    return value
+
+
+def _fps(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"fps must be a positive number, got {text!r}")
+    return value
+
+
+def add_export_command(subparsers) -> argparse.ArgumentParser:
+    """Register ``luxogp export`` on the main parser's subparsers."""
+    formats = ", ".join(f"{s} ({f.description})" for s, f in EXPORTERS.items())
+    p = subparsers.add_parser(
+        "export", help="simulate a controller and write its motion as USD, glTF or a preview",
+        description=f"Simulate a controller for each goal and write the motion. Formats, by suffix: {formats}. "
+                    "Formats that hold one clip (USD) write one file per goal, the clip's name added to the stem.")
+    p.add_argument("source", type=Path, metavar="CONTROLLER_OR_RUN_DIR",
+                   help="controller file (.sexp) or a run folder (its best_controller.sexp)")
+    p.add_argument("--goal", type=_goal, action="append", default=[], metavar="D",
+                   help="goal distance in metres, one clip each (repeatable; default: the run's fitness cases)")
+    p.add_argument("-o", "--output", type=Path, action="append", required=True, metavar="FILE",
+                   help="output file; its suffix picks the format (repeatable)")
+    p.add_argument("--fps", type=_fps, default=DEFAULT_FPS, help=f"frames per second (default {DEFAULT_FPS:g})")
+    p.add_argument("--physics", action="store_true",
+                   help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
+    p.add_argument("--no-ground", dest="ground", action="store_false", help="leave out the ground plane")
+    p.add_argument("--no-goal-marker", dest="goal_marker", action="store_false", help="leave out the goal marker")
+    p.add_argument("--character", help="character to use instead of the one the controller file names")
+    return p
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    for out in args.output:
+        format_for(out)  # a bad suffix is reported before anything runs
+    options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker)
+    written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
+                                character=args.character)
+    for path in written:
+        print(f"wrote {path} ({path.stat().st_size / 1024:.0f} KiB)")
+    return 0

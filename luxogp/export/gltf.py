@@ -1,0 +1,241 @@
+"""glTF 2.0 writer: Y-up, metres, one node per link, one named animation per clip.
+
+Written directly as JSON plus one binary buffer (no library in between, so
+every accessor, alignment and bound is ours to check).  Positions and
+rotations are converted from luxogp's Z-up world: (x, y, z) -> (x, z, -y),
+which is the -90 degree turn about X that glTF importers undo.
+
+Nodes::
+
+    lamp              the character (identity), children: the root link
+      base            translation + rotation animated, mesh = its visuals
+        lower_arm     parent-relative, like the URDF tree ...
+    Ground            (optional) floor square
+    GoalMarker        (optional) an X on the floor; each clip moves it to its goal
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import struct
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from luxogp import __version__
+from luxogp.errors import LuxoError
+from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
+from luxogp.export.formats import ExportOptions
+from luxogp.export.geometry import TriMesh, box, in_link_frame
+from luxogp.export.motion import Motion
+from luxogp.export.transforms import quat_continuous, z_up_to_y_up_points, z_up_to_y_up_quats
+
+FLOAT, UINT16, UINT32 = 5126, 5123, 5125
+ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
+
+
+def glb_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    doc, binary = build_gltf(motions, options)
+    doc["buffers"] = [{"byteLength": len(binary)}]
+    text = json.dumps(doc, separators=(",", ":")).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    binary += b"\0" * (-len(binary) % 4)
+    total = 12 + 8 + len(text) + 8 + len(binary)
+    return b"".join([
+        struct.pack("<4sII", b"glTF", 2, total),
+        struct.pack("<I4s", len(text), b"JSON"), text,
+        struct.pack("<I4s", len(binary), b"BIN\0"), binary,
+    ])
+
+
+def gltf_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    """JSON glTF with its buffer embedded as a data URI: one self-contained file."""
+    doc, binary = build_gltf(motions, options)
+    uri = "data:application/octet-stream;base64," + base64.b64encode(binary).decode("ascii")
+    doc["buffers"] = [{"byteLength": len(binary), "uri": uri}]
+    return (json.dumps(doc, indent=1) + "\n").encode("utf-8")
+
+
+class _Buffer:
+    """One binary buffer; one bufferView per accessor, each 4-byte aligned."""
+
+    def __init__(self) -> None:
+        self.chunks: list[bytes] = []
+        self.size = 0
+        self.views: list[dict[str, Any]] = []
+        self.accessors: list[dict[str, Any]] = []
+
+    def add(self, data: np.ndarray, kind: str, *, target: int | None = None, bounds: bool = False) -> int:
+        data = np.ascontiguousarray(data)
+        component = {np.dtype("float32"): FLOAT, np.dtype("uint16"): UINT16, np.dtype("uint32"): UINT32}[data.dtype]
+        raw = data.tobytes()
+        view: dict[str, Any] = {"buffer": 0, "byteOffset": self.size, "byteLength": len(raw)}
+        if target is not None:
+            view["target"] = target
+        self.views.append(view)
+        self.chunks.append(raw + b"\0" * (-len(raw) % 4))
+        self.size += len(self.chunks[-1])
+        count = len(data)
+        accessor: dict[str, Any] = {"bufferView": len(self.views) - 1, "componentType": component,
+                                    "count": count, "type": kind}
+        if bounds:
+            flat = data.reshape(count, -1)
+            cast = float if component == FLOAT else int
+            accessor["min"] = [cast(v) for v in flat.min(axis=0)]
+            accessor["max"] = [cast(v) for v in flat.max(axis=0)]
+        self.accessors.append(accessor)
+        return len(self.accessors) - 1
+
+    def bytes(self) -> bytes:
+        return b"".join(self.chunks)
+
+
+class _Materials:
+    def __init__(self) -> None:
+        self.items: list[dict[str, Any]] = []
+        self.index: dict[tuple[str, tuple[float, ...]], int] = {}
+
+    def get(self, name: str, rgba) -> int:
+        key = (name, tuple(float(c) for c in rgba))
+        if key not in self.index:
+            material: dict[str, Any] = {
+                "name": name or f"material_{len(self.items)}",
+                "pbrMetallicRoughness": {"baseColorFactor": list(key[1]), "metallicFactor": 0.0,
+                                         "roughnessFactor": 0.6},
+            }
+            if key[1][3] < 1.0:
+                material["alphaMode"] = "BLEND"
+            self.index[key] = len(self.items)
+            self.items.append(material)
+        return self.index[key]
+
+
+def _primitive(buf: _Buffer, mesh: TriMesh, material: int) -> dict[str, Any]:
+    """A triangle primitive from a Z-up mesh, converted to Y-up."""
+    pos = z_up_to_y_up_points(mesh.positions).astype(np.float32)
+    nrm = z_up_to_y_up_points(mesh.normals)
+    nrm = (nrm / np.linalg.norm(nrm, axis=1, keepdims=True)).astype(np.float32)
+    index_type = np.uint16 if len(pos) < 65535 else np.uint32
+    return {
+        "attributes": {
+            "POSITION": buf.add(pos, "VEC3", target=ARRAY_BUFFER, bounds=True),
+            "NORMAL": buf.add(nrm, "VEC3", target=ARRAY_BUFFER),
+        },
+        "indices": buf.add(mesh.triangles.astype(index_type).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER),
+        "material": material,
+        "mode": 4,
+    }
+
+
+def _check_clips(motions: Sequence[Motion]) -> None:
+    if not motions:
+        raise LuxoError("nothing to export (no clip)")
+    first = motions[0]
+    for m in motions[1:]:
+        if m.links != first.links or m.character.name != first.character.name:
+            raise LuxoError("clips in one glTF file must animate the same character")
+        if m.fps != first.fps:
+            raise LuxoError(f"clips in one glTF file must share a frame rate ({first.fps:g} vs {m.fps:g} fps)")
+    names = [m.name for m in motions]
+    if len(set(names)) != len(names):
+        raise LuxoError("clip names in one glTF file must be unique")
+
+
+def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[str, Any], bytes]:
+    """The glTF JSON document (without ``buffers``) and its binary buffer."""
+    _check_clips(motions)
+    first = motions[0]
+    ch = first.character
+    buf, materials = _Buffer(), _Materials()
+    nodes: list[dict[str, Any]] = [{"name": ch.name, "children": []}]
+    meshes: list[dict[str, Any]] = []
+    link_nodes: list[int] = []
+    pos0 = z_up_to_y_up_points(first.local_pos[0])
+    quat0 = z_up_to_y_up_quats(first.local_quat[0])
+    for i, (link, parent) in enumerate(zip(first.links, first.parents, strict=True)):
+        node: dict[str, Any] = {"name": link, "translation": _floats(pos0[i]), "rotation": _floats(quat0[i])}
+        visuals = ch.links[link].visuals
+        if visuals:
+            prims = [_primitive(buf, in_link_frame(v), materials.get(v.material, v.rgba)) for v in visuals]
+            node["mesh"] = len(meshes)
+            meshes.append({"name": link, "primitives": prims})
+        link_nodes.append(len(nodes))
+        nodes[0 if parent < 0 else link_nodes[parent]].setdefault("children", []).append(len(nodes))
+        nodes.append(node)
+    scene_nodes = [0]
+
+    if options.ground:
+        cx, cy, half = ground_square(motions)
+        quad = TriMesh(np.array([[cx - half, cy - half, 0], [cx + half, cy - half, 0],
+                                 [cx + half, cy + half, 0], [cx - half, cy + half, 0]], dtype=float),
+                       np.tile([0.0, 0.0, 1.0], (4, 1)), np.array([[0, 1, 2], [0, 2, 3]]))
+        meshes.append({"name": "Ground", "primitives": [_primitive(buf, quad, materials.get("ground", GROUND_RGBA))]})
+        scene_nodes.append(len(nodes))
+        nodes.append({"name": "Ground", "mesh": len(meshes) - 1})
+    marker = None
+    if options.goal_marker:
+        meshes.append({"name": "GoalMarker", "primitives": [
+            _primitive(buf, _marker_mesh(), materials.get("goal", MARKER_RGBA))]})
+        marker = len(nodes)
+        scene_nodes.append(marker)
+        nodes.append({"name": "GoalMarker", "mesh": len(meshes) - 1,
+                      "translation": _floats(z_up_to_y_up_points(np.array(first.goal_point)))})
+
+    animations = [_animation(buf, m, link_nodes, marker) for m in motions]
+    doc: dict[str, Any] = {
+        "asset": {"version": "2.0", "generator": f"luxogp {__version__}",
+                  "extras": {"fps": first.fps, "character": ch.name, "up_axis": "Y (converted from Z-up)",
+                             "clips": [{"name": m.name, "goal": m.goal, "frames": m.n_frames,
+                                        "duration": m.duration} for m in motions]}},
+        "scene": 0,
+        "scenes": [{"name": ch.name, "nodes": scene_nodes}],
+        "nodes": nodes,
+        "meshes": meshes,
+        "materials": materials.items,
+        "animations": animations,
+        "accessors": buf.accessors,
+        "bufferViews": buf.views,
+    }
+    return doc, buf.bytes()
+
+
+def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int | None) -> dict[str, Any]:
+    times = buf.add(motion.times.astype(np.float32), "SCALAR", bounds=True)
+    samplers: list[dict[str, Any]] = []
+    channels: list[dict[str, Any]] = []
+
+    def channel(node: int, path: str, input_: int, values: np.ndarray, kind: str) -> None:
+        samplers.append({"input": input_, "output": buf.add(values.astype(np.float32), kind),
+                         "interpolation": "LINEAR"})
+        channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": path}})
+
+    for i, node in enumerate(link_nodes):
+        channel(node, "translation", times, z_up_to_y_up_points(motion.local_pos[:, i]), "VEC3")
+        rot = quat_continuous(z_up_to_y_up_quats(motion.local_quat[:, i]))
+        rot /= np.linalg.norm(rot, axis=1, keepdims=True)
+        channel(node, "rotation", times, rot, "VEC4")
+    if marker is not None:  # the goal moves with the clip; two keys hold it still
+        ends = buf.add(np.array([0.0, max(motion.duration, 1.0 / motion.fps)], dtype=np.float32), "SCALAR",
+                       bounds=True)
+        goal = z_up_to_y_up_points(np.array([motion.goal_point, motion.goal_point]))
+        channel(marker, "translation", ends, goal, "VEC3")
+    return {"name": motion.name, "samplers": samplers, "channels": channels,
+            "extras": {"goal": motion.goal, "fps": motion.fps, "frames": motion.n_frames}}
+
+
+def _marker_mesh() -> TriMesh:
+    """Two crossed flat bars lying on the floor, in the marker's own frame (Z-up)."""
+    parts = []
+    for angle in (np.pi / 4, -np.pi / 4):
+        c, s = np.cos(angle), np.sin(angle)
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        parts.append(box(MARKER_SIZE).transformed(rot, (0.0, 0.0, MARKER_SIZE[2] / 2)))
+    offset = len(parts[0].positions)
+    return TriMesh(np.vstack([p.positions for p in parts]), np.vstack([p.normals for p in parts]),
+                   np.vstack([parts[0].triangles, parts[1].triangles + offset]))
+
+
+def _floats(values) -> list[float]:
+    return [float(v) for v in np.asarray(values, dtype=np.float32)]

@@ -1,0 +1,284 @@
+"""Previews a person can look at without a DCC, rendered on the CPU with pybullet's TinyRenderer.
+
+* ``gif_bytes``: the clips one after the other, each frame captioned with the
+  clip and the time; frame delays keep the GIF's clock on the motion's.
+* ``filmstrip_bytes``: per clip, poses at even intervals overlaid on one
+  side view (older poses fainter), drawn on axes in metres with
+  the goal marked: the stroboscopic figure of the paper (GP-97, Figure 3).
+
+The renderer needs no display and no GPU: a DIRECT client holds one
+visual-only body per URDF visual, posed from the recorded link transforms.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
+from luxogp.export.formats import ExportOptions
+from luxogp.export.motion import Motion
+from luxogp.export.transforms import compose, quat_from_rpy
+
+FOV = 35.0  # degrees, vertical
+TELEPHOTO = 40.0  # m from the camera to the side view's target
+BACKGROUND = (235, 238, 242)
+CLIP_PAUSE = 0.5  # s the GIF holds the last frame of each clip
+
+
+class _Scene:
+    """A pybullet DIRECT client with the character's visuals, a floor and a goal marker."""
+
+    def __init__(self, motions: Sequence[Motion], ground: bool = True, marker: bool = True) -> None:
+        import pybullet as pb
+
+        self.pb = pb
+        self.cid = pb.connect(pb.DIRECT)
+        try:
+            self._build(motions, ground, marker)
+        except Exception:
+            self.close()
+            raise
+
+    def _build(self, motions: Sequence[Motion], ground: bool, marker: bool) -> None:
+        pb, cid = self.pb, self.cid
+        ch = motions[0].character
+        self.visual_bodies: list[tuple[int, int]] = []  # (link index, body)
+        self._offsets: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> visual origin in its link
+        for i, link in enumerate(motions[0].links):
+            for v in ch.links[link].visuals:
+                self.visual_bodies.append((i, self._body(self._shape(v), v.xyz, quat_from_rpy(v.rpy))))
+        self.character_ids = {b for _, b in self.visual_bodies}
+        self.marker_ids: list[int] = []
+        if ground:
+            cx, cy, half = ground_square(motions)
+            shape = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[half, half, 0.005], rgbaColor=GROUND_RGBA,
+                                         physicsClientId=cid)
+            pb.resetBasePositionAndOrientation(self._body(shape), (cx, cy, -0.005), (0, 0, 0, 1),
+                                               physicsClientId=cid)
+        if marker:
+            for angle in (math.pi / 4, -math.pi / 4):
+                shape = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[s / 2 for s in MARKER_SIZE],
+                                             rgbaColor=MARKER_RGBA, visualFramePosition=(0, 0, MARKER_SIZE[2] / 2),
+                                             visualFrameOrientation=pb.getQuaternionFromEuler((0, 0, angle)),
+                                             physicsClientId=cid)
+                self.marker_ids.append(self._body(shape))
+
+    def _shape(self, v) -> int:
+        pb, cid = self.pb, self.cid
+        common = dict(rgbaColor=v.rgba, physicsClientId=cid)
+        if v.kind == "box":
+            return pb.createVisualShape(pb.GEOM_BOX, halfExtents=[s / 2 for s in v.size], **common)
+        if v.kind == "cylinder":
+            return pb.createVisualShape(pb.GEOM_CYLINDER, radius=v.size[0], length=v.size[1], **common)
+        if v.kind == "sphere":
+            return pb.createVisualShape(pb.GEOM_SPHERE, radius=v.size[0], **common)
+        return pb.createVisualShape(pb.GEOM_MESH, fileName=str(v.mesh), meshScale=list(v.scale), **common)
+
+    def _body(self, shape: int, offset=(0.0, 0.0, 0.0), rotation=(0.0, 0.0, 0.0, 1.0)) -> int:
+        body = self.pb.createMultiBody(0, -1, shape, physicsClientId=self.cid)
+        self._offsets[body] = (np.asarray(offset, dtype=float), np.asarray(rotation, dtype=float))
+        return body
+
+    def pose(self, motion: Motion, frame: int) -> None:
+        """Put every visual where its link is at ``frame`` (and the marker at the goal)."""
+        pb, cid = self.pb, self.cid
+        for link, body in self.visual_bodies:
+            # The visual's URDF origin is applied here, so that every pose comes from one place.
+            offset, rotation = self._offsets[body]
+            pos, quat = compose(motion.world_pos[frame, link], motion.world_quat[frame, link], offset, rotation)
+            pb.resetBasePositionAndOrientation(body, pos.tolist(), quat.tolist(), physicsClientId=cid)
+        for body in self.marker_ids:
+            pb.resetBasePositionAndOrientation(body, motion.goal_point, (0, 0, 0, 1), physicsClientId=cid)
+
+    def hide_character(self) -> None:
+        for _, body in self.visual_bodies:
+            self.pb.resetBasePositionAndOrientation(body, (0, 0, -100.0), (0, 0, 0, 1), physicsClientId=self.cid)
+
+    def render(self, view: list[float], projection: list[float], width: int, height: int,
+               segmentation: bool = False, shadow: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+        pb = self.pb
+        flags = 0 if segmentation else pb.ER_NO_SEGMENTATION_MASK
+        _, _, rgba, _, seg = pb.getCameraImage(width, height, view, projection, renderer=pb.ER_TINY_RENDERER,
+                                               shadow=int(shadow), lightDirection=(0.4, -0.6, 1.0), flags=flags,
+                                               physicsClientId=self.cid)
+        image = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[..., :3]
+        mask = np.asarray(seg, dtype=np.int64).reshape(height, width) if segmentation else None
+        return image, mask
+
+    def close(self) -> None:
+        if self.cid is not None and self.pb.isConnected(self.cid):
+            self.pb.disconnect(self.cid)
+        self.cid = None
+
+
+# --------------------------------------------------------------------------- cameras
+
+
+def _frame_of(motions: Sequence[Motion]):
+    """Heading, side and the bounds of everything shown, in heading/side/up coordinates."""
+    ch = motions[0].character
+    heading = np.array([math.cos(ch.start_yaw), math.sin(ch.start_yaw), 0.0])
+    side = np.array([-heading[1], heading[0], 0.0])
+    origin = np.array([ch.start_position[0], ch.start_position[1], 0.0])
+    pts = np.vstack([m.world_pos.reshape(-1, 3) for m in motions] + [np.array([m.goal_point for m in motions])])
+    along = (pts - origin) @ heading
+    lo = np.array([along.min() - 0.12, 0.0])
+    hi = np.array([along.max() + 0.12, max(0.3, float(pts[:, 2].max()) + 0.08)])
+    return origin, heading, side, lo, hi
+
+
+def perspective_camera(motions: Sequence[Motion], width: int, height: int):
+    import pybullet as pb
+
+    origin, heading, side, lo, hi = _frame_of(motions)
+    centre = (lo + hi) / 2
+    target = origin + heading * centre[0] + np.array([0.0, 0.0, centre[1] * 0.8])
+    half_v = math.tan(math.radians(FOV) / 2)
+    span_w, span_h = (hi - lo) * 1.15
+    distance = max(span_h / 2 / half_v, span_w / 2 / (half_v * width / height)) + 0.15
+    direction = -side + 0.3 * heading + 0.35 * np.array([0.0, 0.0, 1.0])
+    eye = target + distance * direction / np.linalg.norm(direction)
+    view = pb.computeViewMatrix(eye.tolist(), target.tolist(), [0, 0, 1])
+    projection = pb.computeProjectionMatrixFOV(FOV, width / height, 0.02, 20.0)
+    return view, projection
+
+
+def side_camera(motions: Sequence[Motion], width: int):
+    """A near-side view (a telephoto lens far away: TinyRenderer draws nothing
+    through a true orthographic matrix); returns (view, projection, height, extent in metres)."""
+    import pybullet as pb
+
+    origin, heading, side, lo, hi = _frame_of(motions)
+    height = max(48, round(width * (hi[1] - lo[1]) / (hi[0] - lo[0])))
+    centre = (lo + hi) / 2
+    target = origin + heading * centre[0] + np.array([0.0, 0.0, centre[1]])
+    eye = target - TELEPHOTO * side
+    view = pb.computeViewMatrix(eye.tolist(), target.tolist(), [0, 0, 1])
+    fov = math.degrees(2 * math.atan((hi[1] - lo[1]) / 2 / TELEPHOTO))
+    projection = pb.computeProjectionMatrixFOV(fov, width / height, TELEPHOTO - 2.0, TELEPHOTO + 2.0)
+    return view, projection, height, (lo[0], hi[0], lo[1], hi[1])
+
+
+# --------------------------------------------------------------------------- GIF
+
+
+def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    """An animated GIF of every clip in turn, captioned, looping."""
+    from PIL import Image, ImageDraw
+
+    width, height = options.width, options.height
+    view, projection = perspective_camera(motions, width, height)
+    scene = _Scene(motions, options.ground, options.goal_marker)
+    font = _font(max(11, height // 22))
+    frames: list[Image.Image] = []
+    delays: list[int] = []
+    try:
+        for motion in motions:
+            for f in range(motion.n_frames):
+                scene.pose(motion, f)
+                image = Image.fromarray(scene.render(view, projection, width, height)[0])
+                ImageDraw.Draw(image).text((8, 6), f"{motion.name}   t = {motion.times[f]:.2f} s",
+                                           fill=(30, 30, 30), font=font)
+                frames.append(image)
+            delays += _delays(motion.n_frames, motion.fps)
+            delays[-1] += round(CLIP_PAUSE * 100) * 10
+    finally:
+        scene.close()
+    palette = [frame.quantize(colors=255, method=Image.Quantize.MEDIANCUT) for frame in frames]
+    out = io.BytesIO()
+    palette[0].save(out, format="GIF", save_all=True, append_images=palette[1:], duration=delays, loop=0,
+                    disposal=1, optimize=False)
+    return out.getvalue()
+
+
+def _delays(n_frames: int, fps: float) -> list[int]:
+    """Per-frame delays in ms (GIF counts in centiseconds) that add up to the clip's real time."""
+    ticks = [round(100 * f / fps) for f in range(n_frames + 1)]
+    return [10 * max(1, b - a) for a, b in zip(ticks, ticks[1:])]
+
+
+def _font(size: int):
+    from PIL import ImageFont
+
+    try:
+        return ImageFont.load_default(size=size)
+    except TypeError:  # Pillow < 10.1 has only the small bitmap font
+        return ImageFont.load_default()
+
+
+# --------------------------------------------------------------------------- filmstrip
+
+
+def pose_interval(motion: Motion, max_poses: int = 10) -> int:
+    """Frames between overlaid poses: a round time (0.1, 0.125, 0.2, 0.25, 0.5, 1 s...) giving at most ``max_poses``."""
+    for whole in (True, False):  # prefer a time that is a whole number of frames
+        for seconds in (0.1, 0.125, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 30.0, 60.0):
+            frames = max(1, round(seconds * motion.fps))
+            if whole and abs(frames - seconds * motion.fps) > 1e-6:
+                continue
+            if (motion.n_frames - 1) / frames + 1 <= max_poses:
+                return frames
+    return max(1, (motion.n_frames - 1) // (max_poses - 1))
+
+
+def pose_frames(motion: Motion, max_poses: int = 10) -> list[int]:
+    """The frames overlaid in a filmstrip: every ``pose_interval`` frames, and the last."""
+    frames = list(range(0, motion.n_frames, pose_interval(motion, max_poses)))
+    if frames[-1] != motion.n_frames - 1:
+        frames.append(motion.n_frames - 1)
+    return frames
+
+
+def filmstrip_image(scene: _Scene, motion: Motion, view, projection, width: int, height: int) -> np.ndarray:
+    """Poses of one clip overlaid on its background, the oldest faintest."""
+    frames = pose_frames(motion)
+    scene.pose(motion, 0)
+    scene.hide_character()
+    background, _ = scene.render(view, projection, width, height, shadow=False)  # the floor is edge-on
+    out = background.astype(float)
+    ids = np.array(sorted(scene.character_ids))
+    for k, f in enumerate(frames):
+        scene.pose(motion, f)
+        image, mask = scene.render(view, projection, width, height, segmentation=True, shadow=False)
+        on = np.isin(mask & ((1 << 24) - 1), ids)
+        alpha = 0.25 + 0.75 * (k / max(1, len(frames) - 1)) ** 1.5
+        out[on] = alpha * image[on] + (1 - alpha) * out[on]
+    return out.round().astype(np.uint8)
+
+
+def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
+    """A PNG with one strip of overlaid poses per clip, on axes in metres."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    width = max(round(1.6 * options.width), 480)
+    view, projection, height, extent = side_camera(motions, width)
+    scene = _Scene(motions, options.ground, options.goal_marker)
+    try:
+        strips = [filmstrip_image(scene, m, view, projection, width, height) for m in motions]
+    finally:
+        scene.close()
+    aspect = height / width
+    fig, axes = plt.subplots(len(motions), 1, figsize=(10, 10 * aspect * len(motions) + 0.9 * len(motions)),
+                             squeeze=False, constrained_layout=True)
+    origin = np.array(motions[0].character.start_position[:2])
+    for ax, motion, strip in zip(axes[:, 0], motions, strips, strict=True):
+        ax.imshow(strip, extent=extent, origin="upper", interpolation="lanczos")
+        goal = float(np.hypot(*(np.array(motion.goal_point[:2]) - origin)))
+        ax.axvline(goal, color="tab:red", lw=0.8, ls="--")
+        ax.set_ylabel("height (m)")
+        step = pose_interval(motion) / motion.fps
+        s = motion.summary
+        result = f", final distance {100 * s['final_distance']:.1f} cm" if s.get("final_distance") is not None else ""
+        ax.set_title(f"{motion.name}: goal {motion.goal:g} m (dashed), poses every {step:.3g} s{result}", fontsize=10)
+    axes[-1, 0].set_xlabel("distance along the start heading (m)")
+    out = io.BytesIO()
+    fig.savefig(out, format="png", dpi=100)
+    plt.close(fig)
+    return out.getvalue()

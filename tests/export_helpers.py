@@ -1,0 +1,159 @@
+"""Shared pieces of the export tests: a hand-written controller, validators, read-back."""
+
+from __future__ import annotations
+
+import base64
+import json
+import shutil
+import struct
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from luxogp.export.transforms import compose, quat_angle, y_up_to_z_up_points, y_up_to_z_up_quats
+
+ROOT = Path(__file__).resolve().parent.parent
+VALIDATE_GLTF = Path(__file__).resolve().parent / "tools" / "validate_gltf.js"
+POSITION_TOL = 1e-5  # m
+ANGLE_TOL = 1e-5  # rad
+
+#: A small open-loop hop: crouch, extend at t = 0.25 s, tuck at 0.45 s.  Not evolved: tests need
+#: a controller that moves every joint, not a good one.
+CONTROLLER = """(luxogp-controller (format 1) (character lamp)
+ (terminals t a0 a1 a2 s0 px py pz vx vy vz goal_met goal_dist)
+ (task (duration {duration}))
+ (joint j0 (ifltz (- t 0.25) -10 (ifltz (- t 0.45) 35 (* 0.5 px))))
+ (joint j1 (ifltz (- t 0.25) 25 (ifltz (- t 0.45) -40 0)))
+ (joint j2 (ifltz (- t 0.25) -20 (ifltz (- t 0.45) 30 (% vx 10)))))
+"""
+
+
+def controller_text(duration: float = 1.0) -> str:
+    return CONTROLLER.format(duration=duration)
+
+
+# --------------------------------------------------------------------------- USD
+
+
+def usd_errors(stage) -> list[str]:
+    """Every error any registered pxr.UsdValidation validator reports on the stage."""
+    from pxr import UsdValidation
+
+    validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
+    assert len(validators) >= 25, "expected the full set of registered USD validators"
+    errors = UsdValidation.ValidationContext(validators).Validate(stage)
+    return [f"{e.GetName()}: {e.GetMessage()}" for e in errors
+            if e.GetType() == UsdValidation.ValidationErrorType.Error]
+
+
+def usd_world_poses(stage, prim_paths, frame: int) -> tuple[np.ndarray, np.ndarray]:
+    """World position and xyzw quaternion of each prim at a time code."""
+    from pxr import Usd, UsdGeom
+
+    pos, quat = [], []
+    for path in prim_paths:
+        m = UsdGeom.Xformable(stage.GetPrimAtPath(path)).ComputeLocalToWorldTransform(Usd.TimeCode(frame))
+        t = m.ExtractTranslation()
+        q = m.ExtractRotationQuat()
+        pos.append([t[0], t[1], t[2]])
+        im = q.GetImaginary()
+        quat.append([im[0], im[1], im[2], q.GetReal()])
+    return np.array(pos), np.array(quat)
+
+
+# --------------------------------------------------------------------------- glTF
+
+
+def gltf_reports(paths) -> list[dict]:
+    """Run the Khronos glTF-Validator (Node) on files; fail clearly if it is not installed."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.fail("Node.js is not installed: the glTF tests need `node` and `npm ci` (package gltf-validator)")
+    proc = subprocess.run([node, str(VALIDATE_GLTF), *map(str, paths)], capture_output=True, text=True,
+                          cwd=ROOT, timeout=120)
+    if proc.returncode != 0:
+        pytest.fail(f"glTF validator did not run (exit {proc.returncode}): {proc.stderr.strip()}")
+    return json.loads(proc.stdout)
+
+
+def load_gltf(path: Path) -> tuple[dict, bytes]:
+    """The JSON document and the binary buffer of a .glb or a .gltf with an embedded buffer."""
+    data = Path(path).read_bytes()
+    if data[:4] == b"glTF":
+        magic, version, length = struct.unpack_from("<4sII", data, 0)
+        assert version == 2 and length == len(data)
+        json_len, json_type = struct.unpack_from("<I4s", data, 12)
+        assert json_type == b"JSON"
+        doc = json.loads(data[20:20 + json_len])
+        bin_len, bin_type = struct.unpack_from("<I4s", data, 20 + json_len)
+        assert bin_type == b"BIN\0"
+        start = 28 + json_len
+        return doc, data[start:start + bin_len]
+    doc = json.loads(data)
+    uri = doc["buffers"][0]["uri"]
+    prefix = "data:application/octet-stream;base64,"
+    assert uri.startswith(prefix)
+    return doc, base64.b64decode(uri[len(prefix):])
+
+
+_DTYPES = {5126: np.float32, 5123: np.uint16, 5125: np.uint32}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+
+def accessor(doc: dict, binary: bytes, index: int) -> np.ndarray:
+    acc = doc["accessors"][index]
+    view = doc["bufferViews"][acc["bufferView"]]
+    width = _WIDTH[acc["type"]]
+    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+    arr = np.frombuffer(binary, dtype=_DTYPES[acc["componentType"]], count=acc["count"] * width, offset=start)
+    return arr.reshape(acc["count"], width) if width > 1 else arr
+
+
+def gltf_world_poses(doc: dict, binary: bytes, animation: int, link_names) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame and link, the world pose the animation gives (converted back to Z-up)."""
+    nodes = doc["nodes"]
+    parent = {c: i for i, n in enumerate(nodes) for c in n.get("children", [])}
+    anim = doc["animations"][animation]
+    keys: dict[tuple[int, str], np.ndarray] = {}
+    n_frames = None
+    for ch in anim["channels"]:
+        sampler = anim["samplers"][ch["sampler"]]
+        times = accessor(doc, binary, sampler["input"])
+        keys[(ch["target"]["node"], ch["target"]["path"])] = accessor(doc, binary, sampler["output"]).astype(float)
+        if ch["target"]["path"] == "rotation":
+            n_frames = len(times)
+    by_name = {n["name"]: i for i, n in enumerate(nodes)}
+    out_pos = np.zeros((n_frames, len(link_names), 3))
+    out_quat = np.zeros((n_frames, len(link_names), 4))
+
+    def local(i: int, f: int):
+        t = keys.get((i, "translation"))
+        r = keys.get((i, "rotation"))
+        pos = t[f] if t is not None else np.array(nodes[i].get("translation", [0.0, 0.0, 0.0]))
+        quat = r[f] if r is not None else np.array(nodes[i].get("rotation", [0.0, 0.0, 0.0, 1.0]))
+        return pos, quat
+
+    for f in range(n_frames):
+        for k, name in enumerate(link_names):
+            i = by_name[name]
+            pos, quat = local(i, f)
+            while i in parent:
+                i = parent[i]
+                ppos, pquat = local(i, f)
+                pos, quat = compose(ppos, pquat, pos, quat)
+            out_pos[f, k], out_quat[f, k] = y_up_to_z_up_points(pos), y_up_to_z_up_quats(quat)
+    return out_pos, out_quat
+
+
+def assert_poses_close(pos, quat, want_pos, want_quat, what: str) -> None:
+    dp = float(np.max(np.linalg.norm(np.asarray(pos) - want_pos, axis=-1)))
+    da = float(np.max(quat_angle(np.asarray(quat), want_quat)))
+    assert dp <= POSITION_TOL, f"{what}: position off by {dp:.3g} m"
+    assert da <= ANGLE_TOL, f"{what}: rotation off by {da:.3g} rad"
+
+
+def failing_writer(motions, options) -> bytes:
+    """An exporter that breaks down half-way (for the atomic-write tests)."""
+    raise RuntimeError("writer failed half-way")

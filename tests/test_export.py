@@ -1,0 +1,575 @@
+"""Export: motion recording, USD and glTF that validate and read back to the simulation."""
+
+from __future__ import annotations
+
+import base64
+import json
+import math
+import os
+import typing
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+import pytest
+from export_helpers import (
+    assert_poses_close,
+    controller_text,
+    gltf_reports,
+    gltf_world_poses,
+    load_gltf,
+    usd_errors,
+    usd_world_poses,
+)
+
+from luxogp.api import load_controller
+from luxogp.cli import main
+from luxogp.errors import LuxoError
+from luxogp.export import formats as formats_module
+from luxogp.export.formats import EXPORTERS, ExportOptions, export, export_bytes, format_for
+from luxogp.export.motion import Motion, frame_steps, record_motions
+from luxogp.export.settings import ExportConfig, Format
+from luxogp.export.transforms import compose, quat_angle, quat_from_rpy
+from luxogp.gp import controller_from_text
+
+FPS = 24.0
+DURATION = 1.0
+GOALS = (0.2, 0.35, 0.5)
+USD_SUFFIXES = (".usda", ".usdc", ".usdz")
+GLTF_SUFFIXES = (".glb", ".gltf")
+
+
+@pytest.fixture(scope="module")
+def ctx():
+    return load_controller(controller_from_text(controller_text(DURATION)), character="lamp")
+
+
+@pytest.fixture(scope="module")
+def motions(ctx) -> list[Motion]:
+    return record_motions(ctx, GOALS, FPS)
+
+
+@pytest.fixture(scope="module")
+def usd_files(motions, tmp_path_factory) -> dict[tuple[str, bool], Path]:
+    """Every USD flavour of the first clip, without and with physics schemas."""
+    out = tmp_path_factory.mktemp("usd")
+    files = {}
+    for physics in (False, True):
+        for suffix in USD_SUFFIXES:
+            (path,) = export(motions[0], out / f"lamp_{int(physics)}{suffix}", ExportOptions(physics=physics))
+            files[(suffix, physics)] = path
+    return files
+
+
+@pytest.fixture(scope="module")
+def gltf_files(motions, tmp_path_factory) -> dict[str, Path]:
+    """Both glTF flavours holding all three clips."""
+    out = tmp_path_factory.mktemp("gltf")
+    return {suffix: export(motions, out / f"lamp{suffix}")[0] for suffix in GLTF_SUFFIXES}
+
+
+# --------------------------------------------------------------------------- recording
+
+
+def test_frames_sit_on_exact_physics_steps_without_drift():
+    steps = frame_steps(3.0, 1 / 240, 24.0)
+    assert len(steps) == 73 and list(steps) == [10 * f for f in range(73)]
+    # 25 fps is not a divisor of 240 Hz: each frame is the nearest step to f / fps, never accumulating error.
+    steps = frame_steps(60.0, 1 / 240, 25.0)
+    assert len(steps) == 1501 and steps[-1] == 14400
+    assert np.max(np.abs(steps / 240 - np.arange(1501) / 25.0)) <= 0.5 / 240 + 1e-12
+    assert len(frame_steps(1.0, 1 / 240, 30.0)) == 31
+    with pytest.raises(LuxoError, match="above the physics rate"):
+        frame_steps(1.0, 1 / 240, 480.0)
+
+
+def test_motion_holds_every_frame_of_the_allotment(motions, ctx):
+    m = motions[0]
+    assert m.n_frames == round(DURATION * FPS) + 1
+    assert m.links == ("base", "lower_arm", "upper_arm", "head")
+    assert m.parents == (-1, 0, 1, 2)
+    assert m.world_pos.shape == (m.n_frames, 4, 3) and m.world_quat.shape == (m.n_frames, 4, 4)
+    assert np.all(np.isfinite(m.world_pos)) and m.stopped_at is None
+    assert m.sim_times[-1] == pytest.approx(DURATION)
+    assert [x.name for x in motions] == ["hop_0.200m", "hop_0.350m", "hop_0.500m"]
+    assert m.goal_point == pytest.approx((0.2, 0.0, 0.0))
+    assert np.ptp(m.world_pos[:, 3, 2]) > 0.02, "the test controller should move the lamp"
+
+
+def test_recorded_frames_equal_the_simulation_at_their_steps(ctx, motions):
+    m = motions[1]
+    wanted = {int(k): f for f, k in enumerate(m.steps)}
+    seen = {}
+
+    def on_step(k, world):
+        if k in wanted:
+            seen[wanted[k]] = world.link_poses()
+
+    runner = ctx.runner([m.goal])
+    try:
+        runner.run(ctx.controller.trees, [m.goal], on_step)
+    finally:
+        runner.close()
+    assert sorted(seen) == list(range(m.n_frames))
+    for f, poses in seen.items():
+        assert np.array_equal(m.world_pos[f], [p for p, _ in poses])
+        assert np.max(quat_angle(m.world_quat[f], np.array([q for _, q in poses]))) < 1e-12
+
+
+def test_local_transforms_compose_to_world_and_stay_continuous(motions):
+    m = motions[2]
+    for i, p in enumerate(m.parents):
+        if p < 0:
+            continue
+        pos, quat = compose(m.world_pos[:, p], m.world_quat[:, p], m.local_pos[:, i], m.local_quat[:, i])
+        assert_poses_close(pos, quat, m.world_pos[:, i], m.world_quat[:, i], m.links[i])
+    for q in (m.world_quat, m.local_quat):
+        assert np.all(np.sum(q[1:] * q[:-1], axis=-1) >= 0), "quaternion sign flip between frames"
+        assert np.allclose(np.linalg.norm(q, axis=-1), 1.0)
+
+
+def test_rpy_matches_pybullet():
+    for rpy in [(0.3, -1.2, 2.5), (0, 1.5707963, 0), (-3.0, 0.1, -0.4)]:
+        ours = quat_from_rpy(rpy)
+        theirs = np.array(pb.getQuaternionFromEuler(rpy))
+        assert quat_angle(ours, theirs) < 1e-12
+
+
+def test_a_controller_that_fails_holds_its_last_pose(ctx):
+    overflow = "(joint j1 (ifltz (- t 0.25) (* 1e308 (* t 1e308))"  # infinite once t > 0
+    text = controller_text(0.5).replace("(joint j1 (ifltz (- t 0.25) 25", overflow)
+    bad = load_controller(controller_from_text(text), character="lamp")
+    (m,) = record_motions(bad, [0.3], FPS)
+    assert m.stopped_at is not None and m.stopped_at < 0.5
+    assert m.n_frames == 13 and np.all(np.isfinite(m.world_pos))
+    assert np.array_equal(m.world_pos[-1], m.world_pos[-2])
+
+
+# --------------------------------------------------------------------------- USD
+
+
+def test_exporters_are_keyed_by_suffix_and_cover_the_config_formats():
+    assert set(EXPORTERS) == {".usda", ".usdc", ".usdz", ".glb", ".gltf", ".gif", ".png"}
+    for fmt in typing.get_args(Format):
+        assert f".{fmt}" in EXPORTERS
+    assert format_for("A.USDA").suffix == ".usda"
+
+
+@pytest.mark.parametrize("physics", [False, True], ids=["plain", "physics"])
+@pytest.mark.parametrize("suffix", USD_SUFFIXES)
+def test_usd_passes_every_registered_validator(usd_files, suffix, physics):
+    from pxr import Usd
+
+    stage = Usd.Stage.Open(str(usd_files[(suffix, physics)]))
+    assert usd_errors(stage) == []
+
+
+def test_usd_validation_is_not_vacuous():
+    from pxr import Usd, UsdGeom
+
+    stage = Usd.Stage.CreateInMemory()
+    UsdGeom.Cube.Define(stage, "/a")
+    UsdGeom.Sphere.Define(stage, "/a/b")
+    problems = " ".join(usd_errors(stage))
+    for expected in ("MissingUpAxisMetadata", "MissingMetersPerUnitMetadata", "MissingDefaultPrim", "Nested"):
+        assert expected in problems
+
+
+@pytest.mark.parametrize("suffix", USD_SUFFIXES)
+def test_usd_stage_metadata(usd_files, motions, suffix):
+    from pxr import Kind, Usd, UsdGeom, UsdPhysics
+
+    m = motions[0]
+    stage = Usd.Stage.Open(str(usd_files[(suffix, False)]))
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.z
+    assert UsdGeom.GetStageMetersPerUnit(stage) == 1.0
+    assert UsdPhysics.GetStageKilogramsPerUnit(stage) == 1.0
+    assert stage.GetTimeCodesPerSecond() == FPS and stage.GetFramesPerSecond() == FPS
+    assert stage.GetStartTimeCode() == 0 and stage.GetEndTimeCode() == m.n_frames - 1
+    root = stage.GetDefaultPrim()
+    assert root.GetPath() == "/lamp"
+    assert Usd.ModelAPI(root).GetKind() == Kind.Tokens.component
+    assert "luxogp" in root.GetDocumentation()
+    assert root.GetCustomDataByKey("luxogp:goal") == m.goal
+
+
+def test_usd_hierarchy_mirrors_the_link_tree(usd_files):
+    from pxr import Usd
+
+    stage = Usd.Stage.Open(str(usd_files[(".usda", False)]))
+    for path, kind in [("/lamp/base", "Xform"), ("/lamp/base/visual", "Cylinder"),
+                       ("/lamp/base/lower_arm", "Xform"), ("/lamp/base/lower_arm/visual", "Cube"),
+                       ("/lamp/base/lower_arm/upper_arm/head", "Xform"),
+                       ("/lamp/base/lower_arm/upper_arm/head/visual", "Cylinder"),
+                       ("/Environment/Ground", "Mesh"), ("/Environment/GoalMarker", "Xform")]:
+        prim = stage.GetPrimAtPath(path)
+        assert prim.IsValid(), path
+        assert prim.GetTypeName() == kind, path
+    assert not stage.GetPrimAtPath("/lamp/Environment").IsValid(), "environment must be off the character"
+
+
+@pytest.mark.parametrize("physics", [False, True], ids=["local", "world"])
+@pytest.mark.parametrize("suffix", USD_SUFFIXES)
+def test_usd_reads_back_to_the_simulation_at_every_frame(usd_files, motions, suffix, physics):
+    from pxr import Usd
+
+    m = motions[0]
+    stage = Usd.Stage.Open(str(usd_files[(suffix, physics)]))
+    paths = ["/lamp/base", "/lamp/base/lower_arm", "/lamp/base/lower_arm/upper_arm",
+             "/lamp/base/lower_arm/upper_arm/head"]
+    for f in range(m.n_frames):
+        pos, quat = usd_world_poses(stage, paths, f)
+        assert_poses_close(pos, quat, m.world_pos[f], m.world_quat[f], f"frame {f}")
+
+
+def test_usd_animation_is_translate_double3_and_orient_quat_time_samples(usd_files, motions):
+    from pxr import Sdf, Usd, UsdGeom
+
+    m = motions[0]
+    stage = Usd.Stage.Open(str(usd_files[(".usdc", False)]))
+    xf = UsdGeom.Xformable(stage.GetPrimAtPath("/lamp/base/lower_arm"))
+    ops = xf.GetOrderedXformOps()
+    assert [op.GetOpType() for op in ops] == [UsdGeom.XformOp.TypeTranslate, UsdGeom.XformOp.TypeOrient]
+    assert ops[0].GetTypeName() == Sdf.ValueTypeNames.Double3
+    assert ops[1].GetTypeName() in (Sdf.ValueTypeNames.Quatd, Sdf.ValueTypeNames.Quatf)
+    for op in ops:
+        assert op.GetAttr().GetTimeSamples() == [float(f) for f in range(m.n_frames)]
+        assert op.GetAttr().Get(Usd.TimeCode.Default()) is not None  # a static default too
+    for prim in stage.Traverse():
+        for attr in prim.GetAttributes():
+            if attr.GetVariability() == Sdf.VariabilityUniform:
+                assert attr.GetNumTimeSamples() == 0, attr.GetPath()
+            if attr.GetNumTimeSamples():
+                assert attr.GetName() in ("xformOp:translate", "xformOp:orient"), attr.GetPath()
+
+
+def test_usd_geometry_extents_and_materials(usd_files, ctx):
+    from pxr import Gf, Usd, UsdGeom, UsdShade
+
+    stage = Usd.Stage.Open(str(usd_files[(".usda", False)]))
+    gprims = [p for p in stage.Traverse() if p.IsA(UsdGeom.Gprim)]
+    assert len(gprims) >= 4 + 1 + 2  # four visuals, the ground, the two strokes of the X
+    for prim in gprims:
+        gprim = UsdGeom.Gprim(prim)
+        authored = gprim.GetExtentAttr().Get()
+        computed = UsdGeom.Boundable.ComputeExtentFromPlugins(UsdGeom.Boundable(prim), Usd.TimeCode.Default())
+        assert authored is not None and list(authored) == list(computed), prim.GetPath()
+        material, _ = UsdShade.MaterialBindingAPI(prim).ComputeBoundMaterial()
+        assert material, prim.GetPath()
+        shader = material.ComputeSurfaceSource()[0]
+        assert shader.GetIdAttr().Get() == "UsdPreviewSurface"
+        colour = shader.GetInput("diffuseColor").Get()
+        assert Gf.IsClose(gprim.GetDisplayColorAttr().Get()[0], colour, 1e-6)
+    arm = UsdGeom.Cube(stage.GetPrimAtPath("/lamp/base/lower_arm/visual"))
+    assert arm.GetSizeAttr().Get() == 1.0
+    scale = [op for op in arm.GetOrderedXformOps() if op.GetOpType() == UsdGeom.XformOp.TypeScale][0]
+    assert tuple(scale.Get()) == pytest.approx((0.018, 0.018, 0.2))
+    shade = UsdGeom.Cylinder(stage.GetPrimAtPath("/lamp/base/lower_arm/upper_arm/head/visual"))
+    assert shade.GetAxisAttr().Get() == "Z" and shade.GetRadiusAttr().Get() == pytest.approx(0.05)
+    colour = UsdGeom.Gprim(shade.GetPrim()).GetDisplayColorAttr().Get()[0]
+    assert tuple(colour) == pytest.approx(ctx.character.links["head"].visuals[0].rgba[:3], abs=1e-6)
+
+
+def test_usd_physics_describes_an_articulation(usd_files, ctx):
+    from pxr import Usd, UsdPhysics
+
+    stage = Usd.Stage.Open(str(usd_files[(".usda", True)]))
+    load = getattr(UsdPhysics, "UsdPhysicsLoadStageFromPrimRange", None) or UsdPhysics.LoadUsdPhysicsFromRange
+    parsed = {str(k).rsplit(".", 1)[-1]: v for k, v in load(stage, ["/"]).items()}
+    assert len(parsed["RigidBody"][0]) == 4
+    (articulation,) = parsed["Articulation"][1]
+    assert len(articulation.articulatedBodies) == 4
+    joints = dict(zip((str(p) for p in parsed["RevoluteJoint"][0]), parsed["RevoluteJoint"][1], strict=True))
+    j1 = joints["/lamp/Physics/j1"]
+    assert j1.limit.lower == pytest.approx(math.degrees(ctx.character.joints["j1"].lower), abs=1e-3)
+    assert str(j1.body0) == "/lamp/base/lower_arm" and str(j1.body1) == "/lamp/base/lower_arm/upper_arm"
+    mass = UsdPhysics.MassAPI(stage.GetPrimAtPath("/lamp/base")).GetMassAttr().Get()
+    assert mass == pytest.approx(ctx.character.links["base"].mass)
+    assert stage.GetPrimAtPath("/PhysicsScene").IsA(UsdPhysics.Scene)
+
+
+def test_several_goals_to_usd_write_one_file_per_clip(motions, tmp_path):
+    paths = export(motions, tmp_path / "take.usda")
+    assert [p.name for p in paths] == ["take_hop_0.200m.usda", "take_hop_0.350m.usda", "take_hop_0.500m.usda"]
+    assert not (tmp_path / "take.usda").exists()
+
+
+def test_environment_can_be_left_out(motions):
+    from pxr import Sdf, Usd
+
+    layer = Sdf.Layer.CreateAnonymous(".usda")
+    text = export_bytes(motions[0], ".usda", ExportOptions(ground=False, goal_marker=False)).decode()
+    layer.ImportFromString(text)
+    stage = Usd.Stage.Open(layer)
+    assert not stage.GetPrimAtPath("/Environment").IsValid()
+    assert usd_errors(stage) == []
+
+
+# --------------------------------------------------------------------------- glTF
+
+
+@pytest.mark.parametrize("suffix", GLTF_SUFFIXES)
+def test_gltf_passes_the_khronos_validator_with_no_warnings(gltf_files, suffix):
+    (report,) = gltf_reports([gltf_files[suffix]])
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
+    assert report["info"]["animationCount"] == len(GOALS)
+
+
+def test_gltf_validation_is_not_vacuous(gltf_files, tmp_path):
+    doc, binary = load_gltf(gltf_files[".glb"])
+    del doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]["min"]
+    doc["animations"][0]["samplers"][0]["interpolation"] = "CUBIC"
+    uri = "data:application/octet-stream;base64," + base64.b64encode(binary).decode()
+    doc["buffers"] = [{"byteLength": len(binary), "uri": uri}]
+    bad = tmp_path / "bad.gltf"
+    bad.write_text(json.dumps(doc))
+    (report,) = gltf_reports([bad])
+    assert report["numErrors"] > 0
+
+
+@pytest.mark.parametrize("suffix", GLTF_SUFFIXES)
+def test_gltf_reads_back_to_the_simulation_for_every_clip_and_frame(gltf_files, motions, suffix):
+    doc, binary = load_gltf(gltf_files[suffix])
+    assert [a["name"] for a in doc["animations"]] == [m.name for m in motions]
+    for k, m in enumerate(motions):
+        pos, quat = gltf_world_poses(doc, binary, k, m.links)
+        assert pos.shape[0] == m.n_frames
+        for f in range(m.n_frames):
+            assert_poses_close(pos[f], quat[f], m.world_pos[f], m.world_quat[f], f"{m.name} frame {f}")
+
+
+def test_gltf_animation_channels(gltf_files, motions):
+    from export_helpers import accessor
+
+    doc, binary = load_gltf(gltf_files[".glb"])
+    assert doc["asset"]["version"] == "2.0" and doc["asset"]["extras"]["fps"] == FPS
+    link_nodes = {i for i, n in enumerate(doc["nodes"]) if n["name"] in motions[0].links}
+    for anim, m in zip(doc["animations"], motions, strict=True):
+        targets = {(c["target"]["node"], c["target"]["path"]) for c in anim["channels"]}
+        assert {(n, p) for n in link_nodes for p in ("translation", "rotation")} <= targets
+        for ch in anim["channels"]:
+            sampler = anim["samplers"][ch["sampler"]]
+            assert sampler["interpolation"] == "LINEAR"
+            acc = doc["accessors"][sampler["input"]]
+            assert "min" in acc and "max" in acc
+            times = accessor(doc, binary, sampler["input"])
+            assert np.all(np.diff(times) > 0)
+            if ch["target"]["path"] == "rotation":
+                assert np.allclose(times, np.arange(m.n_frames) / FPS, atol=1e-6)
+                q = accessor(doc, binary, sampler["output"]).astype(float)
+                assert np.allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-6)
+                assert np.all(np.sum(q[1:] * q[:-1], axis=1) >= 0), "quaternion sign flip"
+    for node in doc["nodes"]:
+        assert "matrix" not in node
+    for mesh in doc["meshes"]:
+        for prim in mesh["primitives"]:
+            assert {"POSITION", "NORMAL"} <= set(prim["attributes"])
+            assert "pbrMetallicRoughness" in doc["materials"][prim["material"]]
+
+
+def test_glb_holds_a_single_clip_too(motions, tmp_path):
+    (path,) = export(motions[1], tmp_path / "one.glb")
+    (report,) = gltf_reports([path])
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
+
+
+# --------------------------------------------------------------------------- meshes, spheres, odd names
+
+
+def _odd_character(tmp_path: Path):
+    """A two-link figure with a sphere, an OBJ and an STL visual, and a link name USD must rename."""
+    from luxogp.character import load_character
+
+    folder = tmp_path / "odd"
+    folder.mkdir()
+    (folder / "tet.obj").write_text("# a tetrahedron\nv 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\n"
+                                    "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    (folder / "tri.stl").write_text("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\n"
+                                    "vertex 0 0.1 0\nendloop\nendfacet\nendsolid t\n")
+    inertia = ('<inertial><mass value="0.5"/>'
+               '<inertia ixx="1e-3" iyy="1e-3" izz="1e-3" ixy="0" ixz="0" iyz="0"/></inertial>')
+    (folder / "odd.urdf").write_text(f"""<robot name="odd">
+  <link name="body">{inertia}
+    <visual><geometry><sphere radius="0.05"/></geometry>
+      <material name="red"><color rgba="1 0 0 0.5"/></material></visual>
+  </link>
+  <link name="arm 2">{inertia}
+    <visual><origin xyz="0 0 0.1" rpy="0.3 0.2 0.1"/>
+      <geometry><mesh filename="tet.obj" scale="1 2 1"/></geometry></visual>
+    <visual><geometry><mesh filename="tri.stl"/></geometry></visual>
+  </link>
+  <joint name="hinge" type="revolute"><parent link="body"/><child link="arm 2"/>
+    <origin xyz="0 0 0.05" rpy="0 0 0.5"/><axis xyz="0 0.6 0.8"/><limit lower="-1" upper="1" effort="1"/></joint>
+</robot>
+""")
+    (folder / "character.yaml").write_text("name: odd\nurdf: odd.urdf\nbase_link: body\nactuated_joints: [hinge]\n"
+                                           "pd: {kp: 1, kd: 0.1, torque_limit: 1}\n")
+    return load_character(folder)
+
+
+def _synthetic_motion(character, frames: int = 12) -> Motion:
+    rng = np.random.default_rng(3)
+    n = len(character.link_order())
+    pos = rng.normal(0, 0.2, (frames, n, 3))
+    quat = rng.normal(size=(frames, n, 4))
+    quat[::2] *= -1  # sign flips the exporter must remove
+    return Motion.from_world(name="wiggle", character=character, goal=0.1, fps=12.0, dt=1 / 240,
+                             steps=np.arange(frames) * 20, world_pos=pos, world_quat=quat, goal_point=(0.1, 0, 0))
+
+
+def test_meshes_spheres_and_renamed_links_export_cleanly(tmp_path):
+    from pxr import Usd, UsdGeom
+
+    m = _synthetic_motion(_odd_character(tmp_path))
+    for physics in (False, True):
+        for suffix in USD_SUFFIXES:
+            (path,) = export(m, tmp_path / f"odd{int(physics)}{suffix}", ExportOptions(physics=physics))
+            stage = Usd.Stage.Open(str(path))
+            assert usd_errors(stage) == []
+            assert stage.GetPrimAtPath("/odd/body/visual").GetTypeName() == "Sphere"
+            arm = stage.GetPrimAtPath("/odd/body/arm_2")
+            assert arm.GetDisplayName() == "arm 2"
+            mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/odd/body/arm_2/visual"))
+            assert mesh.GetSubdivisionSchemeAttr().Get() == "none"
+            for f in range(m.n_frames):
+                p, q = usd_world_poses(stage, ["/odd/body", "/odd/body/arm_2"], f)
+                assert_poses_close(p, q, m.world_pos[f], m.world_quat[f], f"{suffix} frame {f}")
+    paths = [export(m, tmp_path / f"odd{s}")[0] for s in GLTF_SUFFIXES]
+    for report in gltf_reports(paths):
+        assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
+    doc, binary = load_gltf(paths[0])
+    p, q = gltf_world_poses(doc, binary, 0, m.links)
+    for f in range(m.n_frames):
+        assert_poses_close(p[f], q[f], m.world_pos[f], m.world_quat[f], f"glb frame {f}")
+
+
+# --------------------------------------------------------------------------- writes and mistakes
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(motions, tmp_path, monkeypatch):
+    target = tmp_path / "motion.glb"
+    target.write_bytes(b"the previous export")
+
+    def full_disk(fd):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "fsync", full_disk)
+    with pytest.raises(LuxoError, match="cannot write: No space left"):
+        export(motions, target)
+    assert target.read_bytes() == b"the previous export"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["motion.glb"]
+
+
+def test_a_writer_that_fails_writes_no_file(motions, tmp_path, monkeypatch):
+    monkeypatch.setitem(EXPORTERS, ".glb", formats_module.Format(".glb", "export_helpers:failing_writer", True, ""))
+    with pytest.raises(RuntimeError, match="half-way"):
+        export(motions, tmp_path / "x.glb")
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("name, message", [
+    ("motion.fbx", "cannot export to '.fbx'"),
+    ("motion", "no suffix"),
+])
+def test_bad_suffix_is_one_clear_error(motions, tmp_path, name, message):
+    with pytest.raises(LuxoError, match=message):
+        export(motions, tmp_path / name)
+
+
+def test_unwritable_output_is_one_clear_error(motions, tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    with pytest.raises(LuxoError, match="cannot create the output folder"):
+        export(motions, blocker / "motion.glb")
+
+
+def test_exports_name_no_path_of_this_machine(usd_files, gltf_files):
+    home = str(Path(__file__).resolve().parent.parent).encode()
+    for path in [*usd_files.values(), *gltf_files.values()]:
+        assert home not in path.read_bytes(), path
+
+
+# --------------------------------------------------------------------------- command line
+
+
+@pytest.fixture
+def controller_file(tmp_path) -> Path:
+    path = tmp_path / "hop.sexp"
+    path.write_text(controller_text(0.5))
+    return path
+
+
+def test_cli_exports_several_formats_and_clips(controller_file, tmp_path, capsys):
+    out = tmp_path / "out"
+    code = main(["export", str(controller_file), "--goal", "0.2", "--goal", "0.3", "-o", str(out / "hop.glb"),
+                 "-o", str(out / "hop.usdz"), "--fps", "30", "--physics"])
+    assert code == 0
+    printed = capsys.readouterr().out
+    assert "hop.glb" in printed and "hop_hop_0.300m.usdz" in printed
+    doc, _ = load_gltf(out / "hop.glb")
+    assert [a["name"] for a in doc["animations"]] == ["hop_0.200m", "hop_0.300m"]
+    assert doc["asset"]["extras"]["fps"] == 30.0
+    from pxr import Usd
+
+    stage = Usd.Stage.Open(str(out / "hop_hop_0.200m.usdz"))
+    assert stage.GetTimeCodesPerSecond() == 30.0 and stage.GetEndTimeCode() == 15
+
+
+def test_cli_takes_a_run_folder_and_its_fitness_cases(controller_file, tmp_path):
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "best_controller.sexp").write_text(controller_file.read_text())
+    (run / "best_cases.csv").write_text("goal,final_distance\n0.15,0.01\n0.25,0.02\n")
+    assert main(["export", str(run), "-o", str(run / "m.glb")]) == 0
+    doc, _ = load_gltf(run / "m.glb")
+    assert [a["name"] for a in doc["animations"]] == ["hop_0.150m", "hop_0.250m"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["{ctl}", "--goal", "0.2", "-o", "{tmp}/m.fbx"], "cannot export to '.fbx'"),
+    (["{tmp}/missing.sexp", "--goal", "0.2", "-o", "{tmp}/m.glb"], "no such controller file"),
+    (["{tmp}", "--goal", "0.2", "-o", "{tmp}/m.glb"], "run folder has no best_controller.sexp"),
+    (["{ctl}", "-o", "{tmp}/m.glb"], "give at least one --goal"),
+    (["{ctl}", "--goal", "0.2", "-o", "{tmp}/hop.sexp/m.glb"], "cannot create the output folder"),
+])
+def test_cli_mistakes_print_one_line(controller_file, tmp_path, capsys, args, message):
+    args = [a.format(ctl=controller_file, tmp=tmp_path) for a in args]
+    assert main(["export", *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err
+    assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_cli_refuses_a_bad_goal_or_fps(controller_file, capsys):
+    for args in (["--goal", "-1"], ["--goal", "0.2", "--fps", "0"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["export", str(controller_file), *args, "-o", "x.glb"])
+        assert exc.value.code == 2
+    assert "Traceback" not in capsys.readouterr().err
+
+
+# --------------------------------------------------------------------------- end of a run
+
+
+def test_export_run_writes_the_configured_formats_and_previews(ctx, tmp_path):
+    from luxogp.export.cli import export_run
+
+    settings = ExportConfig(formats=["usda", "glb"], preview_size=(96, 64))
+    written = export_run(ctx.controller, tmp_path, [0.2, 0.3], settings, character="lamp")
+    names = sorted(p.name for p in written)
+    assert names == sorted(["best_motion_hop_0.200m.usda", "best_motion_hop_0.300m.usda", "best_motion.glb",
+                            "preview.gif", "filmstrip.png"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == names
+    assert not any(p.name.startswith(".") for p in tmp_path.iterdir())
+
+
+def test_run_exports_the_best_motion_into_its_folder(tiny, tmp_path):
+    from luxogp.api import run
+
+    config = tiny(**{"export.enabled": True, "export.formats": ["usdc", "gltf"], "export.preview": False,
+                     "cases.count": 1})
+    result = run(config, out=tmp_path / "run")
+    files = {p.name for p in result.run_dir.iterdir()}
+    assert {"best_motion.usdc", "best_motion.gltf", "best_controller.sexp"} <= files
+    (report,) = gltf_reports([result.run_dir / "best_motion.gltf"])
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
