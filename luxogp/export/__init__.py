@@ -1,1 +1,14 @@
-"""Export: motion recording, USD and glTF writers keyed by suffix, previews."""
+"""Export: motion recording, USD and glTF writers keyed by suffix, previews.
+
+    >>> from luxogp.export import export_controller
+    >>> export_controller("runs/quick", ["lamp.glb", "lamp.usda"], goals=[0.2, 0.35, 0.5])  # doctest: +SKIP
+
+pxr and the renderer are imported only when a USD file or a preview is written.
+"""
+
+from luxogp.export.cli import export_controller, export_run
+from luxogp.export.formats import EXPORTERS, ExportOptions, export, export_bytes
+from luxogp.export.motion import Motion, record_motions
+
+__all__ = ["EXPORTERS", "ExportOptions", "Motion", "export", "export_bytes", "export_controller", "export_run",
+           "record_motions"]

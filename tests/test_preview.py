@@ -1,0 +1,63 @@
+"""Previews: a GIF and a filmstrip PNG rendered headless with TinyRenderer."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+from export_helpers import controller_text
+from PIL import Image
+
+from luxogp.api import load_controller
+from luxogp.export.formats import ExportOptions, export_bytes
+from luxogp.export.motion import record_motions
+from luxogp.export.preview import CLIP_PAUSE, _delays, pose_frames, pose_interval
+from luxogp.gp import controller_from_text
+
+SMALL = ExportOptions(width=120, height=80)
+
+
+@pytest.fixture(scope="module")
+def motions():
+    ctx = load_controller(controller_from_text(controller_text(0.5)), character="lamp")
+    return record_motions(ctx, [0.2, 0.4], 24.0)
+
+
+def test_gif_plays_every_clip_in_real_time(motions):
+    gif = Image.open(io.BytesIO(export_bytes(motions, ".gif", SMALL)))
+    assert gif.format == "GIF" and gif.size == (120, 80)
+    assert gif.n_frames == sum(m.n_frames for m in motions)
+    total = 0
+    for k in range(gif.n_frames):
+        gif.seek(k)
+        total += gif.info["duration"]
+    # each clip lasts its frames' time (the last frame shown for one frame period) plus a pause
+    expected = sum(1000 * m.n_frames / m.fps + 1000 * CLIP_PAUSE for m in motions)
+    assert total == pytest.approx(expected, abs=10)
+
+
+def test_gif_shows_the_lamp(motions):
+    gif = Image.open(io.BytesIO(export_bytes(motions[:1], ".gif", SMALL)))
+    frame = np.asarray(gif.convert("RGB"), dtype=int)
+    yellow = (frame[..., 0] > 180) & (frame[..., 1] > 130) & (frame[..., 2] < 110)  # the shade
+    assert yellow.sum() > 10
+
+
+def test_gif_delays_add_up_without_drift():
+    assert sum(_delays(100, 25.0)) == 4000
+    delays = _delays(73, 24.0)
+    assert sum(delays) == round(100 * 73 / 24) * 10 and set(delays) <= {40, 50}
+
+
+def test_filmstrip_is_a_png_with_one_strip_per_clip(motions):
+    one = Image.open(io.BytesIO(export_bytes(motions[:1], ".png", SMALL)))
+    two = Image.open(io.BytesIO(export_bytes(motions, ".png", SMALL)))
+    assert one.format == two.format == "PNG"
+    assert two.size[1] > 1.5 * one.size[1]
+
+
+def test_filmstrip_poses_are_at_whole_frame_round_intervals(motions):
+    m = motions[0]  # 0.5 s at 24 fps: 13 frames
+    assert pose_interval(m) == 3  # 0.125 s
+    assert pose_frames(m) == [0, 3, 6, 9, 12]
