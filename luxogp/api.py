@@ -88,7 +88,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             write_table(pd.DataFrame(rows), run_dir / LOG)
 
     workers = config.workers or default_workers()
-    evaluator = make_evaluator(spec, workers)
+    evaluator = make_evaluator(spec, workers, config.parallel)
     try:
         evolution = Evolution(make_pset(task.terminals, config.gp.constant_range), character.n_joints,
                               config.gp, config.fitness, evaluator.evaluate, config.seed,

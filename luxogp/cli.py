@@ -41,6 +41,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, help="evaluation processes (default: the config's, else the cores)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="override any config field, e.g. --set gp.population=100 (repeatable)")
+    p.add_argument("--scheduler", metavar="ADDR",
+                   help="evaluate on the Dask cluster at ADDR (tcp://host:8786); sets parallel.engine=dask")
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -78,6 +80,8 @@ def _load(args: argparse.Namespace):
         overrides.append(f"seed={args.seed}")
     if getattr(args, "workers", None) is not None:
         overrides.append(f"workers={args.workers}")
+    if getattr(args, "scheduler", None):
+        overrides += ["parallel.engine=dask", f"parallel.address={args.scheduler}"]
     return load_config(args.config, overrides)
 
 

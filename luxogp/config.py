@@ -94,6 +94,18 @@ class FitnessConfig(Section):
     failure_penalty: PositiveFloat = 100.0
 
 
+class ParallelConfig(Section):
+    engine: Literal["local", "dask"] = "local"
+    address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
+    batches_per_worker: Annotated[int, Field(ge=1, le=1000)] = 4
+
+    @model_validator(mode="after")
+    def _address_needs_dask(self) -> ParallelConfig:
+        if self.address and self.engine != "dask":
+            raise ValueError("parallel.address needs parallel.engine: dask")
+        return self
+
+
 class OutputConfig(Section):
     dir: str = "runs"
     plots: bool = True
@@ -109,6 +121,7 @@ class RunConfig(Section):
     cases: CasesConfig = CasesConfig()
     gp: GPConfig = GPConfig()
     fitness: FitnessConfig = FitnessConfig()
+    parallel: ParallelConfig = ParallelConfig()
     output: OutputConfig = OutputConfig()
     export: ExportConfig = ExportConfig()
 

@@ -14,8 +14,9 @@ Choices the paper leaves open, made here:
 * Best-of-run is judged on the fully phased fitness (phi = 1), the measure the
   run converges to, since the phased fitness of different generations is not
   comparable.
-* Every random choice comes from Python's ``random`` module (as DEAP's
-  operators use it), seeded once per run; evaluation draws no random numbers.
+* Every random choice comes from the run's own ``random.Random(seed)``
+  (:mod:`luxogp.gp.rng` points DEAP's operators at it); evaluation draws no
+  random numbers, so results do not depend on the engine or worker count.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from deap import base, gp, tools
 
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.fitness import COL, STYLE_TERMS, case_fitness, hits, phase, style
+from luxogp.gp.rng import RNG, stream
 from luxogp.gp.tree import from_deap
 
 
@@ -107,6 +109,7 @@ class Evolution:
         self.evaluate = evaluate
         self.seed = seed
         self.hooks = list(hooks)
+        self.rng = random.Random(seed)
         self.cache: dict[str, np.ndarray] = {}
         self.best: Individual | None = None
         self.best_final = float("inf")
@@ -115,8 +118,8 @@ class Evolution:
     # ------------------------------------------------------------------ the loop
 
     def run(self) -> Individual:
-        random.seed(self.seed)
-        population = self.initial_population()
+        with stream(self.rng):
+            population = self.initial_population()
         G = self.cfg.generations
         for g in range(G):
             start = time.perf_counter()
@@ -125,7 +128,8 @@ class Evolution:
             for hook in self.hooks:
                 hook(record, population)
             if g < G - 1:
-                population = self.breed(population)
+                with stream(self.rng):
+                    population = self.breed(population)
         assert self.best is not None
         return self.best
 
@@ -204,7 +208,7 @@ class Evolution:
                 made += 1
         offspring += [ind.clone() for ind in self.select(population, M - len(offspring))]
         if cfg.mutation_rate > 0:
-            offspring = [self.mutate(ind) if i >= cfg.elitism and random.random() < cfg.mutation_rate else ind
+            offspring = [self.mutate(ind) if i >= cfg.elitism and self.rng.random() < cfg.mutation_rate else ind
                          for i, ind in enumerate(offspring)]
         return offspring
 
@@ -213,11 +217,11 @@ class Evolution:
             return []
         if self.cfg.selection == "tournament":
             return tools.selTournament(population, k, tournsize=self.cfg.tournament_size)
-        return select_proportionate(population, k)
+        return select_proportionate(population, k, self.rng)
 
     def crossover(self, a: Individual, b: Individual) -> list[Individual]:
         c1, c2 = a.clone(), b.clone()
-        j = random.randrange(self.n_trees)
+        j = self.rng.randrange(self.n_trees)
         t1, t2 = gp.cxOnePointLeafBiased(c1[j], c2[j], termpb=0.1)
         for child, tree, parent in ((c1, t1, a), (c2, t2, b)):
             child[j] = tree if tree.height <= self.cfg.max_depth else gp.PrimitiveTree(parent[j])
@@ -227,7 +231,7 @@ class Evolution:
 
     def mutate(self, ind: Individual) -> Individual:
         child = ind.clone()
-        j = random.randrange(self.n_trees)
+        j = self.rng.randrange(self.n_trees)
         (tree,) = gp.mutUniform(child[j], expr=lambda pset, type_: gp.genGrow(pset, 0, 2, type_), pset=self.pset)
         if tree.height <= self.cfg.max_depth:
             child[j] = tree
@@ -236,12 +240,14 @@ class Evolution:
         return child
 
 
-def select_proportionate(population: list[Individual], k: int) -> list[Individual]:
+def select_proportionate(population: list[Individual], k: int,
+                         rng: random.Random | None = None) -> list[Individual]:
     """Fitness-proportionate (roulette) selection on Koza's adjusted fitness 1 / (1 + f)."""
     adjusted = np.array([1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population])
     cumulative = np.cumsum(adjusted).tolist()
     total = cumulative[-1]
-    return [population[min(bisect.bisect_left(cumulative, random.random() * total), len(population) - 1)]
+    draw = (rng or RNG).random
+    return [population[min(bisect.bisect_left(cumulative, draw() * total), len(population) - 1)]
             for _ in range(k)]
 
 

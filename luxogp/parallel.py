@@ -17,7 +17,7 @@ from typing import Protocol
 
 import numpy as np
 
-from luxogp.config import FitnessConfig, SimConfig, TaskConfig
+from luxogp.config import FitnessConfig, ParallelConfig, SimConfig, TaskConfig
 from luxogp.gp.controller import compile_trees
 from luxogp.gp.tree import Token
 
@@ -100,24 +100,89 @@ class PoolEvaluator:
         self.pool = ctx.Pool(workers, initializer=_init_worker, initargs=(spec,))
 
     def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        if not batch:
-            return []
-        n = max(1, min(len(batch), self.workers * self.batches_per_worker))
-        size = -(-len(batch) // n)
-        chunks = [list(batch[i:i + size]) for i in range(0, len(batch), size)]
-        out: list[np.ndarray] = []
-        for part in self.pool.map(_run_batch, chunks, chunksize=1):
-            out.extend(part)
-        return out
+        chunks = split(batch, self.workers * self.batches_per_worker)
+        return [cases for part in self.pool.map(_run_batch, chunks, chunksize=1) for cases in part]
 
     def close(self) -> None:
         self.pool.terminate()
         self.pool.join()
 
 
+_DASK_RUNNERS: dict[EvalSpec, CaseRunner] = {}
+
+
+def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees]) -> list[np.ndarray]:
+    """Runs on a Dask worker: one world per worker process and spec, built on first use."""
+    runner = _DASK_RUNNERS.get(spec)
+    if runner is None:
+        for old in _DASK_RUNNERS.values():
+            old.close()
+        _DASK_RUNNERS.clear()
+        runner = _DASK_RUNNERS[spec] = CaseRunner(spec)
+    return [runner.run(trees) for trees in batch]
+
+
+class DaskEvaluator:
+    """Evaluation on a Dask cluster: an existing scheduler, or a local cluster of processes.
+
+    Lost workers are survived by Dask itself: their tasks are rescheduled on the
+    others (``retries`` more times on failure).  Workers need only luxogp installed.
+    """
+
+    def __init__(self, spec: EvalSpec, address: str | None = None, workers: int | None = None,
+                 batches_per_worker: int = 4, retries: int = 3) -> None:
+        from distributed import Client, LocalCluster
+
+        from luxogp.errors import LuxoError
+
+        self.cluster = None
+        try:
+            if address:
+                self.client = Client(address, timeout="10s")
+            else:
+                self.cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
+                                            processes=True, dashboard_address=None)
+                self.client = Client(self.cluster)
+        except OSError as exc:
+            raise LuxoError(f"cannot reach the Dask scheduler: {exc}", address) from None
+        self.spec = self.client.scatter(spec, broadcast=True)
+        self.batches_per_worker = batches_per_worker
+        self.retries = retries
+
+    @property
+    def workers(self) -> int:
+        return max(1, len(self.client.scheduler_info()["workers"]))
+
+    def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
+        chunks = split(batch, self.workers * self.batches_per_worker)
+        futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks, pure=False,
+                                  retries=self.retries)
+        return [cases for part in self.client.gather(futures) for cases in part]
+
+    def close(self) -> None:
+        self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+
+
+def split(batch: Sequence[Trees], parts: int) -> list[list[Trees]]:
+    """``batch`` in at most ``parts`` contiguous chunks of near-equal size, in order."""
+    if not batch:
+        return []
+    n = max(1, min(len(batch), parts))
+    size = -(-len(batch) // n)
+    return [list(batch[i:i + size]) for i in range(0, len(batch), size)]
+
+
 def default_workers() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-def make_evaluator(spec: EvalSpec, workers: int) -> Evaluator:
-    return SerialEvaluator(spec) if workers <= 1 else PoolEvaluator(spec, workers)
+def make_evaluator(spec: EvalSpec, workers: int, parallel: ParallelConfig | None = None) -> Evaluator:
+    """The configured engine: serial (1 worker), a local process pool, or Dask."""
+    parallel = parallel or ParallelConfig()
+    if parallel.engine == "dask":
+        return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker)
+    if workers <= 1:
+        return SerialEvaluator(spec)
+    return PoolEvaluator(spec, workers, parallel.batches_per_worker)

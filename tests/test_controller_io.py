@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from luxogp.errors import ControllerFormatError
 from luxogp.gp import Controller, controller_from_text, controller_text, make_pset
 from luxogp.gp.primitives import IMPLEMENTATIONS
+from luxogp.gp.rng import RNG
 from luxogp.gp.tree import Const, Op, Var, from_deap
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
@@ -20,7 +21,7 @@ PSET = make_pset(TERMS)
 
 
 def random_trees(seed: int, depth=(1, 6)):
-    random.seed(seed)
+    RNG.current = random.Random(seed)
     return tuple(tuple(from_deap(gp.PrimitiveTree(gp.genHalfAndHalf(PSET, *depth)))) for _ in JOINTS)
 
 

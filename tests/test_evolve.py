@@ -11,6 +11,7 @@ from luxogp.config import FitnessConfig, GPConfig
 from luxogp.evolve import Evolution, Individual, select_proportionate
 from luxogp.fitness import CASE_COLUMNS, COL
 from luxogp.gp import make_pset
+from luxogp.gp.rng import RNG
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
 
@@ -34,7 +35,7 @@ def make_evolution(evaluate=fake_evaluate, **gp_kw):
 
 def test_initial_population_is_ramped_and_unique():
     evo = make_evolution()
-    random.seed(0)
+    RNG.current = random.Random(0)
     pop = evo.initial_population()
     assert len(pop) == 40 and len({ind.key() for ind in pop}) == 40
     heights = [t.height for ind in pop for t in ind]
@@ -44,7 +45,7 @@ def test_initial_population_is_ramped_and_unique():
 
 def test_breeding_counts_and_depth_limit():
     evo = make_evolution(crossover_rate=0.75, max_depth=8)
-    random.seed(1)
+    RNG.current = random.Random(1)
     pop = evo.initial_population()
     evo.assess(pop, 0)
     keys = {ind.key() for ind in pop}
@@ -70,14 +71,14 @@ def test_reproduction_only_never_simulates_again():
 
 def test_tournament_beats_random_and_proportionate_prefers_fit():
     evo = make_evolution()
-    random.seed(2)
+    RNG.current = random.Random(2)
     pop = evo.initial_population()
     for i, ind in enumerate(pop):
         ind.fitness.values = (float(i),)
-    random.seed(3)
+    RNG.current = random.Random(3)
     chosen = [pop.index(i) for i in evo.select(pop, 400)]
     assert np.mean(chosen) < 10
-    random.seed(4)
+    RNG.current = random.Random(4)
     roulette = [pop.index(i) for i in select_proportionate(pop, 4000)]
     counts = np.bincount(roulette, minlength=40)
     assert counts[0] > counts[10] > counts[39] > 0
@@ -85,7 +86,7 @@ def test_tournament_beats_random_and_proportionate_prefers_fit():
 
 def test_mutation_optional():
     evo = make_evolution(mutation_rate=1.0, crossover_rate=0.0)
-    random.seed(5)
+    RNG.current = random.Random(5)
     pop = evo.initial_population()
     evo.assess(pop, 0)
     children = evo.breed(pop)
@@ -103,7 +104,7 @@ def test_to_and_from_deap_tokens():
     from luxogp.gp.tree import from_deap, to_deap
 
     pset = make_pset(TERMS)
-    random.seed(9)
+    RNG.current = random.Random(9)
     tree = gp.PrimitiveTree(gp.genHalfAndHalf(pset, 2, 5))
     assert str(to_deap(from_deap(tree), pset)) == str(tree)
 

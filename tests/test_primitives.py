@@ -5,6 +5,7 @@ import random
 from deap import gp
 
 from luxogp.gp.primitives import FUNCTIONS, ifltz, make_pset, protected_div
+from luxogp.gp.rng import RNG
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
 
@@ -32,7 +33,7 @@ def test_pset_terminals_and_constants():
     pset = make_pset(TERMS)
     names = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}
     assert names == set(TERMS)
-    random.seed(0)
+    RNG.current = random.Random(0)
     values = []
     for _ in range(50):
         tree = gp.PrimitiveTree(gp.genFull(pset, 2, 4))
@@ -45,7 +46,7 @@ def test_individual_with_constants_pickles():
     from luxogp.evolve import Individual
 
     pset = make_pset(TERMS)
-    random.seed(1)
+    RNG.current = random.Random(1)
     ind = Individual([gp.PrimitiveTree(gp.genFull(pset, 3, 3)) for _ in range(3)])
     ind.fitness.values = (1.5,)
     back = pickle.loads(pickle.dumps(ind))

@@ -7,10 +7,11 @@ Terminals: the task's sensor names, plus the ephemeral random constant ``R``.
 from __future__ import annotations
 
 import functools
-import random
 from collections.abc import Sequence
 
 from deap import gp
+
+from luxogp.gp.rng import RNG
 
 #: name -> arity, in the order they are added to the primitive set.
 FUNCTIONS: dict[str, int] = {"+": 2, "-": 2, "*": 2, "%": 2, "ifltz": 3}
@@ -43,8 +44,8 @@ IMPLEMENTATIONS = {"+": add, "-": sub, "*": mul, "%": protected_div, "ifltz": if
 
 
 def random_constant(low: float, high: float) -> float:
-    """The ephemeral random constant: uniform on [low, high] from the seeded global RNG."""
-    return random.uniform(low, high)
+    """The ephemeral random constant: uniform on [low, high] from the run's stream."""
+    return RNG.uniform(low, high)
 
 
 def make_pset(terminals: Sequence[str], constant_range: tuple[float, float] = (-30.0, 30.0),
