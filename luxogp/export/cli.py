@@ -66,17 +66,18 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
     outputs = [Path(o) for o in outputs]
     seen = set()
     for out in outputs:
-        key = out.resolve()
-        if key in seen:
+        format_for(out)
+        if out.resolve() in seen:
             raise LuxoError("is given twice as an output", out)
-        seen.add(key)
-        check_writable(out)  # before the simulation: refuse bad suffixes and folders at once
+        seen.add(out.resolve())
     path = resolve_source(source)
     goals = list(goals) or case_goals(path)
     if not goals:
         raise LuxoError("give at least one --goal D (metres); this controller has no run's fitness cases beside it",
                         path)
     ctx = load_controller(path, character=character)
+    for out in outputs:
+        check_writable(out)  # before the simulation: refuse an output folder that cannot be written
     motions = record_motions(ctx, goals, fps)
     written: list[Path] = []
     for out in outputs:
@@ -157,8 +158,6 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    for out in args.output:
-        format_for(out)  # a bad suffix is reported before anything runs
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker)
     written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
                                 character=args.character)

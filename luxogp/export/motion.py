@@ -169,12 +169,16 @@ def goal_point(ctx, goal: float) -> tuple[float, float, float]:
 
 
 def unique_names(names: Sequence[str]) -> list[str]:
-    seen: dict[str, int] = {}
+    """The names, a suffix ``_2``, ``_3``... added to repeats."""
+    used: set[str] = set()
     out = []
     for name in names:
-        n = seen.get(name, 0)
-        seen[name] = n + 1
-        out.append(name if n == 0 else f"{name}_{n + 1}")
+        unique, n = name, 1
+        while unique in used:
+            n += 1
+            unique = f"{name}_{n}"
+        used.add(unique)
+        out.append(unique)
     return out
 
 

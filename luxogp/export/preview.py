@@ -276,7 +276,7 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
         step = pose_interval(motion) / motion.fps
         s = motion.summary
         result = f", final distance {100 * s['final_distance']:.1f} cm" if s.get("final_distance") is not None else ""
-        ax.set_title(f"{motion.name}: goal {motion.goal:g} m (dashed), poses every {step:.3g} s{result}", fontsize=10)
+        ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{result}", fontsize=10)
     axes[-1, 0].set_xlabel("distance along the start heading (m)")
     out = io.BytesIO()
     fig.savefig(out, format="png", dpi=100)

@@ -114,7 +114,11 @@ def _doc(motion: Motion) -> str:
     s = motion.summary
     extra = ""
     if s.get("final_distance") is not None:
-        extra = f"; final distance {100 * s['final_distance']:.1f} cm, fitness {s.get('fitness', float('nan')):.3f}"
+        extra += f"; final distance {100 * s['final_distance']:.1f} cm"
+    if s.get("fitness") is not None:
+        extra += f", fitness {s['fitness']:.3f}"
+    if motion.stopped_at is not None:
+        extra += f"; the simulation failed at {motion.stopped_at:.3f} s and the last pose is held"
     return (f"{motion.character.name}: clip '{motion.name}' (goal {motion.goal:g} m), "
             f"{motion.n_frames} frames at {motion.fps:g} fps{extra}. Exported by {TOOL}.")
 
