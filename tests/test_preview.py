@@ -61,3 +61,15 @@ def test_filmstrip_poses_are_at_whole_frame_round_intervals(motions):
     m = motions[0]  # 0.5 s at 24 fps: 13 frames
     assert pose_interval(m) == 3  # 0.125 s
     assert pose_frames(m) == [0, 3, 6, 9, 12]
+
+
+def test_cli_writes_previews_at_the_asked_size(tmp_path):
+    from luxogp.cli import main
+
+    controller = tmp_path / "hop.sexp"
+    controller.write_text(controller_text(0.25))
+    gif, png = tmp_path / "hop.gif", tmp_path / "hop.png"
+    assert main(["export", str(controller), "--goal", "0.2", "-o", str(gif), "-o", str(png),
+                 "--preview-size", "96x64"]) == 0
+    assert Image.open(gif).size == (96, 64)
+    assert Image.open(png).format == "PNG"

@@ -135,6 +135,16 @@ def _fps(text: str) -> float:
     return value
 
 
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels, e.g. 480x320, got {text!r}") from None
+    if not (64 <= width <= 4096 and 64 <= height <= 4096):
+        raise argparse.ArgumentTypeError(f"preview size must be 64..4096 pixels a side, got {text!r}")
+    return width, height
+
+
 def add_export_command(subparsers) -> argparse.ArgumentParser:
     """Register ``luxogp export`` on the main parser's subparsers."""
     formats = ", ".join(f"{s} ({f.description})" for s, f in EXPORTERS.items())
@@ -153,12 +163,16 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
     p.add_argument("--no-ground", dest="ground", action="store_false", help="leave out the ground plane")
     p.add_argument("--no-goal-marker", dest="goal_marker", action="store_false", help="leave out the goal marker")
+    p.add_argument("--preview-size", type=_size, default=(480, 320), metavar="WxH",
+                   help="size of a .gif preview in pixels (default 480x320; a .png filmstrip is 1.6x as wide)")
     p.add_argument("--character", help="character to use instead of the one the controller file names")
     return p
 
 
 def cmd_export(args: argparse.Namespace) -> int:
-    options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker)
+    width, height = args.preview_size
+    options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
+                            width=width, height=height)
     written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
                                 character=args.character)
     for path in written:
