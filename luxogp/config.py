@@ -29,7 +29,7 @@ class SimConfig(Section):
     backend: Literal["pybullet"] = "pybullet"
     dt: PositiveFloat = 1 / 240
     gravity: NonNegFloat = 9.81
-    solver_iterations: Annotated[int, Field(ge=1, le=1000)] = 10
+    solver_iterations: Annotated[int, Field(ge=1, le=1000)] = 5
     floor_friction: NonNegFloat = 0.8
     self_collision: bool = False
     settle_time: NonNegFloat = 0.25  # s the character rests, holding its neutral pose, before t = 0

@@ -116,6 +116,42 @@ class PyBulletWorld:
                 fall = True
         return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall)
 
+    def run_case(self, controller, episode, duration: float, on_step=None) -> None:
+        """The hot loop: sense, control, spring, step - with the engine calls inlined.
+
+        Same semantics as composing :meth:`read` and :meth:`step`, without building
+        a State per step (this is where nearly all of a run's time goes).
+        """
+        cid, body, ids, floor, fall_ids, spring = (self.cid, self.body, self.joint_ids, self.floor,
+                                                   self._fall_ids, self.spring)
+        steps, dt = round(duration / self.dt), self.dt
+        self.reset()
+        send = episode.start().send
+        for k in range(steps + 1):
+            q, dq, _, _ = zip(*_joint_states(body, ids, cid))
+            pos, (x, y, _, _) = _base_pose(body, cid)
+            force, fall = 0.0, False
+            for contact in _contacts(body, floor, -2, -2, cid):  # -2: any link
+                if contact[3] == -1:
+                    force += contact[9]
+                elif contact[3] in fall_ids:
+                    fall = True
+            try:
+                sensors = send((k * dt, q, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y),
+                                force, fall))
+            except StopIteration:  # the task declared the case failed
+                return
+            if on_step is not None:
+                on_step(k, self)
+            if k == steps:
+                return
+            torques = spring(controller(*sensors), q, dq)
+            if torques is None:
+                episode.fail()
+                return
+            _set_torques(body, ids, _TORQUE, forces=torques, physicsClientId=cid)
+            _step(cid)
+
     def step(self, torques: Sequence[float]) -> None:
         _set_torques(self.body, self.joint_ids, _TORQUE, forces=torques, physicsClientId=self.cid)
         _step(self.cid)

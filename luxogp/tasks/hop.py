@@ -49,7 +49,13 @@ class HopTask:
 
 
 class HopEpisode:
-    """Sensor values and the running statistics of one fitness case."""
+    """One fitness case: turns raw world states into sensors and running statistics.
+
+    The per-step work lives in :meth:`kernel`, a generator whose statistics are
+    fast local variables: the episode loop sends it each state
+    ``(t, q, base_pos, base_vel, base_up_z, floor_force, fall_contact)`` and gets
+    the sensor tuple back; sending ``None`` ends the case.
+    """
 
     def __init__(self, task: HopTask, goal: float) -> None:
         ch = task.character
@@ -61,57 +67,93 @@ class HopEpisode:
         x0, y0, _ = ch.start_position
         self.gx = x0 + goal * math.cos(ch.start_yaw)
         self.gy = y0 + goal * math.sin(ch.start_yaw)
-        self.neutral = [float(q) for q in ch.neutral]
+        self.neutral_deg = [float(q) * DEG for q in ch.neutral]
         self.weight = ch.total_mass * 9.81
         self.min_up = math.cos(ch.max_tilt)
         self.time_to_goal: float | None = None
         self.after_goal_path = 0.0
         self.fell = False
         self.failed = False
-        self.last_pos: tuple[float, float, float] = (0.0, 0.0, 0.0)
-        self.state: State | None = None
+        self.final_q: tuple[float, ...] | None = None
+        self.final_pos: tuple[float, float, float] | None = None
         self.sensors: tuple[float, ...] = ()
+        self._kernel = None
+
+    def kernel(self):
+        """The per-step generator (see the class docstring)."""
+        gx, gy, tol, weight, min_up = self.gx, self.gy, self.tolerance, self.weight, self.min_up
+        neutral_deg = self.neutral_deg
+        sqrt = math.sqrt
+        t_goal = None
+        path = 0.0
+        fell = False
+        lx = ly = lz = 0.0
+        q = pos = None
+        raw = yield
+        while raw is not None:
+            t, q, pos, (vx, vy, vz), up_z, force, fall = raw
+            x, y, z = pos
+            if not (abs(vx) + abs(vy) + abs(vz) < MAX_SPEED and x - x == 0.0):
+                self.failed = True
+                break
+            px, py = x - gx, y - gy
+            dist = sqrt(px * px + py * py)
+            if t_goal is None:
+                if dist <= tol:
+                    t_goal = t
+            else:
+                path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)
+            if fall or up_z < min_up:
+                fell = True
+            lx, ly, lz = x, y, z
+            raw = yield (t, *[a * DEG - n for a, n in zip(q, neutral_deg)], force / weight,
+                         px * CM, py * CM, z * CM, vx * CM, vy * CM, vz * CM,
+                         0.0 if t_goal is None else 1.0, dist * CM)
+        self.time_to_goal, self.after_goal_path, self.fell = t_goal, path, fell
+        self.final_q, self.final_pos = q, pos
+
+    def start(self):
+        """A primed kernel; its ``send`` is what the episode loop calls every step."""
+        self._kernel = self.kernel()
+        next(self._kernel)
+        return self._kernel
 
     def observe(self, s: State, t: float) -> bool:
-        """Update from the state at time t; False if the simulation has failed."""
-        q, _, (x, y, z), (vx, vy, vz), up_z, force, fall = s
-        if not (abs(vx) + abs(vy) + abs(vz) < MAX_SPEED and x - x == 0.0):
-            self.failed = True
+        """Feed one state (convenient outside the hot loop); False once the case has failed."""
+        if self._kernel is None:
+            self.start()
+        try:
+            self.sensors = self._kernel.send((t, s.q, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
+                                              s.fall_contact))
+        except StopIteration:
             return False
-        px, py = x - self.gx, y - self.gy
-        dist = math.sqrt(px * px + py * py)
-        if self.time_to_goal is None:
-            if dist <= self.tolerance:
-                self.time_to_goal = t
-        else:
-            lx, ly, lz = self.last_pos
-            self.after_goal_path += math.sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)
-        if fall or up_z < self.min_up:
-            self.fell = True
-        self.last_pos = (x, y, z)
-        self.state = s
-        self.sensors = (
-            t, *[(a - n) * DEG for a, n in zip(q, self.neutral)], force / self.weight,
-            px * CM, py * CM, z * CM, vx * CM, vy * CM, vz * CM,
-            0.0 if self.time_to_goal is None else 1.0, dist * CM,
-        )
         return True
+
+    def finish(self) -> None:
+        """End the case: the kernel hands its statistics to the episode."""
+        if self._kernel is not None:
+            try:
+                self._kernel.send(None)
+            except StopIteration:
+                pass
+            self._kernel = None
 
     def fail(self) -> None:
         self.failed = True
 
     def result(self, character: Character) -> np.ndarray:
         """The case's raw terms, in :data:`luxogp.fitness.CASE_COLUMNS` order."""
+        self.finish()
         row = np.zeros(len(CASE_COLUMNS))
         row[COL["goal"]] = self.goal
-        if self.failed or self.state is None:
+        if self.failed or self.final_pos is None:
             row[COL["final_distance"]] = np.nan
             row[COL["time_to_goal"]] = np.nan
             row[COL["main"]] = self.penalty
             row[[COL["early"], COL["still"], COL["fall"], COL["neutral"]]] = 1.0
             row[COL["failed"]] = 1.0
             return row
-        x, y, _ = self.state.base_pos
+        x, y, _ = self.final_pos
         final = math.hypot(x - self.gx, y - self.gy)
         met = self.time_to_goal is not None
         span = character.upper - character.lower
@@ -122,5 +164,5 @@ class HopEpisode:
         row[COL["early"]] = self.time_to_goal / self.duration if met else 1.0
         row[COL["still"]] = self.after_goal_path / self.unit
         row[COL["fall"]] = 1.0 if self.fell else 0.0
-        row[COL["neutral"]] = float(np.mean(np.abs(np.asarray(self.state.q) - character.neutral) / span))
+        row[COL["neutral"]] = float(np.mean(np.abs(np.asarray(self.final_q) - character.neutral) / span))
         return row
