@@ -18,6 +18,7 @@ ephemeral constants ([-30, 30]), as the paper's choice of range suggests.
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -132,10 +133,8 @@ class HopEpisode:
     def finish(self) -> None:
         """End the case: the kernel hands its statistics to the episode."""
         if self._kernel is not None:
-            try:
+            with contextlib.suppress(StopIteration):
                 self._kernel.send(None)
-            except StopIteration:
-                pass
             self._kernel = None
 
     def fail(self) -> None:
