@@ -57,6 +57,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
 
     add_export_command(sub)
+
+    p = sub.add_parser("evaluate", help="a controller on held-out goals: per-goal results, CSV and a plot")
+    p.add_argument("controller", type=Path, help="controller file (.sexp) or a run folder")
+    p.add_argument("--goals", default="0.05:0.60:20", help="LOW:HIGH:N or 0.1,0.2,... in metres (default %(default)s)")
+    p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
+    p.add_argument("--character", help="character to use instead of the one the file names")
+    p.add_argument("--json", action="store_true", help="print the per-goal rows and the summary as JSON")
+
+    p = sub.add_parser("sweep", help="run a parameter sweep (one value list x seeds); resumes where it stopped")
+    p.add_argument("sweep", type=Path, help="sweep file (YAML)")
+    p.add_argument("--out", type=Path, help="sweep folder (default: runs/sweeps/NAME)")
+    p.add_argument("--workers", type=int, help="evaluation processes per run")
+    p.add_argument("--scheduler", metavar="ADDR", help="evaluate on the Dask cluster at ADDR")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="override a field of every run")
+
+    p = sub.add_parser("plot", help="plot a sweep: fitness against individuals examined, one curve per value")
+    p.add_argument("sweep_dir", type=Path)
+    p.add_argument("--column", default="best_fitness", help="log column to plot (default %(default)s)")
     return parser
 
 
@@ -133,7 +152,64 @@ def _jsonable(value):
     return value
 
 
-COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check, "export": cmd_export}
+def _controller_path(path: Path) -> Path:
+    from luxogp.results import BEST
+
+    return path / BEST if path.is_dir() else path
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from luxogp.analysis import evaluate, parse_goals
+
+    path = _controller_path(args.controller)
+    evaluation = evaluate(path, parse_goals(args.goals), character=args.character)
+    stem = args.out or path.with_name(f"{path.stem}_evaluation")
+    written = evaluation.write(stem)
+    if args.json:
+        rows = [{k: _jsonable(v) for k, v in row.items()} for row in evaluation.cases.to_dict("records")]
+        print(json.dumps({"summary": {k: _jsonable(v) for k, v in evaluation.summary.items()}, "goals": rows}))
+        return 0
+    columns = ["goal", "final_distance", "hit", "time_to_goal", "early", "still", "fall", "neutral", "fitness"]
+    print(evaluation.cases[columns].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    s = evaluation.summary
+    print(f"\n{s['goals']} goals: mean final error {100 * s['mean_final_error_m']:.2f} cm "
+          f"(median {100 * s['median_final_error_m']:.2f}, max {100 * s['max_final_error_m']:.2f}), "
+          f"hits {s['hits']}/{s['goals']}, falls {s['falls']}")
+    print("wrote " + ", ".join(str(p) for p in written))
+    return 0
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from luxogp.analysis.sweep import load_sweep, run_sweep
+    from luxogp.config import parse_overrides
+
+    sweep, _ = load_sweep(args.sweep)
+    extra = dict(parse_overrides(args.overrides, str(args.sweep)))
+    if args.workers is not None:
+        extra["workers"] = args.workers
+    if args.scheduler:
+        extra |= {"parallel.engine": "dask", "parallel.address": args.scheduler}
+    out = args.out or Path("runs") / "sweeps" / sweep.name
+
+    def report(label: str, seed: int, state: str) -> None:
+        print(f"{sweep.vary}={label} seed {seed}: {'already done' if state == 'done' else 'running'}", flush=True)
+
+    _, summary = run_sweep(args.sweep, out, extra=extra, on_run=report)
+    print(summary.to_string(index=False))
+    print(f"sweep folder: {out}")
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from luxogp.analysis.plots import plot_sweep
+
+    for path in plot_sweep(args.sweep_dir, column=args.column):
+        print(f"wrote {path}")
+    return 0
+
+
+COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check, "export": cmd_export,
+            "evaluate": cmd_evaluate, "sweep": cmd_sweep, "plot": cmd_plot}
 
 if __name__ == "__main__":
     sys.exit(main())

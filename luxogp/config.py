@@ -158,7 +158,7 @@ def load_config(
         raw = read_yaml(path)
     if data:
         raw = _merge(raw, data)
-    for key, value in _parse_overrides(overrides, source):
+    for key, value in parse_overrides(overrides, source):
         _set_path(raw, key, value, source)
     return validate(raw, source)
 
@@ -250,7 +250,7 @@ def _suggest(loc: list[str]) -> str | None:
     return ".".join(prefix + close) if close else None
 
 
-def _parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):
+def parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):
     if not overrides:
         return []
     if isinstance(overrides, dict):

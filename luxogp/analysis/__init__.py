@@ -1,0 +1,6 @@
+"""After evolution: robustness of a controller on held-out goals, parameter sweeps, plots."""
+
+from luxogp.analysis.evaluate import Evaluation, evaluate, parse_goals
+from luxogp.analysis.sweep import SweepConfig, load_sweep, run_sweep
+
+__all__ = ["Evaluation", "SweepConfig", "evaluate", "load_sweep", "parse_goals", "run_sweep"]

@@ -1,0 +1,97 @@
+"""A controller on goals it was not trained on: per goal and overall (GP-97's "robust" claim)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from luxogp.api import ControllerContext, load_controller, replay
+from luxogp.errors import LuxoError
+from luxogp.gp.controller import Controller
+from luxogp.results import atomic_write, write_table
+
+DEFAULT_GOALS = "0.05:0.60:20"
+
+
+def parse_goals(text: str) -> list[float]:
+    """``a:b:N`` (N evenly spaced goals on [a, b]) or ``0.1,0.2,...`` (metres)."""
+    try:
+        if ":" in text:
+            low, high, count = text.split(":")
+            n = int(count)
+            if n < 1 or n > 10_000:
+                raise ValueError
+            goals = np.linspace(float(low), float(high), n).tolist()
+        else:
+            goals = [float(g) for g in text.split(",") if g.strip()]
+    except ValueError:
+        raise LuxoError(f"--goals expects LOW:HIGH:N or a comma-separated list of metres, got {text!r}") from None
+    if not goals or not all(math.isfinite(g) and g >= 0 for g in goals):
+        raise LuxoError(f"--goals must be finite distances >= 0 m, got {text!r}")
+    return goals
+
+
+@dataclass
+class Evaluation:
+    cases: pd.DataFrame  # one row per goal, columns as best_cases.csv
+    summary: dict[str, float]
+
+    def write(self, stem: Path) -> list[Path]:
+        """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance)."""
+        csv = write_table(self.cases, stem.with_suffix(".csv"))
+        return [csv, plot_errors(self, stem.with_suffix(".png"))]
+
+
+def evaluate(controller: str | Path | Controller | ControllerContext, goals: list[float],
+             character: str | None = None) -> Evaluation:
+    ctx = controller if isinstance(controller, ControllerContext) else load_controller(controller, character)
+    cases = replay(ctx, goals)
+    tol = ctx.task.hit_tolerance
+    summary = {
+        "goals": len(cases),
+        "mean_final_error_m": float(cases["final_distance"].mean()),
+        "median_final_error_m": float(cases["final_distance"].median()),
+        "max_final_error_m": float(cases["final_distance"].max()),
+        "hits": int(cases["hit"].sum()),
+        "hit_rate": float(cases["hit"].mean()),
+        "within_tolerance_at_end": int((cases["final_distance"] <= tol).sum()),
+        "mean_time_to_goal_s": float(cases["time_to_goal"].mean()) if cases["hit"].any() else math.nan,
+        "falls": int(cases["fall"].sum()),
+        "failed": int(cases["failed"].sum()),
+        "mean_fitness": float(cases["fitness"].mean()),
+    }
+    for term in ("early", "still", "fall", "neutral"):
+        summary[f"mean_{term}"] = float(cases[term].mean())
+    return Evaluation(cases, summary)
+
+
+def plot_errors(evaluation: Evaluation, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import io
+
+    import matplotlib.pyplot as plt
+
+    cases = evaluation.cases
+    fig, ax = plt.subplots(figsize=(6.4, 4), constrained_layout=True)
+    hit = cases["hit"].astype(bool)
+    ax.plot(100 * cases["goal"], 100 * cases["final_distance"], color="grey", lw=0.8)
+    ax.scatter(100 * cases["goal"][hit], 100 * cases["final_distance"][hit], color="tab:green", label="hit", zorder=3)
+    ax.scatter(100 * cases["goal"][~hit], 100 * cases["final_distance"][~hit], color="tab:red", marker="x",
+               label="miss", zorder=3)
+    ax.axhline(1.5, color="tab:green", ls="--", lw=0.8, label="hit tolerance 1.5 cm")
+    ax.set_xlabel("goal distance (cm)")
+    ax.set_ylabel("final error (cm)")
+    s = evaluation.summary
+    ax.set_title(f"{s['goals']} goals: mean error {100 * s['mean_final_error_m']:.1f} cm, "
+                 f"{s['hits']} hits")
+    ax.legend(fontsize=8)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    plt.close(fig)
+    return atomic_write(path, buf.getvalue())

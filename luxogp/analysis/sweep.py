@@ -1,0 +1,151 @@
+"""Parameter sweeps: one base config, one parameter varied, several seeds (GP-97 §4).
+
+A sweep file::
+
+    name: population
+    base: ../lamp_hop_table1.yaml      # relative to the sweep file
+    set: {gp.generations: 35, cases.count: 3}
+    vary: gp.population
+    values: [10, 50, 100]              # or mappings: {label: t6, set: {gp.tournament_size: 6}}
+    seeds: [1, 2, 3]
+
+Each (value, seed) run gets its own run folder under the sweep folder; a sweep
+started again skips the runs that finished.  The sweep writes ``runs.csv`` (every
+run's per-generation log, tagged by value and seed) and ``summary.csv``.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from luxogp.config import RunConfig, load_config, read_yaml
+from luxogp.errors import ConfigError
+from luxogp.results import BEST, LOG, write_table
+
+GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
+
+
+class Variant(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    label: str | None = None
+    set: dict[str, Any] = Field(default_factory=dict)
+
+
+class SweepConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    name: str = "sweep"
+    base: str
+    set: dict[str, Any] = Field(default_factory=dict)
+    vary: str
+    values: list[Variant | float | int | str | bool] = Field(min_length=1)
+    seeds: list[int] = Field(default_factory=lambda: [1], min_length=1)
+
+    def variants(self) -> list[tuple[str, dict[str, Any]]]:
+        """(label, overrides) for each value."""
+        out = []
+        for value in self.values:
+            if isinstance(value, Variant):
+                overrides = dict(value.set)
+                label = value.label or ",".join(f"{k}={v}" for k, v in overrides.items())
+            else:
+                overrides = {self.vary: value}
+                label = str(value)
+            out.append((label, overrides))
+        labels = [label for label, _ in out]
+        if len(set(labels)) != len(labels):
+            raise ValueError("values must have distinct labels")
+        return out
+
+
+def load_sweep(path: str | Path) -> tuple[SweepConfig, Path]:
+    path = Path(path)
+    raw = read_yaml(path)
+    try:
+        sweep = SweepConfig.model_validate(raw)
+        sweep.variants()
+    except (ValidationError, ValueError) as exc:
+        if isinstance(exc, ValidationError):
+            err = exc.errors()[0]
+            key = ".".join(str(p) for p in err["loc"]) or "(top level)"
+            message = f"unknown key '{key}'" if err["type"] == "extra_forbidden" else f"{key}: {err['msg']}"
+        else:
+            message = str(exc)
+        raise ConfigError(message, path) from None
+    base = (path.parent / sweep.base).resolve()
+    for label, overrides in sweep.variants():  # every run's config must validate before anything runs
+        for seed in sweep.seeds:
+            run_config(sweep, base, overrides, seed)
+    return sweep, base
+
+
+def run_config(sweep: SweepConfig, base: Path, overrides: dict[str, Any], seed: int) -> RunConfig:
+    merged = {**sweep.set, **overrides, "seed": seed, "export.enabled": False}
+    return load_config(base, overrides=merged)
+
+
+def slug(label: str) -> str:
+    return re.sub(r"[^A-Za-z0-9._=-]+", "_", label).strip("_") or "value"
+
+
+def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None = None,
+              on_run: Callable[[str, int, str], None] | None = None, hooks=()) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Run (or finish) every (value, seed) of the sweep; return the tidy log and the summary."""
+    from luxogp.api import run
+
+    sweep, base = load_sweep(path)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    for label, overrides in sweep.variants():
+        for seed in sweep.seeds:
+            run_dir = out / slug(label) / f"seed{seed}"
+            if (run_dir / BEST).is_file():
+                if on_run:
+                    on_run(label, seed, "done")
+                continue
+            config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
+            if on_run:
+                on_run(label, seed, "start")
+            start = time.perf_counter()
+            run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent)
+            (run_dir / "wall_s.txt").write_text(f"{time.perf_counter() - start:.3f}\n")
+    return collect(sweep, out)
+
+
+def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Gather the finished runs into ``runs.csv`` and ``summary.csv``."""
+    logs, rows = [], []
+    for order, (label, _) in enumerate(sweep.variants()):
+        for seed in sweep.seeds:
+            run_dir = out / slug(label) / f"seed{seed}"
+            if not (run_dir / BEST).is_file():
+                continue
+            log = pd.read_csv(run_dir / LOG)
+            log.insert(0, "seed", seed)
+            log.insert(0, "value", label)
+            log.insert(0, "order", order)
+            logs.append(log)
+            good = log.loc[log["best_fitness"] < GOOD, "individuals"]
+            good_final = log.loc[log["best_final_fitness"] < GOOD, "individuals"]
+            wall = run_dir / "wall_s.txt"
+            rows.append({
+                "order": order, "value": label, "seed": seed,
+                "best_of_run_fitness": float(log["best_final_fitness"].min()),
+                "final_best_fitness": float(log["best_fitness"].iloc[-1]),
+                "best_hits": int(log["best_hits"].iloc[-1]),
+                "individuals": int(log["individuals"].iloc[-1]),
+                "examined_to_good": int(good.iloc[0]) if len(good) else None,
+                "examined_to_good_full_phase": int(good_final.iloc[0]) if len(good_final) else None,
+                "wall_s": float(wall.read_text()) if wall.is_file() else float(log["wall_s"].sum()),
+            })
+    tidy = pd.concat(logs, ignore_index=True) if logs else pd.DataFrame()
+    summary = pd.DataFrame(rows)
+    write_table(tidy, out / "runs.csv")
+    write_table(summary, out / "summary.csv")
+    return tidy, summary

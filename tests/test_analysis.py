@@ -1,0 +1,113 @@
+"""evaluate, sweep and plot: on a tiny run and the smoke sweep."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from helpers import tiny_config
+
+import luxogp
+from luxogp.analysis import evaluate, load_sweep, parse_goals, run_sweep
+from luxogp.analysis.plots import plot_sweep
+from luxogp.errors import ConfigError, LuxoError
+
+ROOT = Path(__file__).resolve().parent.parent
+SMOKE = ROOT / "configs" / "sweeps" / "smoke.yaml"
+
+
+def test_parse_goals():
+    assert parse_goals("0.05:0.60:12") == pytest.approx([0.05 + i * 0.05 for i in range(12)])
+    assert parse_goals("0.1,0.25") == [0.1, 0.25]
+    for bad in ("0.1:x:3", "0.1:0.2:0", "a,b", "-0.1", "nan", ""):
+        with pytest.raises(LuxoError):
+            parse_goals(bad)
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("eval") / "run"
+    luxogp.run(tiny_config(), out=out)
+    return out
+
+
+def test_evaluate_summarises_per_goal_rows(tiny_run):
+    result = evaluate(tiny_run / "best_controller.sexp", [0.1, 0.2, 0.3])
+    cases, s = result.cases, result.summary
+    assert list(cases["goal"]) == [0.1, 0.2, 0.3]
+    assert s["goals"] == 3
+    assert s["mean_final_error_m"] == pytest.approx(cases["final_distance"].mean())
+    assert s["hits"] == int(cases["hit"].sum())
+    # The same goal evaluated here and replayed gives the same row.
+    again = luxogp.replay(tiny_run / "best_controller.sexp", [0.2])
+    pd.testing.assert_frame_equal(again.reset_index(drop=True), cases.iloc[[1]].reset_index(drop=True))
+
+
+def test_evaluate_cli_writes_csv_plot_and_json(tiny_run, tmp_path):
+    stem = tmp_path / "held_out"
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(tiny_run), "--goals", "0.1:0.5:5",
+                           "--out", str(stem), "--json"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads(proc.stdout)
+    assert data["summary"]["goals"] == 5 and len(data["goals"]) == 5
+    assert (tmp_path / "held_out.csv").is_file() and (tmp_path / "held_out.png").is_file()
+
+
+def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
+    out = tmp_path / "smoke"
+    seen = []
+    tidy, summary = run_sweep(SMOKE, out, on_run=lambda label, seed, state: seen.append((label, seed, state)))
+    assert [s for *_, s in seen] == ["start"] * 4
+    assert set(summary["value"]) == {"6", "12"} and set(summary["seed"]) == {1, 2}
+    assert {"best_of_run_fitness", "best_hits", "examined_to_good", "wall_s"} <= set(summary.columns)
+    assert set(tidy.columns) >= {"value", "seed", "generation", "individuals", "best_fitness"}
+    assert len(tidy) == 4 * 3
+    assert (out / "runs.csv").is_file() and (out / "summary.csv").is_file()
+    # Started again: nothing re-runs, same tables.
+    seen.clear()
+    tidy2, summary2 = run_sweep(SMOKE, out, on_run=lambda label, seed, state: seen.append(state))
+    assert seen == ["done"] * 4
+    pd.testing.assert_frame_equal(summary.drop(columns="wall_s"), summary2.drop(columns="wall_s"))
+    paths = plot_sweep(out)
+    assert {p.suffix for p in paths} == {".png", ".svg"} and all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_sweep_seeds_reproduce_plain_runs(tmp_path):
+    out = tmp_path / "smoke"
+    _, summary = run_sweep(SMOKE, out)
+    sweep, base = load_sweep(SMOKE)
+    cfg = luxogp.load_config(base, overrides={**sweep.set, "gp.population": 12, "seed": 2, "export.enabled": False})
+    plain = luxogp.run(cfg, write=False)
+    row = summary[(summary["value"] == "12") & (summary["seed"] == 2)].iloc[0]
+    assert row["best_of_run_fitness"] == pytest.approx(plain.log["best_final_fitness"].min(), abs=0)
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: [5]\nseedz: [1]\n", "seedz"),
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: []\n", "values"),
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.populaton\nvalues: [5]\n", "gp.populaton"),
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: [-5]\n", "gp.population"),
+    ("base: ../missing.yaml\nvary: gp.population\nvalues: [5]\n", "no such file"),
+])
+def test_bad_sweep_files(tmp_path, text, message):
+    folder = tmp_path / "sweeps"
+    folder.mkdir()
+    (tmp_path / "lamp_hop_quick.yaml").write_text((ROOT / "configs" / "lamp_hop_quick.yaml").read_text())
+    path = folder / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as info:
+        load_sweep(path)
+    assert message in str(info.value)
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "configs" / "sweeps").glob("*.yaml")), ids=lambda p: p.stem)
+def test_shipped_sweeps_validate(path):
+    sweep, _ = load_sweep(path)
+    assert sweep.variants()
+
+
+def test_plot_without_runs_is_a_clear_error(tmp_path):
+    with pytest.raises(LuxoError, match="no runs.csv"):
+        plot_sweep(tmp_path)
