@@ -79,7 +79,7 @@ def load_sweep(path: str | Path) -> tuple[SweepConfig, Path]:
             message = str(exc)
         raise ConfigError(message, path) from None
     base = (path.parent / sweep.base).resolve()
-    for label, overrides in sweep.variants():  # every run's config must validate before anything runs
+    for _label, overrides in sweep.variants():  # every run's config must validate before anything runs
         for seed in sweep.seeds:
             run_config(sweep, base, overrides, seed)
     return sweep, base
