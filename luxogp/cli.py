@@ -14,18 +14,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from luxogp import __version__
+from luxogp.argtypes import goal_distance
 from luxogp.errors import LuxoError
 from luxogp.export.cli import add_export_command, cmd_export
-
-
-def _goal(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value) or value < 0:
-        raise argparse.ArgumentTypeError(f"goal distance must be a finite number >= 0 (m), got {text!r}")
-    return value
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -48,7 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("replay", help="simulate a controller for one goal and print the case's result")
     p.add_argument("controller", type=Path, help="controller file (.sexp)")
-    p.add_argument("--goal", type=_goal, required=True, help="goal distance (m)")
+    p.add_argument("--goal", type=goal_distance, required=True, help="goal distance (m)")
     p.add_argument("--character", help="character to use instead of the one the file names")
     p.add_argument("--json", action="store_true", help="print JSON with the columns of best_cases.csv")
 

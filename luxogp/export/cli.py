@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 from collections.abc import Sequence
 from pathlib import Path
 
+from luxogp.argtypes import goal_distance, positive_number
 from luxogp.errors import LuxoError
 from luxogp.export.formats import EXPORTERS, ExportOptions, check_writable, export, format_for
 from luxogp.export.motion import DEFAULT_FPS
@@ -115,26 +115,6 @@ def export_run(controller, run_dir: str | Path, goals: Sequence[float], settings
 # --------------------------------------------------------------------------- command line
 
 
-def _goal(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value) or value < 0:
-        raise argparse.ArgumentTypeError(f"goal distance must be a finite number >= 0 (m), got {text!r}")
-    return value
-
-
-def _fps(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"fps must be a positive number, got {text!r}")
-    return value
-
-
 def _size(text: str) -> tuple[int, int]:
     try:
         width, height = (int(v) for v in text.lower().split("x"))
@@ -154,11 +134,12 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                     "Formats that hold one clip (USD) write one file per goal, the clip's name added to the stem.")
     p.add_argument("source", type=Path, metavar="CONTROLLER_OR_RUN_DIR",
                    help="controller file (.sexp) or a run folder (its best_controller.sexp)")
-    p.add_argument("--goal", type=_goal, action="append", default=[], metavar="D",
+    p.add_argument("--goal", type=goal_distance, action="append", default=[], metavar="D",
                    help="goal distance in metres, one clip each (repeatable; default: the run's fitness cases)")
     p.add_argument("-o", "--output", type=Path, action="append", required=True, metavar="FILE",
                    help="output file; its suffix picks the format (repeatable)")
-    p.add_argument("--fps", type=_fps, default=DEFAULT_FPS, help=f"frames per second (default {DEFAULT_FPS:g})")
+    p.add_argument("--fps", type=positive_number, default=DEFAULT_FPS,
+                   help=f"frames per second (default {DEFAULT_FPS:g})")
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
     p.add_argument("--no-ground", dest="ground", action="store_false", help="leave out the ground plane")
