@@ -154,3 +154,20 @@ def test_random_text_never_crashes(text):
         controller_from_text(text)
     except ControllerFormatError as exc:
         assert str(exc)
+
+
+@pytest.mark.parametrize("expr", [
+    "(+ (* 2.0 3.0) (ifltz -1.0 t a0))",
+    "(- (* 1e308 10.0) (* 1e308 10.0))",  # inf - inf folds to nan, as evaluated
+    "(* (* 1e308 10.0) -1.0)",
+    "(% t 0.0)", "(% t -0.0)", "(% 0.0 0.0)", "(% t 4.0)",
+    "(ifltz (- 0.0 0.0) t a0)", "(ifltz -0.0 t a0)", "(ifltz (* -1e-300 1e-300) t a0)",
+    "(ifltz t (+ a0 1.0) (+ a0 1.0))",
+    "(- (* t a0) (* t a0))",  # not folded to 0: inf - inf is nan
+])
+def test_folding_and_sharing_keep_the_exact_value(expr):
+    text = f"(luxogp-controller (format 1) (terminals t a0) (joint j0 {expr}) (joint j1 (* t a0)))"
+    ctl = controller_from_text(text)
+    for t, a0 in [(0.5, -2.0), (0.0, 0.0), (1e308, 1e308), (-1e308, 1e308), (3.0, -0.0)]:
+        env = {"t": t, "a0": a0}
+        assert same(ctl(t, a0)[0], interpret(ctl.trees[0], env))

@@ -1,27 +1,21 @@
 """Controller: one desired-angle expression per actuated joint, compiled once.
 
 All of an individual's trees become a single straight-line Python function
-(one assignment per node), generated here from validated tokens - never from
-user text - so a step of control is one call.
+(one assignment per distinct subexpression, constants folded), generated here
+from validated tokens - never from user text - so a step of control is one call.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from luxogp.gp.primitives import IMPLEMENTATIONS
 from luxogp.gp.tree import Op, Token, Var, check
 
 Compiled = Callable[..., tuple[float, ...]]
-
-
-def _atom(tok: Token, names: dict[str, str]) -> str:
-    if isinstance(tok, Var):
-        return names[tok.name]
-    value = float(tok.value)
-    text = repr(value)
-    return f"({text})" if value < 0 or text.startswith("-") else text
 
 
 _TEMPLATES = {
@@ -29,37 +23,100 @@ _TEMPLATES = {
     "-": "{0} - {1}",
     "*": "{0} * {1}",
     "%": "{0} / {1} if {1} != 0.0 else 1.0",
+    "/": "{0} / {1}",  # division by a non-zero constant, after folding
     "ifltz": "{1} if {0} < 0.0 else {2}",
 }
 
 
-def generate_source(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> str:
-    """Python source of ``def controller(<terminals>) -> tuple`` for the given trees."""
-    names = {t: f"x{i}" for i, t in enumerate(terminals)}  # sensor names need not be identifiers
-    lines = [f"def controller({', '.join(names.values())}):"]
-    results = []
-    counter = 0
-    for tokens in trees:
+class _Graph:
+    """The trees as one DAG: shared subexpressions once, constants folded.
+
+    Every rewrite gives bit-for-bit the value the tree itself computes: constant
+    subtrees are evaluated with the primitives' own float operations, an
+    ``ifltz`` on a constant condition keeps only the branch it takes, and ``%``
+    by a constant becomes a plain division or the constant 1.0.  (Algebraic
+    identities such as x - x = 0 are not used: they fail for inf and NaN.)
+    """
+
+    def __init__(self, terminals: Sequence[str]) -> None:
+        self.names = {t: f"x{i}" for i, t in enumerate(terminals)}  # sensor names need not be identifiers
+        self.nodes: list[tuple] = []  # ("var", name) | ("const", value) | ("op", name, arg ids)
+        self.index: dict[tuple, int] = {}
+
+    def intern(self, node: tuple, key: tuple | None = None) -> int:
+        key = key or node
+        if key not in self.index:
+            self.index[key] = len(self.nodes)
+            self.nodes.append(node)
+        return self.index[key]
+
+    def const(self, value: float) -> int:
+        return self.intern(("const", value), ("const", value.hex()))  # hex tells -0.0 from 0.0
+
+    def value(self, i: int) -> float | None:
+        node = self.nodes[i]
+        return node[1] if node[0] == "const" else None
+
+    def op(self, name: str, args: list[int]) -> int:
+        consts = [self.value(a) for a in args]
+        if all(c is not None for c in consts):
+            return self.const(float(IMPLEMENTATIONS[name](*consts)))
+        if name == "ifltz":
+            if consts[0] is not None:
+                return args[1] if consts[0] < 0.0 else args[2]
+            if args[1] == args[2]:
+                return args[1]
+        if name == "%" and consts[1] is not None:
+            return self.const(1.0) if consts[1] == 0.0 else self.intern(("op", "/", (args[0], args[1])))
+        return self.intern(("op", name, tuple(args)))
+
+    def add_tree(self, tokens: Sequence[Token]) -> int:
         check(tokens)
-        stack: list[str] = []
+        stack: list[int] = []
         for tok in reversed(tokens):
             if isinstance(tok, Op):
-                args = [stack.pop() for _ in range(tok.arity)]
-                var = f"v{counter}"
-                counter += 1
-                lines.append(f"    {var} = {_TEMPLATES[tok.name].format(*args)}")
-                stack.append(var)
-            else:
-                if isinstance(tok, Var) and tok.name not in names:
+                stack.append(self.op(tok.name, [stack.pop() for _ in range(tok.arity)]))
+            elif isinstance(tok, Var):
+                if tok.name not in self.names:
                     raise ValueError(f"unknown terminal {tok.name!r}")
-                stack.append(_atom(tok, names))
-        results.append(stack.pop())
-    lines.append(f"    return ({', '.join(results)},)")
-    return "\n".join(lines) + "\n"
+                stack.append(self.intern(("var", tok.name)))
+            else:
+                stack.append(self.const(float(tok.value)))
+        return stack.pop()
+
+    def atom(self, i: int) -> str:
+        node = self.nodes[i]
+        if node[0] == "var":
+            return self.names[node[1]]
+        if node[0] == "const":
+            text = repr(node[1])  # inf and nan are names in the function's namespace
+            return f"({text})" if text.startswith("-") else text
+        return f"v{i}"
+
+    def source(self, outputs: list[int]) -> str:
+        live: set[int] = set()
+        stack = list(outputs)
+        while stack:
+            i = stack.pop()
+            if i not in live and self.nodes[i][0] == "op":
+                live.add(i)
+                stack.extend(self.nodes[i][2])
+        lines = [f"def controller({', '.join(self.names.values())}):"]
+        for i in sorted(live):  # arguments always have smaller ids than their users
+            _, name, args = self.nodes[i]
+            lines.append(f"    v{i} = {_TEMPLATES[name].format(*(self.atom(a) for a in args))}")
+        lines.append(f"    return ({', '.join(self.atom(o) for o in outputs)},)")
+        return "\n".join(lines) + "\n"
+
+
+def generate_source(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> str:
+    """Python source of ``def controller(<terminals>) -> tuple`` for the given trees."""
+    graph = _Graph(terminals)
+    return graph.source([graph.add_tree(tokens) for tokens in trees])
 
 
 def compile_trees(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> Compiled:
-    namespace: dict[str, Any] = {"__builtins__": {}}
+    namespace: dict[str, Any] = {"__builtins__": {}, "inf": math.inf, "nan": math.nan}
     exec(compile(generate_source(trees, terminals), "<luxogp controller>", "exec"), namespace)  # noqa: S102
     return namespace["controller"]
 
