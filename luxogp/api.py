@@ -21,12 +21,13 @@ from pydantic import ValidationError
 
 from luxogp import __version__
 from luxogp.character import Character, load_character, resolve_character
-from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config
-from luxogp.errors import ControllerFormatError
+from luxogp.checkpoint import Checkpoint, RunIdentity, read_checkpoint, write_checkpoint
+from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
+from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
 from luxogp.fitness import CASE_COLUMNS, case_fitness, style
 from luxogp.gp.controller import Controller
-from luxogp.gp.io import read_controller, write_controller
+from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
 from luxogp.parallel import EvalSpec, SerialEvaluator, default_workers, make_evaluator
 from luxogp.results import (
@@ -38,6 +39,7 @@ from luxogp.results import (
     atomic_write,
     plot_log,
     prepare_run_dir,
+    remove_temporaries,
     write_table,
 )
 from luxogp.tasks import fitness_case_goals, make_task
@@ -69,18 +71,30 @@ def character_of(config: RunConfig, base_dir: Path | None = None) -> tuple[str, 
 
 
 def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False, write: bool = True,
-        hooks: Sequence[Hook] = (), base_dir: Path | None = None, source: str | None = None) -> RunResult:
-    """Evolve a controller as the config says; write the run folder unless ``write=False``."""
+        hooks: Sequence[Hook] = (), base_dir: Path | None = None, source: str | None = None,
+        resume: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> RunResult:
+    """Evolve a controller as the config says; write the run folder unless ``write=False``.
+
+    The run folder gets a checkpoint after every generation; ``resume`` goes on
+    from one (see :func:`resume_run`).  ``stop`` is asked after each checkpoint
+    whether to end there, raising :class:`~luxogp.errors.Interrupted`.
+    """
     spec_name, sidecar, character = character_of(config, base_dir)
+    if resume is not None:
+        resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
     goals = fitness_case_goals(config.cases.count, config.cases.goal_range, config.seed,
                                config.cases.min_spacing)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, tuple(float(g) for g in goals))
-    run_dir = prepare_run_dir(Path(out) if out else default_run_dir(config), force) if write else None
-    if run_dir is not None:
-        atomic_write(run_dir / CONFIG, dump_config(config))
+    if resume is not None:
+        run_dir: Path | None = resume.path.parent
+    else:
+        run_dir = prepare_run_dir(Path(out) if out else default_run_dir(config), force) if write else None
+        if run_dir is not None:
+            atomic_write(run_dir / CONFIG, dump_config(config))
 
-    rows: list[dict] = []
+    rows: list[dict] = list(resume.rows) if resume is not None else []
+    identity = RunIdentity.of(config, character.digest, source, base_dir)
 
     def log_generation(gen: Generation, _population: list[Individual]) -> None:
         rows.append(gen.row())
@@ -90,10 +104,11 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     workers = config.workers or default_workers()
     evaluator = make_evaluator(spec, workers, config.parallel)
     try:
-        evolution = Evolution(make_pset(task.terminals, config.gp.constant_range), character.n_joints,
-                              config.gp, config.fitness, evaluator.evaluate, config.seed,
-                              hooks=[log_generation, *hooks])
-        best = evolution.run()
+        pset = make_pset(task.terminals, config.gp.constant_range)
+        save = (lambda state: write_checkpoint(run_dir, identity, state, rows)) if run_dir is not None else None
+        evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
+                              hooks=[log_generation, *hooks], checkpoint=save, stop=stop)
+        best = evolution.run(resume.state(pset, character.n_joints) if resume is not None else None)
     finally:
         evaluator.close()
 
@@ -102,7 +117,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     controller = Controller(character.actuated, task.terminals, best.tokens(), meta)
     cases = cases_frame(best.cases, config.fitness)
     if run_dir is not None:
-        write_controller(controller, run_dir / BEST)
+        atomic_write(run_dir / BEST, controller_text(controller))
         write_table(cases, run_dir / BEST_CASES)
         if config.output.plots:
             plot_log(log, run_dir / PLOT, title=config.name)
@@ -110,7 +125,33 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             from luxogp.export.cli import export_run
 
             export_run(controller, run_dir, goals, config.export, character=str(sidecar))
-    return RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation)
+    return RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation,
+                     extras={"population": evolution.population})
+
+
+def resume_run(run_dir: str | Path, overrides: Sequence[str] = (), hooks: Sequence[Hook] = (),
+               stop: Callable[[], bool] | None = None) -> RunResult:
+    """Go on with the run in ``run_dir`` from its checkpoint, with the config it was started with.
+
+    ``overrides`` may change only what does not change results (``workers``,
+    ``parallel.*``); the checkpoint is refused if the config, the character or
+    the library versions differ from those it was made with.
+    """
+    run_dir = Path(run_dir)
+    config = run_config(run_dir, overrides)
+    saved = read_checkpoint(run_dir)
+    remove_temporaries(run_dir)
+    base_dir = Path(saved.identity.base_dir) if saved.identity.base_dir else None
+    return run(config, run_dir, hooks=hooks, base_dir=base_dir, source=saved.identity.source, resume=saved,
+               stop=stop)
+
+
+def run_config(run_dir: str | Path, overrides: Sequence[str] = ()) -> RunConfig:
+    """The resolved config a run folder was started with (``config.yaml``)."""
+    run_dir = Path(run_dir)
+    if not (run_dir / CONFIG).is_file():
+        raise LuxoError("not a run folder (it has no config.yaml)", run_dir)
+    return load_config(run_dir / CONFIG, list(overrides))
 
 
 def controller_meta(config: RunConfig, spec_name: str, character: Character, evolution: Evolution,

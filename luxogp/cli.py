@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import shlex
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -26,7 +27,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("run", help="evolve a controller as a YAML config describes")
-    p.add_argument("config", type=Path, help="run configuration (YAML)")
+    p.add_argument("config", type=Path, nargs="?", help="run configuration (YAML)")
+    p.add_argument("--resume", type=Path, metavar="RUN_DIR",
+                   help="go on with a stopped run from its last checkpoint (with the run's own config)")
     p.add_argument("--out", type=Path, help="run folder (default: output.dir/NAME-seedS-TIME)")
     p.add_argument("--seed", type=int, help="override the config's seed")
     p.add_argument("--workers", type=int, help="evaluation processes (default: the config's, else the cores)")
@@ -88,22 +91,55 @@ def _load(args: argparse.Namespace):
     overrides = list(args.overrides)
     if getattr(args, "seed", None) is not None:
         overrides.append(f"seed={args.seed}")
+    return load_config(args.config, overrides + _speed_overrides(args))
+
+
+def _speed_overrides(args: argparse.Namespace) -> list[str]:
+    """--workers and --scheduler: they change how fast a run goes, not its results."""
+    overrides = []
     if getattr(args, "workers", None) is not None:
         overrides.append(f"workers={args.workers}")
     if getattr(args, "scheduler", None):
         overrides += ["parallel.engine=dask", f"parallel.address={args.scheduler}"]
-    return load_config(args.config, overrides)
+    return overrides
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from luxogp.api import run
+    from luxogp.api import default_run_dir, resume_run, run, run_config
+    from luxogp.errors import Interrupted
     from luxogp.progress import ProgressBar
+    from luxogp.results import CHECKPOINT
+    from luxogp.signals import GracefulStop
 
-    config = _load(args)
+    if args.resume is not None:
+        if args.config is not None or args.overrides or args.seed is not None or args.out or args.force:
+            raise LuxoError("--resume goes on with the run's own config: give only the run folder "
+                            "(and --workers, --scheduler, --quiet)")
+        out = args.resume
+        config = run_config(out, _speed_overrides(args))
+    elif args.config is None:
+        raise LuxoError("give a config file to run, or --resume RUN_DIR")
+    else:
+        config = _load(args)
+        out = args.out or default_run_dir(config)
     bar = ProgressBar(config.gp.generations, enabled=not args.quiet, label=config.name)
+    stop = GracefulStop()
     try:
-        result = run(config, out=args.out, force=args.force, hooks=[bar.update],
-                     base_dir=args.config.parent, source=str(args.config))
+        with stop:
+            if args.resume is not None:
+                result = resume_run(out, _speed_overrides(args), hooks=[bar.update], stop=stop)
+            else:
+                result = run(config, out=out, force=args.force, hooks=[bar.update], stop=stop,
+                             base_dir=args.config.parent, source=str(args.config))
+    except (Interrupted, KeyboardInterrupt):
+        bar.close()
+        if (Path(out) / CHECKPOINT).is_file():
+            print(f"luxogp: interrupted; the last checkpoint is kept. Resume with: "
+                  f"luxogp run --resume {shlex.quote(str(out))}", file=sys.stderr)
+        else:
+            print("luxogp: interrupted before the first checkpoint; start the run again with --force",
+                  file=sys.stderr)
+        return stop.exit_code
     finally:
         bar.close()
     best = result.best_cases

@@ -98,6 +98,8 @@ class ParallelConfig(Section):
     engine: Literal["local", "dask"] = "local"
     address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
     batches_per_worker: Annotated[int, Field(ge=1, le=1000)] = 4
+    time_limit: PositiveFloat | None = 60.0  # s per individual; one that takes longer fails all its cases
+    retries: Annotated[int, Field(ge=0, le=100)] = 2  # re-runs of an individual whose worker died
 
     @model_validator(mode="after")
     def _address_needs_dask(self) -> ParallelConfig:

@@ -30,3 +30,17 @@ class CharacterError(LuxoError):
 
 class ControllerFormatError(LuxoError):
     """Controller text that does not parse against the primitive set."""
+
+
+class OutputError(LuxoError):
+    """The run folder cannot be written (disk full, no permission, gone)."""
+
+    exit_code = 1
+
+
+class Interrupted(Exception):
+    """A run stopped on request (SIGINT / SIGTERM) after saving its checkpoint."""
+
+    def __init__(self, next_generation: int) -> None:
+        self.next_generation = next_generation
+        super().__init__(f"stopped before generation {next_generation}")

@@ -17,6 +17,9 @@ Choices the paper leaves open, made here:
 * Every random choice comes from the run's own ``random.Random(seed)``
   (:mod:`luxogp.gp.rng` points DEAP's operators at it); evaluation draws no
   random numbers, so results do not depend on the engine or worker count.
+* After the initial population and after every generation the loop hands an
+  :class:`EvolutionState` to its ``checkpoint`` callback; :meth:`Evolution.run`
+  can go on from such a state with the very same results (:mod:`luxogp.checkpoint`).
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ import numpy as np
 from deap import base, gp, tools
 
 from luxogp.config import FitnessConfig, GPConfig
+from luxogp.errors import Interrupted
 from luxogp.fitness import COL, STYLE_TERMS, case_fitness, hits, phase, style
 from luxogp.gp.rng import RNG, stream
 from luxogp.gp.tree import from_deap
@@ -93,15 +97,30 @@ class Generation:
         return {k: v for k, v in self.__dict__.items() if k != "best"}
 
 
+@dataclass
+class EvolutionState:
+    """All the loop needs to go on at the start of ``next_generation`` (G once the run is over)."""
+
+    next_generation: int
+    population: list[Individual]  # to be assessed next (the final population once the run is over)
+    rng: tuple  # random.Random.getstate() of the run's stream
+    cache: dict[str, np.ndarray]  # per-case raw terms by Individual.key()
+    best: Individual | None
+    best_final: float
+    best_generation: int
+
+
 Evaluate = Callable[[list[tuple]], list[np.ndarray]]
 Hook = Callable[[Generation, list[Individual]], None]
+Checkpoint = Callable[[EvolutionState], None]
 
 
 class Evolution:
     """One GP run: initialise, then evaluate / record / breed for G generations."""
 
     def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
-                 evaluate: Evaluate, seed: int, hooks: Sequence[Hook] = ()) -> None:
+                 evaluate: Evaluate, seed: int, hooks: Sequence[Hook] = (), checkpoint: Checkpoint | None = None,
+                 stop: Callable[[], bool] | None = None) -> None:
         self.pset = pset
         self.n_trees = n_trees
         self.cfg = gp_cfg
@@ -109,29 +128,61 @@ class Evolution:
         self.evaluate = evaluate
         self.seed = seed
         self.hooks = list(hooks)
+        self.checkpoint = checkpoint
+        self.stop = stop  # asked after every checkpoint: True ends the run with Interrupted
         self.rng = random.Random(seed)
         self.cache: dict[str, np.ndarray] = {}
         self.best: Individual | None = None
         self.best_final = float("inf")
         self.best_generation = -1
+        self.population: list[Individual] = []
 
     # ------------------------------------------------------------------ the loop
 
-    def run(self) -> Individual:
-        with stream(self.rng):
-            population = self.initial_population()
+    def run(self, start: EvolutionState | None = None) -> Individual:
+        """Evolve for G generations, or go on from a saved state; return the best of run."""
+        if start is None:
+            with stream(self.rng):
+                population = self.initial_population()
+            first = 0
+            self.saved(population, 0)
+        else:
+            population, first = self.restore(start), start.next_generation
         G = self.cfg.generations
-        for g in range(G):
-            start = time.perf_counter()
+        for g in range(first, G):
+            begin = time.perf_counter()
             simulated, reused = self.assess(population, g)
-            record = self.record(population, g, simulated, reused, time.perf_counter() - start)
+            record = self.record(population, g, simulated, reused, time.perf_counter() - begin)
             for hook in self.hooks:
                 hook(record, population)
             if g < G - 1:
                 with stream(self.rng):
                     population = self.breed(population)
+            self.saved(population, g + 1)
         assert self.best is not None
         return self.best
+
+    def saved(self, population: list[Individual], next_generation: int) -> None:
+        """The end of a step: hand the state to the checkpoint, then stop if asked to."""
+        self.population = population
+        if self.checkpoint is not None:
+            self.checkpoint(self.state(next_generation))
+        if self.stop is not None and next_generation < self.cfg.generations and self.stop():
+            raise Interrupted(next_generation)
+
+    def state(self, next_generation: int) -> EvolutionState:
+        return EvolutionState(next_generation, self.population, self.rng.getstate(), self.cache, self.best,
+                              self.best_final, self.best_generation)
+
+    def restore(self, state: EvolutionState) -> list[Individual]:
+        """Take over a saved state; return the population to assess next."""
+        if not 0 <= state.next_generation <= self.cfg.generations:
+            raise ValueError(f"cannot resume at generation {state.next_generation} of {self.cfg.generations}")
+        self.rng.setstate(state.rng)
+        self.cache = dict(state.cache)
+        self.best, self.best_final, self.best_generation = state.best, state.best_final, state.best_generation
+        self.population = list(state.population)
+        return self.population
 
     def initial_population(self) -> list[Individual]:
         """Ramped half-and-half, with duplicates redrawn (up to a limit) as Koza does."""
@@ -251,4 +302,5 @@ def select_proportionate(population: list[Individual], k: int,
             for _ in range(k)]
 
 
-__all__ = ["STYLE_TERMS", "Evolution", "Fitness", "Generation", "Individual", "select_proportionate"]
+__all__ = ["STYLE_TERMS", "Evolution", "EvolutionState", "Fitness", "Generation", "Individual",
+           "select_proportionate"]

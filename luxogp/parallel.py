@@ -5,12 +5,19 @@ individuals (each a tuple of token trees) and returns one array of raw
 per-case terms per individual, in order.  Workers hold one world each, loaded
 once; nothing random happens in them, so results do not depend on how the work
 is split.
+
+Faults: an individual that runs longer than ``parallel.time_limit`` fails all
+its cases (checked between physics steps; the process pool also kills a worker
+stuck inside the engine).  A pool worker that dies is replaced and its
+individuals are simulated again (:mod:`luxogp.pool`).  Dask reschedules the
+tasks of lost workers itself.
 """
 
 from __future__ import annotations
 
-import multiprocessing as mp
+import logging
 import os
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -20,6 +27,8 @@ import numpy as np
 from luxogp.config import FitnessConfig, ParallelConfig, SimConfig, TaskConfig
 from luxogp.gp.controller import compile_trees
 from luxogp.gp.tree import Token
+
+log = logging.getLogger("luxogp.parallel")
 
 Trees = tuple[tuple[Token, ...], ...]
 
@@ -62,56 +71,102 @@ class CaseRunner:
         return np.stack([simulate(self.world, fn, self.task.episode(g), self.spec.task.duration, on_step)
                          for g in goals])
 
+    def evaluate(self, trees: Trees, time_limit: float | None = None) -> np.ndarray:
+        """:meth:`run` over the spec's goals; past ``time_limit`` seconds every case fails."""
+        if time_limit is None:
+            return self.run(trees)
+        deadline = time.monotonic() + time_limit
+
+        def watch(k: int, _world) -> None:
+            if k % 64 == 0 and time.monotonic() > deadline:
+                raise _OutOfTime
+
+        try:
+            return self.run(trees, on_step=watch)
+        except _OutOfTime:
+            log.warning("luxogp: a controller ran out of time (%g s); its cases count as failed", time_limit)
+            return failed_cases(self.task, self.character, self.spec.goals)
+
     def close(self) -> None:
         self.world.close()
 
 
+class _OutOfTime(Exception):
+    pass
+
+
+def failed_cases(task, character, goals: Sequence[float]) -> np.ndarray:
+    """Every case failed, as the task scores a simulation that blew up."""
+    rows = []
+    for goal in goals:
+        episode = task.episode(goal)
+        episode.fail()
+        rows.append(episode.result(character))
+    return np.stack(rows)
+
+
 class SerialEvaluator:
-    def __init__(self, spec: EvalSpec) -> None:
+    def __init__(self, spec: EvalSpec, time_limit: float | None = None) -> None:
         self.runner = CaseRunner(spec)
+        self.time_limit = time_limit
 
     def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        return [self.runner.run(trees) for trees in batch]
+        return [self.runner.evaluate(trees, self.time_limit) for trees in batch]
 
     def close(self) -> None:
         self.runner.close()
 
 
 _RUNNER: CaseRunner | None = None
+_TIME_LIMIT: float | None = None
 
 
-def _init_worker(spec: EvalSpec) -> None:
-    global _RUNNER
-    _RUNNER = CaseRunner(spec)
+def _init_worker(spec: EvalSpec, time_limit: float | None = None) -> None:
+    global _RUNNER, _TIME_LIMIT
+    _RUNNER, _TIME_LIMIT = CaseRunner(spec), time_limit
 
 
-def _run_batch(batch: Sequence[Trees]) -> list[np.ndarray]:
+def _run_one(trees: Trees) -> np.ndarray:
     assert _RUNNER is not None
-    return [_RUNNER.run(trees) for trees in batch]
+    return _RUNNER.evaluate(trees, _TIME_LIMIT)
 
 
 class PoolEvaluator:
-    """A local process pool; individuals are sent in batches to keep overhead low."""
+    """A local process pool; individuals are sent in batches to keep overhead low.
 
-    def __init__(self, spec: EvalSpec, workers: int, batches_per_worker: int = 4) -> None:
+    Supervised (:class:`luxogp.pool.SupervisedPool`): a worker that dies is
+    replaced and its individuals run again, at most ``retries`` more times each;
+    a worker stuck for well past ``time_limit`` is killed and its individual fails.
+    """
+
+    def __init__(self, spec: EvalSpec, workers: int, batches_per_worker: int = 4, time_limit: float | None = None,
+                 retries: int = 2) -> None:
+        from luxogp.character import load_character
+        from luxogp.pool import SupervisedPool
+        from luxogp.tasks import make_task
+
         self.workers = workers
         self.batches_per_worker = batches_per_worker
-        ctx = mp.get_context("forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn")
-        self.pool = ctx.Pool(workers, initializer=_init_worker, initargs=(spec,))
+        character = load_character(spec.character)
+        task = make_task(character, spec.task, spec.fitness)
+        failed = failed_cases(task, character, spec.goals)
+        # Past the soft limit the worker fails the individual itself; the hard one is for a stuck engine.
+        hard_limit = None if time_limit is None else 1.5 * time_limit + 10.0
+        self.pool = SupervisedPool(workers, _run_one, lambda _trees, _why: failed.copy(), init=_init_worker,
+                                   init_args=(spec, time_limit), time_limit=hard_limit, retries=retries)
 
     def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        chunks = split(batch, self.workers * self.batches_per_worker)
-        return [cases for part in self.pool.map(_run_batch, chunks, chunksize=1) for cases in part]
+        indices = split(range(len(batch)), self.workers * self.batches_per_worker)
+        return self.pool.map(batch, indices)
 
     def close(self) -> None:
-        self.pool.terminate()
-        self.pool.join()
+        self.pool.close()
 
 
 _DASK_RUNNERS: dict[EvalSpec, CaseRunner] = {}
 
 
-def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees]) -> list[np.ndarray]:
+def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees], time_limit: float | None = None) -> list[np.ndarray]:
     """Runs on a Dask worker: one world per worker process and spec, built on first use."""
     runner = _DASK_RUNNERS.get(spec)
     if runner is None:
@@ -119,7 +174,7 @@ def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees]) -> list[np.ndarray]:
             old.close()
         _DASK_RUNNERS.clear()
         runner = _DASK_RUNNERS[spec] = CaseRunner(spec)
-    return [runner.run(trees) for trees in batch]
+    return [runner.evaluate(trees, time_limit) for trees in batch]
 
 
 class DaskEvaluator:
@@ -130,7 +185,7 @@ class DaskEvaluator:
     """
 
     def __init__(self, spec: EvalSpec, address: str | None = None, workers: int | None = None,
-                 batches_per_worker: int = 4, retries: int = 3) -> None:
+                 batches_per_worker: int = 4, retries: int = 3, time_limit: float | None = None) -> None:
         from distributed import Client, LocalCluster
 
         from luxogp.errors import LuxoError
@@ -148,6 +203,7 @@ class DaskEvaluator:
         self.spec = self.client.scatter(spec, broadcast=True)
         self.batches_per_worker = batches_per_worker
         self.retries = retries
+        self.time_limit = time_limit
 
     @property
     def workers(self) -> int:
@@ -155,8 +211,8 @@ class DaskEvaluator:
 
     def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
         chunks = split(batch, self.workers * self.batches_per_worker)
-        futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks, pure=False,
-                                  retries=self.retries)
+        futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks,
+                                  [self.time_limit] * len(chunks), pure=False, retries=self.retries)
         return [cases for part in self.client.gather(futures) for cases in part]
 
     def close(self) -> None:
@@ -182,7 +238,8 @@ def make_evaluator(spec: EvalSpec, workers: int, parallel: ParallelConfig | None
     """The configured engine: serial (1 worker), a local process pool, or Dask."""
     parallel = parallel or ParallelConfig()
     if parallel.engine == "dask":
-        return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker)
+        return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker,
+                             time_limit=parallel.time_limit)
     if workers <= 1:
-        return SerialEvaluator(spec)
-    return PoolEvaluator(spec, workers, parallel.batches_per_worker)
+        return SerialEvaluator(spec, parallel.time_limit)
+    return PoolEvaluator(spec, workers, parallel.batches_per_worker, parallel.time_limit, parallel.retries)

@@ -21,7 +21,7 @@ class ProgressBar:
             return
         self.bar.set_postfix_str(f"best {gen.best_fitness:.3f} mean {gen.mean_fitness:.2f} "
                                  f"hits {gen.best_hits}", refresh=False)
-        self.bar.update(1)
+        self.bar.update(gen.generation + 1 - self.bar.n)  # a resumed run starts part way
 
     def close(self) -> None:
         if self.bar is not None:

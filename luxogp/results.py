@@ -1,28 +1,37 @@
 """The run folder: resolved config, per-generation log, best controller, plots.
 
-Every file is written atomically (temporary file, then rename), so an
-interrupted run never leaves a half-written file behind.
+Every file is written atomically (temporary file, fsync, rename, fsync of the
+folder), so an interrupted run never leaves a half-written file behind, and a
+failed write (disk full, folder gone) leaves the previous version in place.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
+import shlex
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
 
-from luxogp.errors import LuxoError
+from luxogp.errors import LuxoError, OutputError
 
 CONFIG = "config.yaml"
 LOG = "log.csv"
 BEST = "best_controller.sexp"
 BEST_CASES = "best_cases.csv"
 PLOT = "fitness.png"
+CHECKPOINT = "checkpoint.json"
 
 
-def atomic_write(path: Path, data: bytes | str) -> Path:
-    """Write ``data`` to ``path`` via a temporary file and a rename."""
+def atomic_write(path: Path, data: bytes | str, before_rename: Callable[[], None] | None = None) -> Path:
+    """Write ``data`` to ``path`` via a temporary file, fsync, rename and fsync of the folder.
+
+    An ``OSError`` (disk full, unwritable folder) becomes an :class:`OutputError`
+    naming the file; the previous version of the file is left as it was.
+    """
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
@@ -30,11 +39,47 @@ def atomic_write(path: Path, data: bytes | str) -> Path:
             fh.write(data.encode("utf-8") if isinstance(data, str) else data)
             fh.flush()
             os.fsync(fh.fileno())
+        if before_rename is not None:
+            before_rename()
         os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+        fsync_folder(path.parent)
+    except BaseException as exc:
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError):
+            raise output_error(exc, path) from None
         raise
     return path
+
+
+def fsync_folder(folder: Path) -> None:
+    """Make a rename in ``folder`` durable (a no-op where folders cannot be opened)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def output_error(exc: OSError, path: Path) -> OutputError:
+    """A one-line error for a failed write, saying whether the run can be resumed."""
+    reason = exc.strerror or str(exc)
+    message = f"cannot write: {reason}"
+    if (path.parent / CHECKPOINT).is_file():
+        message += f"; the last checkpoint is intact (luxogp run --resume {shlex.quote(str(path.parent))})"
+    return OutputError(message, path)
+
+
+def remove_temporaries(folder: Path) -> None:
+    """Delete the temporary files a killed process left behind (``.NAME.tmpPID``)."""
+    for tmp in Path(folder).glob(".*.tmp*"):
+        if tmp.is_file():
+            tmp.unlink(missing_ok=True)
 
 
 def prepare_run_dir(path: Path, force: bool = False) -> Path:
@@ -80,7 +125,12 @@ def plot_log(log: pd.DataFrame, path: Path, title: str = "") -> Path:
     ax2.set_ylabel("hits of the best of generation")
     ax2.set_title("hits (within tolerance of the goal)")
     tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        fig.savefig(tmp, dpi=110)
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise output_error(exc, path) from None
+    finally:
+        plt.close(fig)
     return path

@@ -23,3 +23,20 @@ def lamp_sidecar() -> str:
 @pytest.fixture
 def tiny():
     return tiny_config
+
+
+# --------------------------------------------------------------------------- fault-injection counts
+
+FAULT_COUNTS = {"trials": 0, "faults injected": 0, "inputs tried": 0, "mismatches": 0}
+
+
+@pytest.fixture(scope="session")
+def fault_counts() -> dict[str, int]:
+    """Counters the fault-injection suite adds to; printed at the end of the session."""
+    return FAULT_COUNTS
+
+
+def pytest_terminal_summary(terminalreporter):
+    if any(FAULT_COUNTS.values()):
+        terminalreporter.write_sep("-", "fault injection")
+        terminalreporter.write_line(", ".join(f"{name} {count}" for name, count in FAULT_COUNTS.items()))

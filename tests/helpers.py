@@ -17,3 +17,14 @@ def tiny_config(**overrides):
     }
     base.update(overrides)
     return load_config(ROOT / "configs" / "lamp_hop_quick.yaml", overrides=base)
+
+
+def slow_echo(item):
+    """A pool work function for the fault tests: (value, seconds) -> value after sleeping."""
+    import time
+
+    value, seconds = item
+    time.sleep(seconds)
+    if value == "raise":
+        raise ValueError("asked to fail")
+    return value

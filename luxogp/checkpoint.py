@@ -1,0 +1,285 @@
+"""Checkpoints: the whole state of a run, after every generation, as plain JSON.
+
+Reading a checkpoint runs no code.  Trees are the S-expression text of
+controller files, read back by the strict parser; the RNG state is a list of
+integers; per-case results are numbers (non-finite ones as the strings
+``"nan"``, ``"inf"``, ``"-inf"``); the evaluation cache is keyed by the
+individuals' tree text, which is only ever compared, never parsed.
+
+A checkpoint names what it belongs to: a hash of the resolved config (without
+``workers`` and ``parallel``, which do not change results), the character's
+digest and the versions of luxogp, DEAP, pybullet and numpy.  Resuming refuses
+one that does not match.  It is written atomically (temporary file, fsync,
+rename, fsync of the folder), so the run folder always holds the last complete
+one.
+
+Test hook: ``LUXOGP_FAULT_DELAY_CHECKPOINT=<seconds>`` sleeps between writing
+the temporary file and the rename, to widen the window in which the
+fault-injection tests kill a run during a checkpoint write.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from deap import gp
+
+from luxogp import __version__
+from luxogp.config import RunConfig
+from luxogp.errors import ControllerFormatError, LuxoError
+from luxogp.evolve import EvolutionState, Individual
+from luxogp.gp.io import parse_tree, tree_text
+from luxogp.gp.sexpr import SexprError, parse
+from luxogp.gp.tree import from_deap, to_deap
+from luxogp.results import CHECKPOINT, atomic_write
+
+FORMAT = 1
+KIND = "luxogp-checkpoint"
+MAX_BYTES = 2_000_000_000
+DELAY_ENV = "LUXOGP_FAULT_DELAY_CHECKPOINT"
+#: Settings that change how fast a run goes, not what it finds; a resume may change them.
+UNHASHED = ("workers", "parallel")
+
+
+class CheckpointError(LuxoError):
+    """A checkpoint that is missing, corrupt, or belongs to another config or library version."""
+
+
+def config_hash(config: RunConfig) -> str:
+    data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+
+
+def library_versions() -> dict[str, str]:
+    versions = {"luxogp": __version__, "numpy": np.__version__}
+    for name in ("deap", "pybullet"):
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "unknown"
+    return versions
+
+
+@dataclass(frozen=True)
+class RunIdentity:
+    """What a checkpoint must match to be resumed, and how the run was started."""
+
+    config_sha256: str
+    versions: dict[str, str]
+    character_digest: str
+    source: str | None  # the config file the run was started from (recorded in the controller file)
+    base_dir: str | None  # where relative character paths were resolved
+
+    @classmethod
+    def of(cls, config: RunConfig, character_digest: str, source: str | None = None,
+           base_dir: Path | None = None) -> RunIdentity:
+        return cls(config_hash(config), library_versions(), character_digest, source,
+                   str(Path(base_dir).resolve()) if base_dir is not None else None)
+
+
+# --------------------------------------------------------------------------- writing
+
+
+def write_checkpoint(run_dir: Path, identity: RunIdentity, state: EvolutionState, rows: Sequence[dict]) -> Path:
+    """Save ``state`` and the log rows so far as ``run_dir/checkpoint.json``, atomically."""
+    doc = {
+        "kind": KIND, "format": FORMAT,
+        "config_sha256": identity.config_sha256, "versions": identity.versions,
+        "character_digest": identity.character_digest, "source": identity.source, "base_dir": identity.base_dir,
+        "next_generation": state.next_generation,
+        "rows": [{k: _number(v) for k, v in row.items()} for row in rows],
+        "rng": _rng_data(state.rng),
+        "population": [_trees(ind) for ind in state.population],
+        "best": None if state.best is None else {
+            "trees": _trees(state.best), "cases": _array(state.best.cases),
+            "fitness": _number(state.best.fitness.values[0]) if state.best.fitness.valid else None},
+        "best_final": _number(state.best_final),
+        "best_generation": state.best_generation,
+        "cache": [[key, _array(cases)] for key, cases in state.cache.items()],
+    }
+    text = json.dumps(doc, allow_nan=False, separators=(",", ":"))
+    delay = float(os.environ.get(DELAY_ENV) or 0)
+    return atomic_write(run_dir / CHECKPOINT, text, before_rename=(lambda: time.sleep(delay)) if delay > 0 else None)
+
+
+def _trees(ind: Individual) -> list[str]:
+    return [tree_text(from_deap(tree)) for tree in ind]
+
+
+def _rng_data(state: tuple) -> list:
+    version, internal, gauss = state
+    return [version, list(internal), gauss]
+
+
+def _number(value: Any) -> Any:
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    return value
+
+
+def _array(cases: np.ndarray | None) -> list | None:
+    if cases is None:
+        return None
+    return [[_number(float(x)) for x in row] for row in np.asarray(cases, dtype=float)]
+
+
+# --------------------------------------------------------------------------- reading
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    """A checkpoint as read from disk: checked plain data, turned into live state on demand."""
+
+    path: Path
+    identity: RunIdentity
+    next_generation: int
+    rows: list[dict]
+    doc: dict
+
+    def check(self, config: RunConfig, character_digest: str) -> None:
+        """Refuse, with one line, a checkpoint made with another config, character or library version."""
+        if self.identity.config_sha256 != config_hash(config):
+            raise CheckpointError("was made with a different config (config.yaml was changed?); "
+                                  "start a new run instead", self.path)
+        if self.identity.character_digest != character_digest:
+            raise CheckpointError("was made with a different character (its URDF or sidecar changed)", self.path)
+        now = library_versions()
+        diff = [f"{k} {v} (now {now.get(k)})" for k, v in sorted(self.identity.versions.items()) if now.get(k) != v]
+        if diff or set(now) - set(self.identity.versions):
+            raise CheckpointError(f"was made with other library versions: {', '.join(diff) or 'different set'}; "
+                                  "resume it with those versions", self.path)
+
+    def state(self, pset: gp.PrimitiveSet, n_trees: int) -> EvolutionState:
+        """The evolution state, trees rebuilt through the strict parser against ``pset``."""
+        doc = self.doc
+        terminals = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}
+        try:
+            population = [_individual(trees, pset, terminals, n_trees) for trees in _list(doc["population"])]
+            best = doc["best"]
+            best_ind = None
+            if best is not None:
+                best_ind = _individual(best["trees"], pset, terminals, n_trees)
+                best_ind.cases = _cases(best["cases"])
+                if best["fitness"] is not None:
+                    best_ind.fitness.values = (_float(best["fitness"]),)
+            cache = {}
+            for key, cases in _list(doc["cache"]):
+                if not isinstance(key, str):
+                    raise ValueError("a cache key is not text")
+                cache[key] = _cases(cases)
+            return EvolutionState(
+                next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
+                best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]))
+        except (KeyError, TypeError, ValueError, IndexError, ControllerFormatError, SexprError) as exc:
+            raise CheckpointError(f"is corrupt ({_reason(exc)})", self.path) from None
+
+
+def read_checkpoint(run_dir: Path) -> Checkpoint:
+    """Read and check the structure of ``run_dir/checkpoint.json`` (no code runs)."""
+    path = Path(run_dir) / CHECKPOINT
+    try:
+        if path.stat().st_size > MAX_BYTES:
+            raise CheckpointError("is too large", path)
+        doc = json.loads(path.read_text(encoding="utf-8"), parse_constant=_refuse_constant)
+    except FileNotFoundError:
+        raise CheckpointError("no checkpoint: the run stopped before its first one; start it again with --force",
+                              path) from None
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+        raise CheckpointError(f"cannot be read ({_reason(exc)})", path) from None
+    try:
+        if not isinstance(doc, dict) or doc.get("kind") != KIND:
+            raise ValueError("not a luxogp checkpoint")
+        if doc.get("format") != FORMAT:
+            raise ValueError(f"unsupported format {doc.get('format')!r} (expected {FORMAT})")
+        versions = doc["versions"]
+        if not (isinstance(versions, dict) and all(isinstance(v, str) for v in versions.values())):
+            raise ValueError("versions must map names to strings")
+        identity = RunIdentity(_str(doc["config_sha256"]), dict(versions), _str(doc["character_digest"]),
+                               _opt_str(doc["source"]), _opt_str(doc["base_dir"]))
+        rows = [dict(row) for row in _list(doc["rows"])]
+        for row in rows:
+            for key, value in row.items():
+                row[key] = _float(value) if isinstance(value, str) else value
+        return Checkpoint(path, identity, _int(doc["next_generation"]), rows, doc)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"is corrupt ({_reason(exc)})", path) from None
+
+
+def _reason(exc: BaseException) -> str:
+    text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+    return text if len(text) <= 120 else text[:117] + "..."
+
+
+def _refuse_constant(name: str) -> Any:
+    raise ValueError(f"non-standard JSON constant {name}")
+
+
+def _individual(trees: Any, pset: gp.PrimitiveSet, terminals: set[str], n_trees: int) -> Individual:
+    trees = _list(trees)
+    if len(trees) != n_trees:
+        raise ValueError(f"an individual has {len(trees)} trees, expected {n_trees}")
+    out = []
+    for text in trees:
+        forms = parse(_str(text))
+        if len(forms) != 1:
+            raise ValueError("a tree must be one expression")
+        out.append(to_deap(parse_tree(forms[0], terminals), pset))
+    return Individual(out)
+
+
+def _cases(data: Any) -> np.ndarray:
+    rows = _list(data)
+    array = np.array([[_float(x) for x in _list(row)] for row in rows], dtype=float)
+    if array.ndim != 2 or array.shape[0] == 0:
+        raise ValueError("per-case results must be a non-empty table")
+    return array
+
+
+def _rng(data: Any) -> tuple:
+    version, internal, gauss = _list(data)
+    internal = tuple(_int(x) for x in _list(internal))
+    return (_int(version), internal, None if gauss is None else _float(gauss))
+
+
+def _list(value: Any) -> list:
+    if not isinstance(value, list):
+        raise TypeError(f"expected a list, got {type(value).__name__}")
+    return value
+
+
+def _str(value: Any) -> str:
+    if not isinstance(value, str):
+        raise TypeError(f"expected text, got {type(value).__name__}")
+    return value
+
+
+def _opt_str(value: Any) -> str | None:
+    return None if value is None else _str(value)
+
+
+def _int(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"expected an integer, got {type(value).__name__}")
+    return value
+
+
+def _float(value: Any) -> float:
+    if isinstance(value, str):
+        if value not in ("nan", "inf", "-inf"):
+            raise ValueError(f"bad number {value[:20]!r}")
+        return float(value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"expected a number, got {type(value).__name__}")
+    return float(value)
