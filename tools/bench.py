@@ -231,11 +231,10 @@ def main() -> None:
                peak_rss_worker_mib=max(peaks1 + peaks2), quick_run_wall_s=quick_wall, reuse=reuse)
 
     def projected(path: str) -> float:
+        """Seconds: the config's simulations (less the measured reuse) at the 2-worker rate."""
         c = load_config(ROOT / path)
-        total = c.gp.population * c.gp.generations * c.cases.count * (1 - reuse)
-        sim_s = c.task.duration / 3.0 * len(GOALS) * (len(ramped) + len(evolved)) / rate2 / (
-            len(GOALS) * (len(ramped) + len(evolved)))
-        return total * sim_s
+        sims_needed = c.gp.population * c.gp.generations * c.cases.count * (1 - reuse)
+        return sims_needed * (c.task.duration / config.task.duration) / rate2
 
     fig["table1_projected_min"] = projected("configs/lamp_hop_table1.yaml") / 60
     fig["tuned_projected_min"] = projected("configs/lamp_hop_tuned.yaml") / 60
