@@ -180,6 +180,8 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
         where = f"line {mark.line + 1}: " if mark else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ConfigError(f"{where}invalid YAML ({problem})", path) from None
+    except RecursionError:
+        raise ConfigError("invalid YAML (nested too deeply)", path) from None
     if raw is None:
         return {}
     if not isinstance(raw, dict):

@@ -115,3 +115,49 @@ def test_broken_sidecar_is_refused(tmp_path, old, new, message):
 def test_unknown_character_lists_known_ones():
     with pytest.raises(CharacterError, match="known: .*lamp"):
         load_character("teapot")
+
+
+CYLINDER_VISUAL = '<cylinder radius="0.075" length="0.025"/></geometry>\n      <material'
+
+
+def _mesh_symlink_out(folder: Path) -> None:
+    (folder / "m.obj").symlink_to("/etc/hostname")
+    _edit(folder, CYLINDER_VISUAL, '<mesh filename="m.obj"/></geometry>\n      <material')
+
+
+def _edit(folder: Path, old: str, new: str) -> None:
+    urdf = folder / "lamp.urdf"
+    text = urdf.read_text()
+    assert old in text
+    urdf.write_text(text.replace(old, new, 1))
+
+
+def _first_limits(folder: Path, make) -> None:
+    import re
+
+    text = (folder / "lamp.urdf").read_text()
+    m = re.search(r'lower="([^"]+)" upper="([^"]+)"', text)
+    _edit(folder, m.group(0), make(m.group(1), m.group(2)))
+
+
+@pytest.mark.parametrize(("damage", "message"), [
+    (_mesh_symlink_out, "leaves the character's folder"),
+    (lambda f: _edit(f, CYLINDER_VISUAL, '<mesh filename="file:///etc/passwd"/></geometry>\n      <material'),
+     "must be relative"),
+    (lambda f: _edit(f, CYLINDER_VISUAL, '<mesh filename="package://x/m.obj"/></geometry>\n      <material'),
+     "must be relative"),
+    (lambda f: _edit(f, '<mass value="0.07776"/>', '<mass value="nan"/>'), "finite"),
+    (lambda f: _edit(f, 'ixx="0.0002613"', 'ixx="inf"'), "finite"),
+    (lambda f: (f / "lamp.urdf").write_text(""), "not a valid URDF"),
+    (lambda f: (f / "lamp.urdf").write_bytes(bytes(range(256)) * 3), "not a valid URDF"),
+    (lambda f: (f / "lamp.urdf").unlink(), "does not exist"),
+    (lambda f: ((f / "lamp.urdf").unlink(), (f / "lamp.urdf").mkdir()), "does not exist"),
+    (lambda f: _first_limits(f, lambda lo, hi: f'lower="{lo}" upper="{lo}"'), "reversed or empty"),
+    (lambda f: _first_limits(f, lambda lo, hi: f'lower="{lo}" upper="nan"'), "finite"),
+])
+def test_more_broken_urdfs_are_refused_in_one_line(tmp_path, damage, message):
+    folder = copy_lamp(tmp_path)
+    damage(folder)
+    with pytest.raises(CharacterError) as info:
+        load_character(folder)
+    assert message in str(info.value) and "\n" not in str(info.value)

@@ -2,6 +2,7 @@
 
 import math
 import random
+import time
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,7 @@ from luxogp.errors import ControllerFormatError
 from luxogp.gp import Controller, controller_from_text, controller_text, make_pset
 from luxogp.gp.primitives import IMPLEMENTATIONS
 from luxogp.gp.rng import RNG
+from luxogp.gp.sexpr import MAX_CHARS
 from luxogp.gp.tree import Const, Op, Var, from_deap
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
@@ -171,3 +173,63 @@ def test_folding_and_sharing_keep_the_exact_value(expr):
     for t, a0 in [(0.5, -2.0), (0.0, 0.0), (1e308, 1e308), (-1e308, 1e308), (3.0, -0.0)]:
         env = {"t": t, "a0": a0}
         assert same(ctl(t, a0)[0], interpret(ctl.trees[0], env))
+
+
+# --------------------------------------------------------------------------- adversarial text (hypothesis)
+
+PYTHON = ["__import__('os').system('touch {marker}')", "open('{marker}', 'w')", "().__class__.__bases__[0]",
+          "lambda: 0", "eval('1')", "exec('import os')", "globals()", "[x for x in ()]", "9**9**9**9",
+          "t.__class__", "os.system", "a0.real", "__builtins__", "x; import os", "`t`", "#t", "'t'", "\\x00"]
+ATOMS = ["t", "a0", "1.5", "-2", "+", "ifltz", "%", "(", ")", "\"s\"", "nil", "true", ";c\n", " ", "\n"]
+TEMPLATE = "(luxogp-controller (format 1) (terminals t a0) (joint j0 {}))"
+
+
+def _nested(depth: int, leaf: str = "t") -> str:
+    return "(+ t " * depth + leaf + ")" * depth
+
+
+adversarial = st.one_of(
+    st.lists(st.sampled_from(PYTHON + ATOMS), min_size=1, max_size=12).map(" ".join),
+    st.integers(1, 10**6).map(lambda n: f"(+ t 1e{n})"),
+    st.integers(1, 10**6).map(lambda n: f"(* t 9**{n})"),
+    st.integers(1, 2000).map(lambda n: f"(+ t {'9' * n})"),
+    st.integers(1, 3000).map(_nested),
+    st.tuples(st.integers(1, 400), st.sampled_from(PYTHON)).map(lambda p: _nested(p[0], p[1])),
+    st.integers(1, 20_000).map(lambda n: "(+ t " + "t " * n + ")"),
+)
+
+
+def _read_safely(text: str, marker: Path):
+    """Parse; if it parses, compile and call it once.  Never executes input, never hangs."""
+    start = time.monotonic()
+    try:
+        ctl = controller_from_text(text)
+    except ControllerFormatError as exc:
+        assert str(exc) and "\n" not in str(exc)
+    else:
+        assert all(math.isfinite(x) or math.isnan(x) or math.isinf(x) for x in ctl(*[0.5] * len(ctl.terminals)))
+    assert time.monotonic() - start < 5
+    assert not marker.exists()
+
+
+@settings(max_examples=300, deadline=None)
+@given(body=adversarial, wrap=st.booleans())
+def test_adversarial_controller_text_never_executes_or_crashes(body, wrap, tmp_path_factory, fault_counts):
+    marker = tmp_path_factory.getbasetemp() / "pwned-adversarial"
+    text = (TEMPLATE.format(body) if wrap else body).replace("{marker}", str(marker))
+    _read_safely(text, marker)
+    fault_counts["inputs tried"] += 1
+
+
+@pytest.mark.parametrize("size", [MAX_CHARS + 1, 10 * MAX_CHARS])
+def test_very_long_text_is_refused_quickly(size, tmp_path):
+    from luxogp.gp import read_controller
+
+    start = time.monotonic()
+    with pytest.raises(ControllerFormatError, match="too long|too large"):
+        controller_from_text("(" * size)
+    path = tmp_path / "long.sexp"
+    path.write_text(TEMPLATE.format("t" + " " * size))
+    with pytest.raises(ControllerFormatError, match="too large"):
+        read_controller(path)
+    assert time.monotonic() - start < 10

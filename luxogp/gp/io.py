@@ -105,7 +105,10 @@ def parse_tree(form: Any, terminals: set[str]) -> list[Token]:
                 raise ControllerFormatError(f"unknown symbol '{node.name}'")
             tokens.append(Var(node.name))
         elif isinstance(node, (int, float)) and not isinstance(node, bool):
-            tokens.append(Const(float(node)))
+            try:
+                tokens.append(Const(float(node)))
+            except OverflowError:  # an integer literal beyond the float range
+                raise ControllerFormatError(f"number with {len(str(node))} digits is out of range") from None
         else:
             raise ControllerFormatError(f"unexpected {type(node).__name__} {node!r} in an expression")
     check(tokens)
