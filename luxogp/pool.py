@@ -13,7 +13,9 @@ worker is on:
 A given-up item's result is ``give_up(item, reason)`` (for evolution: every
 fitness case failed).  Results come back in the order of the items, whichever
 worker computed them, so they do not depend on deaths or on the number of
-workers.  Workers ignore SIGINT: Ctrl-C is the parent's to handle.
+workers.  Workers ignore SIGINT and SIGTERM (Ctrl-C and ``kill`` of the whole
+process group are the parent's to handle) and exit when the parent closes
+their pipe or dies.
 """
 
 from __future__ import annotations
@@ -42,7 +44,8 @@ class WorkerError(RuntimeError):
 
 def _serve(conn: Connection, work: Callable[[Any], Any], init: Callable[..., None] | None, init_args: tuple) -> None:
     """A worker's life: start, say so, then do chunks of items, answering one item at a time."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    for sig in (signal.SIGINT, signal.SIGTERM):  # the parent decides when to stop; it closes the pipe
+        signal.signal(sig, signal.SIG_IGN)
     try:
         if init is not None:
             init(*init_args)

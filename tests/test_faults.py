@@ -157,7 +157,7 @@ def test_signal_to_the_process_group_stops_cleanly_and_says_how_to_resume(sig, c
     fault_counts["faults injected"] += 1
     returncode, err = finish(proc)
     assert returncode == code, err
-    assert "Traceback" not in err
+    assert "Traceback" not in err and "died" not in err  # the workers leave stopping to the parent
     assert wait_for(lambda: _group_gone(proc.pid), 10), "processes left behind"
     line = next(x for x in err.splitlines() if "Resume with:" in x)
     command = shlex.split(line.split("Resume with: ", 1)[1])
@@ -202,6 +202,17 @@ def test_pool_worker_killed_in_a_real_run(reference, tmp_path, fault_counts):
     assert returncode == 0, err
     assert f"worker {workers[0]} died (killed by SIGKILL)" in err
     assert wait_for(lambda: _group_gone(proc.pid), 10)
+    record(fault_counts, reference, out)
+
+
+def test_sigkilled_parent_leaves_no_workers_behind_and_resumes(reference, tmp_path, fault_counts):
+    out = tmp_path / "run"
+    proc = start("run", CONFIG, "--out", out, "--workers", "2", *TINY, delay=0.05, session=True)
+    assert wait_for(lambda: next_generation(out) >= 1, 120)
+    fault_counts["faults injected"] += kill(proc)
+    assert wait_for(lambda: _group_gone(proc.pid), 15), "the fork server or workers outlived their parent"
+    code, err = finish(resume(out, "--workers", "2"))
+    assert code == 0, err
     record(fault_counts, reference, out)
 
 
@@ -408,3 +419,37 @@ def test_random_overrides_give_one_clear_line(overrides, fault_counts):
     fault_counts["inputs tried"] += 1
     if code != 0:
         assert_one_clear_line(code, err)
+
+
+def test_unwritable_output_folder_through_the_cli(tmp_path, fault_counts):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    for out in (blocker / "run", "/proc/luxogp-run"):  # refused even for root
+        code, err = cli("run", CONFIG, "--out", out, "--quiet", *TINY)
+        assert_one_clear_line(code, err)
+        assert "cannot create run folder" in err
+        fault_counts["inputs tried"] += 1
+
+
+def test_disk_full_mid_run_through_the_cli(tmp_path, fault_counts, monkeypatch):
+    import errno
+
+    from luxogp import results
+
+    out = tmp_path / "run"
+    real_open = open
+    writes = {"n": 0}
+
+    def filling_open(path, mode="r", *args, **kw):
+        if "w" in mode and Path(path).name.startswith(".checkpoint.json"):
+            writes["n"] += 1
+            if writes["n"] == 3:  # the third checkpoint finds the disk full
+                raise OSError(errno.ENOSPC, "No space left on device", str(path))
+        return real_open(path, mode, *args, **kw)
+
+    monkeypatch.setattr(results, "open", filling_open, raising=False)
+    code, err = cli("run", CONFIG, "--out", out, "--workers", "1", *TINY)
+    assert_one_clear_line(code, err, exit_code=1)
+    assert "No space left on device" in err and f"luxogp run --resume {out}" in err
+    assert read_checkpoint(out).next_generation == 1 and (out / "config.yaml").is_file()
+    fault_counts["faults injected"] += 1
