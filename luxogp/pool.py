@@ -89,7 +89,7 @@ class SupervisedPool:
         self.ctx = mp.get_context(context or ("forkserver" if "forkserver" in methods else "spawn"))
         if self.ctx.get_start_method() == "forkserver":
             # Workers fork from a server that has imported luxogp already: a replacement starts in ms.
-            self.ctx.set_forkserver_preload(["luxogp.parallel"])
+            self.ctx.set_forkserver_preload(["luxogp._forkserver", "luxogp.parallel"])
         self.work, self.give_up, self.init, self.init_args = work, give_up, init, init_args
         self.time_limit, self.retries = time_limit, retries
         self.deaths = 0  # workers lost (died or killed), for the record

@@ -414,7 +414,7 @@ def test_hostile_controllers_through_the_cli(tmp_path, fault_counts):
                                     st.sampled_from(["=", ""]),
                                     st.text(CHARS + "abc019.e-", max_size=8)).map("".join), min_size=1, max_size=3))
 def test_random_overrides_give_one_clear_line(overrides, fault_counts):
-    args = [x for o in overrides for x in ("--set", o)]
+    args = [f"--set={o}" for o in overrides]  # "--set -x" would be an argparse usage error, not ours
     code, err = cli("check", CONFIG, *args)
     fault_counts["inputs tried"] += 1
     if code != 0:
