@@ -38,9 +38,9 @@ from luxogp import __version__
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import EvolutionState, Individual
-from luxogp.gp.io import parse_tree, tree_text
-from luxogp.gp.sexpr import SexprError, parse
-from luxogp.gp.tree import from_deap, to_deap
+from luxogp.gp.io import parse_tree
+from luxogp.gp.sexpr import SexprError, atom_text, parse
+from luxogp.gp.tree import Op, Token, Var, from_deap, to_deap
 from luxogp.results import CHECKPOINT, atomic_write
 
 FORMAT = 1
@@ -113,7 +113,26 @@ def write_checkpoint(run_dir: Path, identity: RunIdentity, state: EvolutionState
 
 
 def _trees(ind: Individual) -> list[str]:
-    return [tree_text(from_deap(tree)) for tree in ind]
+    return [tree_line(from_deap(tree)) for tree in ind]
+
+
+def tree_line(tokens: Sequence[Token]) -> str:
+    """Prefix tokens as one line of S-expression text (as :func:`~luxogp.gp.io.tree_text`, unwrapped)."""
+    parts: list[str] = []
+    pending: list[int] = []  # arguments still due, per open form
+    for tok in tokens:
+        if isinstance(tok, Op):
+            parts.append("(" + tok.name)
+            pending.append(tok.arity)
+            continue
+        parts.append(tok.name if isinstance(tok, Var) else atom_text(float(tok.value)))
+        while pending:
+            pending[-1] -= 1
+            if pending[-1]:
+                break
+            pending.pop()
+            parts[-1] += ")"
+    return " ".join(parts)
 
 
 def _rng_data(state: tuple) -> list:
@@ -132,7 +151,10 @@ def _number(value: Any) -> Any:
 def _array(cases: np.ndarray | None) -> list | None:
     if cases is None:
         return None
-    return [[_number(float(x)) for x in row] for row in np.asarray(cases, dtype=float)]
+    cases = np.asarray(cases, dtype=float)
+    if np.isfinite(cases).all():
+        return cases.tolist()  # floats as repr: they read back bit for bit
+    return [[_number(x) for x in row] for row in cases.tolist()]
 
 
 # --------------------------------------------------------------------------- reading
@@ -241,7 +263,9 @@ def _individual(trees: Any, pset: gp.PrimitiveSet, terminals: set[str], n_trees:
 
 def _cases(data: Any) -> np.ndarray:
     rows = _list(data)
-    array = np.array([[_float(x) for x in _list(row)] for row in rows], dtype=float)
+    if not all(isinstance(row, list) and all(type(x) is float or type(x) is int for x in row) for row in rows):
+        rows = [[_float(x) for x in _list(row)] for row in rows]  # "nan", "inf", or an error
+    array = np.array(rows, dtype=float)
     if array.ndim != 2 or array.shape[0] == 0:
         raise ValueError("per-case results must be a non-empty table")
     return array

@@ -203,3 +203,25 @@ def test_controller_text_of_resumed_run_names_the_original_config(reference, tmp
         luxogp.run(tiny_config(**TINY), out=out, stop=stop_after(2), source="configs/x.yaml")
     result = resume_run(out)
     assert '(config "configs/x.yaml")' in controller_text(result.controller)
+
+
+def test_tree_line_reads_back_and_matches_the_controller_writer():
+    import random as _random
+
+    from deap import gp as dgp
+
+    from luxogp.checkpoint import tree_line
+    from luxogp.gp import make_pset
+    from luxogp.gp.io import parse_tree, tree_text
+    from luxogp.gp.rng import RNG
+    from luxogp.gp.sexpr import parse
+    from luxogp.gp.tree import from_deap
+
+    terms = ("t", "a0", "goal_met")
+    pset = make_pset(terms)
+    RNG.current = _random.Random(4)
+    for _ in range(200):
+        tokens = from_deap(dgp.PrimitiveTree(dgp.genHalfAndHalf(pset, 0, 7)))
+        line = tree_line(tokens)
+        assert "\n" not in line and line == " ".join(tree_text(tokens).split())
+        assert parse_tree(parse(line)[0], set(terms)) == tokens
