@@ -219,7 +219,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     out = args.out or Path("runs") / "sweeps" / sweep.name
 
     def report(label: str, seed: int, state: str) -> None:
-        print(f"{sweep.vary}={label} seed {seed}: {'already done' if state == 'done' else 'running'}", flush=True)
+        words = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
+        print(f"{sweep.vary}={label} seed {seed}: {words[state]}", flush=True)
 
     _, summary = run_sweep(args.sweep, out, extra=extra, on_run=report)
     print(summary.to_string(index=False))

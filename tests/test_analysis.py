@@ -111,3 +111,23 @@ def test_shipped_sweeps_validate(path):
 def test_plot_without_runs_is_a_clear_error(tmp_path):
     with pytest.raises(LuxoError, match="no runs.csv"):
         plot_sweep(tmp_path)
+
+
+def test_interrupted_sweep_run_resumes_from_its_checkpoint(tmp_path):
+    from luxogp.analysis.sweep import run_config
+    from luxogp.errors import Interrupted
+
+    out = tmp_path / "smoke"
+    _, first = run_sweep(SMOKE, out)
+    # Run one of them again, stopped after its second checkpoint, as Ctrl-C would.
+    sweep, base = load_sweep(SMOKE)
+    run_dir = out / "12" / "seed1"
+    calls = []
+    with pytest.raises(Interrupted):
+        luxogp.run(run_config(sweep, base, {"gp.population": 12}, 1), out=run_dir, force=True,
+                   base_dir=base.parent, stop=lambda: calls.append(1) or len(calls) >= 2)
+    assert not (run_dir / "best_controller.sexp").exists() and (run_dir / "checkpoint.json").exists()
+    states = []
+    _, again = run_sweep(SMOKE, out, on_run=lambda label, seed, state: states.append(state))
+    assert sorted(states) == ["done", "done", "done", "resume"]
+    pd.testing.assert_frame_equal(first.drop(columns="wall_s"), again.drop(columns="wall_s"))

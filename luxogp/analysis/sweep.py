@@ -27,7 +27,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError
-from luxogp.results import BEST, LOG, write_table
+from luxogp.results import BEST, CHECKPOINT, CONFIG, LOG, write_table
 
 GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
 
@@ -97,7 +97,7 @@ def slug(label: str) -> str:
 def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None = None,
               on_run: Callable[[str, int, str], None] | None = None, hooks=()) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Run (or finish) every (value, seed) of the sweep; return the tidy log and the summary."""
-    from luxogp.api import run
+    from luxogp.api import resume_run, run
 
     sweep, base = load_sweep(path)
     out = Path(out)
@@ -110,12 +110,24 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                     on_run(label, seed, "done")
                 continue
             config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
-            if on_run:
-                on_run(label, seed, "start")
             start = time.perf_counter()
-            run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent)
+            if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
+                if on_run:
+                    on_run(label, seed, "resume")
+                resume_run(run_dir, hooks=hooks)  # an interrupted run goes on where it stopped
+            else:
+                if on_run:
+                    on_run(label, seed, "start")
+                run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent)
             (run_dir / "wall_s.txt").write_text(f"{time.perf_counter() - start:.3f}\n")
     return collect(sweep, out)
+
+
+def _same_config(run_dir: Path, config: RunConfig) -> bool:
+    try:
+        return load_config(run_dir / CONFIG) == config
+    except ConfigError:
+        return False
 
 
 def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
