@@ -154,7 +154,7 @@ def throughput(spec: EvalSpec, population, workers: int) -> tuple[float, list[fl
         start = time.perf_counter()
         pool.evaluate(population)
         rate = len(population) * len(spec.goals) / (time.perf_counter() - start)
-        peaks = [peak_rss(p.pid) for p in pool.pool._pool]
+        peaks = [peak_rss(pid) for pid in pool.pool.pids()]
     finally:
         pool.close()
     return rate, peaks
