@@ -77,13 +77,14 @@ def floor_run(runner: CaseRunner, sims: int) -> None:
     cid, body, ids = w.cid, w.body, w.joint_ids
     kp, kd, lim, neutral = (list(map(float, a)) for a in (ch.kp, ch.kd, ch.torque_limit, ch.neutral))
     steps = round(runner.spec.task.duration / w.dt)
+    client = {} if cid == 0 else {"physicsClientId": cid}  # the fastest call forms, as luxogp's own loop
     for _ in range(sims):
         w.reset()
         for _ in range(steps):
-            js = pb.getJointStates(body, ids, physicsClientId=cid)
+            js = pb.getJointStates(body, ids, cid)
             tau = [min(max(kp[i] * (neutral[i] - js[i][0]) - kd[i] * js[i][1], -lim[i]), lim[i]) for i in range(3)]
-            pb.setJointMotorControlArray(body, ids, pb.TORQUE_CONTROL, forces=tau, physicsClientId=cid)
-            pb.stepSimulation(physicsClientId=cid)
+            pb.setJointMotorControlArray(body, ids, pb.TORQUE_CONTROL, forces=tau, **client)
+            pb.stepSimulation(cid)
 
 
 REF_NAMES = {"+": "add", "-": "sub", "*": "mul", "%": "pdiv", "ifltz": "ifltz"}

@@ -125,6 +125,8 @@ class PyBulletWorld:
         cid, body, ids, floor, fall_ids, spring = (self.cid, self.body, self.joint_ids, self.floor,
                                                    self._fall_ids, self.spring)
         steps, dt = round(duration / self.dt), self.dt
+        # Client 0 is the default: leaving the keyword out makes pybullet parse the call faster.
+        client = {} if cid == 0 else {"physicsClientId": cid}
         self.reset()
         send = episode.start().send
         for k in range(steps + 1):
@@ -132,9 +134,10 @@ class PyBulletWorld:
             pos, (x, y, _, _) = _base_pose(body, cid)
             force, fall = 0.0, False
             for contact in _contacts(body, floor, -2, -2, cid):  # -2: any link
-                if contact[3] == -1:
+                link = contact[3]
+                if link == -1:
                     force += contact[9]
-                elif contact[3] in fall_ids:
+                elif link in fall_ids:
                     fall = True
             try:
                 sensors = send((k * dt, q, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y),
@@ -149,7 +152,7 @@ class PyBulletWorld:
             if torques is None:
                 episode.fail()
                 return
-            _set_torques(body, ids, _TORQUE, forces=torques, physicsClientId=cid)
+            _set_torques(body, ids, _TORQUE, forces=torques, **client)
             _step(cid)
 
     def step(self, torques: Sequence[float]) -> None:
