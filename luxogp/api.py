@@ -29,7 +29,7 @@ from luxogp.fitness import CASE_COLUMNS, case_fitness, style
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
-from luxogp.parallel import EvalSpec, SerialEvaluator, default_workers, make_evaluator
+from luxogp.parallel import EvalSpec, default_workers, make_evaluator
 from luxogp.results import (
     BEST,
     BEST_CASES,
@@ -241,10 +241,3 @@ def replay(controller: str | Path | Controller | ControllerContext, goals: float
         runner.close()
     return cases_frame(cases, ctx.fitness)
 
-
-def evaluate_serial(spec: EvalSpec, trees) -> np.ndarray:
-    evaluator = SerialEvaluator(spec)
-    try:
-        return evaluator.evaluate([trees])[0]
-    finally:
-        evaluator.close()

@@ -6,7 +6,7 @@ tree can cross process boundaries as text and be compiled without DEAP.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from deap import gp
@@ -74,20 +74,4 @@ def check(tokens: Sequence[Token]) -> None:
         raise ValueError("incomplete expression")
 
 
-def depth(tokens: Sequence[Token]) -> int:
-    """Height of the tree (a lone terminal has depth 0, as in DEAP)."""
-    stack = [0]
-    best = 0
-    for tok in tokens:
-        d = stack.pop()
-        best = max(best, d)
-        if isinstance(tok, Op):
-            stack.extend([d + 1] * tok.arity)
-    return best
-
-
-def atoms(tokens: Iterable[Token]) -> set[str]:
-    return {t.name for t in tokens if isinstance(t, Var)}
-
-
-__all__ = ["CONSTANT", "FUNCTIONS", "Const", "Op", "Token", "Var", "check", "depth", "from_deap", "to_deap"]
+__all__ = ["CONSTANT", "FUNCTIONS", "Const", "Op", "Token", "Var", "check", "from_deap", "to_deap"]
