@@ -103,8 +103,8 @@ class PyBulletWorld:
         pb.restoreState(self._start, physicsClientId=self.cid)
 
     def read(self) -> State:
-        # This runs every step: positional arguments (pybullet parses them faster than
-        # keywords) and no per-joint Python loops.
+        # The same queries as run_case's hot loop (which inlines them); this one is for
+        # callers outside it: the settling steps, recorders, tests.
         cid, body = self.cid, self.body
         q, dq, _, _ = zip(*_joint_states(body, self.joint_ids, cid))
         pos, (x, y, _, _) = _base_pose(body, cid)
