@@ -16,6 +16,7 @@ tasks of lost workers itself.
 from __future__ import annotations
 
 import logging
+import math
 import os
 import time
 from collections.abc import Sequence
@@ -25,8 +26,9 @@ from typing import Protocol
 import numpy as np
 
 from luxogp.config import FitnessConfig, ParallelConfig, SimConfig, TaskConfig
-from luxogp.gp.controller import compile_trees
+from luxogp.gp.controller import controller_code
 from luxogp.gp.tree import Token
+from luxogp.sim.program import OutOfTime
 
 log = logging.getLogger("luxogp.parallel")
 
@@ -63,36 +65,27 @@ class CaseRunner:
         self.world = make_world(self.character, spec.sim)
         self.task = make_task(self.character, spec.task, spec.fitness)
 
-    def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None) -> np.ndarray:
+    def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
+            deadline: float = math.inf) -> np.ndarray:
         from luxogp.sim import simulate
 
-        fn = compile_trees(trees, self.task.terminals)
+        program = self.world.program(controller_code(trees, self.task.terminals), self.task)
         goals = self.spec.goals if goals is None else goals
-        return np.stack([simulate(self.world, fn, self.task.episode(g), self.spec.task.duration, on_step)
-                         for g in goals])
+        return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.duration, on_step,
+                                  deadline) for g in goals])
 
     def evaluate(self, trees: Trees, time_limit: float | None = None) -> np.ndarray:
         """:meth:`run` over the spec's goals; past ``time_limit`` seconds every case fails."""
         if time_limit is None:
             return self.run(trees)
-        deadline = time.monotonic() + time_limit
-
-        def watch(k: int, _world) -> None:
-            if k % 64 == 0 and time.monotonic() > deadline:
-                raise _OutOfTime
-
         try:
-            return self.run(trees, on_step=watch)
-        except _OutOfTime:
+            return self.run(trees, deadline=time.monotonic() + time_limit)
+        except OutOfTime:
             log.warning("luxogp: a controller ran out of time (%g s); its cases count as failed", time_limit)
             return failed_cases(self.task, self.character, self.spec.goals)
 
     def close(self) -> None:
         self.world.close()
-
-
-class _OutOfTime(Exception):
-    pass
 
 
 def failed_cases(task, character, goals: Sequence[float]) -> np.ndarray:

@@ -14,6 +14,7 @@ from typing import Any
 
 from luxogp.gp.primitives import IMPLEMENTATIONS
 from luxogp.gp.tree import Op, Token, Var, check
+from luxogp.sim.program import ControllerCode
 
 Compiled = Callable[..., tuple[float, ...]]
 
@@ -38,8 +39,9 @@ class _Graph:
     identities such as x - x = 0 are not used: they fail for inf and NaN.)
     """
 
-    def __init__(self, terminals: Sequence[str]) -> None:
-        self.names = {t: f"x{i}" for i, t in enumerate(terminals)}  # sensor names need not be identifiers
+    def __init__(self, terminals: Sequence[str], arg: str = "x", node: str = "v") -> None:
+        self.names = {t: f"{arg}{i}" for i, t in enumerate(terminals)}  # sensor names need not be identifiers
+        self.node = node
         self.nodes: list[tuple] = []  # ("var", name) | ("const", value) | ("op", name, arg ids)
         self.index: dict[tuple, int] = {}
 
@@ -91,9 +93,10 @@ class _Graph:
         if node[0] == "const":
             text = repr(node[1])  # inf and nan are names in the function's namespace
             return f"({text})" if text.startswith("-") else text
-        return f"v{i}"
+        return f"{self.node}{i}"
 
-    def source(self, outputs: list[int]) -> str:
+    def lines(self, outputs: list[int]) -> list[str]:
+        """One assignment per live operation, in an order where arguments come first."""
         live: set[int] = set()
         stack = list(outputs)
         while stack:
@@ -101,18 +104,45 @@ class _Graph:
             if i not in live and self.nodes[i][0] == "op":
                 live.add(i)
                 stack.extend(self.nodes[i][2])
-        lines = [f"def controller({', '.join(self.names.values())}):"]
-        for i in sorted(live):  # arguments always have smaller ids than their users
-            _, name, args = self.nodes[i]
-            lines.append(f"    v{i} = {_TEMPLATES[name].format(*(self.atom(a) for a in args))}")
-        lines.append(f"    return ({', '.join(self.atom(o) for o in outputs)},)")
-        return "\n".join(lines) + "\n"
+        # arguments always have smaller ids than their users
+        return [f"{self.node}{i} = {_TEMPLATES[self.nodes[i][1]].format(*(self.atom(a) for a in self.nodes[i][2]))}"
+                for i in sorted(live)]
+
+    def used(self, outputs: list[int]) -> list[str]:
+        """The terminals the outputs depend on, in terminal order."""
+        seen: set[int] = set()
+        stack = list(outputs)
+        names: set[str] = set()
+        while stack:
+            i = stack.pop()
+            if i in seen:
+                continue
+            seen.add(i)
+            node = self.nodes[i]
+            if node[0] == "var":
+                names.add(node[1])
+            elif node[0] == "op":
+                stack.extend(node[2])
+        return [t for t in self.names if t in names]
+
+    def source(self, outputs: list[int]) -> str:
+        body = [*self.lines(outputs), f"return ({', '.join(self.atom(o) for o in outputs)},)"]
+        return "\n".join([f"def controller({', '.join(self.names.values())}):", *(f"    {b}" for b in body)]) + "\n"
 
 
 def generate_source(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> str:
     """Python source of ``def controller(<terminals>) -> tuple`` for the given trees."""
     graph = _Graph(terminals)
     return graph.source([graph.add_tree(tokens) for tokens in trees])
+
+
+def controller_code(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> ControllerCode:
+    """The trees as lines a case program inlines (:mod:`luxogp.sim.program`): only the
+    terminals they read become sensors to compute."""
+    graph = _Graph(terminals, arg="s", node="e")
+    outputs = [graph.add_tree(tokens) for tokens in trees]
+    return ControllerCode(tuple(graph.lines(outputs)), tuple(graph.atom(o) for o in outputs),
+                          {t: graph.names[t] for t in graph.used(outputs)})
 
 
 def compile_trees(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> Compiled:

@@ -37,10 +37,13 @@ class World(Protocol):
     def step(self, torques: Sequence[float]) -> None:
         """Apply joint torques (N m) for one time step and advance."""
 
-    def run_case(self, controller, episode, duration: float, on_step=None) -> None:
-        """Reset, then per step: read the state, ``episode.start().send`` it for the sensors,
-        call ``on_step(k, world)``, turn the controller's output into torques with the
-        character's springs, and step - until ``duration`` or a failure."""
+    def program(self, controller, task):
+        """A :class:`luxogp.sim.program.CaseProgram`: the controller's code fused with
+        this world's engine calls, the task's step code and the character's springs."""
+
+    def run_case(self, program, episode, duration: float, on_step=None, deadline: float = ...) -> None:
+        """Reset, run the program for ``duration`` (or until a failure), calling
+        ``on_step(k, world)`` after each read, and hand the statistics to the episode."""
 
     def link_poses(self) -> list[tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
         """World position and xyzw quaternion of every link frame, in ``character.link_order()``."""

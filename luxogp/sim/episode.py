@@ -2,23 +2,31 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import math
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from luxogp.sim.backend import World
+from luxogp.sim.program import CaseProgram, ControllerCode, callable_code
 
 
-def simulate(world: World, controller: Callable[..., tuple[float, ...]], episode, duration: float,
-             on_step: Callable[[int, World], None] | None = None) -> np.ndarray:
+def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[..., Sequence[float]], episode,
+             duration: float, on_step: Callable[[int, World], None] | None = None,
+             deadline: float = math.inf) -> np.ndarray:
     """Run one fitness case from the start state; return the episode's raw terms.
 
     Every step the controller gives each actuated joint's desired angle (degrees
     from neutral) and the joint's damped spring turns it into a torque (see
     :mod:`luxogp.sim.spring`).  A non-finite desired angle fails the case before
     it reaches the engine.  ``on_step(k, world)`` is called with the world after
-    step k (k = 0 is the start state).  The loop itself is the backend's
-    ``run_case``, so that it can inline its engine calls.
+    step k (k = 0 is the start state).  ``controller`` is a compiled program, a
+    controller's code (:func:`luxogp.gp.controller.controller_code`), or any
+    callable ``f(*sensors)``; the loop runs as one fused case program.
     """
-    world.run_case(controller, episode, duration, on_step)
+    if not isinstance(controller, CaseProgram):
+        if not isinstance(controller, ControllerCode):
+            controller = callable_code(controller, episode.task.terminals, world.character.n_joints)
+        controller = world.program(controller, episode.task)
+    world.run_case(controller, episode, duration, on_step, deadline)
     return episode.result(world.character)

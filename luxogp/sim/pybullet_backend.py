@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import math
 from collections.abc import Sequence
 
 import pybullet as pb
@@ -10,7 +11,7 @@ import pybullet as pb
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import State
-from luxogp.sim.spring import make_spring
+from luxogp.sim.program import CaseProgram, ControllerCode, EngineCode
 
 _joint_states = pb.getJointStates
 _base_pose = pb.getBasePositionAndOrientation
@@ -28,7 +29,6 @@ class PyBulletWorld:
         self.character = character
         self.dt = sim.dt
         self._sim = sim
-        self.spring = make_spring(character)
         self.cid = pb.connect(pb.DIRECT)
         self._closed = False
         try:
@@ -87,6 +87,7 @@ class PyBulletWorld:
         # restoring it then replaces whatever contacts the previous case left behind
         # (a state saved before the first step lets them leak into the next case).
         self._start = pb.saveState(physicsClientId=cid)
+        self._engine_code = self.engine_code()
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
@@ -103,8 +104,8 @@ class PyBulletWorld:
         pb.restoreState(self._start, physicsClientId=self.cid)
 
     def read(self) -> State:
-        # The same queries as run_case's hot loop (which inlines them); this one is for
-        # callers outside it: the settling steps, recorders, tests.
+        # The same queries as engine_code's read lines; this one is for callers outside a
+        # case program: recorders, tests.
         cid, body = self.cid, self.body
         q, dq, _, _ = zip(*_joint_states(body, self.joint_ids, cid))
         pos, (x, y, _, _) = _base_pose(body, cid)
@@ -116,44 +117,43 @@ class PyBulletWorld:
                 fall = True
         return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall)
 
-    def run_case(self, controller, episode, duration: float, on_step=None) -> None:
-        """The hot loop: sense, control, spring, step - with the engine calls inlined.
-
-        Same semantics as composing :meth:`read` and :meth:`step`, without building
-        a State per step (this is where nearly all of a run's time goes).
-        """
-        cid, body, ids, floor, fall_ids, spring = (self.cid, self.body, self.joint_ids, self.floor,
-                                                   self._fall_ids, self.spring)
-        steps, dt = round(duration / self.dt), self.dt
+    def engine_code(self) -> EngineCode:
+        """This world's reads and writes of a step, as lines a case program inlines."""
+        n = len(self.joint_ids)
         # Client 0 is the default: leaving the keyword out makes pybullet parse the call faster.
-        client = {} if cid == 0 else {"physicsClientId": cid}
+        client = "" if self.cid == 0 else ", physicsClientId=cid"
+        read = (
+            f"{', '.join(f'(q{i}, dq{i}, _, _)' for i in range(n))}, = _joint_states(body, ids, cid)",
+            "(x, y, z), (ox, oy, _, _) = _base_pose(body, cid)",
+            "up_z = 1.0 - 2.0 * (ox * ox + oy * oy)",
+            "(vx, vy, vz), _ = _base_velocity(body, cid)",
+            "force = 0.0",
+            "fall = False",
+            "for contact in _contacts(body, floor, -2, -2, cid):  # -2: any link",
+            "    if contact[3] == -1:",
+            "        force += contact[9]",
+            "    elif contact[3] in fall_ids:",
+            "        fall = True",
+        )
+        apply = (f"_set_torques(body, ids, _TORQUE, forces=({', '.join(f'tau{i}' for i in range(n))},){client})",
+                 "_step(cid)")
+        names = {"_joint_states": _joint_states, "_base_pose": _base_pose, "_base_velocity": _base_velocity,
+                 "_contacts": _contacts, "_set_torques": _set_torques, "_step": _step, "_TORQUE": _TORQUE,
+                 "body": self.body, "ids": list(self.joint_ids), "cid": self.cid, "floor": self.floor,
+                 "fall_ids": self._fall_ids}
+        return EngineCode(read, apply, names)
+
+    def program(self, controller: ControllerCode, task) -> CaseProgram:
+        """The controller fused with this world and the task's step code (compiled on first run)."""
+        return CaseProgram(self._engine_code, task.step_code, controller, self.character)
+
+    def run_case(self, program: CaseProgram, episode, duration: float, on_step=None,
+                 deadline: float = math.inf) -> None:
+        """Reset, then run the case program for ``duration``; ``on_step(k, world)`` after each read."""
         self.reset()
-        send = episode.start().send
-        for k in range(steps + 1):
-            q, dq, _, _ = zip(*_joint_states(body, ids, cid))
-            pos, (x, y, _, _) = _base_pose(body, cid)
-            force, fall = 0.0, False
-            for contact in _contacts(body, floor, -2, -2, cid):  # -2: any link
-                link = contact[3]
-                if link == -1:
-                    force += contact[9]
-                elif link in fall_ids:
-                    fall = True
-            try:
-                sensors = send((k * dt, q, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y),
-                                force, fall))
-            except StopIteration:  # the task declared the case failed
-                return
-            if on_step is not None:
-                on_step(k, self)
-            if k == steps:
-                return
-            torques = spring(controller(*sensors), q, dq)
-            if torques is None:
-                episode.fail()
-                return
-            _set_torques(body, ids, _TORQUE, forces=torques, **client)
-            _step(cid)
+        hook = None if on_step is None else (lambda k: on_step(k, self))
+        failed, outputs = program(episode.case_args(), round(duration / self.dt), self.dt, deadline, hook)
+        episode.finish_case(failed, outputs)
 
     def step(self, torques: Sequence[float]) -> None:
         _set_torques(self.body, self.joint_ids, _TORQUE, forces=torques, physicsClientId=self.cid)

@@ -1,9 +1,10 @@
-"""The damped angular spring at every actuated joint, compiled once per character.
+"""The damped angular spring at every actuated joint, generated once per character.
 
 ``torque = kp (desired - angle) - kd velocity``, the desired angle clamped to the
-joint limits and the torque to the torque limit.  The function is generated
-with the joints unrolled (this runs every physics step); its source contains
-only numbers taken from the validated character.
+joint limits and the torque to the torque limit.  The joints are unrolled (this
+runs every physics step) and the source contains only numbers taken from the
+validated character.  :func:`spring_lines` is the body that case programs
+(:mod:`luxogp.sim.program`) inline; :func:`make_spring` wraps it as a function.
 """
 
 from __future__ import annotations
@@ -16,23 +17,34 @@ from luxogp.character import Character
 Spring = Callable[[Sequence[float], Sequence[float], Sequence[float]], tuple[float, ...] | None]
 
 
-def spring_source(character: Character) -> str:
+def spring_lines(character: Character, fail: Sequence[str]) -> list[str]:
+    """Lines from ``d0..`` (desired, degrees from neutral), ``q0..``, ``dq0..`` to torques ``tau0..``.
+
+    A non-finite desired angle runs the ``fail`` lines instead (it must never reach the engine).
+    """
     n = character.n_joints
-    lines = ["def spring(desired, q, dq):", f"    {', '.join(f'd{i}' for i in range(n))}, = desired",
-             f"    {', '.join(f'q{i}' for i in range(n))}, = q", f"    {', '.join(f'v{i}' for i in range(n))}, = dq",
-             # x - x is 0.0 for every finite x and NaN for inf or NaN, and cannot overflow.
-             f"    if {' + '.join(f'(d{i} - d{i})' for i in range(n))} != 0.0:", "        return None"]
+    # x - x is 0.0 for every finite x and NaN for inf or NaN, and cannot overflow.
+    lines = [f"if {' + '.join(f'(d{i} - d{i})' for i in range(n))} != 0.0:", *(f"    {line}" for line in fail)]
     scale = math.pi / 180.0
     for i in range(n):
         neutral, lo, hi = (float(character.neutral[i]), float(character.lower[i]), float(character.upper[i]))
         kp, kd, lim = float(character.kp[i]), float(character.kd[i]), float(character.torque_limit[i])
         lines += [
-            f"    a = {neutral!r} + d{i} * {scale!r}",
-            f"    a = {lo!r} if a < {lo!r} else {hi!r} if a > {hi!r} else a",
-            f"    t{i} = {kp!r} * (a - q{i}) - {kd!r} * v{i}",
-            f"    t{i} = {-lim!r} if t{i} < {-lim!r} else {lim!r} if t{i} > {lim!r} else t{i}",
+            f"u = {neutral!r} + d{i} * {scale!r}",
+            f"u = {lo!r} if u < {lo!r} else {hi!r} if u > {hi!r} else u",
+            f"tau{i} = {kp!r} * (u - q{i}) - {kd!r} * dq{i}",
+            f"tau{i} = {-lim!r} if tau{i} < {-lim!r} else {lim!r} if tau{i} > {lim!r} else tau{i}",
         ]
-    lines.append(f"    return ({', '.join(f't{i}' for i in range(n))},)")
+    return lines
+
+
+def spring_source(character: Character) -> str:
+    n = character.n_joints
+    names = {"d": "desired", "q": "q", "dq": "dq"}
+    lines = ["def spring(desired, q, dq):",
+             *(f"    {', '.join(f'{p}{i}' for i in range(n))}, = {arg}" for p, arg in names.items()),
+             *(f"    {line}" for line in spring_lines(character, fail=("return None",))),
+             f"    return ({', '.join(f'tau{i}' for i in range(n))},)"]
     return "\n".join(lines) + "\n"
 
 

@@ -18,7 +18,6 @@ ephemeral constants ([-30, 30]), as the paper's choice of range suggests.
 
 from __future__ import annotations
 
-import contextlib
 import math
 
 import numpy as np
@@ -27,6 +26,7 @@ from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.fitness import CASE_COLUMNS, COL
 from luxogp.sim.backend import State
+from luxogp.sim.program import StepCode, compile_function, kernel_source
 
 DEG = 180.0 / math.pi
 CM = 100.0
@@ -44,33 +44,76 @@ class HopTask:
         self.fitness = fitness
         self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "s0",
                           "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
+        self.step_code = self._step_code()
+        self._kernel = None
 
     def episode(self, goal: float) -> HopEpisode:
         return HopEpisode(self, goal)
 
+    def _step_code(self) -> StepCode:
+        """The per-step statistics and the sensors, as lines a case program inlines."""
+        ch = self.character
+        sensors = {"t": "t"}
+        for i, q in enumerate(ch.neutral):
+            sensors[f"a{i}"] = f"q{i} * {DEG!r} - {float(q) * DEG!r}"
+        sensors |= {"s0": "force / weight", "px": "px * 100.0", "py": "py * 100.0", "pz": "z * 100.0",
+                    "vx": "vx * 100.0", "vy": "vy * 100.0", "vz": "vz * 100.0",
+                    "goal_met": "0.0 if t_goal is None else 1.0", "goal_dist": "dist * 100.0"}
+        assert tuple(sensors) == self.terminals and CM == 100.0
+        step = (
+            # a base faster than MAX_SPEED, or a non-finite position, means the simulation blew up
+            "if not (abs(vx) + abs(vy) + abs(vz) < max_speed and x - x == 0.0):",
+            "    failed = True",
+            "    break",
+            "px = x - gx",
+            "py = y - gy",
+            "dist = sqrt(px * px + py * py)",
+            "if t_goal is None:",
+            "    if dist <= tol:",
+            "        t_goal = t",
+            "else:",
+            "    path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)",
+            "if fall or up_z < min_up:",
+            "    fell = True",
+            "lx = x",
+            "ly = y",
+            "lz = z",
+        )
+        qs = ", ".join(f"q{i}" for i in range(ch.n_joints))
+        return StepCode(
+            args=("gx", "gy"),
+            consts={"tol": self.task.hit_tolerance, "weight": ch.total_mass * 9.81,
+                    "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
+            init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0"),
+            step=step, sensors=sensors, outputs=("t_goal", "path", "fell", f"({qs},)", "(x, y, z)"),
+        )
+
+    def kernel(self):
+        """The step code as a generator fed one state at a time (compiled on first use)."""
+        if self._kernel is None:
+            self._kernel = compile_function(kernel_source(self.step_code, self.character.n_joints), "kernel",
+                                            self.step_code.consts, filename="<luxogp hop kernel>")
+        return self._kernel
+
 
 class HopEpisode:
-    """One fitness case: turns raw world states into sensors and running statistics.
+    """One fitness case: the goal it is judged against, and the statistics of its motion.
 
-    The per-step work lives in :meth:`kernel`, a generator whose statistics are
-    fast local variables: the episode loop sends it each state
-    ``(t, q, base_pos, base_vel, base_up_z, floor_force, fall_contact)`` and gets
-    the sensor tuple back; sending ``None`` ends the case.
+    A case program (:mod:`luxogp.sim.program`) runs the task's step code inline
+    and hands the statistics over with :meth:`finish_case`; :meth:`observe`
+    feeds it states one at a time instead, through the same step code.
     """
 
     def __init__(self, task: HopTask, goal: float) -> None:
         ch = task.character
+        self.task = task
         self.goal = goal
         self.duration = task.task.duration
-        self.tolerance = task.task.hit_tolerance
         self.unit = task.fitness.distance_unit
         self.penalty = task.fitness.failure_penalty
         x0, y0, _ = ch.start_position
         self.gx = x0 + goal * math.cos(ch.start_yaw)
         self.gy = y0 + goal * math.sin(ch.start_yaw)
-        self.neutral_deg = [float(q) * DEG for q in ch.neutral]
-        self.weight = ch.total_mass * 9.81
-        self.min_up = math.cos(ch.max_tilt)
         self.time_to_goal: float | None = None
         self.after_goal_path = 0.0
         self.fell = False
@@ -80,61 +123,40 @@ class HopEpisode:
         self.sensors: tuple[float, ...] = ()
         self._kernel = None
 
-    def kernel(self):
-        """The per-step generator (see the class docstring)."""
-        gx, gy, tol, weight, min_up = self.gx, self.gy, self.tolerance, self.weight, self.min_up
-        neutral_deg = self.neutral_deg
-        sqrt = math.sqrt
-        t_goal = None
-        path = 0.0
-        fell = False
-        lx = ly = lz = 0.0
-        q = pos = None
-        raw = yield
-        while raw is not None:
-            t, q, pos, (vx, vy, vz), up_z, force, fall = raw
-            x, y, z = pos
-            if not (abs(vx) + abs(vy) + abs(vz) < MAX_SPEED and x - x == 0.0):
-                self.failed = True
-                break
-            px, py = x - gx, y - gy
-            dist = sqrt(px * px + py * py)
-            if t_goal is None:
-                if dist <= tol:
-                    t_goal = t
-            else:
-                path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)
-            if fall or up_z < min_up:
-                fell = True
-            lx, ly, lz = x, y, z
-            raw = yield (t, *[a * DEG - n for a, n in zip(q, neutral_deg)], force / weight,
-                         px * CM, py * CM, z * CM, vx * CM, vy * CM, vz * CM,
-                         0.0 if t_goal is None else 1.0, dist * CM)
-        self.time_to_goal, self.after_goal_path, self.fell = t_goal, path, fell
-        self.final_q, self.final_pos = q, pos
+    @property
+    def step_code(self) -> StepCode:
+        return self.task.step_code
 
-    def start(self):
-        """A primed kernel; its ``send`` is what the episode loop calls every step."""
-        self._kernel = self.kernel()
-        next(self._kernel)
-        return self._kernel
+    def case_args(self) -> tuple[float, float]:
+        """The values of the step code's ``args``."""
+        return self.gx, self.gy
+
+    def finish_case(self, failed: bool, outputs: tuple) -> None:
+        """Take the statistics a case program (or the kernel) ended with."""
+        self.failed = self.failed or failed
+        self.time_to_goal, self.after_goal_path, self.fell, self.final_q, self.final_pos = outputs
 
     def observe(self, s: State, t: float) -> bool:
-        """Feed one state (convenient outside the hot loop); False once the case has failed."""
+        """Feed one state (outside a case program); False once the case has failed."""
         if self._kernel is None:
-            self.start()
+            self._kernel = self.task.kernel()(*self.case_args())
+            next(self._kernel)
         try:
-            self.sensors = self._kernel.send((t, s.q, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
+            self.sensors = self._kernel.send((t, s.q, s.dq, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
                                               s.fall_contact))
-        except StopIteration:
+        except StopIteration as end:
+            self._kernel = None
+            self.finish_case(*end.value)
             return False
         return True
 
     def finish(self) -> None:
-        """End the case: the kernel hands its statistics to the episode."""
+        """End a case fed by :meth:`observe`."""
         if self._kernel is not None:
-            with contextlib.suppress(StopIteration):
+            try:
                 self._kernel.send(None)
+            except StopIteration as end:
+                self.finish_case(*end.value)
             self._kernel = None
 
     def fail(self) -> None:

@@ -1,0 +1,167 @@
+"""Case programs: a whole fitness case fused into one generated Python function.
+
+Every physics step a case reads the world, updates the task's statistics,
+computes the sensors, evaluates the controller, turns its desired angles into
+torques and steps.  Written as calls between separate objects, the Python
+between the engine calls costs a third of the engine's own time.  So each part
+hands over its per-step work as source lines over agreed local names, and
+:func:`case_source` joins them into one loop of local-variable code:
+
+* the backend (:class:`EngineCode`) reads the world into ``q0.. dq0..`` (joint
+  angles and velocities, rad), ``x y z`` (base centre, m), ``vx vy vz`` (its
+  velocity, m/s), ``up_z``, ``force`` (floor on the base, N) and ``fall``, and
+  applies the torques ``tau0..``;
+* the task (:class:`StepCode`) updates its statistics from those and ``t`` (s),
+  and gives each sensor as an expression;
+* the controller (:class:`ControllerCode`) maps the sensors it reads to the
+  desired angles ``d0..`` (degrees from neutral);
+* the character's springs (:func:`luxogp.sim.spring.spring_lines`) map those to
+  ``tau0..``.
+
+The same :class:`StepCode` also builds a generator that takes states one at a
+time (:func:`kernel_source`), for tests and for callers outside the loop.  All
+source is generated from validated numbers and our own names, never from user
+text.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from luxogp.sim.spring import spring_lines
+
+#: How often (in steps) a case looks at the clock when it has a deadline.
+CLOCK_EVERY = 64
+
+
+class OutOfTime(Exception):
+    """A case ran past its deadline."""
+
+
+@dataclass(frozen=True)
+class StepCode:
+    """A task's per-step work as source lines (see the module docstring for the names).
+
+    ``step`` lines may end the case as failed with ``failed = True`` and ``break``.
+    ``outputs`` are expressions evaluated once the case has ended; ``args`` are
+    the per-case parameters (say the goal point) and ``consts`` the task's
+    constants, both visible to every line.
+    """
+
+    args: tuple[str, ...]
+    consts: Mapping[str, Any]
+    init: tuple[str, ...]
+    step: tuple[str, ...]
+    sensors: Mapping[str, str]  # terminal -> expression
+    outputs: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class EngineCode:
+    """A backend's per-step engine calls as source lines, and the names they use."""
+
+    read: tuple[str, ...]
+    apply: tuple[str, ...]
+    names: Mapping[str, Any]
+
+
+@dataclass(frozen=True)
+class ControllerCode:
+    """A controller as straight-line source: reads ``args[terminal]``, sets ``outputs``."""
+
+    lines: tuple[str, ...]
+    outputs: tuple[str, ...]
+    args: Mapping[str, str]  # terminal -> local name, for the terminals the lines read
+    names: Mapping[str, Any] = field(default_factory=dict)
+
+
+def callable_code(fn: Callable[..., Sequence[float]], terminals: Sequence[str], n_joints: int) -> ControllerCode:
+    """Any Python callable ``fn(*sensors) -> desired angles`` as a controller (for tests and scripts)."""
+    args = {name: f"s{i}" for i, name in enumerate(terminals)}
+    outs = tuple(f"o{j}" for j in range(n_joints))
+    return ControllerCode((f"{', '.join(outs)}, = _controller({', '.join(args.values())})",), outs, args,
+                          {"_controller": fn})
+
+
+def _indent(lines: Sequence[str], depth: int) -> list[str]:
+    return ["    " * depth + line for line in lines]
+
+
+def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str],
+                hooked: bool) -> str:
+    """Source of ``case(<task args>, steps, dt, deadline, on_step) -> (failed, outputs)``.
+
+    ``on_step(k)`` is called after the state of step k has been read (k = 0 is
+    the start state) only in the ``hooked`` variant; a case still running at the
+    ``deadline`` (``time.monotonic`` seconds) raises :class:`OutOfTime`.
+    """
+    missing = set(controller.args) - set(task.sensors)
+    if missing:
+        raise ValueError(f"the controller reads unknown terminals {sorted(missing)}")
+    sensors = [f"{local} = {task.sensors[name]}" for name, local in controller.args.items()]
+    desired = [f"d{j} = {out}" for j, out in enumerate(controller.outputs)]
+    lines = [f"def case({', '.join((*task.args, 'steps', 'dt', 'deadline', 'on_step'))}):",
+             *_indent(task.init, 1), "    failed = False", "    for k in range(steps + 1):",
+             "        t = k * dt", *_indent(engine.read, 2), *_indent(task.step, 2)]
+    if hooked:
+        lines.append("        on_step(k)")
+    lines += ["        if k == steps:", "            break",
+              f"        if not k % {CLOCK_EVERY} and _monotonic() > deadline:", "            raise _OutOfTime",
+              *_indent(sensors, 2), *_indent(controller.lines, 2), *_indent(desired, 2), *_indent(spring, 2),
+              *_indent(engine.apply, 2),
+              f"    return failed, ({', '.join(task.outputs)},)"]
+    return "\n".join(lines) + "\n"
+
+
+def kernel_source(task: StepCode, n_joints: int) -> str:
+    """Source of a generator ``kernel(<task args>)`` fed one raw state per step.
+
+    It is sent ``(t, q, dq, base_pos, base_vel, up_z, force, fall)`` and yields
+    every sensor in the order of ``task.sensors``; sending ``None`` ends the
+    case, and the generator returns ``(failed, outputs)`` as :func:`case_source` does.
+    """
+    qs = ", ".join(f"q{j}" for j in range(n_joints))
+    dqs = ", ".join(f"dq{j}" for j in range(n_joints))
+    lines = [f"def kernel({', '.join(task.args)}):", *_indent(task.init, 1), "    failed = False",
+             "    raw = yield", "    while raw is not None:",
+             f"        t, ({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall = raw",
+             *_indent(task.step, 2), f"        raw = yield ({', '.join(task.sensors.values())},)",
+             f"    return failed, ({', '.join(task.outputs)},)"]
+    return "\n".join(lines) + "\n"
+
+
+_BUILTINS = {"abs": abs, "range": range, "min": min, "max": max}
+
+
+def compile_function(source: str, name: str, *namespaces: Mapping[str, Any], filename: str = "<luxogp case>"):
+    namespace: dict[str, Any] = {"__builtins__": _BUILTINS, "inf": math.inf, "nan": math.nan,
+                                 "_monotonic": time.monotonic, "_OutOfTime": OutOfTime}
+    for names in namespaces:
+        namespace.update(names)
+    exec(compile(source, filename, "exec"), namespace)  # noqa: S102 - generated from our own parts
+    return namespace[name]
+
+
+class CaseProgram:
+    """One controller fused with a world and a task; runs any of the task's fitness cases."""
+
+    def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, character) -> None:
+        self._parts = (engine, task, controller, tuple(spring_lines(character, fail=("failed = True", "break"))))
+        self._names = (engine.names, task.consts, controller.names)
+        self._fns: dict[bool, Callable] = {}
+
+    def source(self, hooked: bool = False) -> str:
+        return case_source(*self._parts, hooked)
+
+    def function(self, hooked: bool) -> Callable:
+        if hooked not in self._fns:
+            self._fns[hooked] = compile_function(self.source(hooked), "case", *self._names)
+        return self._fns[hooked]
+
+    def __call__(self, case_args: Sequence[Any], steps: int, dt: float, deadline: float = math.inf,
+                 on_step: Callable[[int], None] | None = None):
+        return self.function(on_step is not None)(*case_args, steps, dt, deadline, on_step)
