@@ -21,7 +21,7 @@ from pydantic import ValidationError
 
 from luxogp import __version__
 from luxogp.character import Character, load_character, resolve_character
-from luxogp.checkpoint import Checkpoint, RunIdentity, read_checkpoint, write_checkpoint
+from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_checkpoint
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
@@ -105,10 +105,14 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     evaluator = make_evaluator(spec, workers, config.parallel)
     try:
         pset = make_pset(task.terminals, config.gp.constant_range)
-        save = (lambda state: write_checkpoint(run_dir, identity, state, rows)) if run_dir is not None else None
+        start = resume.state(pset, character.n_joints) if resume is not None else None  # checked before writing
+        save = None
+        if run_dir is not None:
+            writer = resume.writer() if resume is not None else CheckpointWriter(run_dir, identity)
+            save = lambda state: writer(state, rows)  # noqa: E731
         evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
                               hooks=[log_generation, *hooks], checkpoint=save, stop=stop)
-        best = evolution.run(resume.state(pset, character.n_joints) if resume is not None else None)
+        best = evolution.run(start)
     finally:
         evaluator.close()
 

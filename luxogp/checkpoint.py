@@ -3,8 +3,15 @@
 Reading a checkpoint runs no code.  Trees are the S-expression text of
 controller files, read back by the strict parser; the RNG state is a list of
 integers; per-case results are numbers (non-finite ones as the strings
-``"nan"``, ``"inf"``, ``"-inf"``); the evaluation cache is keyed by the
-individuals' tree text, which is only ever compared, never parsed.
+``"nan"``, ``"inf"``, ``"-inf"``).
+
+The evaluation cache (per-case results keyed by the individuals' tree text,
+which is only ever compared, never parsed) grows to most of a run's state: it
+goes to an append-only journal beside the checkpoint, ``cache.jsonl``, one
+``[key, cases]`` line per entry, written and fsynced before the checkpoint
+that counts it.  The checkpoint records how many entries and bytes of the
+journal belong to it; resuming reads exactly those and cuts off anything a
+killed run appended after them.
 
 A checkpoint names what it belongs to: a hash of the resolved config (without
 ``workers`` and ``parallel``, which do not change results), the character's
@@ -21,6 +28,7 @@ fault-injection tests kill a run during a checkpoint write.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import json
 import math
 import os
@@ -41,9 +49,9 @@ from luxogp.evolve import EvolutionState, Individual
 from luxogp.gp.io import parse_tree
 from luxogp.gp.sexpr import SexprError, atom_text, parse
 from luxogp.gp.tree import Op, Token, Var, from_deap, to_deap
-from luxogp.results import CHECKPOINT, atomic_write
+from luxogp.results import CACHE_JOURNAL, CHECKPOINT, atomic_write, output_error
 
-FORMAT = 1
+FORMAT = 2
 KIND = "luxogp-checkpoint"
 MAX_BYTES = 2_000_000_000
 DELAY_ENV = "LUXOGP_FAULT_DELAY_CHECKPOINT"
@@ -90,26 +98,64 @@ class RunIdentity:
 # --------------------------------------------------------------------------- writing
 
 
-def write_checkpoint(run_dir: Path, identity: RunIdentity, state: EvolutionState, rows: Sequence[dict]) -> Path:
-    """Save ``state`` and the log rows so far as ``run_dir/checkpoint.json``, atomically."""
-    doc = {
-        "kind": KIND, "format": FORMAT,
-        "config_sha256": identity.config_sha256, "versions": identity.versions,
-        "character_digest": identity.character_digest, "source": identity.source, "base_dir": identity.base_dir,
-        "next_generation": state.next_generation,
-        "rows": [{k: _number(v) for k, v in row.items()} for row in rows],
-        "rng": _rng_data(state.rng),
-        "population": [_trees(ind) for ind in state.population],
-        "best": None if state.best is None else {
-            "trees": _trees(state.best), "cases": _array(state.best.cases),
-            "fitness": _number(state.best.fitness.values[0]) if state.best.fitness.valid else None},
-        "best_final": _number(state.best_final),
-        "best_generation": state.best_generation,
-        "cache": [[key, _array(cases)] for key, cases in state.cache.items()],
-    }
-    text = json.dumps(doc, allow_nan=False, separators=(",", ":"))
-    delay = float(os.environ.get(DELAY_ENV) or 0)
-    return atomic_write(run_dir / CHECKPOINT, text, before_rename=(lambda: time.sleep(delay)) if delay > 0 else None)
+class CheckpointWriter:
+    """Writes a run's checkpoints: the cache entries new since the last one to the
+    journal, then the rest of the state as ``checkpoint.json``, atomically."""
+
+    def __init__(self, run_dir: Path, identity: RunIdentity, entries: int = 0, size: int = 0) -> None:
+        self.run_dir, self.identity = Path(run_dir), identity
+        self.entries, self.size = entries, size  # what the last checkpoint counts of the journal
+        journal = self.run_dir / CACHE_JOURNAL
+        try:
+            with open(journal, "r+b" if size else "wb") as f:  # drop what a killed run wrote after it
+                if f.seek(0, os.SEEK_END) < size:
+                    raise CheckpointError(f"holds less than {CHECKPOINT} counts", journal)
+                f.truncate(size)
+        except OSError as exc:
+            raise output_error(exc, journal) from None
+
+    def __call__(self, state: EvolutionState, rows: Sequence[dict]) -> Path:
+        self._append(state.cache)
+        doc = {
+            "kind": KIND, "format": FORMAT,
+            "config_sha256": self.identity.config_sha256, "versions": self.identity.versions,
+            "character_digest": self.identity.character_digest, "source": self.identity.source,
+            "base_dir": self.identity.base_dir,
+            "next_generation": state.next_generation,
+            "rows": [{k: _number(v) for k, v in row.items()} for row in rows],
+            "rng": _rng_data(state.rng),
+            "population": [_trees(ind) for ind in state.population],
+            "best": None if state.best is None else {
+                "trees": _trees(state.best), "cases": _array(state.best.cases),
+                "fitness": _number(state.best.fitness.values[0]) if state.best.fitness.valid else None},
+            "best_final": _number(state.best_final),
+            "best_generation": state.best_generation,
+            "cache": {"journal": CACHE_JOURNAL, "entries": self.entries, "bytes": self.size},
+        }
+        text = json.dumps(doc, allow_nan=False, separators=(",", ":"))
+        delay = float(os.environ.get(DELAY_ENV) or 0)
+        return atomic_write(self.run_dir / CHECKPOINT, text,
+                            before_rename=(lambda: time.sleep(delay)) if delay > 0 else None)
+
+    def _append(self, cache: dict[str, np.ndarray]) -> None:
+        """Journal the entries added since the last checkpoint (a dict keeps insertion order)."""
+        if len(cache) < self.entries:
+            raise ValueError("the evaluation cache lost entries")
+        new = itertools.islice(cache.items(), self.entries, None)
+        data = "".join(json.dumps([key, _array(cases)], allow_nan=False, separators=(",", ":")) + "\n"
+                       for key, cases in new).encode()
+        if not data:
+            return
+        journal = self.run_dir / CACHE_JOURNAL
+        try:
+            with open(journal, "r+b") as f:
+                f.seek(self.size)
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+        except OSError as exc:
+            raise output_error(exc, journal) from None
+        self.entries, self.size = len(cache), self.size + len(data)
 
 
 def _trees(ind: Individual) -> list[str]:
@@ -196,16 +242,50 @@ class Checkpoint:
                 best_ind.cases = _cases(best["cases"])
                 if best["fitness"] is not None:
                     best_ind.fitness.values = (_float(best["fitness"]),)
-            cache = {}
-            for key, cases in _list(doc["cache"]):
-                if not isinstance(key, str):
-                    raise ValueError("a cache key is not text")
-                cache[key] = _cases(cases)
+            cache = self._cache()
             return EvolutionState(
                 next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
                 best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]))
-        except (KeyError, TypeError, ValueError, IndexError, ControllerFormatError, SexprError) as exc:
+        except (KeyError, TypeError, ValueError, IndexError, ControllerFormatError, SexprError, RecursionError,
+                UnicodeDecodeError) as exc:
             raise CheckpointError(f"is corrupt ({_reason(exc)})", self.path) from None
+
+
+    def _journal(self) -> tuple[int, int]:
+        journal = self.doc["cache"]
+        if not isinstance(journal, dict) or journal.get("journal") != CACHE_JOURNAL:
+            raise ValueError("the cache must name its journal")
+        entries, size = _int(journal["entries"]), _int(journal["bytes"])
+        if entries < 0 or size < 0:
+            raise ValueError("negative journal counts")
+        return entries, size
+
+    def _cache(self) -> dict[str, np.ndarray]:
+        """The journal's entries that this checkpoint counts (what a killed run wrote after them is ignored)."""
+        entries, size = self._journal()
+        path = self.path.parent / CACHE_JOURNAL
+        if size > MAX_BYTES:
+            raise ValueError("the cache journal is too large")
+        try:
+            with open(path, "rb") as f:
+                data = f.read(size)
+        except OSError as exc:
+            raise ValueError(f"{CACHE_JOURNAL}: {exc.strerror}") from None
+        lines = data.split(b"\n")
+        if len(data) != size or lines[-1] != b"" or len(lines) - 1 != entries:
+            raise ValueError(f"{CACHE_JOURNAL} holds less than the checkpoint counts")
+        cache = {}
+        for line in lines[:-1]:
+            key, cases = _list(json.loads(line.decode("utf-8"), parse_constant=_refuse_constant))
+            if not isinstance(key, str):
+                raise ValueError("a cache key is not text")
+            cache[key] = _cases(cases)
+        return cache
+
+    def writer(self) -> CheckpointWriter:
+        """A writer that goes on where this checkpoint left off."""
+        entries, size = self._journal()
+        return CheckpointWriter(self.path.parent, self.identity, entries, size)
 
 
 def read_checkpoint(run_dir: Path) -> Checkpoint:

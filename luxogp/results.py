@@ -24,6 +24,7 @@ BEST = "best_controller.sexp"
 BEST_CASES = "best_cases.csv"
 PLOT = "fitness.png"
 CHECKPOINT = "checkpoint.json"
+CACHE_JOURNAL = "cache.jsonl"
 
 
 def atomic_write(path: Path, data: bytes | str, before_rename: Callable[[], None] | None = None) -> Path:

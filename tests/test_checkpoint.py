@@ -24,7 +24,7 @@ def same_run(a: Path, b: Path) -> None:
     """Log (without wall time), best controller, best cases and final population are identical."""
     log_a, log_b = (pd.read_csv(d / "log.csv").drop(columns="wall_s") for d in (a, b))
     pd.testing.assert_frame_equal(log_a, log_b, check_exact=True)
-    for name in ("best_controller.sexp", "best_cases.csv"):
+    for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
     ca, cb = (json.loads((d / "checkpoint.json").read_text()) for d in (a, b))
     for key in ("next_generation", "population", "rng", "best", "best_final", "cache"):
@@ -105,7 +105,9 @@ def test_changed_config_is_refused(tmp_path):
     (lambda d: d.update(population=[["(__import__ 'os')", "t", "t"]]), "corrupt"),
     (lambda d: d.update(population=[["t"]]), "corrupt"),
     (lambda d: d.update(rng=[3, "x", None]), "corrupt"),
-    (lambda d: d["cache"].append([1, [[0]]]), "corrupt"),
+    (lambda d: d["cache"].update(entries=d["cache"]["entries"] + 1), "corrupt"),
+    (lambda d: d["cache"].update(bytes=d["cache"]["bytes"] + 7), "corrupt"),
+    (lambda d: d["cache"].update(journal="../elsewhere.jsonl"), "corrupt"),
     (lambda d: d.update(next_generation="1"), "corrupt"),
 ])
 def test_tampered_checkpoint_is_refused(tmp_path, edit, message):
@@ -118,6 +120,36 @@ def test_tampered_checkpoint_is_refused(tmp_path, edit, message):
     with pytest.raises(CheckpointError) as info:
         resume_run(out)
     assert message in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("damage", ["garbage", "truncated", "missing"])
+def test_damaged_cache_journal_is_refused_and_left_alone(tmp_path, damage):
+    out = tmp_path / "run"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**TINY), out=out, stop=stop_after(1))
+    journal = out / "cache.jsonl"
+    data = journal.read_bytes()
+    if damage == "garbage":
+        journal.write_bytes(b'["k",[["x"]]]' + data[13:])
+    elif damage == "truncated":
+        journal.write_bytes(data[:-5])
+    else:
+        journal.unlink()
+    before = journal.read_bytes() if journal.exists() else None
+    with pytest.raises(CheckpointError, match="corrupt") as info:
+        resume_run(out)
+    assert "\n" not in str(info.value)
+    assert (journal.read_bytes() if journal.exists() else None) == before
+
+
+def test_what_a_killed_run_appended_after_its_checkpoint_is_dropped(tmp_path, reference):
+    out = tmp_path / "run"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**TINY), out=out, stop=stop_after(2))
+    with open(out / "cache.jsonl", "ab") as f:
+        f.write(b'["(+ t t) t t",[[1.0,2.0')  # a torn line: the run died in the middle of an append
+    resume_run(out)
+    same_run(reference, out)
 
 
 @pytest.mark.parametrize("text", ["", "{", "[1, 2]", '{"kind": "luxogp-checkpoint", "x": NaN}', "[" * 100000,

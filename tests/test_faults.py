@@ -87,7 +87,7 @@ def differences(a: Path, b: Path) -> list[str]:
         pd.testing.assert_frame_equal(log_a, log_b, check_exact=True)
     except (AssertionError, OSError) as exc:
         out.append(f"log.csv: {str(exc).splitlines()[0]}")
-    for name in ("best_controller.sexp", "best_cases.csv"):
+    for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
         if not (b / name).is_file() or (a / name).read_bytes() != (b / name).read_bytes():
             out.append(name)
     config_a, config_b = (yaml.safe_load((d / "config.yaml").read_text()) for d in (a, b))
