@@ -17,7 +17,6 @@ run's per-generation log, tagged by value and seed) and ``summary.csv``.
 from __future__ import annotations
 
 import re
-import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -110,7 +109,6 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                     on_run(label, seed, "done")
                 continue
             config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
-            start = time.perf_counter()
             if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
                 if on_run:
                     on_run(label, seed, "resume")
@@ -119,7 +117,6 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                 if on_run:
                     on_run(label, seed, "start")
                 run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent)
-            (run_dir / "wall_s.txt").write_text(f"{time.perf_counter() - start:.3f}\n")
     return collect(sweep, out)
 
 
@@ -145,7 +142,6 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
             logs.append(log)
             good = log.loc[log["best_fitness"] < GOOD, "individuals"]
             good_final = log.loc[log["best_final_fitness"] < GOOD, "individuals"]
-            wall = run_dir / "wall_s.txt"
             rows.append({
                 "order": order, "value": label, "seed": seed,
                 "best_of_run_fitness": float(log["best_final_fitness"].min()),
@@ -154,7 +150,7 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
                 "individuals": int(log["individuals"].iloc[-1]),
                 "examined_to_good": int(good.iloc[0]) if len(good) else None,
                 "examined_to_good_full_phase": int(good_final.iloc[0]) if len(good_final) else None,
-                "wall_s": float(wall.read_text()) if wall.is_file() else float(log["wall_s"].sum()),
+                "wall_s": float(log["wall_s"].sum()),  # per generation, so a resumed run counts whole
             })
     tidy = pd.concat(logs, ignore_index=True) if logs else pd.DataFrame()
     summary = pd.DataFrame(rows)
