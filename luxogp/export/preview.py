@@ -188,7 +188,14 @@ def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
             delays[-1] += round(CLIP_PAUSE * 100) * 10
     finally:
         scene.close()
-    palette = [frame.quantize(colors=255, method=Image.Quantize.MEDIANCUT) for frame in frames]
+    # One palette for the whole animation, from frames sampled across it: no colour flicker
+    # between frames, and mapping a frame onto a given palette is ~50x cheaper than a median cut.
+    sample = frames[:: max(1, len(frames) // 16)]
+    strip = Image.new("RGB", (width, height * len(sample)))
+    for i, frame in enumerate(sample):
+        strip.paste(frame, (0, i * height))
+    shared = strip.quantize(colors=255, method=Image.Quantize.MEDIANCUT)
+    palette = [frame.quantize(palette=shared, dither=Image.Dither.NONE) for frame in frames]
     out = io.BytesIO()
     palette[0].save(out, format="GIF", save_all=True, append_images=palette[1:], duration=delays, loop=0,
                     disposal=1, optimize=False)
