@@ -209,6 +209,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis.sweep import load_sweep, run_sweep
     from luxogp.config import parse_overrides
+    from luxogp.errors import Interrupted
+    from luxogp.signals import GracefulStop
 
     sweep, _ = load_sweep(args.sweep)
     extra = dict(parse_overrides(args.overrides, str(args.sweep)))
@@ -222,7 +224,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         words = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
         print(f"{sweep.vary}={label} seed {seed}: {words[state]}", flush=True)
 
-    _, summary = run_sweep(args.sweep, out, extra=extra, on_run=report)
+    stop = GracefulStop()
+    try:
+        with stop:
+            _, summary = run_sweep(args.sweep, out, extra=extra, on_run=report, stop=stop)
+    except (Interrupted, KeyboardInterrupt):
+        print(f"luxogp: sweep interrupted; finished runs and the last checkpoint are kept. Go on with: "
+              f"luxogp sweep {shlex.quote(str(args.sweep))} --out {shlex.quote(str(out))}", file=sys.stderr)
+        return stop.exit_code
     print(summary.to_string(index=False))
     print(f"sweep folder: {out}")
     return 0

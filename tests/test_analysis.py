@@ -131,3 +131,23 @@ def test_interrupted_sweep_run_resumes_from_its_checkpoint(tmp_path):
     _, again = run_sweep(SMOKE, out, on_run=lambda label, seed, state: states.append(state))
     assert sorted(states) == ["done", "done", "done", "resume"]
     pd.testing.assert_frame_equal(first.drop(columns="wall_s"), again.drop(columns="wall_s"))
+
+
+def test_ctrl_c_stops_a_sweep_cleanly_and_it_goes_on(tmp_path):
+    import signal
+    import time
+
+    out = tmp_path / "smoke"
+    cmd = [sys.executable, "-m", "luxogp", "sweep", str(SMOKE), "--out", str(out), "--set", "gp.generations=3"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not list(out.glob("*/seed*/checkpoint.json")) and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Go on with: luxogp sweep" in err and "Traceback" not in err
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert "resuming from its checkpoint" in again.stdout or "already done" in again.stdout
+    assert len(pd.read_csv(out / "summary.csv")) == 4

@@ -94,8 +94,14 @@ def slug(label: str) -> str:
 
 
 def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None = None,
-              on_run: Callable[[str, int, str], None] | None = None, hooks=()) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Run (or finish) every (value, seed) of the sweep; return the tidy log and the summary."""
+              on_run: Callable[[str, int, str], None] | None = None, hooks=(),
+              stop: Callable[[], bool] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Run (or finish) every (value, seed) of the sweep; return the tidy log and the summary.
+
+    ``stop`` is passed to each run (see :func:`luxogp.api.run`): when it turns true
+    the run under way ends after its next checkpoint with :class:`~luxogp.errors.Interrupted`,
+    and running the sweep again goes on from there.
+    """
     from luxogp.api import resume_run, run
 
     sweep, base = load_sweep(path)
@@ -112,11 +118,11 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
             if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
                 if on_run:
                     on_run(label, seed, "resume")
-                resume_run(run_dir, hooks=hooks)  # an interrupted run goes on where it stopped
+                resume_run(run_dir, hooks=hooks, stop=stop)  # an interrupted run goes on where it stopped
             else:
                 if on_run:
                     on_run(label, seed, "start")
-                run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent)
+                run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
     return collect(sweep, out)
 
 
