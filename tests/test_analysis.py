@@ -70,6 +70,9 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     tidy2, summary2 = run_sweep(SMOKE, out, on_run=lambda label, seed, state: seen.append(state))
     assert seen == ["done"] * 4
     pd.testing.assert_frame_equal(summary.drop(columns="wall_s"), summary2.drop(columns="wall_s"))
+    per_value = pd.read_csv(out / "by_value.csv")
+    assert per_value["value"].tolist() == [6, 12] and per_value["seeds"].tolist() == [2, 2]
+    assert (per_value["best_of_run_min"] <= per_value["best_of_run_median"]).all()
     paths = plot_sweep(out)
     assert {p.suffix for p in paths} == {".png", ".svg"} and all(p.stat().st_size > 1000 for p in paths)
 

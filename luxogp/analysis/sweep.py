@@ -11,7 +11,8 @@ A sweep file::
 
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
 started again skips the runs that finished.  The sweep writes ``runs.csv`` (every
-run's per-generation log, tagged by value and seed) and ``summary.csv``.
+run's per-generation log, tagged by value and seed), ``summary.csv`` (a row per
+run) and ``by_value.csv`` (a row per value, over its seeds).
 """
 
 from __future__ import annotations
@@ -162,4 +163,29 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     summary = pd.DataFrame(rows)
     write_table(tidy, out / "runs.csv")
     write_table(summary, out / "summary.csv")
+    if len(summary):
+        write_table(by_value(summary), out / "by_value.csv")
     return tidy, summary
+
+
+def by_value(summary: pd.DataFrame) -> pd.DataFrame:
+    """One row per value, over its seeds: medians and quartiles of what the paper compares.
+
+    ``reached_good`` counts the seeds whose best at full phase fell below 0.5; the
+    examined-to-good median is over those seeds only (the others never got there).
+    """
+    rows = []
+    for (_order, value), runs in summary.groupby(["order", "value"], sort=True):
+        fit = runs["best_of_run_fitness"]
+        good = runs["examined_to_good_full_phase"].dropna()
+        rows.append({
+            "value": value, "seeds": len(runs),
+            "best_of_run_median": float(fit.median()), "best_of_run_q1": float(fit.quantile(0.25)),
+            "best_of_run_q3": float(fit.quantile(0.75)), "best_of_run_min": float(fit.min()),
+            "reached_good": int(len(good)),
+            "examined_to_good_median": float(good.median()) if len(good) else None,
+            "best_hits_median": float(runs["best_hits"].median()),
+            "individuals": int(runs["individuals"].median()),
+            "wall_s_median": float(runs["wall_s"].median()),
+        })
+    return pd.DataFrame(rows)
