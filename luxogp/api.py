@@ -84,7 +84,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
     goals = fitness_case_goals(config.cases.count, config.cases.goal_range, config.seed,
-                               config.cases.min_spacing)
+                               config.cases.min_spacing, config.cases.sampling)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, tuple(float(g) for g in goals))
     if resume is not None:
         run_dir: Path | None = resume.path.parent

@@ -63,8 +63,16 @@ class CheckpointError(LuxoError):
     """A checkpoint that is missing, corrupt, or belongs to another config or library version."""
 
 
+#: Settings added after checkpoints were first written, with their defaults: at the default
+#: they hash as if absent, so a run checkpointed before they existed still resumes.
+LATER = {("cases", "sampling"): "poisson"}
+
+
 def config_hash(config: RunConfig) -> str:
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    for (section, key), default in LATER.items():
+        if data.get(section, {}).get(key) == default:
+            data[section] = {k: v for k, v in data[section].items() if k != key}
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
 
 

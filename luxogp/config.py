@@ -45,6 +45,8 @@ class CasesConfig(Section):
     count: Annotated[int, Field(ge=1, le=1000)] = 6
     goal_range: tuple[NonNegFloat, NonNegFloat] = (0.05, 0.60)
     min_spacing: NonNegFloat | None = None
+    # poisson: Poisson-disk over the range; stratified: one goal drawn in each of count equal bins
+    sampling: Literal["poisson", "stratified"] = "poisson"
 
     @model_validator(mode="after")
     def _range_ordered(self) -> CasesConfig:

@@ -49,3 +49,32 @@ def test_rejects_bad_arguments():
         poisson_disk_1d(0, 0, 1, rng)
     with pytest.raises(ValueError):
         poisson_disk_1d(3, 1, 0, rng)
+
+
+def test_stratified_goals_cover_every_bin_and_both_ends():
+    for seed in range(20):
+        goals = fitness_case_goals(6, (0.05, 0.60), seed=seed, sampling="stratified")
+        bins = np.floor((goals - 0.05) / (0.55 / 6)).astype(int)
+        assert bins.tolist() == list(range(6)) and np.all(np.diff(goals) > 0)
+    assert not np.array_equal(fitness_case_goals(6, (0.05, 0.60), seed=1, sampling="stratified"),
+                              fitness_case_goals(6, (0.05, 0.60), seed=2, sampling="stratified"))
+
+
+def test_poisson_goals_can_leave_an_end_uncovered():
+    """Why stratified sampling exists: seed 1's Poisson-disk cases stop short of the range's far end."""
+    goals = fitness_case_goals(6, (0.05, 0.60), seed=1)
+    assert goals.max() < 0.60 - 0.55 / 6
+
+
+def test_a_setting_added_later_keeps_old_checkpoints_resumable():
+    import hashlib
+    import json
+
+    from luxogp.checkpoint import UNHASHED, config_hash
+    from luxogp.config import load_config
+
+    config = load_config()
+    data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    del data["cases"]["sampling"]  # as the config was before the key existed
+    assert config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+    assert config_hash(load_config(overrides={"cases.sampling": "stratified"})) != config_hash(config)

@@ -1,4 +1,4 @@
-"""Fitness cases: goal distances spread over a range by Poisson-disk sampling."""
+"""Fitness cases: goal distances spread over a range, by Poisson-disk or stratified sampling."""
 
 from __future__ import annotations
 
@@ -32,8 +32,26 @@ def poisson_disk_1d(count: int, low: float, high: float, rng: np.random.Generato
     return np.array(sorted(samples))
 
 
+def stratified_1d(count: int, low: float, high: float, rng: np.random.Generator) -> np.ndarray:
+    """One sample drawn uniformly in each of ``count`` equal bins of [low, high] (a jittered grid).
+
+    Unlike Poisson-disk samples, these always reach into both ends of the range:
+    the first lies within one bin of ``low`` and the last within one bin of ``high``.
+    """
+    if count < 1:
+        raise ValueError("count must be at least 1")
+    if high < low:
+        raise ValueError("need low <= high")
+    width = (high - low) / count
+    return np.array([low + (i + float(rng.uniform(0.0, 1.0))) * width for i in range(count)])
+
+
 def fitness_case_goals(count: int, goal_range: tuple[float, float], seed: int,
-                       min_spacing: float | None = None) -> np.ndarray:
+                       min_spacing: float | None = None, sampling: str = "poisson") -> np.ndarray:
     """The run's fitness cases: sorted goal distances (m), reproducible from the seed."""
     rng = np.random.default_rng([seed, 0x60A1])  # a stream of its own, apart from evolution's
+    if sampling == "stratified":
+        return stratified_1d(count, goal_range[0], goal_range[1], rng)
+    if sampling != "poisson":
+        raise ValueError(f"unknown sampling {sampling!r}")
     return poisson_disk_1d(count, goal_range[0], goal_range[1], rng, min_spacing)
