@@ -66,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="ADDR", help="evaluate on the Dask cluster at ADDR")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="override a field of every run")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
 
     p = sub.add_parser("plot", help="plot a sweep: fitness against individuals examined, one curve per value")
     p.add_argument("sweep_dir", type=Path)
@@ -207,31 +208,36 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import load_sweep, run_sweep
+    from luxogp.analysis.sweep import load_sweep, run_config, run_sweep
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
+    from luxogp.progress import SweepProgress
     from luxogp.signals import GracefulStop
 
-    sweep, _ = load_sweep(args.sweep)
+    sweep, base = load_sweep(args.sweep)
     extra = dict(parse_overrides(args.overrides, str(args.sweep)))
     if args.workers is not None:
         extra["workers"] = args.workers
     if args.scheduler:
         extra |= {"parallel.engine": "dask", "parallel.address": args.scheduler}
     out = args.out or Path("runs") / "sweeps" / sweep.name
-
-    def report(label: str, seed: int, state: str) -> None:
-        words = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
-        print(f"{sweep.vary}={label} seed {seed}: {words[state]}", flush=True)
-
+    generations = {(label, seed): run_config(sweep, base, {**overrides, **extra}, seed).gp.generations
+                   for label, overrides in sweep.variants() for seed in sweep.seeds}
+    words = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
+    bar = SweepProgress(generations, enabled=not args.quiet, name=sweep.name)
     stop = GracefulStop()
     try:
         with stop:
-            _, summary = run_sweep(args.sweep, out, extra=extra, on_run=report, stop=stop)
+            _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update],
+                                   on_run=lambda label, seed, state: bar.start_run(
+                                       (label, seed), f"{sweep.vary}={label} seed {seed}", words[state]))
     except (Interrupted, KeyboardInterrupt):
+        bar.close()
         print(f"luxogp: sweep interrupted; finished runs and the last checkpoint are kept. Go on with: "
               f"luxogp sweep {shlex.quote(str(args.sweep))} --out {shlex.quote(str(out))}", file=sys.stderr)
         return stop.exit_code
+    finally:
+        bar.close()
     print(summary.to_string(index=False))
     print(f"sweep folder: {out}")
     return 0

@@ -152,5 +152,5 @@ def test_ctrl_c_stops_a_sweep_cleanly_and_it_goes_on(tmp_path):
     assert "Go on with: luxogp sweep" in err and "Traceback" not in err
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert again.returncode == 0, again.stderr
-    assert "resuming from its checkpoint" in again.stdout or "already done" in again.stdout
+    assert "resuming from its checkpoint" in again.stderr or "already done" in again.stderr
     assert len(pd.read_csv(out / "summary.csv")) == 4
