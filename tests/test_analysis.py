@@ -75,6 +75,10 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     assert (per_value["best_of_run_min"] <= per_value["best_of_run_median"]).all()
     paths = plot_sweep(out)
     assert {p.suffix for p in paths} == {".png", ".svg"} and all(p.stat().st_size > 1000 for p in paths)
+    full = plot_sweep(out, column="best_final_fitness")
+    assert [p.name for p in full] == ["fitness_best_final_fitness.png", "fitness_best_final_fitness.svg"]
+    with pytest.raises(LuxoError, match="no log column 'nope'"):
+        plot_sweep(out, column="nope")
 
 
 def test_sweep_seeds_reproduce_plain_runs(tmp_path):

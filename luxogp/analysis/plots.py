@@ -11,6 +11,10 @@ from luxogp.analysis.sweep import GOOD
 from luxogp.errors import LuxoError
 from luxogp.results import atomic_write
 
+LABELS = {"best_fitness": "best-of-generation fitness (phased)",
+          "best_final_fitness": "best of generation at full phase (phi = 1)",
+          "best_main": "best-of-generation main goal"}
+
 
 def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str | None = None) -> list[Path]:
     """One curve per value (median over seeds, with the inter-quartile band when there are several)."""
@@ -26,6 +30,8 @@ def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str |
     runs = pd.read_csv(path)
     if runs.empty:
         raise LuxoError("runs.csv has no finished runs", path)
+    if column not in runs.columns or column in ("order", "value", "seed", "individuals"):
+        raise LuxoError(f"no log column {column!r} to plot (try best_fitness or best_final_fitness)", path)
     fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
     for (_, value), group in runs.groupby(["order", "value"], sort=True):
         stats = group.groupby("individuals")[column].quantile([0.25, 0.5, 0.75]).unstack()
@@ -36,13 +42,14 @@ def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str |
     ax.axhline(GOOD, color="grey", ls="--", lw=0.8, label="0.5: good-looking motion")
     ax.set_yscale("log")
     ax.set_xlabel("individuals examined (M x g)")
-    ax.set_ylabel("best-of-generation fitness" + (" (median, IQR)" if runs["seed"].nunique() > 1 else ""))
+    ax.set_ylabel(LABELS.get(column, column) + (" (median, IQR)" if runs["seed"].nunique() > 1 else ""))
     ax.set_title(title or sweep_dir.name)
     ax.legend(fontsize=8, ncol=2)
     written = []
     for suffix in ("png", "svg"):
         buf = io.BytesIO()
         fig.savefig(buf, format=suffix, dpi=110)
-        written.append(atomic_write(sweep_dir / f"fitness.{suffix}", buf.getvalue()))
+        stem = "fitness" if column == "best_fitness" else f"fitness_{column}"
+        written.append(atomic_write(sweep_dir / f"{stem}.{suffix}", buf.getvalue()))
     plt.close(fig)
     return written
