@@ -57,6 +57,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--goals", default="0.05:0.60:20", help="LOW:HIGH:N or 0.1,0.2,... in metres (default %(default)s)")
     p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
     p.add_argument("--character", help="character to use instead of the one the file names")
+    p.add_argument("--duration", type=float, metavar="S",
+                   help="allotment in seconds (default: the one the controller was evolved with)")
     p.add_argument("--json", action="store_true", help="print the per-goal rows and the summary as JSON")
 
     p = sub.add_parser("sweep", help="run a parameter sweep (one value list x seeds); resumes where it stopped")
@@ -190,7 +192,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
 
     path = _controller_path(args.controller)
-    evaluation = evaluate(path, parse_goals(args.goals), character=args.character)
+    evaluation = evaluate(path, parse_goals(args.goals), character=args.character, duration=args.duration)
     stem = args.out or path.with_name(f"{path.stem}_evaluation")
     written = evaluation.write(stem)
     if args.json:

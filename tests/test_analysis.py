@@ -158,3 +158,14 @@ def test_ctrl_c_stops_a_sweep_cleanly_and_it_goes_on(tmp_path):
     assert again.returncode == 0, again.stderr
     assert "resuming from its checkpoint" in again.stderr or "already done" in again.stderr
     assert len(pd.read_csv(out / "summary.csv")) == 4
+
+
+def test_evaluate_with_another_allotment():
+    controller = ROOT / "docs" / "results" / "tuned_seed1.sexp"
+    goals = [0.1, 0.3]
+    same = evaluate(controller, goals, duration=3.0).cases
+    pd.testing.assert_frame_equal(same, evaluate(controller, goals).cases)
+    longer = evaluate(controller, goals, duration=3.5).cases
+    assert not longer["final_distance"].equals(same["final_distance"])
+    with pytest.raises(LuxoError, match="positive number of seconds"):
+        evaluate(controller, goals, duration=0.0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,8 +48,13 @@ class Evaluation:
 
 
 def evaluate(controller: str | Path | Controller | ControllerContext, goals: list[float],
-             character: str | None = None) -> Evaluation:
+             character: str | None = None, duration: float | None = None) -> Evaluation:
+    """Replay ``controller`` on ``goals``; ``duration`` (s) replaces the allotment it was evolved with."""
     ctx = controller if isinstance(controller, ControllerContext) else load_controller(controller, character)
+    if duration is not None:
+        if not (math.isfinite(duration) and duration > 0):
+            raise LuxoError(f"duration must be a positive number of seconds, got {duration!r}")
+        ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
     cases = replay(ctx, goals)
     tol = ctx.task.hit_tolerance
     summary = {
