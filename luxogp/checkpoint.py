@@ -65,7 +65,7 @@ class CheckpointError(LuxoError):
 
 #: Settings added after checkpoints were first written, with their defaults: at the default
 #: they hash as if absent, so a run checkpointed before they existed still resumes.
-LATER = {("cases", "sampling"): "poisson"}
+LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0}
 
 
 def config_hash(config: RunConfig) -> str:

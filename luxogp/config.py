@@ -23,6 +23,14 @@ class TaskConfig(Section):
     name: Literal["hop"] = "hop"
     duration: PositiveFloat = 3.0
     hit_tolerance: PositiveFloat = 0.015
+    # s the case runs on after the allotment, the controller still acting: the final distance
+    # and pose are read at its end (hits count only within the allotment)
+    rest_time: NonNegFloat = 0.0
+
+    @property
+    def case_time(self) -> float:
+        """How long a fitness case is simulated: the allotment and the rest window."""
+        return self.duration + self.rest_time
 
 
 class SimConfig(Section):

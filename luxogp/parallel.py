@@ -71,7 +71,7 @@ class CaseRunner:
 
         program = self.world.program(controller_code(trees, self.task.terminals), self.task)
         goals = self.spec.goals if goals is None else goals
-        return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.duration, on_step,
+        return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.case_time, on_step,
                                   deadline) for g in goals])
 
     def evaluate(self, trees: Trees, time_limit: float | None = None) -> np.ndarray:

@@ -70,11 +70,13 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     import hashlib
     import json
 
-    from luxogp.checkpoint import UNHASHED, config_hash
+    from luxogp.checkpoint import LATER, UNHASHED, config_hash
     from luxogp.config import load_config
 
     config = load_config()
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
-    del data["cases"]["sampling"]  # as the config was before the key existed
+    for section, key in LATER:
+        del data[section][key]  # as the config was before the key existed
     assert config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
     assert config_hash(load_config(overrides={"cases.sampling": "stratified"})) != config_hash(config)
+    assert config_hash(load_config(overrides={"task.rest_time": 0.5})) != config_hash(config)

@@ -132,3 +132,34 @@ def test_fitness_combines_main_and_phased_style():
     assert case_fitness(cases, cfg, 0.5) == pytest.approx(cases[:, COL["main"]] + 0.5 * expected_style)
     assert fitness(cases, cfg, 0.0) == pytest.approx(2.0)
     assert hits(cases) == 1
+
+
+def test_rest_window_reads_the_end_but_hits_only_count_in_the_allotment(lamp):
+    task = HopTask(lamp, TaskConfig(duration=3.0, rest_time=1.0), FitnessConfig())
+    dt = 0.1
+
+    def run(xs):
+        ep = task.episode(0.3)
+        for k, x in enumerate(xs):
+            assert ep.observe(at(lamp, x), k * dt)
+        return ep.result(lamp)
+
+    late = run([0.0] * 35 + [0.3] * 6)  # on the X only in the rest window
+    assert late[COL["hit"]] == 0 and late[COL["final_distance"]] == pytest.approx(0.0, abs=1e-12)
+    left = run([0.3] * 31 + [0.1] * 10)  # on the X during the allotment, then walks off in the rest window
+    assert left[COL["hit"]] == 1 and left[COL["final_distance"]] == pytest.approx(0.2)
+    assert left[COL["still"]] == pytest.approx(0.2 / 0.1)  # the walk off counts, in decimetres
+
+
+def test_rest_window_is_simulated(lamp_sidecar):
+    from luxogp.config import load_config
+    from luxogp.parallel import CaseRunner, EvalSpec
+
+    cfg = load_config(overrides={"task.duration": 0.5, "task.rest_time": 0.25})
+    runner = CaseRunner(EvalSpec(lamp_sidecar, cfg.sim, cfg.task, cfg.fitness, (0.2,)))
+    steps = []
+    from luxogp.gp.tree import Const
+
+    runner.run(((Const(0.0),),) * 3, on_step=lambda k, _w: steps.append(k))
+    runner.close()
+    assert steps[-1] == round(0.75 / cfg.sim.dt)

@@ -120,7 +120,7 @@ def record_motions(ctx, goals: Sequence[float], fps: float = DEFAULT_FPS,
     for g in goals:
         if not (math.isfinite(g) and g >= 0):
             raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
-    dt, duration = ctx.sim.dt, ctx.task.duration
+    dt, duration = ctx.sim.dt, ctx.task.case_time
     steps = frame_steps(duration, dt, fps)
     frames_at: dict[int, list[int]] = {}
     for f, k in enumerate(steps):

@@ -69,7 +69,7 @@ class HopTask:
             "py = y - gy",
             "dist = sqrt(px * px + py * py)",
             "if t_goal is None:",
-            "    if dist <= tol:",
+            "    if dist <= tol and t <= hit_until:",
             "        t_goal = t",
             "else:",
             "    path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)",
@@ -82,7 +82,9 @@ class HopTask:
         qs = ", ".join(f"q{i}" for i in range(ch.n_joints))
         return StepCode(
             args=("gx", "gy"),
-            consts={"tol": self.task.hit_tolerance, "weight": ch.total_mass * 9.81,
+            # hits count within the allotment (the tolerance absorbs k * dt's rounding at its end)
+            consts={"tol": self.task.hit_tolerance, "hit_until": self.task.duration + 1e-9,
+                    "weight": ch.total_mass * 9.81,
                     "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
             init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0"),
             step=step, sensors=sensors, outputs=("t_goal", "path", "fell", f"({qs},)", "(x, y, z)"),
