@@ -5,13 +5,14 @@
 #
 # Resumable: run it again after a stop and finished runs are skipped, an
 # interrupted run goes on from its checkpoint. Each sweep ends with its plot.
-# On 2 cores the whole list takes about 7 hours; `luxogp sweep --scheduler ADDR`
+# On 2 cores the whole list takes about 8 hours; `luxogp sweep --scheduler ADDR`
 # spreads a sweep over a Dask cluster instead.
 set -euo pipefail
 out=${1:-runs/sweeps}
-sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned population_seeds selection_seeds crossover_seeds})
+sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time population_seeds selection_seeds crossover_seeds})
 for name in "${sweeps[@]}"; do
   echo "== $name"
   luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name"
   luxogp plot "$out/$name"
+  luxogp plot "$out/$name" --column best_final_fitness
 done
