@@ -225,14 +225,13 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     out = args.out or Path("runs") / "sweeps" / sweep.name
     generations = {(label, seed): run_config(sweep, base, {**overrides, **extra}, seed).gp.generations
                    for label, overrides in sweep.variants() for seed in sweep.seeds}
-    words = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
     bar = SweepProgress(generations, enabled=not args.quiet, name=sweep.name)
     stop = GracefulStop()
     try:
         with stop:
             _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update],
                                    on_run=lambda label, seed, state: bar.start_run(
-                                       (label, seed), f"{sweep.vary}={label} seed {seed}", words[state]))
+                                       (label, seed), f"{sweep.vary}={label} seed {seed}", state))
     except (Interrupted, KeyboardInterrupt):
         bar.close()
         print(f"luxogp: sweep interrupted; finished runs and the last checkpoint are kept. Go on with: "

@@ -42,15 +42,17 @@ class SweepProgress:
             self.bar = tqdm(total=sum(generations.values()), desc=name, unit="gen", file=sys.stderr,
                             dynamic_ncols=True)
 
+    STATES = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
+
     def start_run(self, key: tuple[str, int], title: str, state: str) -> None:
-        """Called as each run is reached: ``key`` is its (label, seed), ``state`` what happens to it."""
+        """Called as each run is reached: ``key`` is its (label, seed), ``state`` one of :attr:`STATES`."""
         if self.current is not None:
             self.offset += self.generations[self.current]
         self.current = key
-        self.message(f"{title}: {state}")
+        self.message(f"{title}: {self.STATES[state]}")
         if self.bar is not None:
             self.bar.set_description_str(title, refresh=False)
-            self.bar.update(self.offset + (self.generations[key] if state == "already done" else 0) - self.bar.n)
+            self.bar.update(self.offset + (self.generations[key] if state == "done" else 0) - self.bar.n)
 
     def update(self, gen: Generation, _population) -> None:
         if self.bar is None:

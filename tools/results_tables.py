@@ -18,31 +18,28 @@ sys.path.insert(0, str(ROOT))
 
 from luxogp.analysis.sweep import by_value, collect, load_sweep  # noqa: E402
 
+
+def _count(value) -> str:
+    return "–" if pd.isna(value) else f"{int(value):,}"
+
+
+#: (header, cell of a by_value.csv row)
 COLUMNS = [
-    ("value", "value", "{}"),
-    ("seeds", "seeds", "{:d}"),
-    ("best-of-run fitness (φ=1): median [IQR]", None, None),
-    ("best", "best_of_run_min", "{:.3f}"),
-    ("seeds below 0.5", "reached_good", "{:d}"),
-    ("individuals examined to < 0.5 (median)", "examined_to_good_median", "{:,.0f}"),
-    ("hits of the best (median)", "best_hits_median", "{:g}"),
-    ("wall time per run (median)", "wall_s_median", None),
+    ("value", lambda r: f"{r.value}"),
+    ("seeds", lambda r: f"{int(r.seeds)}"),
+    ("best-of-run fitness (φ=1): median [IQR]",
+     lambda r: f"{r.best_of_run_median:.3f} [{r.best_of_run_q1:.3f}–{r.best_of_run_q3:.3f}]"),
+    ("best", lambda r: f"{r.best_of_run_min:.3f}"),
+    ("seeds below 0.5", lambda r: f"{int(r.reached_good)}"),
+    ("individuals examined to < 0.5 (median)", lambda r: _count(r.examined_to_good_median)),
+    ("hits of the best (median)", lambda r: f"{r.best_hits_median:g}"),
+    ("wall time per run (median)", lambda r: f"{r.wall_s_median / 60:.1f} min"),
 ]
 
 
-def cell(row: pd.Series, column: str | None, fmt: str | None, header: str) -> str:
-    if header.startswith("best-of-run"):
-        return f"{row.best_of_run_median:.3f} [{row.best_of_run_q1:.3f}–{row.best_of_run_q3:.3f}]"
-    if column == "wall_s_median":
-        return f"{row.wall_s_median / 60:.1f} min"
-    value = row[column]
-    return "–" if pd.isna(value) else fmt.format(int(value) if fmt in ("{:d}", "{:,.0f}") else value)
-
-
 def markdown(table: pd.DataFrame) -> str:
-    lines = ["| " + " | ".join(h for h, _, _ in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
-    for _, row in table.iterrows():
-        lines.append("| " + " | ".join(cell(row, c, f, h) for h, c, f in COLUMNS) + " |")
+    lines = ["| " + " | ".join(h for h, _ in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+    lines += ["| " + " | ".join(cell(row) for _, cell in COLUMNS) + " |" for row in table.itertuples()]
     return "\n".join(lines)
 
 

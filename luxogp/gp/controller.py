@@ -95,34 +95,28 @@ class _Graph:
             return f"({text})" if text.startswith("-") else text
         return f"{self.node}{i}"
 
-    def lines(self, outputs: list[int]) -> list[str]:
-        """One assignment per live operation, in an order where arguments come first."""
-        live: set[int] = set()
+    def reachable(self, outputs: list[int]) -> set[int]:
+        """The ids of every node the outputs depend on."""
+        seen: set[int] = set()
         stack = list(outputs)
         while stack:
             i = stack.pop()
-            if i not in live and self.nodes[i][0] == "op":
-                live.add(i)
-                stack.extend(self.nodes[i][2])
+            if i not in seen:
+                seen.add(i)
+                if self.nodes[i][0] == "op":
+                    stack.extend(self.nodes[i][2])
+        return seen
+
+    def lines(self, outputs: list[int]) -> list[str]:
+        """One assignment per live operation, in an order where arguments come first."""
+        live = sorted(i for i in self.reachable(outputs) if self.nodes[i][0] == "op")
         # arguments always have smaller ids than their users
         return [f"{self.node}{i} = {_TEMPLATES[self.nodes[i][1]].format(*(self.atom(a) for a in self.nodes[i][2]))}"
-                for i in sorted(live)]
+                for i in live]
 
     def used(self, outputs: list[int]) -> list[str]:
         """The terminals the outputs depend on, in terminal order."""
-        seen: set[int] = set()
-        stack = list(outputs)
-        names: set[str] = set()
-        while stack:
-            i = stack.pop()
-            if i in seen:
-                continue
-            seen.add(i)
-            node = self.nodes[i]
-            if node[0] == "var":
-                names.add(node[1])
-            elif node[0] == "op":
-                stack.extend(node[2])
+        names = {self.nodes[i][1] for i in self.reachable(outputs) if self.nodes[i][0] == "var"}
         return [t for t in self.names if t in names]
 
     def source(self, outputs: list[int]) -> str:

@@ -15,8 +15,7 @@ hands over its per-step work as source lines over agreed local names, and
   and gives each sensor as an expression;
 * the controller (:class:`ControllerCode`) maps the sensors it reads to the
   desired angles ``d0..`` (degrees from neutral);
-* the character's springs (:func:`luxogp.sim.spring.spring_lines`) map those to
-  ``tau0..``.
+* the character's springs (:func:`spring_case_lines`) map those to ``tau0..``.
 
 The same :class:`StepCode` also builds a generator that takes states one at a
 time (:func:`kernel_source`), for tests and for callers outside the loop.  All
@@ -146,11 +145,16 @@ def compile_function(source: str, name: str, *namespaces: Mapping[str, Any], fil
     return namespace[name]
 
 
+def spring_case_lines(character) -> tuple[str, ...]:
+    """The character's springs as case-program lines: a non-finite desired angle fails the case."""
+    return tuple(spring_lines(character, fail=("failed = True", "break")))
+
+
 class CaseProgram:
     """One controller fused with a world and a task; runs any of the task's fitness cases."""
 
-    def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, character) -> None:
-        self._parts = (engine, task, controller, tuple(spring_lines(character, fail=("failed = True", "break"))))
+    def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str]) -> None:
+        self._parts = (engine, task, controller, spring)
         self._names = (engine.names, task.consts, controller.names)
         self._fns: dict[bool, Callable] = {}
 

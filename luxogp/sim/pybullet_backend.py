@@ -11,7 +11,7 @@ import pybullet as pb
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import State
-from luxogp.sim.program import CaseProgram, ControllerCode, EngineCode
+from luxogp.sim.program import CaseProgram, ControllerCode, EngineCode, spring_case_lines
 
 _joint_states = pb.getJointStates
 _base_pose = pb.getBasePositionAndOrientation
@@ -88,6 +88,7 @@ class PyBulletWorld:
         # (a state saved before the first step lets them leak into the next case).
         self._start = pb.saveState(physicsClientId=cid)
         self._engine_code = self.engine_code()
+        self._spring = spring_case_lines(self.character)  # the same for every controller
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
@@ -145,7 +146,7 @@ class PyBulletWorld:
 
     def program(self, controller: ControllerCode, task) -> CaseProgram:
         """The controller fused with this world and the task's step code (compiled on first run)."""
-        return CaseProgram(self._engine_code, task.step_code, controller, self.character)
+        return CaseProgram(self._engine_code, task.step_code, controller, self._spring)
 
     def run_case(self, program: CaseProgram, episode, duration: float, on_step=None,
                  deadline: float = math.inf) -> None:

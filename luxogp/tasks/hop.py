@@ -56,10 +56,10 @@ class HopTask:
         sensors = {"t": "t"}
         for i, q in enumerate(ch.neutral):
             sensors[f"a{i}"] = f"q{i} * {DEG!r} - {float(q) * DEG!r}"
-        sensors |= {"s0": "force / weight", "px": "px * 100.0", "py": "py * 100.0", "pz": "z * 100.0",
-                    "vx": "vx * 100.0", "vy": "vy * 100.0", "vz": "vz * 100.0",
-                    "goal_met": "0.0 if t_goal is None else 1.0", "goal_dist": "dist * 100.0"}
-        assert tuple(sensors) == self.terminals and CM == 100.0
+        sensors |= {"s0": "force / weight", "px": f"px * {CM!r}", "py": f"py * {CM!r}", "pz": f"z * {CM!r}",
+                    "vx": f"vx * {CM!r}", "vy": f"vy * {CM!r}", "vz": f"vz * {CM!r}",
+                    "goal_met": "0.0 if t_goal is None else 1.0", "goal_dist": f"dist * {CM!r}"}
+        assert tuple(sensors) == self.terminals
         step = (
             # a base faster than MAX_SPEED, or a non-finite position, means the simulation blew up
             "if not (abs(vx) + abs(vy) + abs(vz) < max_speed and x - x == 0.0):",
@@ -124,10 +124,6 @@ class HopEpisode:
         self.final_pos: tuple[float, float, float] | None = None
         self.sensors: tuple[float, ...] = ()
         self._kernel = None
-
-    @property
-    def step_code(self) -> StepCode:
-        return self.task.step_code
 
     def case_args(self) -> tuple[float, float]:
         """The values of the step code's ``args``."""
