@@ -1,4 +1,4 @@
-"""Print a sweep folder's per-value table (``by_value.csv``) as Markdown, for docs/results.md.
+"""Print a sweep folder's per-value table and its exact tests as Markdown, for docs/results.md.
 
     python tools/results_tables.py runs/sweeps/selection [runs/sweeps/crossover ...]
 
@@ -16,7 +16,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from luxogp.analysis.sweep import by_value, collect, load_sweep  # noqa: E402
+from luxogp.analysis.sweep import by_value, collect, compare, load_sweep  # noqa: E402
 
 
 def _count(value) -> str:
@@ -37,9 +37,21 @@ COLUMNS = [
 ]
 
 
-def markdown(table: pd.DataFrame) -> str:
-    lines = ["| " + " | ".join(h for h, _ in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
-    lines += ["| " + " | ".join(cell(row) for _, cell in COLUMNS) + " |" for row in table.itertuples()]
+#: the same for a compare.csv row
+PAIR_COLUMNS = [
+    ("values", lambda r: f"{r.first} vs {r.second}"),
+    ("seeds", lambda r: f"{int(r.seeds_first)} / {int(r.seeds_second)}"),
+    ("median best-of-run", lambda r: f"{r.median_first:.3f} / {r.median_second:.3f}"),
+    ("Cliff's δ (+: first lower)", lambda r: f"{r.delta:+.2f}"),
+    ("rank-sum p (Holm)", lambda r: f"{r.p_fitness:.3f} ({r.p_fitness_holm:.3f})"),
+    ("seeds below 0.5", lambda r: f"{int(r.good_first)} / {int(r.good_second)}"),
+    ("Fisher p", lambda r: f"{r.p_good:.3f}"),
+]
+
+
+def markdown(table: pd.DataFrame, columns=COLUMNS) -> str:
+    lines = ["| " + " | ".join(h for h, _ in columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(cell(row) for _, cell in columns) + " |" for row in table.itertuples()]
     return "\n".join(lines)
 
 
@@ -55,6 +67,10 @@ def main() -> None:
         print(f"### {folder.name} ({len(summary)} runs)\n")
         print(markdown(by_value(summary)) if len(summary) else "(no finished runs)")
         print()
+        pairs = compare(summary) if len(summary) else pd.DataFrame()
+        if len(pairs):
+            print(markdown(pairs, PAIR_COLUMNS))
+            print()
 
 
 if __name__ == "__main__":

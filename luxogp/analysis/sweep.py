@@ -12,19 +12,22 @@ A sweep file::
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
 started again skips the runs that finished.  The sweep writes ``runs.csv`` (every
 run's per-generation log, tagged by value and seed), ``summary.csv`` (a row per
-run) and ``by_value.csv`` (a row per value, over its seeds).
+run), ``by_value.csv`` (a row per value, over its seeds) and, once two values have
+several seeds each, ``compare.csv`` (exact tests between every such pair of values).
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable
+from itertools import combinations
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from luxogp.analysis.stats import cliffs_delta, fisher_p, holm, rank_sum_p
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError
 from luxogp.results import BEST, CHECKPOINT, CONFIG, LOG, write_table
@@ -165,6 +168,9 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     write_table(summary, out / "summary.csv")
     if len(summary):
         write_table(by_value(summary), out / "by_value.csv")
+        pairs = compare(summary)
+        if len(pairs):
+            write_table(pairs, out / "compare.csv")
     return tidy, summary
 
 
@@ -189,3 +195,31 @@ def by_value(summary: pd.DataFrame) -> pd.DataFrame:
             "wall_s_median": float(runs["wall_s"].median()),
         })
     return pd.DataFrame(rows)
+
+
+def compare(summary: pd.DataFrame) -> pd.DataFrame:
+    """Every pair of values that both have at least two seeds: is one better over its seeds?
+
+    ``delta`` is Cliff's delta of the best-of-run fitness (φ = 1), positive when the
+    first value's runs end lower (better); ``p_fitness`` the exact two-sided rank-sum
+    p-value and ``p_fitness_holm`` the same Holm-adjusted over the sweep's pairs;
+    ``p_good`` Fisher's exact test on the seeds that fell below 0.5.  An empty table
+    when fewer than two values have two seeds.
+    """
+    groups = [(value, runs) for (_order, value), runs in summary.groupby(["order", "value"], sort=True)
+              if len(runs) >= 2]
+    rows = []
+    for (first, a), (second, b) in combinations(groups, 2):
+        fa, fb = a["best_of_run_fitness"].tolist(), b["best_of_run_fitness"].tolist()
+        good_a = int(a["examined_to_good_full_phase"].notna().sum())
+        good_b = int(b["examined_to_good_full_phase"].notna().sum())
+        rows.append({
+            "first": first, "second": second, "seeds_first": len(fa), "seeds_second": len(fb),
+            "median_first": float(pd.Series(fa).median()), "median_second": float(pd.Series(fb).median()),
+            "delta": cliffs_delta(fa, fb), "p_fitness": rank_sum_p(fa, fb),
+            "good_first": good_a, "good_second": good_b, "p_good": fisher_p(good_a, len(fa), good_b, len(fb)),
+        })
+    table = pd.DataFrame(rows)
+    if len(table):
+        table.insert(table.columns.get_loc("p_fitness") + 1, "p_fitness_holm", holm(table["p_fitness"].tolist()))
+    return table
