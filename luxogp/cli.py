@@ -72,7 +72,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("plot", help="plot a sweep: fitness against individuals examined, one curve per value")
     p.add_argument("sweep_dir", type=Path)
-    p.add_argument("--column", default="best_fitness", help="log column to plot (default %(default)s)")
+    what = p.add_mutually_exclusive_group()
+    what.add_argument("--column", default="best_fitness", help="log column to plot (default %(default)s)")
+    what.add_argument("--best-of-run", action="store_true",
+                      help="instead: every run's best-of-run fitness, one dot per seed, per value")
     return parser
 
 
@@ -245,9 +248,10 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_plot(args: argparse.Namespace) -> int:
-    from luxogp.analysis.plots import plot_sweep
+    from luxogp.analysis.plots import plot_best_of_run, plot_sweep
 
-    for path in plot_sweep(args.sweep_dir, column=args.column):
+    paths = plot_best_of_run(args.sweep_dir) if args.best_of_run else plot_sweep(args.sweep_dir, column=args.column)
+    for path in paths:
         print(f"wrote {path}")
     return 0
 

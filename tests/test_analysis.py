@@ -11,7 +11,7 @@ from helpers import tiny_config
 
 import luxogp
 from luxogp.analysis import evaluate, load_sweep, parse_goals, run_sweep
-from luxogp.analysis.plots import plot_sweep
+from luxogp.analysis.plots import plot_best_of_run, plot_sweep
 from luxogp.errors import ConfigError, LuxoError
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,6 +85,9 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     assert [p.name for p in full] == ["fitness_best_final_fitness.png", "fitness_best_final_fitness.svg"]
     with pytest.raises(LuxoError, match="no log column 'nope'"):
         plot_sweep(out, column="nope")
+    dots = plot_best_of_run(out)
+    assert [p.name for p in dots] == ["best_of_run.png", "best_of_run.svg"]
+    assert all(p.stat().st_size > 1000 for p in dots)
 
 
 def test_sweep_seeds_reproduce_plain_runs(tmp_path):
@@ -122,6 +125,8 @@ def test_shipped_sweeps_validate(path):
 
 
 def test_plot_without_runs_is_a_clear_error(tmp_path):
+    with pytest.raises(LuxoError, match="no summary.csv"):
+        plot_best_of_run(tmp_path)
     with pytest.raises(LuxoError, match="no runs.csv"):
         plot_sweep(tmp_path)
 

@@ -15,4 +15,5 @@ for name in "${sweeps[@]}"; do
   luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name"
   luxogp plot "$out/$name"
   luxogp plot "$out/$name" --column best_final_fitness
+  luxogp plot "$out/$name" --best-of-run
 done

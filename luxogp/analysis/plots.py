@@ -1,10 +1,12 @@
-"""Figures 5-8 of GP-97 from a sweep: best-of-generation fitness against individuals examined."""
+"""Figures of a sweep: GP-97's Figures 5-8 (best-of-generation fitness against individuals
+examined) and, what one seed per setting cannot show, every run's best-of-run fitness."""
 
 from __future__ import annotations
 
 import io
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from luxogp.analysis.sweep import GOOD
@@ -27,9 +29,7 @@ def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str |
     path = sweep_dir / "runs.csv"
     if not path.is_file():
         raise LuxoError("no runs.csv: run the sweep first (luxogp sweep SWEEP.yaml)", sweep_dir)
-    runs = pd.read_csv(path)
-    if runs.empty:
-        raise LuxoError("runs.csv has no finished runs", path)
+    runs = _table(path)
     if column not in runs.columns or column in ("order", "value", "seed", "individuals"):
         raise LuxoError(f"no log column {column!r} to plot (try best_fitness or best_final_fitness)", path)
     fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
@@ -45,11 +45,58 @@ def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str |
     ax.set_ylabel(LABELS.get(column, column) + (" (median, IQR)" if runs["seed"].nunique() > 1 else ""))
     ax.set_title(title or sweep_dir.name)
     ax.legend(fontsize=8, ncol=2)
+    return _save(fig, sweep_dir, "fitness" if column == "best_fitness" else f"fitness_{column}")
+
+
+def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Path]:
+    """One dot per run: its best-of-run fitness at full phase, per value, with each value's median.
+
+    The seed-to-seed spread is what decides whether two settings differ; the
+    curves of :func:`plot_sweep` hide it behind a median.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sweep_dir = Path(sweep_dir)
+    path = sweep_dir / "summary.csv"
+    if not path.is_file():
+        raise LuxoError("no summary.csv: run the sweep first (luxogp sweep SWEEP.yaml)", sweep_dir)
+    summary = _table(path)
+    values = summary.drop_duplicates("order").sort_values("order")["value"].astype(str).tolist()
+    fig, ax = plt.subplots(figsize=(max(4.0, 1.5 + 0.9 * len(values)), 4.5), constrained_layout=True)
+    for x, (_, runs) in enumerate(summary.groupby("order", sort=True)):
+        fit = runs.sort_values("seed")["best_of_run_fitness"].to_numpy()
+        offsets = (np.arange(len(fit)) - (len(fit) - 1) / 2) * min(0.08, 0.5 / max(len(fit), 1))
+        ax.scatter(x + offsets, fit, s=22, color="C0", zorder=3)
+        ax.hlines(np.median(fit), x - 0.3, x + 0.3, color="C1", lw=2, zorder=2)
+    ax.axhline(GOOD, color="grey", ls="--", lw=0.8, label="0.5: good-looking motion")
+    ax.plot([], [], color="C1", lw=2, label="median over seeds")
+    crowded = sum(map(len, values)) > 6 * len(values)
+    ax.set_xticks(range(len(values)), values, rotation=30 if crowded else 0, ha="right" if crowded else "center")
+    ax.set_ylim(0, None)
+    ax.set_xlabel(sweep_dir.name)
+    ax.set_ylabel("best-of-run fitness at full phase (one dot per seed)")
+    ax.set_title(title or sweep_dir.name)
+    ax.legend(fontsize=8)
+    return _save(fig, sweep_dir, "best_of_run")
+
+
+def _table(path: Path) -> pd.DataFrame:
+    table = pd.read_csv(path)
+    if table.empty:
+        raise LuxoError(f"{path.name} has no finished runs", path)
+    return table
+
+
+def _save(fig, folder: Path, stem: str) -> list[Path]:
+    import matplotlib.pyplot as plt
+
     written = []
     for suffix in ("png", "svg"):
         buf = io.BytesIO()
         fig.savefig(buf, format=suffix, dpi=110)
-        stem = "fitness" if column == "best_fitness" else f"fitness_{column}"
-        written.append(atomic_write(sweep_dir / f"{stem}.{suffix}", buf.getvalue()))
+        written.append(atomic_write(folder / f"{stem}.{suffix}", buf.getvalue()))
     plt.close(fig)
     return written
