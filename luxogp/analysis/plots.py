@@ -20,15 +20,9 @@ LABELS = {"best_fitness": "best-of-generation fitness (phased)",
 
 def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str | None = None) -> list[Path]:
     """One curve per value (median over seeds, with the inter-quartile band when there are several)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     sweep_dir = Path(sweep_dir)
     path = sweep_dir / "runs.csv"
-    if not path.is_file():
-        raise LuxoError("no runs.csv: run the sweep first (luxogp sweep SWEEP.yaml)", sweep_dir)
     runs = _table(path)
     if column not in runs.columns or column in ("order", "value", "seed", "individuals"):
         raise LuxoError(f"no log column {column!r} to plot (try best_fitness or best_final_fitness)", path)
@@ -54,15 +48,9 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
     The seed-to-seed spread is what decides whether two settings differ; the
     curves of :func:`plot_sweep` hide it behind a median.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     sweep_dir = Path(sweep_dir)
     path = sweep_dir / "summary.csv"
-    if not path.is_file():
-        raise LuxoError("no summary.csv: run the sweep first (luxogp sweep SWEEP.yaml)", sweep_dir)
     summary = _table(path)
     values = summary.drop_duplicates("order").sort_values("order")["value"].astype(str).tolist()
     fig, ax = plt.subplots(figsize=(max(4.0, 1.5 + 0.9 * len(values)), 4.5), constrained_layout=True)
@@ -83,7 +71,18 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
     return _save(fig, sweep_dir, "best_of_run")
 
 
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def _table(path: Path) -> pd.DataFrame:
+    if not path.is_file():
+        raise LuxoError(f"no {path.name}: run the sweep first (luxogp sweep SWEEP.yaml)", path.parent)
     table = pd.read_csv(path)
     if table.empty:
         raise LuxoError(f"{path.name} has no finished runs", path)
@@ -91,8 +90,7 @@ def _table(path: Path) -> pd.DataFrame:
 
 
 def _save(fig, folder: Path, stem: str) -> list[Path]:
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     written = []
     for suffix in ("png", "svg"):
         buf = io.BytesIO()
