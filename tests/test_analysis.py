@@ -73,6 +73,7 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     per_value = pd.read_csv(out / "by_value.csv")
     assert per_value["value"].tolist() == [6, 12] and per_value["seeds"].tolist() == [2, 2]
     assert (per_value["best_of_run_min"] <= per_value["best_of_run_median"]).all()
+    assert "effort_99" in per_value.columns
     pairs = pd.read_csv(out / "compare.csv")  # two values with two seeds each: one exact test
     assert pairs[["first", "second", "seeds_first", "seeds_second"]].values.tolist() == [[6, 12, 2, 2]]
     assert 0 < pairs["p_fitness"].iloc[0] <= 1 and -1 <= pairs["delta"].iloc[0] <= 1

@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from luxogp.analysis import stats
-from luxogp.analysis.stats import cliffs_delta, fisher_p, holm, rank_sum_p
+from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.analysis.sweep import compare
 
 
@@ -95,3 +95,13 @@ def test_compare_pairs_values_with_several_seeds():
     assert row["delta"] == 1.0 and row["p_fitness"] == pytest.approx(2 / 20)
     assert (row["good_first"], row["good_second"]) == (3, 0) and row["p_good"] == pytest.approx(2 / 20)
     assert compare(summary[summary["value"] != "b"]).empty
+
+
+def test_computational_effort():
+    # P = 1/4 by 1,000 examined: R = ceil(ln 0.01 / ln 0.75) = 17; P = 1/2 by 2,000: R = 7.
+    assert computational_effort([1000, 2000, None, None]) == (14000, 2000)
+    assert computational_effort([3000, 3000]) == (3000, 3000)  # every run succeeds: one run is enough
+    assert computational_effort([None, None]) is None
+    assert computational_effort([500, None], z=0.5) == (500, 500)
+    with pytest.raises(ValueError):
+        computational_effort([1], z=1.0)

@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from luxogp.analysis.sweep import by_value, collect, compare, load_sweep  # noqa: E402
+from luxogp.errors import LuxoError  # noqa: E402
 
 
 def _count(value) -> str:
@@ -32,6 +33,7 @@ COLUMNS = [
     ("best", lambda r: f"{r.best_of_run_min:.3f}"),
     ("seeds below 0.5", lambda r: f"{int(r.reached_good)}"),
     ("individuals examined to < 0.5 (median)", lambda r: _count(r.examined_to_good_median)),
+    ("effort to < 0.5, z = 99 %", lambda r: _count(r.effort_99)),
     ("hits of the best (median)", lambda r: f"{r.best_hits_median:g}"),
     ("wall time per run (median)", lambda r: f"{r.wall_s_median / 60:.1f} min"),
 ]
@@ -74,4 +76,7 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except LuxoError as exc:
+        sys.exit(f"error: {exc}")

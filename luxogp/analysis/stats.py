@@ -11,13 +11,15 @@ sizes, where normal approximations are poor:
 * :func:`cliffs_delta` — its effect size: P(first lower) − P(second lower).
 * :func:`fisher_p` — Fisher's exact test on "reached the threshold" counts.
 * :func:`holm` — Holm's step-down adjustment when a sweep makes several pairs.
+* :func:`computational_effort` — Koza's (1992) I(M, i, z): individuals to examine
+  for a good individual with probability z, from the runs' success points.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from itertools import combinations
-from math import comb, erfc, sqrt
+from math import ceil, comb, erfc, log, sqrt
 
 EXACT_LIMIT = 200_000  # label splits enumerated exactly: C(20, 10) = 184,756 fits
 
@@ -89,3 +91,25 @@ def holm(pvalues: Sequence[float]) -> list[float]:
         running = max(running, min(1.0, (m - step) * pvalues[i]))
         adjusted[i] = running
     return adjusted
+
+
+def computational_effort(successes: Sequence[int | None], z: float = 0.99) -> tuple[int, int] | None:
+    """Koza's minimum computational effort over the runs of one setting.
+
+    ``successes`` holds, per run, the individuals examined (M × generations so far)
+    when it first reached the goal, or None if it never did.  With P(x) the fraction
+    of runs that succeeded by x examined, independent runs needed R(x) =
+    ceil(ln(1 − z) / ln(1 − P(x))), and the effort is the least x · R(x).  Returns
+    (effort, x) or None when no run succeeded.  It is an estimate: with five runs
+    P moves in steps of 0.2.
+    """
+    if not 0 < z < 1:
+        raise ValueError("z must be in (0, 1)")
+    reached = sorted(x for x in successes if x is not None)
+    best = None
+    for point in sorted(set(reached)):
+        p = sum(x <= point for x in reached) / len(successes)
+        runs = 1 if p >= 1 else ceil(log(1 - z) / log(1 - p))
+        if best is None or point * runs < best[0]:
+            best = (point * runs, point)
+    return best

@@ -27,7 +27,7 @@ from typing import Any
 import pandas as pd
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from luxogp.analysis.stats import cliffs_delta, fisher_p, holm, rank_sum_p
+from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError
 from luxogp.results import BEST, CHECKPOINT, CONFIG, LOG, write_table
@@ -179,17 +179,22 @@ def by_value(summary: pd.DataFrame) -> pd.DataFrame:
 
     ``reached_good`` counts the seeds whose best at full phase fell below 0.5; the
     examined-to-good median is over those seeds only (the others never got there).
+    ``effort_99`` is Koza's computational effort for that threshold: individuals to
+    examine, in independent runs of this setting, to get below 0.5 with 99 %
+    probability (empty when no seed got there).
     """
     rows = []
     for (_order, value), runs in summary.groupby(["order", "value"], sort=True):
         fit = runs["best_of_run_fitness"]
         good = runs["examined_to_good_full_phase"].dropna()
+        effort = computational_effort([None if pd.isna(x) else int(x) for x in runs["examined_to_good_full_phase"]])
         rows.append({
             "value": value, "seeds": len(runs),
             "best_of_run_median": float(fit.median()), "best_of_run_q1": float(fit.quantile(0.25)),
             "best_of_run_q3": float(fit.quantile(0.75)), "best_of_run_min": float(fit.min()),
             "reached_good": int(len(good)),
             "examined_to_good_median": float(good.median()) if len(good) else None,
+            "effort_99": effort[0] if effort else None,
             "best_hits_median": float(runs["best_hits"].median()),
             "individuals": int(runs["individuals"].median()),
             "wall_s_median": float(runs["wall_s"].median()),
