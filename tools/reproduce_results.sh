@@ -9,7 +9,7 @@
 # spreads a sweep over a Dask cluster instead.
 set -euo pipefail
 out=${1:-runs/sweeps}
-sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time population_seeds selection_seeds crossover_seeds})
+sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds})
 for name in "${sweeps[@]}"; do
   echo "== $name"
   luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name"
