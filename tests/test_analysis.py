@@ -62,6 +62,7 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     assert [s for *_, s in seen] == ["start"] * 4
     assert set(summary["value"]) == {"6", "12"} and set(summary["seed"]) == {1, 2}
     assert {"best_of_run_fitness", "best_hits", "examined_to_good", "wall_s"} <= set(summary.columns)
+    assert (summary["simulated"] <= summary["individuals"]).all() and (summary["simulated"] > 0).all()
     assert set(tidy.columns) >= {"value", "seed", "generation", "individuals", "best_fitness"}
     assert len(tidy) == 4 * 3
     assert (out / "runs.csv").is_file() and (out / "summary.csv").is_file()

@@ -35,6 +35,7 @@ COLUMNS = [
     ("individuals examined to < 0.5 (median)", lambda r: _count(r.examined_to_good_median)),
     ("effort to < 0.5, z = 99 %", lambda r: _count(r.effort_99)),
     ("hits of the best (median)", lambda r: f"{r.best_hits_median:g}"),
+    ("simulated individuals (median)", lambda r: _count(r.simulated_median)),
     ("wall time per run (median)", lambda r: f"{r.wall_s_median / 60:.1f} min"),
 ]
 

@@ -158,6 +158,7 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
                 "final_best_fitness": float(log["best_fitness"].iloc[-1]),
                 "best_hits": int(log["best_hits"].iloc[-1]),
                 "individuals": int(log["individuals"].iloc[-1]),
+                "simulated": int(log["simulated"].sum()),  # examined less those known already
                 "examined_to_good": int(good.iloc[0]) if len(good) else None,
                 "examined_to_good_full_phase": int(good_final.iloc[0]) if len(good_final) else None,
                 "wall_s": float(log["wall_s"].sum()),  # per generation, so a resumed run counts whole
@@ -197,6 +198,7 @@ def by_value(summary: pd.DataFrame) -> pd.DataFrame:
             "effort_99": effort[0] if effort else None,
             "best_hits_median": float(runs["best_hits"].median()),
             "individuals": int(runs["individuals"].median()),
+            "simulated_median": float(runs["simulated"].median()),
             "wall_s_median": float(runs["wall_s"].median()),
         })
     return pd.DataFrame(rows)
