@@ -46,13 +46,18 @@ def test_evaluate_summarises_per_goal_rows(tiny_run):
 
 
 def test_evaluate_cli_writes_csv_plot_and_json(tiny_run, tmp_path):
-    stem = tmp_path / "held_out"
+    stem = tmp_path / "new" / "folder" / "held_out"  # made if missing
     proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(tiny_run), "--goals", "0.1:0.5:5",
                            "--out", str(stem), "--json"], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     data = json.loads(proc.stdout)
     assert data["summary"]["goals"] == 5 and len(data["goals"]) == 5
-    assert (tmp_path / "held_out.csv").is_file() and (tmp_path / "held_out.png").is_file()
+    assert (stem.parent / "held_out.csv").is_file() and (stem.parent / "held_out.png").is_file()
+    (tmp_path / "file").write_text("")
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(tiny_run), "--goals", "0.1",
+                           "--out", str(tmp_path / "file" / "held_out")], capture_output=True, text=True)
+    assert proc.returncode != 0 and "Traceback" not in proc.stderr
+    assert "cannot make the output folder" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
 
 
 def test_smoke_sweep_runs_resumes_and_plots(tmp_path):

@@ -42,7 +42,11 @@ class Evaluation:
     summary: dict[str, float]
 
     def write(self, stem: Path) -> list[Path]:
-        """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance)."""
+        """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance); makes stem's folder."""
+        try:
+            stem.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise LuxoError(f"cannot make the output folder: {exc.strerror}", stem.parent) from None
         csv = write_table(self.cases, stem.with_suffix(".csv"))
         return [csv, plot_errors(self, stem.with_suffix(".png"))]
 

@@ -33,7 +33,7 @@ class _Scene:
     """A pybullet DIRECT client with the character's visuals, a floor and a goal marker."""
 
     def __init__(self, motions: Sequence[Motion], ground: bool = True, marker: bool = True) -> None:
-        import pybullet as pb
+        from luxogp.sim.bullet import pb
 
         self.pb = pb
         self.cid = pb.connect(pb.DIRECT)
@@ -132,7 +132,7 @@ def _frame_of(motions: Sequence[Motion]):
 
 
 def perspective_camera(motions: Sequence[Motion], width: int, height: int):
-    import pybullet as pb
+    from luxogp.sim.bullet import pb
 
     origin, heading, side, lo, hi = _frame_of(motions)
     centre = (lo + hi) / 2
@@ -150,7 +150,7 @@ def perspective_camera(motions: Sequence[Motion], width: int, height: int):
 def side_camera(motions: Sequence[Motion], width: int):
     """A near-side view (a telephoto lens far away: TinyRenderer draws nothing
     through a true orthographic matrix); returns (view, projection, height, extent in metres)."""
-    import pybullet as pb
+    from luxogp.sim.bullet import pb
 
     origin, heading, side, lo, hi = _frame_of(motions)
     height = max(48, round(width * (hi[1] - lo[1]) / (hi[0] - lo[0])))

@@ -6,11 +6,10 @@ import contextlib
 import math
 from collections.abc import Sequence
 
-import pybullet as pb
-
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import State
+from luxogp.sim.bullet import pb
 from luxogp.sim.program import CaseProgram, ControllerCode, EngineCode, spring_case_lines
 
 _joint_states = pb.getJointStates
