@@ -1,0 +1,60 @@
+;; luxogp controller: one expression per actuated joint giving its desired angle
+;; in degrees relative to the joint's neutral angle, evaluated every time step.
+;; Read it back with luxogp.gp.io.read_controller (a strict parser; nothing is evaluated).
+(luxogp-controller
+  (format 1)
+  (luxogp "0.1.0")
+  (character "lamp")
+  (character_digest "13e16aa836c4d3ca")
+  (terminals t a0 a1 a2 s0 px py pz vx vy vz goal_met goal_dist)
+  (task
+    (name "hop")
+    (duration 3.0)
+    (hit_tolerance 0.015)
+    (rest_time 0.0))
+  (sim
+    (backend "pybullet")
+    (dt 0.004166666666666667)
+    (gravity 9.81)
+    (solver_iterations 5)
+    (floor_friction 0.8)
+    (self_collision false)
+    (settle_time 0.25))
+  (fitness
+    (phase "sqrt")
+    (distance_unit 0.1)
+    (weights
+      (early 0.25)
+      (still 0.5)
+      (fall 1.0)
+      (neutral 0.25))
+    (failure_penalty 100.0))
+  (origin
+    (run "lamp_hop_table1")
+    (seed 1)
+    (generation 46)
+    (fitness 0.32447321276075414)
+    (population 300)
+    (generations 50)
+    (luxogp "0.1.0"))
+  (joint j0 (+ (% (% goal_met (ifltz a0 -19.2272140020129 a1)) px)
+               (% (+ goal_dist (% (+ goal_dist (% (% px px) px)) (% goal_met px)))
+                  (% goal_met px))))
+  (joint j1 (+ (- a1 a1) (+ a1 s0)))
+  (joint j2 (ifltz (* (+ px t) (+ a1 a2))
+                   (ifltz (+ a1 a2) a0 27.050941256179954)
+                   (* (- (+ (+ py
+                               (* (- (+ (+ (* py a0) (ifltz goal_dist t goal_dist))
+                                        (* (+ px t) (+ (+ a1 a2) a2)))
+                                     (ifltz (+ (- goal_dist s0) (ifltz goal_met vx a1))
+                                            (% (* vx s0) (- goal_dist s0))
+                                            (+ (* py
+                                                  (+ (* py a0)
+                                                     (ifltz goal_dist t goal_dist)))
+                                               (+ vz t))))
+                                  (ifltz goal_dist a0 27.050941256179954)))
+                            (* (+ px t) (+ (+ a1 a2) a2)))
+                         (ifltz (+ (+ px t) (ifltz goal_met vx a1))
+                                (+ py a2)
+                                (+ (* py (+ (+ a1 a2) a2)) (+ vz t))))
+                      (+ a0 10.114234051321866)))))
