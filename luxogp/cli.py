@@ -53,7 +53,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_export_command(sub)
 
     p = sub.add_parser("evaluate", help="a controller on held-out goals: per-goal results, CSV and a plot")
-    p.add_argument("controller", type=Path, help="controller file (.sexp) or a run folder")
+    p.add_argument("controller", type=Path,
+                   help="controller file (.sexp), a run folder, or a sweep folder (every run's best: heldout.csv)")
     p.add_argument("--goals", default="0.05:0.60:20", help="LOW:HIGH:N or 0.1,0.2,... in metres (default %(default)s)")
     p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
     p.add_argument("--character", help="character to use instead of the one the file names")
@@ -194,6 +195,8 @@ def _controller_path(path: Path) -> Path:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
 
+    if args.controller.is_dir() and (args.controller / "summary.csv").is_file():
+        return _evaluate_sweep(args)
     path = _controller_path(args.controller)
     evaluation = evaluate(path, parse_goals(args.goals), character=args.character, duration=args.duration)
     stem = args.out or path.with_name(f"{path.stem}_evaluation")
@@ -208,6 +211,31 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print(f"\n{s['goals']} goals: mean final error {100 * s['mean_final_error_m']:.2f} cm "
           f"(median {100 * s['median_final_error_m']:.2f}, max {100 * s['max_final_error_m']:.2f}), "
           f"hits {s['hits']}/{s['goals']}, falls {s['falls']}")
+    print("wrote " + ", ".join(str(p) for p in written))
+    return 0
+
+
+def _evaluate_sweep(args: argparse.Namespace) -> int:
+    from luxogp.analysis import evaluate_sweep, parse_goals
+    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE
+    from luxogp.analysis.plots import plot_heldout
+    from luxogp.results import write_table
+
+    if args.character:
+        raise LuxoError("--character applies to one controller, not to a sweep folder", args.controller)
+    table = evaluate_sweep(args.controller, parse_goals(args.goals), duration=args.duration)
+    path = (args.out or args.controller / "heldout").with_suffix(".csv")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    written = [write_table(table, path), *plot_heldout(table, path, title=args.controller.name)]
+    if args.json:
+        print(json.dumps([{k: _jsonable(v) for k, v in row.items()} for row in table.to_dict("records")]))
+        return 0
+    shown = table.assign(mean_error_cm=100 * table["mean_final_error_m"])[
+        ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "falls", "robust"]]
+    print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    goals = int(table["goals"].iloc[0])
+    print(f"\n{int(table['robust'].sum())} of {len(table)} runs meet the robustness target (mean final error "
+          f"<= {100 * ROBUST_ERROR_M:g} cm and at least {ROBUST_HIT_RATE:.0%} hits on {goals} goals)")
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
 

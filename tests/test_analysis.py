@@ -40,6 +40,7 @@ def test_evaluate_summarises_per_goal_rows(tiny_run):
     assert s["goals"] == 3
     assert s["mean_final_error_m"] == pytest.approx(cases["final_distance"].mean())
     assert s["hits"] == int(cases["hit"].sum())
+    assert s["robust"] == (s["mean_final_error_m"] <= 0.03 and s["hits"] >= 1.5)
     # The same goal evaluated here and replayed gives the same row.
     again = luxogp.replay(tiny_run / "best_controller.sexp", [0.2])
     pd.testing.assert_frame_equal(again.reset_index(drop=True), cases.iloc[[1]].reset_index(drop=True))
@@ -95,6 +96,17 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     dots = plot_best_of_run(out)
     assert [p.name for p in dots] == ["best_of_run.png", "best_of_run.svg"]
     assert all(p.stat().st_size > 1000 for p in dots)
+    # Every run's best controller on held-out goals: a row per run, the same numbers as one by one.
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(out), "--goals", "0.1,0.3"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "of 4 runs meet the robustness target" in proc.stdout
+    held = pd.read_csv(out / "heldout.csv")
+    assert held[["value", "seed"]].values.tolist() == summary[["value", "seed"]].astype({"value": int}).values.tolist()
+    one = evaluate(out / "12" / "seed2" / "best_controller.sexp", [0.1, 0.3]).summary
+    row = held[(held["value"] == 12) & (held["seed"] == 2)].iloc[0]
+    assert row["mean_final_error_m"] == one["mean_final_error_m"] and row["hits"] == one["hits"]
+    assert (out / "heldout.png").stat().st_size > 1000
 
 
 def test_sweep_seeds_reproduce_plain_runs(tmp_path):

@@ -16,6 +16,10 @@ from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 
 DEFAULT_GOALS = "0.05:0.60:20"
+#: luxogp's reading of GP-97's "robust" claim: on held-out goals over [5, 60] cm,
+#: a mean final error of at most 3 cm and at least half of them hits.
+ROBUST_ERROR_M = 0.03
+ROBUST_HIT_RATE = 0.5
 
 
 def parse_goals(text: str) -> list[float]:
@@ -63,6 +67,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     tol = ctx.task.hit_tolerance
     summary = {
         "goals": len(cases),
+        "hit_tolerance_m": float(tol),
         "mean_final_error_m": float(cases["final_distance"].mean()),
         "median_final_error_m": float(cases["final_distance"].median()),
         "max_final_error_m": float(cases["final_distance"].max()),
@@ -76,7 +81,35 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     }
     for term in ("early", "still", "fall", "neutral"):
         summary[f"mean_{term}"] = float(cases[term].mean())
+    summary["robust"] = bool(summary["mean_final_error_m"] <= ROBUST_ERROR_M
+                             and summary["hit_rate"] >= ROBUST_HIT_RATE)
     return Evaluation(cases, summary)
+
+
+def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:
+    """Every finished run of a sweep folder, its best controller on ``goals``: a row per run.
+
+    Written to ``heldout.csv`` in the sweep folder by the CLI; the columns are the
+    sweep summary's keys (order, value, seed, best-of-run fitness) and the
+    evaluation summary, with ``robust`` marking the runs that meet the target.
+    """
+    from luxogp.analysis.sweep import slug
+    from luxogp.results import BEST
+
+    sweep_dir = Path(sweep_dir)
+    path = sweep_dir / "summary.csv"
+    if not path.is_file():
+        raise LuxoError("not a sweep folder (no summary.csv): run the sweep first", sweep_dir)
+    runs = pd.read_csv(path)
+    if runs.empty:
+        raise LuxoError("summary.csv has no finished runs", path)
+    rows = []
+    for run in runs.itertuples():
+        controller = sweep_dir / slug(str(run.value)) / f"seed{run.seed}" / BEST
+        summary = evaluate(controller, goals, duration=duration).summary
+        rows.append({"order": run.order, "value": run.value, "seed": run.seed,
+                     "best_of_run_fitness": run.best_of_run_fitness, **summary})
+    return pd.DataFrame(rows)
 
 
 def plot_errors(evaluation: Evaluation, path: Path) -> Path:
@@ -94,10 +127,11 @@ def plot_errors(evaluation: Evaluation, path: Path) -> Path:
     ax.scatter(100 * cases["goal"][hit], 100 * cases["final_distance"][hit], color="tab:green", label="hit", zorder=3)
     ax.scatter(100 * cases["goal"][~hit], 100 * cases["final_distance"][~hit], color="tab:red", marker="x",
                label="miss", zorder=3)
-    ax.axhline(1.5, color="tab:green", ls="--", lw=0.8, label="hit tolerance 1.5 cm")
+    s = evaluation.summary
+    tol_cm = 100 * s["hit_tolerance_m"]
+    ax.axhline(tol_cm, color="tab:green", ls="--", lw=0.8, label=f"hit tolerance {tol_cm:g} cm")
     ax.set_xlabel("goal distance (cm)")
     ax.set_ylabel("final error (cm)")
-    s = evaluation.summary
     ax.set_title(f"{s['goals']} goals: mean error {100 * s['mean_final_error_m']:.1f} cm, "
                  f"{s['hits']} hits")
     ax.legend(fontsize=8)

@@ -48,27 +48,48 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
     The seed-to-seed spread is what decides whether two settings differ; the
     curves of :func:`plot_sweep` hide it behind a median.
     """
-    plt = _pyplot()
     sweep_dir = Path(sweep_dir)
-    path = sweep_dir / "summary.csv"
-    summary = _table(path)
-    values = summary.drop_duplicates("order").sort_values("order")["value"].astype(str).tolist()
+    return _dots(_table(sweep_dir / "summary.csv"), "best_of_run_fitness", sweep_dir, "best_of_run",
+                 ylabel="best-of-run fitness at full phase (one dot per seed)",
+                 line=(GOOD, "0.5: good-looking motion"), title=title)
+
+
+def plot_heldout(table: pd.DataFrame, path: str | Path, title: str | None = None) -> list[Path]:
+    """One dot per run: its best controller's mean final error on held-out goals.
+
+    ``table`` is :func:`~luxogp.analysis.evaluate.evaluate_sweep`'s; writes ``path``
+    with the suffixes .png and .svg.
+    """
+    from luxogp.analysis.evaluate import ROBUST_ERROR_M
+
+    path = Path(path)
+    table = table.assign(mean_final_error_cm=100 * table["mean_final_error_m"])
+    return _dots(table, "mean_final_error_cm", path.parent, path.stem,
+                 ylabel="held-out mean final error, cm (one dot per seed)",
+                 line=(100 * ROBUST_ERROR_M, f"{100 * ROBUST_ERROR_M:g} cm: robustness target"),
+                 title=title or path.parent.name)
+
+
+def _dots(table: pd.DataFrame, column: str, sweep_dir: Path, stem: str, *, ylabel: str,
+          line: tuple[float, str], title: str | None) -> list[Path]:
+    plt = _pyplot()
+    values = table.drop_duplicates("order").sort_values("order")["value"].astype(str).tolist()
     fig, ax = plt.subplots(figsize=(max(4.0, 1.5 + 0.9 * len(values)), 4.5), constrained_layout=True)
-    for x, (_, runs) in enumerate(summary.groupby("order", sort=True)):
-        fit = runs.sort_values("seed")["best_of_run_fitness"].to_numpy()
-        offsets = (np.arange(len(fit)) - (len(fit) - 1) / 2) * min(0.08, 0.5 / max(len(fit), 1))
-        ax.scatter(x + offsets, fit, s=22, color="C0", zorder=3)
-        ax.hlines(np.median(fit), x - 0.3, x + 0.3, color="C1", lw=2, zorder=2)
-    ax.axhline(GOOD, color="grey", ls="--", lw=0.8, label="0.5: good-looking motion")
+    for x, (_, runs) in enumerate(table.groupby("order", sort=True)):
+        y = runs.sort_values("seed")[column].to_numpy()
+        offsets = (np.arange(len(y)) - (len(y) - 1) / 2) * min(0.08, 0.5 / max(len(y), 1))
+        ax.scatter(x + offsets, y, s=22, color="C0", zorder=3)
+        ax.hlines(np.median(y), x - 0.3, x + 0.3, color="C1", lw=2, zorder=2)
+    ax.axhline(line[0], color="grey", ls="--", lw=0.8, label=line[1])
     ax.plot([], [], color="C1", lw=2, label="median over seeds")
     crowded = sum(map(len, values)) > 6 * len(values)
     ax.set_xticks(range(len(values)), values, rotation=30 if crowded else 0, ha="right" if crowded else "center")
     ax.set_ylim(0, None)
     ax.set_xlabel(sweep_dir.name)
-    ax.set_ylabel("best-of-run fitness at full phase (one dot per seed)")
+    ax.set_ylabel(ylabel)
     ax.set_title(title or sweep_dir.name)
     ax.legend(fontsize=8)
-    return _save(fig, sweep_dir, "best_of_run")
+    return _save(fig, sweep_dir, stem)
 
 
 def _pyplot():
