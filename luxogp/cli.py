@@ -230,7 +230,7 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps([{k: _jsonable(v) for k, v in row.items()} for row in table.to_dict("records")]))
         return 0
-    shown = table.assign(mean_error_cm=100 * table["mean_final_error_m"])[
+    shown = table.assign(value=table["value"].astype(str), mean_error_cm=100 * table["mean_final_error_m"])[
         ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "falls", "robust"]]
     print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     goals = int(table["goals"].iloc[0])
