@@ -109,3 +109,16 @@ def test_missing_files_and_bad_goal(tmp_path):
 def test_check_prints_resolved_config():
     proc = luxogp("check", ROOT / "configs" / "lamp_hop_table1.yaml", "--set", "gp.population=9")
     assert proc.returncode == 0 and "population: 9" in proc.stdout
+
+
+def test_output_into_a_closed_pipe_stops_quietly():
+    import os
+
+    read, write = os.pipe()
+    os.close(read)  # like `luxogp check ... | head -0`: the reader is gone before the first line
+    try:
+        proc = subprocess.run([sys.executable, "-m", "luxogp", "check", str(ROOT / "configs" / "lamp_hop_quick.yaml")],
+                              stdout=write, stderr=subprocess.PIPE, text=True)
+    finally:
+        os.close(write)
+    assert proc.returncode == 141 and proc.stderr == ""
