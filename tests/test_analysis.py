@@ -107,6 +107,9 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     row = held[(held["value"] == 12) & (held["seed"] == 2)].iloc[0]
     assert row["mean_final_error_m"] == one["mean_final_error_m"] and row["hits"] == one["hits"]
     assert (out / "heldout.png").stat().st_size > 1000
+    tables = subprocess.run([sys.executable, str(ROOT / "tools" / "results_tables.py"), str(out)],
+                            capture_output=True, text=True, check=True).stdout
+    assert "runs meet the target):" in tables and "| 12 | 2 |" in tables
 
 
 def test_sweep_seeds_reproduce_plain_runs(tmp_path):

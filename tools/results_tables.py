@@ -1,4 +1,5 @@
-"""Print a sweep folder's per-value table and its exact tests as Markdown, for docs/results.md.
+"""Print a sweep folder's per-value table, its exact tests and, when `luxogp evaluate SWEEP_DIR`
+has written it, its held-out table as Markdown, for docs/results.md.
 
     python tools/results_tables.py runs/sweeps/selection [runs/sweeps/crossover ...]
 
@@ -52,6 +53,19 @@ PAIR_COLUMNS = [
 ]
 
 
+#: the same for a heldout.csv row (luxogp evaluate SWEEP_DIR)
+HELDOUT_COLUMNS = [
+    ("value", lambda r: f"{r.value}"),
+    ("seed", lambda r: f"{int(r.seed)}"),
+    ("best-of-run fitness", lambda r: f"{r.best_of_run_fitness:.3f}"),
+    ("held-out mean / median error",
+     lambda r: f"{100 * r.mean_final_error_m:.2f} / {100 * r.median_final_error_m:.2f} cm"),
+    ("hits", lambda r: f"{int(r.hits)}/{int(r.goals)}"),
+    ("falls", lambda r: f"{int(r.falls)}"),
+    ("target met", lambda r: "**yes**" if r.robust else "no"),
+]
+
+
 def markdown(table: pd.DataFrame, columns=COLUMNS) -> str:
     lines = ["| " + " | ".join(h for h, _ in columns) + " |", "|" + "---|" * len(columns)]
     lines += ["| " + " | ".join(cell(row) for _, cell in columns) + " |" for row in table.itertuples()]
@@ -73,6 +87,11 @@ def main() -> None:
         pairs = compare(summary) if len(summary) else pd.DataFrame()
         if len(pairs):
             print(markdown(pairs, PAIR_COLUMNS))
+            print()
+        if (folder / "heldout.csv").is_file():
+            held = pd.read_csv(folder / "heldout.csv")
+            print(f"held-out ({int(held['robust'].sum())} of {len(held)} runs meet the target):\n")
+            print(markdown(held, HELDOUT_COLUMNS))
             print()
 
 
