@@ -9,6 +9,7 @@ Runs ``luxogp``'s collection first, so the tables include every finished run.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -100,3 +101,6 @@ if __name__ == "__main__":
         main()
     except LuxoError as exc:
         sys.exit(f"error: {exc}")
+    except BrokenPipeError:  # piped into head: stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(141)
