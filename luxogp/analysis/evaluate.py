@@ -93,7 +93,7 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     sweep summary's keys (order, value, seed, best-of-run fitness) and the
     evaluation summary, with ``robust`` marking the runs that meet the target.
     """
-    from luxogp.analysis.sweep import slug
+    from luxogp.analysis.sweep import run_folder
     from luxogp.results import BEST
 
     sweep_dir = Path(sweep_dir)
@@ -105,7 +105,7 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
         raise LuxoError("summary.csv has no finished runs", path)
     rows = []
     for run in runs.itertuples():
-        controller = sweep_dir / slug(str(run.value)) / f"seed{run.seed}" / BEST
+        controller = run_folder(sweep_dir, run.value, run.seed) / BEST
         summary = evaluate(controller, goals, duration=duration).summary
         rows.append({"order": run.order, "value": run.value, "seed": run.seed,
                      "best_of_run_fitness": run.best_of_run_fitness, **summary})

@@ -97,6 +97,11 @@ def slug(label: str) -> str:
     return re.sub(r"[^A-Za-z0-9._=-]+", "_", label).strip("_") or "value"
 
 
+def run_folder(out: Path, label: str, seed: int) -> Path:
+    """The run folder of one (value, seed) of a sweep folder."""
+    return out / slug(str(label)) / f"seed{seed}"
+
+
 def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None = None,
               on_run: Callable[[str, int, str], None] | None = None, hooks=(),
               stop: Callable[[], bool] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
@@ -113,7 +118,7 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
     out.mkdir(parents=True, exist_ok=True)
     for label, overrides in sweep.variants():
         for seed in sweep.seeds:
-            run_dir = out / slug(label) / f"seed{seed}"
+            run_dir = run_folder(out, label, seed)
             if (run_dir / BEST).is_file():
                 if on_run:
                     on_run(label, seed, "done")
@@ -142,7 +147,7 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     logs, rows = [], []
     for order, (label, _) in enumerate(sweep.variants()):
         for seed in sweep.seeds:
-            run_dir = out / slug(label) / f"seed{seed}"
+            run_dir = run_folder(out, label, seed)
             if not (run_dir / BEST).is_file():
                 continue
             log = pd.read_csv(run_dir / LOG)
