@@ -262,11 +262,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
                    for label, overrides in sweep.variants() for seed in sweep.seeds}
     bar = SweepProgress(generations, enabled=not args.quiet, name=sweep.name)
     stop = GracefulStop()
+    taken = []
+
+    def on_run(label: str, seed: int, state: str) -> None:
+        bar.start_run((label, seed), f"{sweep.vary}={label} seed {seed}", state)
+        if state == "taken":
+            taken.append((label, seed))
+
     try:
         with stop:
-            _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update],
-                                   on_run=lambda label, seed, state: bar.start_run(
-                                       (label, seed), f"{sweep.vary}={label} seed {seed}", state))
+            _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update], on_run=on_run)
     except (Interrupted, KeyboardInterrupt):
         bar.close()
         print(f"luxogp: sweep interrupted; finished runs and the last checkpoint are kept. Go on with: "
@@ -276,6 +281,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         bar.close()
     print(summary.to_string(index=False))
     print(f"sweep folder: {out}")
+    if taken:
+        print(f"luxogp: {len(taken)} run(s) were under way in another process and are not in these tables yet; "
+              f"the last process to finish writes them whole (a claim left by a dead process of another "
+              f"machine stays in {shlex.quote(str(out / '.claims'))}: delete it to run that run here)",
+              file=sys.stderr)
     return 0
 
 

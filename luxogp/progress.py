@@ -42,7 +42,8 @@ class SweepProgress:
             self.bar = tqdm(total=sum(generations.values()), desc=name, unit="gen", file=sys.stderr,
                             dynamic_ncols=True)
 
-    STATES = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running"}
+    STATES = {"done": "already done", "resume": "resuming from its checkpoint", "start": "running",
+              "taken": "under way in another process, left to it"}
 
     def start_run(self, key: tuple[str, int], title: str, state: str) -> None:
         """Called as each run is reached: ``key`` is its (label, seed), ``state`` one of :attr:`STATES`."""
@@ -52,7 +53,7 @@ class SweepProgress:
         self.message(f"{title}: {self.STATES[state]}")
         if self.bar is not None:
             self.bar.set_description_str(title, refresh=False)
-            self.bar.update(self.offset + (self.generations[key] if state == "done" else 0) - self.bar.n)
+            self.bar.update(self.offset + (self.generations[key] if state in ("done", "taken") else 0) - self.bar.n)
 
     def update(self, gen: Generation, _population) -> None:
         if self.bar is None:

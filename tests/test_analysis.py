@@ -202,3 +202,44 @@ def test_evaluate_with_another_allotment():
     assert not longer["final_distance"].equals(same["final_distance"])
     with pytest.raises(LuxoError, match="positive number of seconds"):
         evaluate(controller, goals, duration=0.0)
+
+
+def test_a_run_claimed_by_a_live_process_is_left_to_it_and_a_stale_claim_is_taken_over(tmp_path):
+    import os
+    import socket
+
+    out = tmp_path / "smoke"
+    claims = out / ".claims"
+    claims.mkdir(parents=True)
+    live = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(120)"])
+    gone = subprocess.Popen([sys.executable, "-c", "pass"])
+    gone.wait()
+    host = socket.gethostname()
+    try:
+        (claims / "6__seed1").write_text(f"{host} {live.pid}\n")
+        (claims / "6__seed2").write_text(f"{host} {gone.pid}\n")  # its process ended: stale
+        (claims / "12__seed1").write_text(f"elsewhere.example {os.getpid()}\n")  # another machine's
+        states = {}
+        _, summary = run_sweep(SMOKE, out, on_run=lambda label, seed, state: states.update({(label, seed): state}))
+    finally:
+        live.kill()
+        live.wait()
+    assert states == {("6", 1): "taken", ("6", 2): "start", ("12", 1): "taken", ("12", 2): "start"}
+    assert sorted(zip(summary["value"], summary["seed"])) == [("12", 2), ("6", 2)]
+    assert not (out / "6" / "seed1").exists()
+    # The stale claim was taken over and released; the others are untouched.
+    assert sorted(p.name for p in claims.iterdir()) == ["12__seed1", "6__seed1"]
+
+
+def test_two_sweep_processes_share_one_folder_and_run_each_run_once(tmp_path):
+    out = tmp_path / "smoke"
+    cmd = [sys.executable, "-m", "luxogp", "sweep", str(SMOKE), "--out", str(out), "--quiet"]
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    errs = [p.communicate(timeout=300)[1] for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], errs
+    assert sum(err.count(": running") for err in errs) == 4, errs  # no run started twice
+    _, summary = run_sweep(SMOKE, out)  # every run done: nothing runs, the tables are whole
+    assert len(summary) == 4 and not list((out / ".claims").iterdir())
+    alone = tmp_path / "alone"
+    _, single = run_sweep(SMOKE, alone)
+    pd.testing.assert_frame_equal(summary.drop(columns="wall_s"), single.drop(columns="wall_s"))

@@ -10,7 +10,9 @@ A sweep file::
     seeds: [1, 2, 3]
 
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
-started again skips the runs that finished.  The sweep writes ``runs.csv`` (every
+started again skips the runs that finished.  Several ``luxogp sweep`` processes
+may share one sweep folder (one per core or per machine): each claims a run in
+``.claims/`` before it starts it, and leaves the runs others have claimed.  The sweep writes ``runs.csv`` (every
 run's per-generation log, tagged by value and seed), ``summary.csv`` (a row per
 run), ``by_value.csv`` (a row per value, over its seeds) and, once two values have
 several seeds each, ``compare.csv`` (exact tests between every such pair of values).
@@ -18,8 +20,11 @@ several seeds each, ``compare.csv`` (exact tests between every such pair of valu
 
 from __future__ import annotations
 
+import contextlib
+import os
 import re
-from collections.abc import Callable
+import socket
+from collections.abc import Callable, Iterator
 from itertools import combinations
 from pathlib import Path
 from typing import Any
@@ -123,16 +128,75 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                 if on_run:
                     on_run(label, seed, "done")
                 continue
-            config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
-            if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
-                if on_run:
-                    on_run(label, seed, "resume")
-                resume_run(run_dir, hooks=hooks, stop=stop)  # an interrupted run goes on where it stopped
-            else:
-                if on_run:
-                    on_run(label, seed, "start")
-                run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
+            with claim(out / CLAIMS / f"{run_dir.parent.name}__{run_dir.name}") as holder:
+                if holder is not None or (run_dir / BEST).is_file():  # another process has it, or just did it
+                    if on_run:
+                        on_run(label, seed, "taken" if holder is not None else "done")
+                    continue
+                config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
+                if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
+                    if on_run:
+                        on_run(label, seed, "resume")
+                    resume_run(run_dir, hooks=hooks, stop=stop)  # an interrupted run goes on where it stopped
+                else:
+                    if on_run:
+                        on_run(label, seed, "start")
+                    run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
     return collect(sweep, out)
+
+
+CLAIMS = ".claims"
+
+
+@contextlib.contextmanager
+def claim(path: Path) -> Iterator[str | None]:
+    """Hold the claim file ``path`` for the block; yield None, or the holder when another process has it.
+
+    The file says ``host pid``.  A claim left by a process of this host that is no
+    longer alive (killed, machine restarted) is stale and taken over; one from
+    another host is respected, since its process cannot be checked from here.
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    me = f"{socket.gethostname()} {os.getpid()}"
+    for _attempt in range(2):
+        try:
+            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+        except FileExistsError:
+            holder = _read_claim(path)
+            if holder is None or _alive(holder):
+                yield holder or "another process"
+                return
+            path.unlink(missing_ok=True)  # stale: its process is gone
+            continue
+        with os.fdopen(fd, "w") as f:
+            f.write(me + "\n")
+        try:
+            yield None
+        finally:
+            if _read_claim(path) == me:
+                path.unlink(missing_ok=True)
+        return
+    yield "another process"  # lost the race for a stale claim twice
+
+
+def _read_claim(path: Path) -> str | None:
+    try:
+        return path.read_text().strip() or None
+    except OSError:
+        return None
+
+
+def _alive(holder: str) -> bool:
+    host, _, pid = holder.rpartition(" ")
+    if host != socket.gethostname() or not pid.isdigit():
+        return True  # another machine's process: assume it is at work
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _same_config(run_dir: Path, config: RunConfig) -> bool:
