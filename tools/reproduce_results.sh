@@ -6,13 +6,14 @@
 # Resumable: run it again after a stop and finished runs are skipped, an
 # interrupted run goes on from its checkpoint. Each sweep ends with its plot.
 # On 2 cores the whole list takes about 8 hours; `luxogp sweep --scheduler ADDR`
-# spreads a sweep over a Dask cluster instead.
+# spreads a sweep over a Dask cluster instead. Several copies of this script can
+# run at once on one OUT (say one per core, with WORKERS=1): they share the runs.
 set -euo pipefail
 out=${1:-runs/sweeps}
 sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds})
 for name in "${sweeps[@]}"; do
   echo "== $name"
-  luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name"
+  luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name" ${WORKERS:+--workers "$WORKERS"}
   luxogp plot "$out/$name"
   luxogp plot "$out/$name" --column best_final_fitness
   luxogp plot "$out/$name" --best-of-run
