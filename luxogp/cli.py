@@ -279,7 +279,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         return stop.exit_code
     finally:
         bar.close()
-    print(summary.to_string(index=False))
+    print(summary.to_string(index=False) if len(summary) else "no finished runs yet")
     print(f"sweep folder: {out}")
     if taken:
         print(f"luxogp: {len(taken)} run(s) were under way in another process and are not in these tables yet; "

@@ -243,3 +243,17 @@ def test_two_sweep_processes_share_one_folder_and_run_each_run_once(tmp_path):
     alone = tmp_path / "alone"
     _, single = run_sweep(SMOKE, alone)
     pd.testing.assert_frame_equal(summary.drop(columns="wall_s"), single.drop(columns="wall_s"))
+
+
+def test_sweep_cli_says_which_runs_another_machine_holds(tmp_path):
+    out = tmp_path / "smoke"
+    claims = out / ".claims"
+    claims.mkdir(parents=True)
+    for name in ("6__seed1", "6__seed2", "12__seed1", "12__seed2"):
+        (claims / name).write_text("elsewhere.example 4242\n")
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "sweep", str(SMOKE), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "no finished runs yet" in proc.stdout and "Traceback" not in proc.stderr
+    assert "4 run(s) were under way in another process" in proc.stderr
+    assert proc.stderr.count("under way in another process, left to it") == 4
