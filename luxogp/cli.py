@@ -221,7 +221,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate_sweep, parse_goals
-    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE
+    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE, uncollected_runs
     from luxogp.analysis.plots import plot_heldout
     from luxogp.results import write_table
 
@@ -241,6 +241,12 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
     print(f"\n{int(table['robust'].sum())} of {len(table)} runs meet the robustness target (mean final error "
           f"<= {100 * ROBUST_ERROR_M:g} cm and at least {ROBUST_HIT_RATE:.0%} hits on {goals} goals)")
     print("wrote " + ", ".join(str(p) for p in written))
+    missing = uncollected_runs(args.controller)
+    if missing:
+        print(f"luxogp: {args.controller}: {len(missing)} finished run(s) are not in its summary.csv yet "
+              f"({', '.join(str(p.relative_to(args.controller)) for p in missing[:3])}"
+              f"{', ...' if len(missing) > 3 else ''}); run the sweep command again to collect them "
+              f"(it skips finished runs), then evaluate again", file=sys.stderr)
     return 0
 
 

@@ -257,3 +257,15 @@ def test_sweep_cli_says_which_runs_another_machine_holds(tmp_path):
     assert "no finished runs yet" in proc.stdout and "Traceback" not in proc.stderr
     assert "4 run(s) were under way in another process" in proc.stderr
     assert proc.stderr.count("under way in another process, left to it") == 4
+
+
+def test_evaluate_sweep_names_finished_runs_its_summary_does_not_list(tmp_path):
+    out = tmp_path / "smoke"
+    run_sweep(SMOKE, out)
+    summary = pd.read_csv(out / "summary.csv")
+    summary[summary["seed"] == 1].to_csv(out / "summary.csv", index=False)  # as if seed 2 finished later
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(out), "--goals", "0.2"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "2 finished run(s) are not in its summary.csv yet (12/seed2, 6/seed2)" in proc.stderr
+    assert len(pd.read_csv(out / "heldout.csv")) == 2
