@@ -221,7 +221,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate_sweep, parse_goals
-    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE, uncollected_runs
+    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE
     from luxogp.analysis.plots import plot_heldout
     from luxogp.results import write_table
 
@@ -241,13 +241,20 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
     print(f"\n{int(table['robust'].sum())} of {len(table)} runs meet the robustness target (mean final error "
           f"<= {100 * ROBUST_ERROR_M:g} cm and at least {ROBUST_HIT_RATE:.0%} hits on {goals} goals)")
     print("wrote " + ", ".join(str(p) for p in written))
-    missing = uncollected_runs(args.controller)
-    if missing:
-        print(f"luxogp: {args.controller}: {len(missing)} finished run(s) are not in its summary.csv yet "
-              f"({', '.join(str(p.relative_to(args.controller)) for p in missing[:3])}"
-              f"{', ...' if len(missing) > 3 else ''}); run the sweep command again to collect them "
-              f"(it skips finished runs), then evaluate again", file=sys.stderr)
+    _warn_uncollected(args.controller, "evaluate")
     return 0
+
+
+def _warn_uncollected(sweep_dir: Path, command: str) -> None:
+    """Say so when runs finished after the sweep folder's tables were written."""
+    from luxogp.analysis.evaluate import uncollected_runs
+
+    missing = uncollected_runs(sweep_dir) if (sweep_dir / "summary.csv").is_file() else []
+    if missing:
+        print(f"luxogp: {sweep_dir}: {len(missing)} finished run(s) are not in its summary.csv yet "
+              f"({', '.join(str(p.relative_to(sweep_dir)) for p in missing[:3])}"
+              f"{', ...' if len(missing) > 3 else ''}); run the sweep command again to collect them "
+              f"(it skips finished runs), then {command} again", file=sys.stderr)
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -301,6 +308,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     paths = plot_best_of_run(args.sweep_dir) if args.best_of_run else plot_sweep(args.sweep_dir, column=args.column)
     for path in paths:
         print(f"wrote {path}")
+    _warn_uncollected(args.sweep_dir, "plot")
     return 0
 
 

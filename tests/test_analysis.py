@@ -257,6 +257,10 @@ def test_sweep_cli_says_which_runs_another_machine_holds(tmp_path):
     assert "no finished runs yet" in proc.stdout and "Traceback" not in proc.stderr
     assert "4 run(s) were under way in another process" in proc.stderr
     assert proc.stderr.count("under way in another process, left to it") == 4
+    for command in (["evaluate", str(out)], ["plot", str(out)], ["plot", str(out), "--best-of-run"]):
+        proc = subprocess.run([sys.executable, "-m", "luxogp", *command], capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and "has no finished runs" in proc.stderr, proc.stderr
+        assert "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
 
 
 def test_evaluate_sweep_names_finished_runs_its_summary_does_not_list(tmp_path):
@@ -269,3 +273,6 @@ def test_evaluate_sweep_names_finished_runs_its_summary_does_not_list(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert "2 finished run(s) are not in its summary.csv yet (12/seed2, 6/seed2)" in proc.stderr
     assert len(pd.read_csv(out / "heldout.csv")) == 2
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "plot", str(out), "--best-of-run"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0 and "then plot again" in proc.stderr, proc.stderr

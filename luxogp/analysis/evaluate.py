@@ -93,14 +93,14 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     sweep summary's keys (order, value, seed, best-of-run fitness) and the
     evaluation summary, with ``robust`` marking the runs that meet the target.
     """
-    from luxogp.analysis.sweep import run_folder
+    from luxogp.analysis.sweep import read_table, run_folder
     from luxogp.results import BEST
 
     sweep_dir = Path(sweep_dir)
     path = sweep_dir / "summary.csv"
     if not path.is_file():
         raise LuxoError("not a sweep folder (no summary.csv): run the sweep first", sweep_dir)
-    runs = pd.read_csv(path)
+    runs = read_table(path)
     if runs.empty:
         raise LuxoError("summary.csv has no finished runs", path)
     rows = []
@@ -118,11 +118,11 @@ def uncollected_runs(sweep_dir: str | Path) -> list[Path]:
     A sweep writes ``summary.csv`` when it ends, so runs that finished since (in
     another sweep process, or before an interrupted sweep's end) are missing from it.
     """
-    from luxogp.analysis.sweep import run_folder
+    from luxogp.analysis.sweep import read_table, run_folder
     from luxogp.results import BEST
 
     sweep_dir = Path(sweep_dir)
-    runs = pd.read_csv(sweep_dir / "summary.csv")
+    runs = read_table(sweep_dir / "summary.csv")
     listed = {run_folder(sweep_dir, run.value, run.seed) for run in runs.itertuples()}
     return sorted(p.parent for p in sweep_dir.glob(f"*/seed*/{BEST}") if p.parent not in listed)
 

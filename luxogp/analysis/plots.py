@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.analysis.sweep import GOOD
+from luxogp.analysis.sweep import GOOD, read_table
 from luxogp.errors import LuxoError
 from luxogp.results import atomic_write
 
@@ -104,7 +104,7 @@ def _pyplot():
 def _table(path: Path) -> pd.DataFrame:
     if not path.is_file():
         raise LuxoError(f"no {path.name}: run the sweep first (luxogp sweep SWEEP.yaml)", path.parent)
-    table = pd.read_csv(path)
+    table = read_table(path)
     if table.empty:
         raise LuxoError(f"{path.name} has no finished runs", path)
     return table

@@ -244,6 +244,14 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return tidy, summary
 
 
+def read_table(path: Path) -> pd.DataFrame:
+    """A sweep table as written by :func:`collect`; one with no runs yet reads as empty."""
+    try:
+        return pd.read_csv(path)
+    except pd.errors.EmptyDataError:  # written before any run had finished
+        return pd.DataFrame()
+
+
 def by_value(summary: pd.DataFrame) -> pd.DataFrame:
     """One row per value, over its seeds: medians and quartiles of what the paper compares.
 
