@@ -247,7 +247,7 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
 
 def _warn_uncollected(sweep_dir: Path, command: str) -> None:
     """Say so when runs finished after the sweep folder's tables were written."""
-    from luxogp.analysis.evaluate import uncollected_runs
+    from luxogp.analysis.sweep import uncollected_runs
 
     missing = uncollected_runs(sweep_dir) if (sweep_dir / "summary.csv").is_file() else []
     if missing:
@@ -258,7 +258,7 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import load_sweep, run_config, run_sweep
+    from luxogp.analysis.sweep import CLAIMS, load_sweep, run_config, run_sweep
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
     from luxogp.progress import SweepProgress
@@ -297,7 +297,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if taken:
         print(f"luxogp: {len(taken)} run(s) were under way in another process and are not in these tables yet; "
               f"the last process to finish writes them whole (a claim left by a dead process of another "
-              f"machine stays in {shlex.quote(str(out / '.claims'))}: delete it to run that run here)",
+              f"machine stays in {shlex.quote(str(out / CLAIMS))}: delete it to run that run here)",
               file=sys.stderr)
     return 0
 

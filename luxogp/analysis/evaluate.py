@@ -112,21 +112,6 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     return pd.DataFrame(rows)
 
 
-def uncollected_runs(sweep_dir: str | Path) -> list[Path]:
-    """Finished run folders of a sweep folder that its ``summary.csv`` does not list yet.
-
-    A sweep writes ``summary.csv`` when it ends, so runs that finished since (in
-    another sweep process, or before an interrupted sweep's end) are missing from it.
-    """
-    from luxogp.analysis.sweep import read_table, run_folder
-    from luxogp.results import BEST
-
-    sweep_dir = Path(sweep_dir)
-    runs = read_table(sweep_dir / "summary.csv")
-    listed = {run_folder(sweep_dir, run.value, run.seed) for run in runs.itertuples()}
-    return sorted(p.parent for p in sweep_dir.glob(f"*/seed*/{BEST}") if p.parent not in listed)
-
-
 def plot_errors(evaluation: Evaluation, path: Path) -> Path:
     import matplotlib
 

@@ -12,10 +12,12 @@ A sweep file::
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
 started again skips the runs that finished.  Several ``luxogp sweep`` processes
 may share one sweep folder (one per core or per machine): each claims a run in
-``.claims/`` before it starts it, and leaves the runs others have claimed.  The sweep writes ``runs.csv`` (every
-run's per-generation log, tagged by value and seed), ``summary.csv`` (a row per
-run), ``by_value.csv`` (a row per value, over its seeds) and, once two values have
-several seeds each, ``compare.csv`` (exact tests between every such pair of values).
+``.claims/`` before it starts it, and leaves the runs others have claimed.
+
+The sweep writes ``runs.csv`` (every run's per-generation log, tagged by value and
+seed), ``summary.csv`` (a row per run), ``by_value.csv`` (a row per value, over its
+seeds) and, once two values have several seeds each, ``compare.csv`` (exact tests
+between every such pair of values).
 """
 
 from __future__ import annotations
@@ -124,23 +126,20 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
     for label, overrides in sweep.variants():
         for seed in sweep.seeds:
             run_dir = run_folder(out, label, seed)
-            if (run_dir / BEST).is_file():
-                if on_run:
-                    on_run(label, seed, "done")
-                continue
             with claim(out / CLAIMS / f"{run_dir.parent.name}__{run_dir.name}") as holder:
-                if holder is not None or (run_dir / BEST).is_file():  # another process has it, or just did it
-                    if on_run:
-                        on_run(label, seed, "taken" if holder is not None else "done")
-                    continue
-                config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
-                if (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config):
-                    if on_run:
-                        on_run(label, seed, "resume")
-                    resume_run(run_dir, hooks=hooks, stop=stop)  # an interrupted run goes on where it stopped
+                if (run_dir / BEST).is_file():  # finished, maybe just now by another process
+                    state = "done"
+                elif holder is not None:
+                    state = "taken"
                 else:
-                    if on_run:
-                        on_run(label, seed, "start")
+                    config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
+                    resumable = (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config)
+                    state = "resume" if resumable else "start"  # an interrupted run goes on where it stopped
+                if on_run:
+                    on_run(label, seed, state)
+                if state == "resume":
+                    resume_run(run_dir, hooks=hooks, stop=stop)
+                elif state == "start":
                     run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
     return collect(sweep, out)
 
@@ -195,7 +194,7 @@ def _alive(holder: str) -> bool:
     except ProcessLookupError:
         return False
     except PermissionError:
-        return True
+        pass  # alive, another user's
     return True
 
 
@@ -242,6 +241,18 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
         if len(pairs):
             write_table(pairs, out / "compare.csv")
     return tidy, summary
+
+
+def uncollected_runs(sweep_dir: str | Path) -> list[Path]:
+    """Finished run folders of a sweep folder that its ``summary.csv`` does not list yet.
+
+    A sweep writes ``summary.csv`` when it ends, so runs that finished since (in
+    another sweep process, or before an interrupted sweep's end) are missing from it.
+    """
+    sweep_dir = Path(sweep_dir)
+    runs = read_table(sweep_dir / "summary.csv")
+    listed = {run_folder(sweep_dir, run.value, run.seed) for run in runs.itertuples()}
+    return sorted(p.parent for p in sweep_dir.glob(f"*/seed*/{BEST}") if p.parent not in listed)
 
 
 def read_table(path: Path) -> pd.DataFrame:
