@@ -108,7 +108,7 @@ class ParallelConfig(Section):
     engine: Literal["local", "dask"] = "local"
     address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
     batches_per_worker: Annotated[int, Field(ge=1, le=1000)] = 4
-    time_limit: PositiveFloat | None = 60.0  # s per individual; one that takes longer fails all its cases
+    time_limit: PositiveFloat | None = 60.0  # s of CPU per individual; one that uses more fails all its cases
     retries: Annotated[int, Field(ge=0, le=100)] = 2  # re-runs of an individual whose worker died
 
     @model_validator(mode="after")

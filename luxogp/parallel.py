@@ -6,9 +6,9 @@ per-case terms per individual, in order.  Workers hold one world each, loaded
 once; nothing random happens in them, so results do not depend on how the work
 is split.
 
-Faults: an individual that runs longer than ``parallel.time_limit`` fails all
-its cases (checked between physics steps; the process pool also kills a worker
-stuck inside the engine).  A pool worker that dies is replaced and its
+Faults: an individual that uses more than ``parallel.time_limit`` seconds of CPU
+fails all its cases (checked between physics steps; the process pool also kills
+a worker stuck inside the engine).  A pool worker that dies is replaced and its
 individuals are simulated again (:mod:`luxogp.pool`).  Dask reschedules the
 tasks of lost workers itself.
 """
@@ -18,7 +18,6 @@ from __future__ import annotations
 import logging
 import math
 import os
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -28,7 +27,7 @@ import numpy as np
 from luxogp.config import FitnessConfig, ParallelConfig, SimConfig, TaskConfig
 from luxogp.gp.controller import controller_code
 from luxogp.gp.tree import Token
-from luxogp.sim.program import OutOfTime
+from luxogp.sim.program import OutOfTime, clock
 
 log = logging.getLogger("luxogp.parallel")
 
@@ -75,11 +74,11 @@ class CaseRunner:
                                   deadline) for g in goals])
 
     def evaluate(self, trees: Trees, time_limit: float | None = None) -> np.ndarray:
-        """:meth:`run` over the spec's goals; past ``time_limit`` seconds every case fails."""
+        """:meth:`run` over the spec's goals; past ``time_limit`` s of CPU time every case fails."""
         if time_limit is None:
             return self.run(trees)
         try:
-            return self.run(trees, deadline=time.monotonic() + time_limit)
+            return self.run(trees, deadline=clock() + time_limit)
         except OutOfTime:
             log.warning("luxogp: a controller ran out of time (%g s); its cases count as failed", time_limit)
             return failed_cases(self.task, self.character, self.spec.goals)

@@ -8,7 +8,11 @@ worker is on:
 * a worker that dies is replaced, and its unfinished items are sent again; the
   item it was on is tried at most ``retries`` more times, then given up;
 * a worker that finishes no item for ``time_limit`` seconds is killed and
-  replaced, and the item it was on is given up.
+  replaced, and the item it was on is given up.  Time during which the
+  supervisor itself did not run (the process group stopped by Ctrl-Z or
+  ``kill -STOP``, a paused VM) does not count: the supervisor wakes at least
+  every ``TICK`` seconds, and a wake-up that comes far later than asked moves
+  every deadline on by the gap.
 
 A given-up item's result is ``give_up(item, reason)`` (for evolution: every
 fitness case failed).  Results come back in the order of the items, whichever
@@ -36,6 +40,8 @@ log = logging.getLogger("luxogp.pool")
 
 START_TIMEOUT = 300.0  # s a new worker may take to start (import, build its world)
 MAX_START_FAILURES = 3  # workers that die while starting, in a row, before giving up
+TICK = 1.0  # s the supervisor waits at most between looks at the clock
+STALL = 5.0  # s a wake-up may come late before the supervisor counts itself as having been stopped
 
 
 class WorkerError(RuntimeError):
@@ -144,8 +150,11 @@ class SupervisedPool:
         while left:
             self._assign(queue, items)
             deadlines = [s.deadline for s in self.slots if (s.todo or not s.ready) and math.isfinite(s.deadline)]
-            timeout = max(0.0, min(deadlines) - time.monotonic()) if deadlines else None
+            asleep = time.monotonic()
+            timeout = min(TICK, max(0.0, min(deadlines) - asleep)) if deadlines else None
             ready = set(wait([s.conn for s in self.slots] + [s.process.sentinel for s in self.slots], timeout))
+            if timeout is not None:
+                self._skip_stall(time.monotonic() - asleep - timeout)
             for i, slot in enumerate(list(self.slots)):
                 if slot.conn in ready and not self._read(slot, finish):
                     ready.add(slot.process.sentinel)
@@ -157,6 +166,13 @@ class SupervisedPool:
                     self._lost(i, f"worker {slot.process.pid} {what} for {self._limit(slot):g} s", finish,
                                queue, items, tries, retry=not slot.ready)
         return results
+
+    def _skip_stall(self, late: float) -> None:
+        """The supervisor woke ``late`` seconds after it asked to: past :data:`STALL`, it was stopped."""
+        if late > STALL:
+            log.info("luxogp: evaluation was suspended for %.0f s; its time limits are moved on", late)
+            for slot in self.slots:
+                slot.deadline += late
 
     def _limit(self, slot: _Slot) -> float:
         return self.time_limit if slot.ready and self.time_limit is not None else START_TIMEOUT

@@ -168,6 +168,27 @@ def test_signal_to_the_process_group_stops_cleanly_and_says_how_to_resume(sig, c
     record(fault_counts, reference, out)
 
 
+def test_a_run_stopped_longer_than_its_time_limit_finds_the_same(tmp_path, fault_counts):
+    """Ctrl-Z, ``kill -STOP`` or a paused VM: time stopped is no time spent, so no controller runs out of time."""
+    slow = ["--set", "task.duration=2.0", "--set", "parallel.time_limit=1"]  # evaluation is most of the run
+    reference = tmp_path / "reference"
+    code, err = finish(new_run(reference, *slow))
+    assert code == 0, err
+    out = tmp_path / "run"
+    proc = start("run", CONFIG, "--out", out, "--workers", "2", *TINY, *slow, session=True)
+    assert wait_for(lambda: next_generation(out) >= 1, 120)
+    for _ in range(2):
+        os.killpg(proc.pid, signal.SIGSTOP)  # the parent, the fork server and the workers
+        time.sleep(1.5)
+        os.killpg(proc.pid, signal.SIGCONT)
+        time.sleep(0.1)
+    fault_counts["faults injected"] += 2
+    code, err = finish(proc)
+    assert code == 0, err
+    assert "out of time" not in err and "no progress" not in err, err
+    record(fault_counts, reference, out)
+
+
 def _group_gone(pgid: int) -> bool:
     try:
         os.killpg(pgid, 0)

@@ -90,6 +90,28 @@ def test_hanging_worker_is_killed_and_its_item_given_up(pool, fault_counts):
     fault_counts["faults injected"] += 1
 
 
+def test_time_the_supervisor_was_stopped_does_not_count_as_no_progress(pool, monkeypatch):
+    """Ctrl-Z or a paused VM: the clock jumps while the supervisor waits; the worker is not killed for it."""
+    import types
+
+    import luxogp.pool as pool_module
+
+    p = pool(1, time_limit=3.0)
+    real_wait, real_monotonic = pool_module.wait, time.monotonic
+    jump = {"offset": 0.0, "done": False}
+
+    def stopped_during_wait(objects, timeout=None):
+        if not jump["done"] and any(s.todo for s in p.slots):  # stopped for 10 min while an item is being worked on
+            jump.update(offset=600.0, done=True)
+            return []
+        return real_wait(objects, timeout)
+
+    monkeypatch.setattr(pool_module, "wait", stopped_during_wait)
+    monkeypatch.setattr(pool_module, "time", types.SimpleNamespace(monotonic=lambda: real_monotonic() + jump["offset"]))
+    assert p.map([("a", 0.5), ("b", 0.0)], [[0, 1]]) == ["a", "b"]
+    assert jump["done"] and p.deaths == 0 and p.given_up == 0
+
+
 def test_an_exception_in_the_work_is_an_error_not_a_retry(pool):
     p = pool(1)
     with pytest.raises(WorkerError, match="asked to fail"):

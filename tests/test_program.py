@@ -2,6 +2,7 @@
 
 import math
 import random
+import time
 
 import numpy as np
 import pytest
@@ -15,7 +16,7 @@ from luxogp.gp.rng import stream
 from luxogp.gp.sexpr import parse
 from luxogp.gp.tree import from_deap
 from luxogp.sim import make_world, simulate
-from luxogp.sim.program import ControllerCode, OutOfTime, callable_code
+from luxogp.sim.program import CLOCK_EVERY, ControllerCode, OutOfTime, callable_code, clock
 from luxogp.sim.spring import make_spring
 from luxogp.tasks import make_task
 
@@ -116,6 +117,20 @@ def test_a_case_past_its_deadline_stops(setup):
     world, task = setup
     with pytest.raises(OutOfTime):
         simulate(world, lambda *s: (0.0, 0.0, 0.0), task.episode(0.2), DURATION, deadline=-math.inf)
+
+
+def test_the_deadline_counts_cpu_time_not_time_stopped(setup):
+    """A process that is stopped, or waits for a core, spends no CPU time: it runs no case out of time."""
+    world, task = setup
+    assert round(DURATION / world.dt) > 2 * CLOCK_EVERY  # the clock is read after the pause
+
+    def pause(k, _world):
+        if k == 1:
+            time.sleep(0.6)
+
+    zero = lambda *s: (0.0, 0.0, 0.0)  # noqa: E731
+    row = simulate(world, zero, task.episode(0.2), DURATION, on_step=pause, deadline=clock() + 0.3)
+    np.testing.assert_array_equal(row, simulate(world, zero, task.episode(0.2), DURATION))
 
 
 def test_a_controller_reading_an_unknown_terminal_is_refused(setup):

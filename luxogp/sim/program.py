@@ -36,6 +36,11 @@ from luxogp.sim.spring import spring_lines
 #: How often (in steps) a case looks at the clock when it has a deadline.
 CLOCK_EVERY = 64
 
+#: The clock of deadlines: CPU time of this process.  A run that is suspended
+#: (Ctrl-Z, ``kill -STOP``, a paused VM) or shares its cores spends none of it,
+#: so neither makes a controller run out of time.
+clock = time.process_time
+
 
 class OutOfTime(Exception):
     """A case ran past its deadline."""
@@ -96,7 +101,7 @@ def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, 
 
     ``on_step(k)`` is called after the state of step k has been read (k = 0 is
     the start state) only in the ``hooked`` variant; a case still running at the
-    ``deadline`` (``time.monotonic`` seconds) raises :class:`OutOfTime`.
+    ``deadline`` (:data:`clock` seconds) raises :class:`OutOfTime`.
     """
     missing = set(controller.args) - set(task.sensors)
     if missing:
@@ -109,7 +114,7 @@ def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, 
     if hooked:
         lines.append("        on_step(k)")
     lines += ["        if k == steps:", "            break",
-              f"        if not k % {CLOCK_EVERY} and _monotonic() > deadline:", "            raise _OutOfTime",
+              f"        if not k % {CLOCK_EVERY} and _clock() > deadline:", "            raise _OutOfTime",
               *_indent(sensors, 2), *_indent(controller.lines, 2), *_indent(desired, 2), *_indent(spring, 2),
               *_indent(engine.apply, 2),
               f"    return failed, ({', '.join(task.outputs)},)"]
@@ -138,7 +143,7 @@ _BUILTINS = {"abs": abs, "range": range, "min": min, "max": max}
 
 def compile_function(source: str, name: str, *namespaces: Mapping[str, Any], filename: str = "<luxogp case>"):
     namespace: dict[str, Any] = {"__builtins__": _BUILTINS, "inf": math.inf, "nan": math.nan,
-                                 "_monotonic": time.monotonic, "_OutOfTime": OutOfTime}
+                                 "_clock": clock, "_OutOfTime": OutOfTime}
     for names in namespaces:
         namespace.update(names)
     exec(compile(source, filename, "exec"), namespace)  # noqa: S102 - generated from our own parts
