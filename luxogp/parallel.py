@@ -142,7 +142,8 @@ class PoolEvaluator:
         character = load_character(spec.character)
         task = make_task(character, spec.task, spec.fitness)
         failed = failed_cases(task, character, spec.goals)
-        # Past the soft limit the worker fails the individual itself; the hard one is for a stuck engine.
+        # Past the soft limit (CPU time) the worker fails the individual itself; the hard one (wall time,
+        # the process's stops not counted) is for a stuck engine.
         hard_limit = None if time_limit is None else 1.5 * time_limit + 10.0
         self.pool = SupervisedPool(workers, _run_one, lambda _trees, _why: failed.copy(), init=_init_worker,
                                    init_args=(spec, time_limit), time_limit=hard_limit, retries=retries)
