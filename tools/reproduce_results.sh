@@ -4,8 +4,10 @@
 #   bash tools/reproduce_results.sh [OUT]      (default OUT: runs/sweeps)
 #
 # Resumable: run it again after a stop and finished runs are skipped, an
-# interrupted run goes on from its checkpoint. Each sweep ends with its plot.
-# On 2 cores the whole list takes about 8 hours; `luxogp sweep --scheduler ADDR`
+# interrupted run goes on from its checkpoint. Each sweep ends with its plots and
+# the held-out evaluation of its runs.
+# The whole list is about 17 hours of one core as timed here (the wall_s of every
+# run in the summary tables), so about 9 hours on 2 cores; `luxogp sweep --scheduler ADDR`
 # spreads a sweep over a Dask cluster instead. Several copies of this script can
 # run at once on one OUT (say one per core, with WORKERS=1): they share the runs.
 set -euo pipefail
@@ -17,4 +19,5 @@ for name in "${sweeps[@]}"; do
   luxogp plot "$out/$name"
   luxogp plot "$out/$name" --column best_final_fitness
   luxogp plot "$out/$name" --best-of-run
+  luxogp evaluate "$out/$name"  # every run's best on the 20 held-out goals: heldout.csv, heldout.png
 done
