@@ -150,11 +150,11 @@ class SupervisedPool:
         while left:
             self._assign(queue, items)
             deadlines = [s.deadline for s in self.slots if (s.todo or not s.ready) and math.isfinite(s.deadline)]
-            asleep = time.monotonic()
-            timeout = min(TICK, max(0.0, min(deadlines) - asleep)) if deadlines else None
+            waited_from = time.monotonic()
+            timeout = min(TICK, max(0.0, min(deadlines) - waited_from)) if deadlines else None
             ready = set(wait([s.conn for s in self.slots] + [s.process.sentinel for s in self.slots], timeout))
             if timeout is not None:
-                self._skip_stall(time.monotonic() - asleep - timeout)
+                self._skip_stall(time.monotonic() - waited_from - timeout)
             for i, slot in enumerate(list(self.slots)):
                 if slot.conn in ready and not self._read(slot, finish):
                     ready.add(slot.process.sentinel)

@@ -4,12 +4,14 @@ import os
 import signal
 import threading
 import time
+import types
 
 import numpy as np
 import pytest
 from helpers import slow_echo, tiny_config
 
 import luxogp
+from luxogp import pool as pool_module
 from luxogp.fitness import COL
 from luxogp.gp.controller import compile_trees  # noqa: F401  (the workers import it too)
 from luxogp.gp.tree import Const, Op, Var
@@ -92,10 +94,6 @@ def test_hanging_worker_is_killed_and_its_item_given_up(pool, fault_counts):
 
 def test_time_the_supervisor_was_stopped_does_not_count_as_no_progress(pool, monkeypatch):
     """Ctrl-Z or a paused VM: the clock jumps while the supervisor waits; the worker is not killed for it."""
-    import types
-
-    import luxogp.pool as pool_module
-
     p = pool(1, time_limit=3.0)
     real_wait, real_monotonic = pool_module.wait, time.monotonic
     jump = {"offset": 0.0, "done": False}

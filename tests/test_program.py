@@ -128,9 +128,11 @@ def test_the_deadline_counts_cpu_time_not_time_stopped(setup):
         if k == 1:
             time.sleep(0.6)
 
-    zero = lambda *s: (0.0, 0.0, 0.0)  # noqa: E731
-    row = simulate(world, zero, task.episode(0.2), DURATION, on_step=pause, deadline=clock() + 0.3)
-    np.testing.assert_array_equal(row, simulate(world, zero, task.episode(0.2), DURATION))
+    def still(*_sensors):
+        return (0.0, 0.0, 0.0)
+
+    row = simulate(world, still, task.episode(0.2), DURATION, on_step=pause, deadline=clock() + 0.3)
+    np.testing.assert_array_equal(row, simulate(world, still, task.episode(0.2), DURATION))
 
 
 def test_a_controller_reading_an_unknown_terminal_is_refused(setup):
