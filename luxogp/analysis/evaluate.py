@@ -93,16 +93,11 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     sweep summary's keys (order, value, seed, best-of-run fitness) and the
     evaluation summary, with ``robust`` marking the runs that meet the target.
     """
-    from luxogp.analysis.sweep import read_table, run_folder
+    from luxogp.analysis.sweep import finished_runs, run_folder
     from luxogp.results import BEST
 
     sweep_dir = Path(sweep_dir)
-    path = sweep_dir / "summary.csv"
-    if not path.is_file():
-        raise LuxoError("not a sweep folder (no summary.csv): run the sweep first", sweep_dir)
-    runs = read_table(path)
-    if runs.empty:
-        raise LuxoError("summary.csv has no finished runs", path)
+    runs = finished_runs(sweep_dir / "summary.csv")
     rows = []
     for run in runs.itertuples():
         controller = run_folder(sweep_dir, run.value, run.seed) / BEST

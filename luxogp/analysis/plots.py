@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.analysis.sweep import GOOD, read_table
+from luxogp.analysis.sweep import GOOD, finished_runs
 from luxogp.errors import LuxoError
 from luxogp.results import atomic_write
 
@@ -23,7 +23,7 @@ def plot_sweep(sweep_dir: str | Path, column: str = "best_fitness", title: str |
     plt = _pyplot()
     sweep_dir = Path(sweep_dir)
     path = sweep_dir / "runs.csv"
-    runs = _table(path)
+    runs = finished_runs(path)
     if column not in runs.columns or column in ("order", "value", "seed", "individuals"):
         raise LuxoError(f"no log column {column!r} to plot (try best_fitness or best_final_fitness)", path)
     fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
@@ -49,7 +49,7 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
     curves of :func:`plot_sweep` hide it behind a median.
     """
     sweep_dir = Path(sweep_dir)
-    return _dots(_table(sweep_dir / "summary.csv"), "best_of_run_fitness", sweep_dir, "best_of_run",
+    return _dots(finished_runs(sweep_dir / "summary.csv"), "best_of_run_fitness", sweep_dir, "best_of_run",
                  ylabel="best-of-run fitness at full phase (one dot per seed)",
                  line=(GOOD, "0.5: good-looking motion"), title=title)
 
@@ -99,15 +99,6 @@ def _pyplot():
     import matplotlib.pyplot as plt
 
     return plt
-
-
-def _table(path: Path) -> pd.DataFrame:
-    if not path.is_file():
-        raise LuxoError(f"no {path.name}: run the sweep first (luxogp sweep SWEEP.yaml)", path.parent)
-    table = read_table(path)
-    if table.empty:
-        raise LuxoError(f"{path.name} has no finished runs", path)
-    return table
 
 
 def _save(fig, folder: Path, stem: str) -> list[Path]:

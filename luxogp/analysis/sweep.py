@@ -36,7 +36,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.config import RunConfig, load_config, read_yaml
-from luxogp.errors import ConfigError
+from luxogp.errors import ConfigError, LuxoError
 from luxogp.results import BEST, CHECKPOINT, CONFIG, LOG, write_table
 
 GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
@@ -261,6 +261,16 @@ def read_table(path: Path) -> pd.DataFrame:
         return pd.read_csv(path)
     except pd.errors.EmptyDataError:  # written before any run had finished
         return pd.DataFrame()
+
+
+def finished_runs(path: Path) -> pd.DataFrame:
+    """A sweep table to report on: one-line errors for a missing one and for one with no runs yet."""
+    if not path.is_file():
+        raise LuxoError(f"no {path.name}: run the sweep first (luxogp sweep SWEEP.yaml)", path.parent)
+    table = read_table(path)
+    if table.empty:
+        raise LuxoError(f"{path.name} has no finished runs", path)
+    return table
 
 
 def by_value(summary: pd.DataFrame) -> pd.DataFrame:
