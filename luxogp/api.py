@@ -177,7 +177,7 @@ def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig) -> pd.DataFrame:
     frame = pd.DataFrame(cases, columns=list(CASE_COLUMNS))
     frame["hit"] = frame["hit"].astype(bool)
     frame["failed"] = frame["failed"].astype(bool)
-    frame["style"] = style(cases, fitness_cfg)
+    frame["style"] = style(cases, fitness_cfg)  # plain floats summed exactly: the same bits on every CPU
     frame["fitness"] = case_fitness(cases, fitness_cfg, 1.0)
     return frame
 

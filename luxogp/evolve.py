@@ -25,6 +25,7 @@ Choices the paper leaves open, made here:
 from __future__ import annotations
 
 import bisect
+import itertools
 import random
 import time
 from collections.abc import Callable, Sequence
@@ -35,7 +36,8 @@ from deap import base, gp, tools
 
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
-from luxogp.fitness import COL, STYLE_TERMS, case_fitness, hits, phase, style
+from luxogp.exact import mean, median
+from luxogp.fitness import COL, STYLE_TERMS, column_mean, fitness, hits, phase, style
 from luxogp.gp.rng import RNG, stream
 from luxogp.gp.tree import from_deap
 
@@ -216,15 +218,15 @@ class Evolution:
         for ind in population:
             if ind.cases is None:
                 ind.cases = self.cache[ind.key()]
-            ind.fitness.values = (float(np.mean(case_fitness(ind.cases, self.fitness_cfg, phi))),)
+            ind.fitness.values = (fitness(ind.cases, self.fitness_cfg, phi),)
         return len(keys), known / len(population)
 
     def record(self, population: list[Individual], g: int, simulated: int, reused: float,
                wall: float) -> Generation:
-        values = np.array([ind.fitness.values[0] for ind in population])
-        best = population[int(np.argmin(values))]
-        final = [float(np.mean(case_fitness(ind.cases, self.fitness_cfg, 1.0))) for ind in population]
-        i_final = int(np.argmin(final))
+        values = [ind.fitness.values[0] for ind in population]
+        best = population[values.index(min(values))]
+        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
+        i_final = final.index(min(final))
         if final[i_final] < self.best_final:
             self.best_final = final[i_final]
             self.best = population[i_final].clone()
@@ -233,13 +235,11 @@ class Evolution:
         return Generation(
             generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,
             phase=phase(g, self.cfg.generations, self.fitness_cfg.phase),
-            best_fitness=float(values.min()), mean_fitness=float(values.mean()),
-            median_fitness=float(np.median(values)),
-            best_main=float(np.mean(cases[:, COL["main"]])),
-            best_style=float(np.mean(style(cases, self.fitness_cfg))),
-            best_hits=hits(cases), best_final_fitness=float(min(final)),
-            mean_size=float(np.mean([ind.size for ind in population])),
-            failed_cases=int(sum(np.sum(ind.cases[:, COL["failed"]]) for ind in population)),
+            best_fitness=min(values), mean_fitness=mean(values), median_fitness=median(values),
+            best_main=column_mean(cases, "main"), best_style=mean(style(cases, self.fitness_cfg)),
+            best_hits=hits(cases), best_final_fitness=min(final),
+            mean_size=sum(ind.size for ind in population) / len(population),
+            failed_cases=sum(int(row[COL["failed"]]) for ind in population for row in ind.cases.tolist()),
             wall_s=wall, best=best,
         )
 
@@ -294,8 +294,8 @@ class Evolution:
 def select_proportionate(population: list[Individual], k: int,
                          rng: random.Random | None = None) -> list[Individual]:
     """Fitness-proportionate (roulette) selection on Koza's adjusted fitness 1 / (1 + f)."""
-    adjusted = np.array([1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population])
-    cumulative = np.cumsum(adjusted).tolist()
+    adjusted = [1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population]
+    cumulative = list(itertools.accumulate(adjusted))  # in order, in plain floats
     total = cumulative[-1]
     draw = (rng or RNG).random
     return [population[min(bisect.bisect_left(cumulative, draw() * total), len(population) - 1)]

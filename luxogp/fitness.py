@@ -5,21 +5,30 @@ recomputed without simulating again.  All terms are >= 0 and lower is better:
 the bonus for reaching the goal early is expressed as a penalty that shrinks
 the earlier the goal is met, which keeps fitness non-negative (as Koza's
 fitness-proportionate selection needs).
+
+Fitness feeds selection, so it is reduced in plain floats with exact sums
+(:mod:`luxogp.exact`), never through BLAS or numpy's SIMD reductions: the same
+per-case terms give the same fitness to the bit on every CPU.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
 from luxogp.config import FitnessConfig
+from luxogp.exact import dot, fsum, mean
 
 #: Per-case columns, in order.  Distances in metres, times in seconds.
 CASE_COLUMNS = ("goal", "final_distance", "hit", "time_to_goal", "main", "early", "still",
                 "fall", "neutral", "failed")
 STYLE_TERMS = ("early", "still", "fall", "neutral")
 COL = {name: i for i, name in enumerate(CASE_COLUMNS)}
+_STYLE_COLS = tuple(COL[t] for t in STYLE_TERMS)
+
+Cases = np.ndarray | Sequence[Sequence[float]]
 
 
 def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
@@ -34,22 +43,41 @@ def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
     raise ValueError(f"unknown phase kind {kind!r}")
 
 
-def style(cases: np.ndarray, cfg: FitnessConfig) -> np.ndarray:
-    """Weighted style sum per case; ``cases`` has shape (..., len(CASE_COLUMNS))."""
+def rows(cases: Cases) -> list[list[float]]:
+    """The per-case terms as lists of plain floats (one list per case)."""
+    return cases.tolist() if isinstance(cases, np.ndarray) else [list(map(float, r)) for r in cases]
+
+
+def weights(cfg: FitnessConfig) -> tuple[float, ...]:
+    """The style weights in :data:`STYLE_TERMS` order."""
     w = cfg.weights
-    weights = np.array([w.early, w.still, w.fall, w.neutral])
-    idx = [COL[t] for t in STYLE_TERMS]
-    return cases[..., idx] @ weights
+    return (w.early, w.still, w.fall, w.neutral)
 
 
-def case_fitness(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> np.ndarray:
-    return cases[..., COL["main"]] + phi * style(cases, cfg)
+def case_style(row: Sequence[float], cfg: FitnessConfig) -> float:
+    """One case's weighted style sum."""
+    return dot([row[i] for i in _STYLE_COLS], weights(cfg))
 
 
-def fitness(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> float:
+def style(cases: Cases, cfg: FitnessConfig) -> list[float]:
+    """Weighted style sum of every case."""
+    return [case_style(r, cfg) for r in rows(cases)]
+
+
+def case_fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> list[float]:
+    """main + phi * style of every case."""
+    return [r[COL["main"]] + phi * case_style(r, cfg) for r in rows(cases)]
+
+
+def fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> float:
     """The individual's fitness: mean over its fitness cases."""
-    return float(np.mean(case_fitness(cases, cfg, phi)))
+    return mean(case_fitness(cases, cfg, phi))
 
 
-def hits(cases: np.ndarray) -> int:
-    return int(np.sum(cases[..., COL["hit"]]))
+def column_mean(cases: Cases, name: str) -> float:
+    """The mean of one per-case term over the cases."""
+    return mean(r[COL[name]] for r in rows(cases))
+
+
+def hits(cases: Cases) -> int:
+    return int(fsum(r[COL["hit"]] for r in rows(cases)))

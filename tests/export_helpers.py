@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import fcntl
 import json
 import shutil
 import struct
@@ -66,11 +67,50 @@ def usd_world_poses(stage, prim_paths, frame: int) -> tuple[np.ndarray, np.ndarr
 # --------------------------------------------------------------------------- glTF
 
 
-def gltf_reports(paths) -> list[dict]:
-    """Run the Khronos glTF-Validator (Node) on files; fail clearly if it is not installed."""
+_VALIDATOR: dict[str, str] = {}  # "node" once installed, or "error": why not (decided once per session)
+
+
+def gltf_validator_installed() -> str:
+    """Node's path, once ``node_modules`` holds the validator: ``npm ci`` is run here on first need.
+
+    A fresh clone has no ``node_modules``; the README's test command must pass there
+    as it is, so the tests install the pinned validator (``package-lock.json``) themselves.
+    Without Node or npm, or when the install fails, every glTF test fails with the same one line.
+    """
+    if not _VALIDATOR:
+        try:
+            _VALIDATOR["node"] = _install_validator()
+        except RuntimeError as exc:
+            _VALIDATOR["error"] = str(exc)
+    if "error" in _VALIDATOR:
+        pytest.fail(_VALIDATOR["error"])
+    return _VALIDATOR["node"]
+
+
+def _install_validator() -> str:
     node = shutil.which("node")
     if node is None:
-        pytest.fail("Node.js is not installed: the glTF tests need `node` and `npm ci` (package gltf-validator)")
+        raise RuntimeError("Node.js is not installed: the glTF tests need `node` and `npm` (package gltf-validator)")
+    installed = ROOT / "node_modules" / "gltf-validator" / "package.json"
+    if installed.is_file():
+        return node
+    npm = shutil.which("npm")
+    if npm is None:
+        raise RuntimeError("npm is not installed: the glTF tests need it to install gltf-validator (`npm ci`)")
+    with open(ROOT / "node_modules.lock", "w") as lock:  # one install when test processes run side by side
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not installed.is_file():
+            proc = subprocess.run([npm, "ci", "--no-audit", "--no-fund", "--silent"], cwd=ROOT,
+                                  capture_output=True, text=True, timeout=600)
+            if proc.returncode != 0 or not installed.is_file():
+                last = (proc.stderr.strip() or proc.stdout.strip() or "no output").splitlines()[-1]
+                raise RuntimeError(f"`npm ci` could not install gltf-validator (exit {proc.returncode}): {last}")
+    return node
+
+
+def gltf_reports(paths) -> list[dict]:
+    """Run the Khronos glTF-Validator (Node) on files; fail clearly if it cannot be installed."""
+    node = gltf_validator_installed()
     proc = subprocess.run([node, str(VALIDATE_GLTF), *map(str, paths)], capture_output=True, text=True,
                           cwd=ROOT, timeout=120)
     if proc.returncode != 0:

@@ -12,6 +12,7 @@ import pandas as pd
 
 from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
+from luxogp.exact import median, nanmean
 from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 
@@ -65,22 +66,23 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
     cases = replay(ctx, goals)
     tol = ctx.task.hit_tolerance
+    col = lambda name: cases[name].to_numpy(float).tolist()  # noqa: E731 - plain floats, exact sums below
     summary = {
         "goals": len(cases),
         "hit_tolerance_m": float(tol),
-        "mean_final_error_m": float(cases["final_distance"].mean()),
-        "median_final_error_m": float(cases["final_distance"].median()),
+        "mean_final_error_m": nanmean(col("final_distance")),
+        "median_final_error_m": median(v for v in col("final_distance") if not math.isnan(v)),
         "max_final_error_m": float(cases["final_distance"].max()),
         "hits": int(cases["hit"].sum()),
-        "hit_rate": float(cases["hit"].mean()),
+        "hit_rate": int(cases["hit"].sum()) / len(cases),
         "within_tolerance_at_end": int((cases["final_distance"] <= tol).sum()),
-        "mean_time_to_goal_s": float(cases["time_to_goal"].mean()) if cases["hit"].any() else math.nan,
+        "mean_time_to_goal_s": nanmean(col("time_to_goal")) if cases["hit"].any() else math.nan,
         "falls": int(cases["fall"].sum()),
         "failed": int(cases["failed"].sum()),
-        "mean_fitness": float(cases["fitness"].mean()),
+        "mean_fitness": nanmean(col("fitness")),
     }
     for term in ("early", "still", "fall", "neutral"):
-        summary[f"mean_{term}"] = float(cases[term].mean())
+        summary[f"mean_{term}"] = nanmean(col(term))
     summary["robust"] = bool(summary["mean_final_error_m"] <= ROBUST_ERROR_M
                              and summary["hit_rate"] >= ROBUST_HIT_RATE)
     return Evaluation(cases, summary)

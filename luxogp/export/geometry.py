@@ -17,7 +17,7 @@ import numpy as np
 
 from luxogp.character import Visual
 from luxogp.errors import LuxoError
-from luxogp.export.transforms import quat_from_rpy, quat_to_matrix
+from luxogp.export.transforms import apply_matrix, norm, normalize, quat_from_rpy, quat_to_matrix
 
 SEGMENTS = 32  # around a cylinder or sphere
 RINGS = 16  # pole to pole on a sphere
@@ -33,9 +33,8 @@ class TriMesh:
     def transformed(self, rotation: np.ndarray, translation=(0.0, 0.0, 0.0), scale=(1.0, 1.0, 1.0)) -> TriMesh:
         """``R (S v) + t`` for points; normals by the inverse transpose, renormalised."""
         s = np.asarray(scale, dtype=float)
-        pos = (self.positions * s) @ rotation.T + np.asarray(translation, dtype=float)
-        nrm = (self.normals / s) @ rotation.T
-        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
+        pos = apply_matrix(rotation, self.positions * s) + np.asarray(translation, dtype=float)
+        nrm = normalize(apply_matrix(rotation, self.normals / s))
         tris = self.triangles if np.prod(np.sign(s)) > 0 else self.triangles[:, ::-1]  # a mirror flips winding
         return TriMesh(pos, nrm, tris)
 
@@ -61,9 +60,14 @@ def box(size) -> TriMesh:
     return TriMesh(np.array(positions), np.array(normals), np.array(tris))
 
 
+def _circle(i: int, segments: int) -> tuple[float, float]:
+    """(cos, sin) of the i-th of ``segments`` angles round a circle (libm, not numpy's CPU-chosen SIMD)."""
+    angle = 2 * math.pi * i / segments
+    return math.cos(angle), math.sin(angle)
+
+
 def cylinder(radius: float, length: float, segments: int = SEGMENTS) -> TriMesh:
-    ang = 2 * math.pi * np.arange(segments) / segments
-    ring = np.stack([np.cos(ang), np.sin(ang), np.zeros(segments)], axis=1)
+    ring = np.array([(*_circle(i, segments), 0.0) for i in range(segments)])
     h = length / 2
     positions = [ring * radius + (0, 0, -h), ring * radius + (0, 0, h)]
     normals = [ring, ring]
@@ -87,9 +91,8 @@ def sphere(radius: float, segments: int = SEGMENTS, rings: int = RINGS) -> TriMe
     normals = [np.array([[0.0, 0.0, 1.0]])]
     for r in range(1, rings):
         theta = math.pi * r / rings
-        phi = 2 * math.pi * np.arange(segments) / segments
-        normals.append(np.stack([math.sin(theta) * np.cos(phi), math.sin(theta) * np.sin(phi),
-                                 np.full(segments, math.cos(theta))], axis=1))
+        normals.append(np.array([(math.sin(theta) * c, math.sin(theta) * s, math.cos(theta))
+                                 for c, s in (_circle(i, segments) for i in range(segments))]))
     normals.append(np.array([[0.0, 0.0, -1.0]]))
     nrm = np.concatenate(normals)
     tris = []
@@ -186,7 +189,7 @@ def flat_mesh(points: np.ndarray, triangles: np.ndarray) -> TriMesh:
     """Un-index triangles and give each one its face normal (degenerate ones dropped)."""
     corners = points[triangles]  # (M, 3, 3)
     n = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    length = np.linalg.norm(n, axis=1)
+    length = norm(n)
     keep = length > 1e-12 * max(1.0, float(np.abs(points).max()) ** 2)
     corners, n = corners[keep], n[keep] / length[keep, None]
     m = len(corners)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import base64
 import json
+import math
 import struct
 from collections.abc import Sequence
 from typing import Any
@@ -30,7 +31,7 @@ from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, gro
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import TriMesh, box, in_link_frame
 from luxogp.export.motion import Motion
-from luxogp.export.transforms import quat_continuous, z_up_to_y_up_points, z_up_to_y_up_quats
+from luxogp.export.transforms import normalize, quat_continuous, z_up_to_y_up_points, z_up_to_y_up_quats
 
 FLOAT, UINT16, UINT32 = 5126, 5123, 5125
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -116,7 +117,7 @@ def _primitive(buf: _Buffer, mesh: TriMesh, material: int) -> dict[str, Any]:
     """A triangle primitive from a Z-up mesh, converted to Y-up."""
     pos = z_up_to_y_up_points(mesh.positions).astype(np.float32)
     nrm = z_up_to_y_up_points(mesh.normals)
-    nrm = (nrm / np.linalg.norm(nrm, axis=1, keepdims=True)).astype(np.float32)
+    nrm = normalize(nrm).astype(np.float32)
     index_type = np.uint16 if len(pos) < 65535 else np.uint32
     return {
         "attributes": {
@@ -214,7 +215,7 @@ def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int 
     for i, node in enumerate(link_nodes):
         channel(node, "translation", times, z_up_to_y_up_points(motion.local_pos[:, i]), "VEC3")
         rot = quat_continuous(z_up_to_y_up_quats(motion.local_quat[:, i]))
-        rot /= np.linalg.norm(rot, axis=1, keepdims=True)
+        rot = normalize(rot)
         channel(node, "rotation", times, rot, "VEC4")
     if marker is not None:  # the goal moves with the clip; two keys hold it still
         ends = buf.add(np.array([0.0, max(motion.duration, 1.0 / motion.fps)], dtype=np.float32), "SCALAR",
@@ -228,8 +229,8 @@ def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int 
 def _marker_mesh() -> TriMesh:
     """Two crossed flat bars lying on the floor, in the marker's own frame (Z-up)."""
     parts = []
-    for angle in (np.pi / 4, -np.pi / 4):
-        c, s = np.cos(angle), np.sin(angle)
+    for angle in (math.pi / 4, -math.pi / 4):
+        c, s = math.cos(angle), math.sin(angle)
         rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         parts.append(box(MARKER_SIZE).transformed(rot, (0.0, 0.0, MARKER_SIZE[2] / 2)))
     offset = len(parts[0].positions)

@@ -2,6 +2,10 @@
 
 Quaternions are stored ``(x, y, z, w)`` as pybullet and glTF do; USD's
 ``Gf.Quat*`` takes the real part first, so the USD writer swaps at the border.
+
+Only element-wise arithmetic is used (no ``@``, ``np.linalg.norm`` or ``np.sum``,
+whose BLAS kernels and SIMD reductions round differently on different CPUs):
+exported files are the same bytes on every machine.
 """
 
 from __future__ import annotations
@@ -38,9 +42,34 @@ def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     return v + w * t + np.cross(u, t)
 
 
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Inner product over the last axis, summed in index order (broadcasting)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    total = a[..., 0] * b[..., 0]
+    for i in range(1, a.shape[-1]):
+        total = total + a[..., i] * b[..., i]
+    return total
+
+
+def norm(v: np.ndarray) -> np.ndarray:
+    """Euclidean length over the last axis (``np.linalg.norm`` in a fixed order)."""
+    return np.sqrt(dot(v, v))
+
+
+def normalize(v: np.ndarray) -> np.ndarray:
+    """Unit vectors along the last axis."""
+    v = np.asarray(v, dtype=float)
+    return v / norm(v)[..., None]
+
+
+def apply_matrix(matrix: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """``matrix @ p`` for every row p of ``points`` (N, 3), in a fixed order (not through BLAS)."""
+    m, p = np.asarray(matrix, dtype=float), np.asarray(points, dtype=float)
+    return np.stack([dot(p, m[i]) for i in range(m.shape[0])], axis=-1)
+
+
 def quat_normalize(q: np.ndarray) -> np.ndarray:
-    q = np.asarray(q, dtype=float)
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+    return normalize(q)
 
 
 def quat_continuous(q: np.ndarray) -> np.ndarray:
@@ -51,7 +80,7 @@ def quat_continuous(q: np.ndarray) -> np.ndarray:
     """
     q = np.array(q, dtype=float, copy=True)
     for f in range(1, len(q)):
-        flip = np.sum(q[f] * q[f - 1], axis=-1) < 0.0
+        flip = dot(q[f], q[f - 1]) < 0.0
         q[f][flip] *= -1.0
     return q
 
@@ -80,21 +109,21 @@ def quat_to_matrix(q: np.ndarray) -> np.ndarray:
 
 def quat_between(a: Sequence[float], b: Sequence[float]) -> np.ndarray:
     """The shortest rotation taking unit vector a onto unit vector b."""
-    a = np.asarray(a, dtype=float) / np.linalg.norm(a)
-    b = np.asarray(b, dtype=float) / np.linalg.norm(b)
-    d = float(np.dot(a, b))
+    a = normalize(a)
+    b = normalize(b)
+    d = float(dot(a, b))
     if d < -1.0 + 1e-12:  # opposite: any perpendicular axis will do
         axis = np.cross(a, (1.0, 0.0, 0.0))
-        if np.linalg.norm(axis) < 1e-6:
+        if norm(axis) < 1e-6:
             axis = np.cross(a, (0.0, 1.0, 0.0))
-        return np.append(axis / np.linalg.norm(axis), 0.0)
+        return np.append(normalize(axis), 0.0)
     return quat_normalize(np.append(np.cross(a, b), 1.0 + d))
 
 
 def quat_angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Angle (rad) of the rotation between unit quaternions a and b."""
     d = quat_multiply(quat_conjugate(quat_normalize(a)), quat_normalize(b))
-    return 2.0 * np.arctan2(np.linalg.norm(d[..., :3], axis=-1), np.abs(d[..., 3]))  # exact for tiny angles
+    return 2.0 * np.arctan2(norm(d[..., :3]), np.abs(d[..., 3]))  # exact for tiny angles
 
 
 def relative(parent_pos: np.ndarray, parent_quat: np.ndarray, pos: np.ndarray, quat: np.ndarray):

@@ -24,6 +24,7 @@ import numpy as np
 
 from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
+from luxogp.exact import mean
 from luxogp.fitness import CASE_COLUMNS, COL
 from luxogp.sim.backend import State
 from luxogp.sim.program import StepCode, compile_function, kernel_source
@@ -183,5 +184,6 @@ class HopEpisode:
         row[COL["early"]] = self.time_to_goal / self.duration if met else 1.0
         row[COL["still"]] = self.after_goal_path / self.unit
         row[COL["fall"]] = 1.0 if self.fell else 0.0
-        row[COL["neutral"]] = float(np.mean(np.abs(np.asarray(self.final_q) - character.neutral) / span))
+        row[COL["neutral"]] = mean(abs(q - n) / s for q, n, s in zip(self.final_q, character.neutral.tolist(),
+                                                                      span.tolist(), strict=True))
         return row
