@@ -42,7 +42,7 @@ from luxogp.results import (
     remove_temporaries,
     write_table,
 )
-from luxogp.tasks import fitness_case_goals, make_task
+from luxogp.tasks import case_schedule, make_task
 
 Hook = Callable[[Generation, list[Individual]], None]
 
@@ -83,9 +83,9 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     if resume is not None:
         resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
-    goals = fitness_case_goals(config.cases.count, config.cases.goal_range, config.seed,
-                               config.cases.min_spacing, config.cases.sampling)
-    spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, tuple(float(g) for g in goals))
+    schedule = case_schedule(config.cases, config.seed)
+    goals = np.array(schedule.pool)
+    spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
     if resume is not None:
         run_dir: Path | None = resume.path.parent
     else:
@@ -111,7 +111,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             writer = resume.writer() if resume is not None else CheckpointWriter(run_dir, identity)
             save = lambda state: writer(state, rows)  # noqa: E731
         evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
-                              hooks=[log_generation, *hooks], checkpoint=save, stop=stop)
+                              schedule, hooks=[log_generation, *hooks], checkpoint=save, stop=stop)
         best = evolution.run(start)
     finally:
         evaluator.close()

@@ -43,15 +43,17 @@ import numpy as np
 from deap import gp
 
 from luxogp import __version__
+from luxogp.cache import CaseCache
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import EvolutionState, Individual
+from luxogp.fitness import CASE_COLUMNS
 from luxogp.gp.io import parse_tree
 from luxogp.gp.sexpr import SexprError, atom_text, parse
 from luxogp.gp.tree import Op, Token, Var, from_deap, to_deap
 from luxogp.results import CACHE_JOURNAL, CHECKPOINT, atomic_write, output_error
 
-FORMAT = 2
+FORMAT = 3  # 3: per-case rows carry end_speed; the cache journal may add goals to a known individual
 KIND = "luxogp-checkpoint"
 MAX_BYTES = 2_000_000_000
 DELAY_ENV = "LUXOGP_FAULT_DELAY_CHECKPOINT"
@@ -138,6 +140,7 @@ class CheckpointWriter:
                 "fitness": _number(state.best.fitness.values[0]) if state.best.fitness.valid else None},
             "best_final": _number(state.best_final),
             "best_generation": state.best_generation,
+            "simulations": state.spent,
             "cache": {"journal": CACHE_JOURNAL, "entries": self.entries, "bytes": self.size},
         }
         text = json.dumps(doc, allow_nan=False, separators=(",", ":"))
@@ -145,11 +148,11 @@ class CheckpointWriter:
         return atomic_write(self.run_dir / CHECKPOINT, text,
                             before_rename=(lambda: time.sleep(delay)) if delay > 0 else None)
 
-    def _append(self, cache: dict[str, np.ndarray]) -> None:
-        """Journal the entries added since the last checkpoint (a dict keeps insertion order)."""
+    def _append(self, cache: CaseCache) -> None:
+        """Journal the entries added since the last checkpoint (the cache keeps the order they came in)."""
         if len(cache) < self.entries:
             raise ValueError("the evaluation cache lost entries")
-        new = itertools.islice(cache.items(), self.entries, None)
+        new = itertools.islice(cache.added, self.entries, None)
         data = "".join(json.dumps([key, _array(cases)], allow_nan=False, separators=(",", ":")) + "\n"
                        for key, cases in new).encode()
         if not data:
@@ -253,7 +256,8 @@ class Checkpoint:
             cache = self._cache()
             return EvolutionState(
                 next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
-                best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]))
+                best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]),
+                spent=_int(doc["simulations"]))
         except (KeyError, TypeError, ValueError, IndexError, ControllerFormatError, SexprError, RecursionError,
                 UnicodeDecodeError) as exc:
             raise CheckpointError(f"is corrupt ({_reason(exc)})", self.path) from None
@@ -268,7 +272,7 @@ class Checkpoint:
             raise ValueError("negative journal counts")
         return entries, size
 
-    def _cache(self) -> dict[str, np.ndarray]:
+    def _cache(self) -> CaseCache:
         """The journal's entries that this checkpoint counts (what a killed run wrote after them is ignored)."""
         entries, size = self._journal()
         path = self.path.parent / CACHE_JOURNAL
@@ -282,12 +286,12 @@ class Checkpoint:
         lines = data.split(b"\n")
         if len(data) != size or lines[-1] != b"" or len(lines) - 1 != entries:
             raise ValueError(f"{CACHE_JOURNAL} holds less than the checkpoint counts")
-        cache = {}
+        cache = CaseCache()
         for line in lines[:-1]:
             key, cases = _list(json.loads(line.decode("utf-8"), parse_constant=_refuse_constant))
             if not isinstance(key, str):
                 raise ValueError("a cache key is not text")
-            cache[key] = _cases(cases)
+            cache.add(key, _cases(cases))
         return cache
 
     def writer(self) -> CheckpointWriter:
@@ -354,8 +358,8 @@ def _cases(data: Any) -> np.ndarray:
     if not all(isinstance(row, list) and all(type(x) is float or type(x) is int for x in row) for row in rows):
         rows = [[_float(x) for x in _list(row)] for row in rows]  # "nan", "inf", or an error
     array = np.array(rows, dtype=float)
-    if array.ndim != 2 or array.shape[0] == 0:
-        raise ValueError("per-case results must be a non-empty table")
+    if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] != len(CASE_COLUMNS):
+        raise ValueError(f"per-case results must be a non-empty table of {len(CASE_COLUMNS)} columns")
     return array
 
 

@@ -198,6 +198,7 @@ def _controller_path(path: Path) -> Path:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
+    from luxogp.analysis.evaluate import robust_rule
 
     if args.controller.is_dir() and (args.controller / "summary.csv").is_file():
         return _evaluate_sweep(args)
@@ -214,15 +215,18 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     s = evaluation.summary
     print(f"\n{s['goals']} goals: mean final error {100 * s['mean_final_error_m']:.2f} cm "
           f"(median {100 * s['median_final_error_m']:.2f}, max {100 * s['max_final_error_m']:.2f}), "
-          f"hits {s['hits']}/{s['goals']}, falls {s['falls']}")
+          f"hits {s['hits']}/{s['goals']} within the allotment, {s['within_tolerance_at_end']}/{s['goals']} "
+          f"within {100 * s['hit_tolerance_m']:g} cm at the end, falls {s['falls']}")
+    print(f"robust: {'yes' if s['robust'] else 'no'} ({robust_rule()})")
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
 
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate_sweep, parse_goals
-    from luxogp.analysis.evaluate import ROBUST_ERROR_M, ROBUST_HIT_RATE
+    from luxogp.analysis.evaluate import robust_rule
     from luxogp.analysis.plots import plot_heldout
+    from luxogp.analysis.stats import wilson_interval
     from luxogp.results import write_table
 
     if args.character:
@@ -235,11 +239,14 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
         print(json.dumps([{k: _jsonable(v) for k, v in row.items()} for row in table.to_dict("records")]))
         return 0
     shown = table.assign(value=table["value"].astype(str), mean_error_cm=100 * table["mean_final_error_m"])[
-        ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "falls", "robust"]]
+        ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "within_tolerance_at_end", "falls",
+         "robust"]].rename(columns={"within_tolerance_at_end": "at_end"})
     print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     goals = int(table["goals"].iloc[0])
-    print(f"\n{int(table['robust'].sum())} of {len(table)} runs meet the robustness target (mean final error "
-          f"<= {100 * ROBUST_ERROR_M:g} cm and at least {ROBUST_HIT_RATE:.0%} hits on {goals} goals)")
+    robust = int(table["robust"].sum())
+    low, high = wilson_interval(robust, len(table))
+    print(f"\n{robust} of {len(table)} runs meet the robustness target on {goals} goals ({robust_rule()}); "
+          f"95 % Wilson interval {low:.0%}-{high:.0%}")
     print("wrote " + ", ".join(str(p) for p in written))
     _warn_uncollected(args.controller, "evaluate")
     return 0

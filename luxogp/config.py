@@ -55,19 +55,30 @@ class CasesConfig(Section):
     min_spacing: NonNegFloat | None = None
     # poisson: Poisson-disk over the range; stratified: one goal drawn in each of count equal bins
     sampling: Literal["poisson", "stratified"] = "poisson"
+    # down-sampling: each generation is judged on this many of the count goals (none: on all of them),
+    # a seeded subset drawn anew every resample_every generations, spread over the pool's strata
+    subset: Annotated[int, Field(ge=1, le=1000)] | None = None
+    resample_every: Annotated[int, Field(ge=1, le=100_000)] = 1
+    # validation goals (stratified, a stream of their own): the best of run is chosen on them, never on
+    # the training cases; 0 keeps the best at phi = 1 on the training cases
+    validation: Annotated[int, Field(ge=0, le=1000)] = 0
+    validate_top: Annotated[int, Field(ge=1, le=1000)] = 5  # best of each generation scored on them
 
     @model_validator(mode="after")
     def _range_ordered(self) -> CasesConfig:
         low, high = self.goal_range
         if high < low:
             raise ValueError(f"goal_range must be [low, high] with low <= high, got [{low}, {high}]")
+        if self.subset is not None and self.subset > self.count:
+            raise ValueError(f"subset ({self.subset}) must not exceed count ({self.count})")
         return self
 
 
 class GPConfig(Section):
     population: Annotated[int, Field(ge=2, le=1_000_000)] = 400
     generations: Annotated[int, Field(ge=1, le=100_000)] = 50
-    selection: Literal["tournament", "proportionate"] = "tournament"
+    # lexicase: semi-dynamic epsilon-lexicase over the per-case errors (luxogp.selection)
+    selection: Literal["tournament", "proportionate", "lexicase"] = "tournament"
     tournament_size: Annotated[int, Field(ge=1, le=1000)] = 6
     crossover_rate: Probability = 0.9
     mutation_rate: Probability = 0.0
@@ -75,6 +86,9 @@ class GPConfig(Section):
     init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
     max_depth: Annotated[int, Field(ge=1, le=60)] = 17
     constant_range: tuple[Float, Float] = (-30.0, 30.0)
+    # a budget: the run ends after the generation in which this many fitness cases have been simulated
+    # (validation included); generations is then the most it may take
+    max_simulations: Annotated[int, Field(ge=1)] | None = None
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -102,6 +116,10 @@ class FitnessConfig(Section):
     distance_unit: PositiveFloat = 0.1
     weights: StyleWeights = StyleWeights()
     failure_penalty: PositiveFloat = 100.0
+    # a case that fell or is still moving faster than rest_speed (m/s) at its end scores its main goal
+    # no better than not having moved: a lunge that lands near the X cannot outrank a hop that stands on it
+    must_stand: bool = False
+    rest_speed: PositiveFloat = 0.05
 
 
 class ParallelConfig(Section):

@@ -17,6 +17,11 @@ Choices the paper leaves open, made here:
 * Every random choice comes from the run's own ``random.Random(seed)``
   (:mod:`luxogp.gp.rng` points DEAP's operators at it); evaluation draws no
   random numbers, so results do not depend on the engine or worker count.
+* The goals a generation is judged on come from a :class:`~luxogp.tasks.cases.CaseSchedule`:
+  the same every generation (GP-97), or a subset of a pool drawn anew every few
+  generations.  With validation goals the best of run is the individual with the
+  best fully phased fitness on them, among each generation's ``validate_top``
+  best on the training cases; the validation simulations count in ``simulations``.
 * After the initial population and after every generation the loop hands an
   :class:`EvolutionState` to its ``checkpoint`` callback; :meth:`Evolution.run`
   can go on from such a state with the very same results (:mod:`luxogp.checkpoint`).
@@ -26,6 +31,7 @@ from __future__ import annotations
 
 import bisect
 import itertools
+import math
 import random
 import time
 from collections.abc import Callable, Sequence
@@ -34,12 +40,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from deap import base, gp, tools
 
+from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
-from luxogp.fitness import COL, STYLE_TERMS, column_mean, fitness, hits, phase, style
+from luxogp.fitness import COL, STYLE_TERMS, case_fitness, column_mean, fitness, hits, phase, style
 from luxogp.gp.rng import RNG, stream
 from luxogp.gp.tree import from_deap
+from luxogp.selection import mad_epsilons, select_lexicase
+from luxogp.tasks.cases import CaseSchedule
 
 
 class Fitness(base.Fitness):
@@ -93,7 +102,12 @@ class Generation:
     mean_size: float
     failed_cases: int
     wall_s: float
-    best: Individual = field(repr=False)
+    simulations: int = 0  # fitness cases simulated this generation, validation included
+    distinct: float = 1.0  # fraction of the population that are distinct individuals
+    best_validation: float = math.nan  # best fully phased fitness on the validation goals this generation
+    best_of_run: float = math.inf  # the best-of-run score so far (validation, or training at phi = 1)
+    best_of_run_generation: int = -1  # the generation it was found in: the last improvement
+    best: Individual = field(default=None, repr=False)
 
     def row(self) -> dict:
         return {k: v for k, v in self.__dict__.items() if k != "best"}
@@ -106,13 +120,15 @@ class EvolutionState:
     next_generation: int
     population: list[Individual]  # to be assessed next (the final population once the run is over)
     rng: tuple  # random.Random.getstate() of the run's stream
-    cache: dict[str, np.ndarray]  # per-case raw terms by Individual.key()
+    cache: CaseCache  # per-case raw terms by Individual.key() and goal
     best: Individual | None
     best_final: float
     best_generation: int
+    spent: int = 0  # fitness cases simulated so far (gp.max_simulations stops the run once it is reached)
 
 
-Evaluate = Callable[[list[tuple]], list[np.ndarray]]
+#: ``evaluate(batch, goals)``: per individual (token trees), its per-case rows for its goals
+Evaluate = Callable[[list[tuple], list[tuple[float, ...]]], list[np.ndarray]]
 Hook = Callable[[Generation, list[Individual]], None]
 Checkpoint = Callable[[EvolutionState], None]
 
@@ -121,22 +137,26 @@ class Evolution:
     """One GP run: initialise, then evaluate / record / breed for G generations."""
 
     def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
-                 evaluate: Evaluate, seed: int, hooks: Sequence[Hook] = (), checkpoint: Checkpoint | None = None,
-                 stop: Callable[[], bool] | None = None) -> None:
+                 evaluate: Evaluate, seed: int, schedule: CaseSchedule, hooks: Sequence[Hook] = (),
+                 checkpoint: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> None:
         self.pset = pset
         self.n_trees = n_trees
         self.cfg = gp_cfg
         self.fitness_cfg = fitness_cfg
         self.evaluate = evaluate
         self.seed = seed
+        self.schedule = schedule
         self.hooks = list(hooks)
         self.checkpoint = checkpoint
         self.stop = stop  # asked after every checkpoint: True ends the run with Interrupted
         self.rng = random.Random(seed)
-        self.cache: dict[str, np.ndarray] = {}
+        self.cache = CaseCache()
         self.best: Individual | None = None
         self.best_final = float("inf")
         self.best_generation = -1
+        self.last_validation = math.nan
+        self.spent = 0
+        self._phi, self._lexicase = 0.0, None  # the generation being bred: its phase, its lexicase errors
         self.population: list[Individual] = []
 
     # ------------------------------------------------------------------ the loop
@@ -153,15 +173,21 @@ class Evolution:
         G = self.cfg.generations
         for g in range(first, G):
             begin = time.perf_counter()
-            simulated, reused = self.assess(population, g)
-            record = self.record(population, g, simulated, reused, time.perf_counter() - begin)
+            simulated, reused, simulations = self.assess(population, g)
+            simulations += self.choose_best(population, g)
+            record = self.record(population, g, simulated, reused, simulations, time.perf_counter() - begin)
             for hook in self.hooks:
                 hook(record, population)
+            self.spent += simulations
+            if self.cfg.max_simulations is not None and self.spent >= self.cfg.max_simulations:
+                self.saved(population, G)  # the budget is spent: this was the last generation
+                break
             if g < G - 1:
                 with stream(self.rng):
-                    population = self.breed(population)
+                    population = self.breed(population, g)
             self.saved(population, g + 1)
         assert self.best is not None
+        self.best.cases, _ = self.case_rows([self.best], self.schedule.pool)[0]  # reported on every training goal
         return self.best
 
     def saved(self, population: list[Individual], next_generation: int) -> None:
@@ -174,15 +200,16 @@ class Evolution:
 
     def state(self, next_generation: int) -> EvolutionState:
         return EvolutionState(next_generation, self.population, self.rng.getstate(), self.cache, self.best,
-                              self.best_final, self.best_generation)
+                              self.best_final, self.best_generation, self.spent)
 
     def restore(self, state: EvolutionState) -> list[Individual]:
         """Take over a saved state; return the population to assess next."""
         if not 0 <= state.next_generation <= self.cfg.generations:
             raise ValueError(f"cannot resume at generation {state.next_generation} of {self.cfg.generations}")
         self.rng.setstate(state.rng)
-        self.cache = dict(state.cache)
+        self.cache = state.cache
         self.best, self.best_final, self.best_generation = state.best, state.best_final, state.best_generation
+        self.spent = state.spent
         self.population = list(state.population)
         return self.population
 
@@ -200,37 +227,68 @@ class Evolution:
             population.append(ind)
         return population
 
-    def assess(self, population: list[Individual], g: int) -> tuple[int, float]:
-        """Fill in every individual's cases (simulating only unknown ones) and phased fitness."""
-        todo: dict[str, Individual] = {}
-        known = 0
-        for ind in population:
+    def case_rows(self, individuals: Sequence[Individual], goals: tuple[float, ...]) -> list[tuple[np.ndarray, int]]:
+        """Each individual's rows for ``goals`` (simulating only unknown ones) and the cases it cost."""
+        todo: dict[str, tuple[Individual, tuple[float, ...]]] = {}
+        for ind in individuals:
             key = ind.key()
-            if key in self.cache:
-                ind.cases = self.cache[key]
-                known += 1
-            else:
-                todo.setdefault(key, ind)
+            if key not in todo:
+                missing = self.cache.missing(key, goals)
+                if missing:
+                    todo[key] = (ind, missing)
         keys = list(todo)
-        for key, cases in zip(keys, self.evaluate([todo[k].tokens() for k in keys]), strict=True):
-            self.cache[key] = cases
-        phi = phase(g, self.cfg.generations, self.fitness_cfg.phase)
-        for ind in population:
-            if ind.cases is None:
-                ind.cases = self.cache[ind.key()]
-            ind.fitness.values = (fitness(ind.cases, self.fitness_cfg, phi),)
-        return len(keys), known / len(population)
+        results = self.evaluate([todo[k][0].tokens() for k in keys], [todo[k][1] for k in keys])
+        for key, cases in zip(keys, results, strict=True):
+            self.cache.add(key, cases)
+        cost = {k: len(todo[k][1]) for k in keys}
+        return [(self.cache.get(key, goals), cost.pop(key, 0)) for key in (ind.key() for ind in individuals)]
 
-    def record(self, population: list[Individual], g: int, simulated: int, reused: float,
+    def assess(self, population: list[Individual], g: int) -> tuple[int, float, int]:
+        """Fill in every individual's cases for generation g's goals and its phased fitness.
+
+        Returns the individuals simulated, the fraction of the population whose cases
+        were all known, and the fitness cases simulated.
+        """
+        goals = self.schedule.training(g)
+        phi = phase(g, self.cfg.generations, self.fitness_cfg.phase)
+        known = sum(not self.cache.missing(ind.key(), goals) for ind in population)
+        simulated = simulations = 0
+        for ind, (cases, cost) in zip(population, self.case_rows(population, goals), strict=True):
+            ind.cases = cases
+            ind.fitness.values = (fitness(cases, self.fitness_cfg, phi),)
+            simulated += cost > 0
+            simulations += cost
+        return simulated, known / len(population), simulations
+
+    def choose_best(self, population: list[Individual], g: int) -> int:
+        """Update the best of run from generation g; returns the validation cases simulated."""
+        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
+        self.last_validation = math.nan
+        if not self.schedule.validation:
+            i = final.index(min(final))
+            if final[i] < self.best_final:
+                self.best_final, self.best, self.best_generation = final[i], population[i].clone(), g
+            return 0
+        ranked, seen = [], set()
+        for i in sorted(range(len(population)), key=final.__getitem__):
+            if population[i].key() not in seen:
+                seen.add(population[i].key())
+                ranked.append(population[i])
+            if len(ranked) == self.schedule.validate_top:
+                break
+        scored = self.case_rows(ranked, self.schedule.validation)
+        values = [fitness(cases, self.fitness_cfg, 1.0) for cases, _ in scored]
+        i = values.index(min(values))
+        self.last_validation = values[i]
+        if values[i] < self.best_final:
+            self.best_final, self.best, self.best_generation = values[i], ranked[i].clone(), g
+        return sum(cost for _, cost in scored)
+
+    def record(self, population: list[Individual], g: int, simulated: int, reused: float, simulations: int,
                wall: float) -> Generation:
         values = [ind.fitness.values[0] for ind in population]
         best = population[values.index(min(values))]
         final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
-        i_final = final.index(min(final))
-        if final[i_final] < self.best_final:
-            self.best_final = final[i_final]
-            self.best = population[i_final].clone()
-            self.best_generation = g
         cases = best.cases
         return Generation(
             generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,
@@ -240,13 +298,16 @@ class Evolution:
             best_hits=hits(cases), best_final_fitness=min(final),
             mean_size=sum(ind.size for ind in population) / len(population),
             failed_cases=sum(int(row[COL["failed"]]) for ind in population for row in ind.cases.tolist()),
-            wall_s=wall, best=best,
+            wall_s=wall, simulations=simulations, distinct=len({ind.key() for ind in population}) / len(population),
+            best_validation=self.last_validation, best_of_run=self.best_final,
+            best_of_run_generation=self.best_generation, best=best,
         )
 
     # ------------------------------------------------------------------ breeding
 
-    def breed(self, population: list[Individual]) -> list[Individual]:
+    def breed(self, population: list[Individual], g: int = 0) -> list[Individual]:
         cfg = self.cfg
+        self._phi, self._lexicase = phase(g, cfg.generations, self.fitness_cfg.phase), None
         M = cfg.population
         ranked = sorted(population, key=lambda ind: ind.fitness.values[0])
         offspring = [ind.clone() for ind in ranked[: cfg.elitism]]
@@ -268,6 +329,12 @@ class Evolution:
             return []
         if self.cfg.selection == "tournament":
             return tools.selTournament(population, k, tournsize=self.cfg.tournament_size)
+        if self.cfg.selection == "lexicase":
+            if self._lexicase is None or self._lexicase[0] is not population:
+                errors = [lexicase_errors(ind.cases, self.fitness_cfg, self._phi) for ind in population]
+                self._lexicase = (population, errors, mad_epsilons(errors))
+            _, errors, eps = self._lexicase
+            return [population[i] for i in select_lexicase(errors, k, self.rng, eps)]
         return select_proportionate(population, k, self.rng)
 
     def crossover(self, a: Individual, b: Individual) -> list[Individual]:
@@ -289,6 +356,13 @@ class Evolution:
         child.cases = None
         del child.fitness.values
         return child
+
+
+def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> list[float]:
+    """Lexicase's cases: per goal its phased fitness, and falling and moving on after the goal on their own."""
+    per_goal = case_fitness(cases, cfg, phi)
+    rows = cases.tolist()
+    return [*per_goal, *(r[COL["fall"]] for r in rows), *(r[COL["still"]] for r in rows)]
 
 
 def select_proportionate(population: list[Individual], k: int,

@@ -21,9 +21,10 @@ import numpy as np
 from luxogp.config import FitnessConfig
 from luxogp.exact import dot, fsum, mean
 
-#: Per-case columns, in order.  Distances in metres, times in seconds.
+#: Per-case columns, in order.  Distances in metres, times in seconds, ``end_speed`` (the base's
+#: speed when the case is judged) in m/s.
 CASE_COLUMNS = ("goal", "final_distance", "hit", "time_to_goal", "main", "early", "still",
-                "fall", "neutral", "failed")
+                "fall", "neutral", "failed", "end_speed")
 STYLE_TERMS = ("early", "still", "fall", "neutral")
 COL = {name: i for i, name in enumerate(CASE_COLUMNS)}
 _STYLE_COLS = tuple(COL[t] for t in STYLE_TERMS)
@@ -64,9 +65,27 @@ def style(cases: Cases, cfg: FitnessConfig) -> list[float]:
     return [case_style(r, cfg) for r in rows(cases)]
 
 
+def stood(row: Sequence[float], cfg: FitnessConfig) -> bool:
+    """The case ended standing still: it did not fall and the base is slower than ``rest_speed``."""
+    return not row[COL["fall"]] and row[COL["end_speed"]] <= cfg.rest_speed
+
+
+def case_main(row: Sequence[float], cfg: FitnessConfig) -> float:
+    """The main goal as selection sees it.
+
+    With ``must_stand`` a case that fell, or is still moving when it is judged, scores no
+    better than not having moved at all (the goal distance): whatever it lands near, it
+    cannot outrank a case that stands anywhere nearer the X than the start.
+    """
+    main = row[COL["main"]]
+    if cfg.must_stand and not row[COL["failed"]] and not stood(row, cfg):
+        return max(main, row[COL["goal"]] / cfg.distance_unit)
+    return main
+
+
 def case_fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> list[float]:
     """main + phi * style of every case."""
-    return [r[COL["main"]] + phi * case_style(r, cfg) for r in rows(cases)]
+    return [case_main(r, cfg) + phi * case_style(r, cfg) for r in rows(cases)]
 
 
 def fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> float:

@@ -1,8 +1,9 @@
 """Evaluators: simulate individuals' fitness cases serially or in a process pool.
 
-Every evaluator has the same contract: ``evaluate(batch)`` takes a list of
-individuals (each a tuple of token trees) and returns one array of raw
-per-case terms per individual, in order.  Workers hold one world each, loaded
+Every evaluator has the same contract: ``evaluate(batch, goals)`` takes a list
+of individuals (each a tuple of token trees) and, per individual, the goals to
+simulate it on (``None``: the spec's goals); it returns one array of raw
+per-case terms per individual, a row per goal, in order.  Workers hold one world each, loaded
 once; nothing random happens in them, so results do not depend on how the work
 is split.
 
@@ -32,6 +33,12 @@ from luxogp.sim.program import OutOfTime, clock
 log = logging.getLogger("luxogp.parallel")
 
 Trees = tuple[tuple[Token, ...], ...]
+Goals = tuple[float, ...]
+Item = tuple[Trees, Goals | None]
+
+
+def items(batch: Sequence[Trees], goals: Sequence[Goals | None] | None) -> list[Item]:
+    return list(zip(batch, [None] * len(batch) if goals is None else goals, strict=True))
 
 
 @dataclass(frozen=True)
@@ -46,7 +53,7 @@ class EvalSpec:
 
 
 class Evaluator(Protocol):
-    def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]: ...
+    def evaluate(self, batch: Sequence[Trees], goals: Sequence[Goals | None] | None = None) -> list[np.ndarray]: ...
 
     def close(self) -> None: ...
 
@@ -73,15 +80,16 @@ class CaseRunner:
         return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.case_time, on_step,
                                   deadline) for g in goals])
 
-    def evaluate(self, trees: Trees, time_limit: float | None = None) -> np.ndarray:
-        """:meth:`run` over the spec's goals; past ``time_limit`` s of CPU time every case fails."""
+    def evaluate(self, trees: Trees, time_limit: float | None = None, goals: Goals | None = None) -> np.ndarray:
+        """:meth:`run` over ``goals`` (the spec's by default); past ``time_limit`` s of CPU time every case fails."""
+        goals = self.spec.goals if goals is None else goals
         if time_limit is None:
-            return self.run(trees)
+            return self.run(trees, goals)
         try:
-            return self.run(trees, deadline=clock() + time_limit)
+            return self.run(trees, goals, deadline=clock() + time_limit)
         except OutOfTime:
             log.warning("luxogp: a controller ran out of time (%g s); its cases count as failed", time_limit)
-            return failed_cases(self.task, self.character, self.spec.goals)
+            return failed_cases(self.task, self.character, goals)
 
     def close(self) -> None:
         self.world.close()
@@ -102,8 +110,8 @@ class SerialEvaluator:
         self.runner = CaseRunner(spec)
         self.time_limit = time_limit
 
-    def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        return [self.runner.evaluate(trees, self.time_limit) for trees in batch]
+    def evaluate(self, batch: Sequence[Trees], goals: Sequence[Goals | None] | None = None) -> list[np.ndarray]:
+        return [self.runner.evaluate(trees, self.time_limit, g) for trees, g in items(batch, goals)]
 
     def close(self) -> None:
         self.runner.close()
@@ -118,9 +126,10 @@ def _init_worker(spec: EvalSpec, time_limit: float | None = None) -> None:
     _RUNNER, _TIME_LIMIT = CaseRunner(spec), time_limit
 
 
-def _run_one(trees: Trees) -> np.ndarray:
+def _run_one(item: Item) -> np.ndarray:
     assert _RUNNER is not None
-    return _RUNNER.evaluate(trees, _TIME_LIMIT)
+    trees, goals = item
+    return _RUNNER.evaluate(trees, _TIME_LIMIT, goals)
 
 
 class PoolEvaluator:
@@ -141,16 +150,21 @@ class PoolEvaluator:
         self.batches_per_worker = batches_per_worker
         character = load_character(spec.character)
         task = make_task(character, spec.task, spec.fitness)
-        failed = failed_cases(task, character, spec.goals)
+        default = spec.goals
+
+        def failed(item: Item, _why) -> np.ndarray:
+            return failed_cases(task, character, default if item[1] is None else item[1])
+
         # Past the soft limit (CPU time) the worker fails the individual itself; the hard one (wall time,
         # the process's stops not counted) is for a stuck engine.
         hard_limit = None if time_limit is None else 1.5 * time_limit + 10.0
-        self.pool = SupervisedPool(workers, _run_one, lambda _trees, _why: failed.copy(), init=_init_worker,
+        self.pool = SupervisedPool(workers, _run_one, failed, init=_init_worker,
                                    init_args=(spec, time_limit), time_limit=hard_limit, retries=retries)
 
-    def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        indices = split(range(len(batch)), self.workers * self.batches_per_worker)
-        return self.pool.map(batch, indices)
+    def evaluate(self, batch: Sequence[Trees], goals: Sequence[Goals | None] | None = None) -> list[np.ndarray]:
+        work = items(batch, goals)
+        indices = split(range(len(work)), self.workers * self.batches_per_worker)
+        return self.pool.map(work, indices)
 
     def close(self) -> None:
         self.pool.close()
@@ -159,7 +173,7 @@ class PoolEvaluator:
 _DASK_RUNNERS: dict[EvalSpec, CaseRunner] = {}
 
 
-def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees], time_limit: float | None = None) -> list[np.ndarray]:
+def _dask_run_batch(spec: EvalSpec, batch: Sequence[Item], time_limit: float | None = None) -> list[np.ndarray]:
     """Runs on a Dask worker: one world per worker process and spec, built on first use."""
     runner = _DASK_RUNNERS.get(spec)
     if runner is None:
@@ -167,7 +181,7 @@ def _dask_run_batch(spec: EvalSpec, batch: Sequence[Trees], time_limit: float | 
             old.close()
         _DASK_RUNNERS.clear()
         runner = _DASK_RUNNERS[spec] = CaseRunner(spec)
-    return [runner.evaluate(trees, time_limit) for trees in batch]
+    return [runner.evaluate(trees, time_limit, goals) for trees, goals in batch]
 
 
 class DaskEvaluator:
@@ -202,8 +216,8 @@ class DaskEvaluator:
     def workers(self) -> int:
         return max(1, len(self.client.scheduler_info()["workers"]))
 
-    def evaluate(self, batch: Sequence[Trees]) -> list[np.ndarray]:
-        chunks = split(batch, self.workers * self.batches_per_worker)
+    def evaluate(self, batch: Sequence[Trees], goals: Sequence[Goals | None] | None = None) -> list[np.ndarray]:
+        chunks = split(items(batch, goals), self.workers * self.batches_per_worker)
         futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks,
                                   [self.time_limit] * len(chunks), pure=False, retries=self.retries)
         return [cases for part in self.client.gather(futures) for cases in part]
@@ -232,7 +246,7 @@ def make_evaluator(spec: EvalSpec, workers: int, parallel: ParallelConfig | None
     parallel = parallel or ParallelConfig()
     if parallel.engine == "dask":
         return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker,
-                             time_limit=parallel.time_limit)
+                             retries=parallel.retries, time_limit=parallel.time_limit)
     if workers <= 1:
         return SerialEvaluator(spec, parallel.time_limit)
     return PoolEvaluator(spec, workers, parallel.batches_per_worker, parallel.time_limit, parallel.retries)

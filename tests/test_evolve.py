@@ -12,25 +12,31 @@ from luxogp.evolve import Evolution, Individual, select_proportionate
 from luxogp.fitness import CASE_COLUMNS, COL
 from luxogp.gp import make_pset
 from luxogp.gp.rng import RNG
+from luxogp.tasks.cases import CaseSchedule
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
 
 
-def fake_evaluate(batch):
+GOALS = (0.2, 0.3)
+
+
+def fake_evaluate(batch, goals):
     """Deterministic stand-in for simulation: fitness from tree sizes."""
     out = []
-    for trees in batch:
+    for trees, case_goals in zip(batch, goals, strict=True):
         size = sum(len(t) for t in trees)
-        row = np.zeros((2, len(CASE_COLUMNS)))
+        row = np.zeros((len(case_goals), len(CASE_COLUMNS)))
+        row[:, COL["goal"]] = case_goals
         row[:, COL["main"]] = abs(size - 20) / 10
         row[:, COL["hit"]] = size == 20
         out.append(row)
     return out
 
 
-def make_evolution(evaluate=fake_evaluate, **gp_kw):
+def make_evolution(evaluate=fake_evaluate, schedule=None, **gp_kw):
     cfg = GPConfig(**{"population": 40, "generations": 4, **gp_kw})
-    return Evolution(make_pset(TERMS), 3, cfg, FitnessConfig(), evaluate, seed=3)
+    return Evolution(make_pset(TERMS), 3, cfg, FitnessConfig(), evaluate, seed=3,
+                     schedule=schedule or CaseSchedule.fixed(GOALS))
 
 
 def test_initial_population_is_ramped_and_unique():
@@ -60,9 +66,9 @@ def test_breeding_counts_and_depth_limit():
 def test_reproduction_only_never_simulates_again():
     calls = []
 
-    def counting(batch):
+    def counting(batch, goals):
         calls.append(len(batch))
-        return fake_evaluate(batch)
+        return fake_evaluate(batch, goals)
 
     evo = make_evolution(evaluate=counting, crossover_rate=0.0)
     evo.run()

@@ -44,7 +44,7 @@ def test_dask_survives_a_worker_killed_mid_generation(pool_run, monkeypatch):
     original = DaskEvaluator.evaluate
     calls = {"n": 0, "killed": 0}
 
-    def evaluate(self, batch):
+    def evaluate(self, batch, goals=None):
         calls["n"] += 1
         if calls["n"] == 2:  # generation 1: kill a worker while its tasks run
             pids = self.client.run(os.getpid)
@@ -61,7 +61,7 @@ def test_dask_survives_a_worker_killed_mid_generation(pool_run, monkeypatch):
                     time.sleep(0.01)
 
             threading.Thread(target=kill, daemon=True).start()
-        return original(self, batch)
+        return original(self, batch, goals)
 
     monkeypatch.setattr(DaskEvaluator, "evaluate", evaluate)
     result = luxogp.run(tiny_config(workers=2, **{"parallel.engine": "dask", "gp.population": 16}), write=False)

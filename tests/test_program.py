@@ -9,6 +9,7 @@ import pytest
 from deap import gp
 
 from luxogp.config import load_config
+from luxogp.fitness import COL
 from luxogp.gp.controller import compile_trees, controller_code
 from luxogp.gp.io import parse_tree
 from luxogp.gp.primitives import make_pset
@@ -80,7 +81,7 @@ def test_fused_case_equals_the_calls_one_at_a_time(setup):
         fused = simulate(world, controller_code(trees, task.terminals), task.episode(goal), DURATION)
         ref = step_by_step(world, task, compile_trees(trees, task.terminals), goal)
         np.testing.assert_array_equal(fused, ref, err_msg=str(trees))
-        outcomes.add(("failed" if fused[-1] else "ran", bool(fused[2])))
+        outcomes.add(("failed" if fused[COL["failed"]] else "ran", bool(fused[COL["hit"]])))
     assert ("failed", False) in outcomes and ("ran", False) in outcomes  # both paths were exercised
 
 

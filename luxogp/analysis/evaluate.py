@@ -17,10 +17,25 @@ from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 
 DEFAULT_GOALS = "0.05:0.60:20"
-#: luxogp's reading of GP-97's "robust" claim: on held-out goals over [5, 60] cm,
-#: a mean final error of at most 3 cm and at least half of them hits.
+#: luxogp's reading of GP-97's "robust" claim: on held-out goals over [5, 60] cm, read at the
+#: end of the case, a mean final error of at most 3 cm, at least half of them ending within the
+#: hit tolerance of the goal, and falls on at most a tenth of them.
 ROBUST_ERROR_M = 0.03
-ROBUST_HIT_RATE = 0.5
+ROBUST_END_RATE = 0.5
+ROBUST_FALL_RATE = 0.1
+
+
+def is_robust(summary: dict) -> bool:
+    """The target, from an evaluation summary (see :data:`ROBUST_ERROR_M`)."""
+    n = summary["goals"]
+    return bool(summary["mean_final_error_m"] <= ROBUST_ERROR_M
+                and summary["within_tolerance_at_end"] >= ROBUST_END_RATE * n
+                and summary["falls"] <= ROBUST_FALL_RATE * n)
+
+
+def robust_rule() -> str:
+    return (f"mean final error <= {100 * ROBUST_ERROR_M:g} cm, at least {ROBUST_END_RATE:.0%} of the goals ending "
+            f"within the hit tolerance, falls on at most {ROBUST_FALL_RATE:.0%}")
 
 
 def parse_goals(text: str) -> list[float]:
@@ -83,8 +98,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     }
     for term in ("early", "still", "fall", "neutral"):
         summary[f"mean_{term}"] = nanmean(col(term))
-    summary["robust"] = bool(summary["mean_final_error_m"] <= ROBUST_ERROR_M
-                             and summary["hit_rate"] >= ROBUST_HIT_RATE)
+    summary["robust"] = is_robust(summary)
     return Evaluation(cases, summary)
 
 

@@ -10,6 +10,7 @@ sizes, where normal approximations are poor:
   handled exactly); a normal approximation only past ``EXACT_LIMIT`` splits.
 * :func:`cliffs_delta` — its effect size: P(first lower) − P(second lower).
 * :func:`fisher_p` — Fisher's exact test on "reached the threshold" counts.
+* :func:`wilson_interval` — the Wilson score interval of a success fraction (sound at 0/5 and 5/5).
 * :func:`holm` — Holm's step-down adjustment when a sweep makes several pairs.
 * :func:`computational_effort` — Koza's (1992) I(M, i, z): individuals to examine
   for a good individual with probability z, from the runs' success points.
@@ -79,6 +80,16 @@ def fisher_p(hits_a: int, n_a: int, hits_b: int, n_b: int) -> float:
     low, high = max(0, total_hits - n_b), min(n_a, total_hits)
     extreme = sum(w for w in map(weight, range(low, high + 1)) if w <= observed)
     return extreme / comb(total, total_hits)
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """The Wilson score interval (95 % by default) of ``successes`` out of ``n``."""
+    if not 0 <= successes <= n or n == 0:
+        raise ValueError("need 0 <= successes <= n and n > 0")
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def holm(pvalues: Sequence[float]) -> list[float]:

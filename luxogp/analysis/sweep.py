@@ -222,11 +222,16 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
             good_final = log.loc[log["best_final_fitness"] < GOOD, "individuals"]
             rows.append({
                 "order": order, "value": label, "seed": seed,
-                "best_of_run_fitness": float(log["best_final_fitness"].min()),
+                # with validation goals the best of run is scored on them (best_of_run); before, on training
+                "best_of_run_fitness": float(log["best_of_run"].iloc[-1] if "best_of_run" in log
+                                             else log["best_final_fitness"].min()),
                 "final_best_fitness": float(log["best_fitness"].iloc[-1]),
                 "best_hits": int(log["best_hits"].iloc[-1]),
                 "individuals": int(log["individuals"].iloc[-1]),
                 "simulated": int(log["simulated"].sum()),  # examined less those known already
+                # fitness cases simulated, validation included: the budget arms are compared at
+                "simulations": int(log["simulations"].sum()) if "simulations" in log else None,
+                "last_improvement": int(log["best_of_run_generation"].iloc[-1]) if "best_of_run" in log else None,
                 "examined_to_good": int(good.iloc[0]) if len(good) else None,
                 "examined_to_good_full_phase": int(good_final.iloc[0]) if len(good_final) else None,
                 "wall_s": float(log["wall_s"].sum()),  # per generation, so a resumed run counts whole

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from luxogp.tasks.cases import fitness_case_goals, poisson_disk_1d
+from luxogp.tasks.cases import CaseSchedule, case_schedule, fitness_case_goals, poisson_disk_1d
 from luxogp.tasks.hop import HopTask
 
 if TYPE_CHECKING:
@@ -19,4 +19,4 @@ def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) ->
     return TASKS[task.name](character, task, fitness)
 
 
-__all__ = ["TASKS", "HopTask", "fitness_case_goals", "make_task", "poisson_disk_1d"]
+__all__ = ["TASKS", "CaseSchedule", "HopTask", "case_schedule", "fitness_case_goals", "make_task", "poisson_disk_1d"]

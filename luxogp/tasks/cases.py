@@ -1,6 +1,11 @@
-"""Fitness cases: goal distances spread over a range, by Poisson-disk or stratified sampling."""
+"""Fitness cases: goal distances spread over a range, and the schedule of which a generation is judged on."""
 
 from __future__ import annotations
+
+import itertools
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -55,3 +60,49 @@ def fitness_case_goals(count: int, goal_range: tuple[float, float], seed: int,
     if sampling != "poisson":
         raise ValueError(f"unknown sampling {sampling!r}")
     return poisson_disk_1d(count, goal_range[0], goal_range[1], rng, min_spacing)
+
+
+@dataclass(frozen=True)
+class CaseSchedule:
+    """Which goals a run judges its population on, generation by generation.
+
+    ``pool`` holds the training goals.  With ``subset`` each generation is judged on
+    that many of them (down-sampling), one drawn in each of ``subset`` contiguous
+    strata of the sorted pool, so that the near and the far end always appear; the
+    draw is renewed every ``resample_every`` generations from a stream of its own
+    (seed, block), so a resumed run draws the same subsets without saving any state.
+    ``validation`` goals (never trained on) choose the best of run, scored for the
+    ``validate_top`` best individuals of each generation.
+    """
+
+    pool: tuple[float, ...]
+    subset: int | None = None
+    resample_every: int = 1
+    seed: int = 0
+    validation: tuple[float, ...] = ()
+    validate_top: int = 5
+
+    @classmethod
+    def fixed(cls, goals: Sequence[float]) -> CaseSchedule:
+        """Every generation judged on the same goals, the best of run chosen on them (GP-97's scheme)."""
+        return cls(tuple(float(g) for g in goals))
+
+    def training(self, generation: int) -> tuple[float, ...]:
+        """The goals generation ``generation`` is judged on, sorted."""
+        n = len(self.pool)
+        if self.subset is None or self.subset >= n:
+            return self.pool
+        rng = random.Random(f"luxogp-cases:{self.seed}:{generation // self.resample_every}")
+        bounds = [round(i * n / self.subset) for i in range(self.subset + 1)]
+        return tuple(self.pool[rng.randrange(lo, hi)] for lo, hi in itertools.pairwise(bounds))
+
+
+def case_schedule(cases, seed: int) -> CaseSchedule:
+    """The schedule a :class:`luxogp.config.CasesConfig` describes for a run's seed."""
+    pool = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling)
+    validation: tuple[float, ...] = ()
+    if cases.validation:
+        rng = np.random.default_rng([seed, 0x7A11D])  # apart from the training goals' stream
+        validation = tuple(stratified_1d(cases.validation, *cases.goal_range, rng).tolist())
+    return CaseSchedule(tuple(pool.tolist()), cases.subset, cases.resample_every, seed, validation,
+                        cases.validate_top)

@@ -88,7 +88,8 @@ class HopTask:
                     "weight": ch.total_mass * 9.81,
                     "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
             init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0"),
-            step=step, sensors=sensors, outputs=("t_goal", "path", "fell", f"({qs},)", "(x, y, z)"),
+            step=step, sensors=sensors,
+            outputs=("t_goal", "path", "fell", f"({qs},)", "(x, y, z)", "sqrt(vx * vx + vy * vy + vz * vz)"),
         )
 
     def kernel(self):
@@ -123,6 +124,7 @@ class HopEpisode:
         self.failed = False
         self.final_q: tuple[float, ...] | None = None
         self.final_pos: tuple[float, float, float] | None = None
+        self.end_speed = math.nan  # m/s, of the base when the case is judged
         self.sensors: tuple[float, ...] = ()
         self._kernel = None
 
@@ -133,7 +135,7 @@ class HopEpisode:
     def finish_case(self, failed: bool, outputs: tuple) -> None:
         """Take the statistics a case program (or the kernel) ended with."""
         self.failed = self.failed or failed
-        self.time_to_goal, self.after_goal_path, self.fell, self.final_q, self.final_pos = outputs
+        self.time_to_goal, self.after_goal_path, self.fell, self.final_q, self.final_pos, self.end_speed = outputs
 
     def observe(self, s: State, t: float) -> bool:
         """Feed one state (outside a case program); False once the case has failed."""
@@ -172,6 +174,7 @@ class HopEpisode:
             row[COL["main"]] = self.penalty
             row[[COL["early"], COL["still"], COL["fall"], COL["neutral"]]] = 1.0
             row[COL["failed"]] = 1.0
+            row[COL["end_speed"]] = np.nan
             return row
         x, y, _ = self.final_pos
         final = math.hypot(x - self.gx, y - self.gy)
@@ -184,6 +187,7 @@ class HopEpisode:
         row[COL["early"]] = self.time_to_goal / self.duration if met else 1.0
         row[COL["still"]] = self.after_goal_path / self.unit
         row[COL["fall"]] = 1.0 if self.fell else 0.0
+        row[COL["end_speed"]] = self.end_speed
         row[COL["neutral"]] = mean(abs(q - n) / s for q, n, s in zip(self.final_q, character.neutral.tolist(),
                                                                       span.tolist(), strict=True))
         return row

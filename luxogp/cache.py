@@ -1,0 +1,55 @@
+"""The evaluation cache: per-case results by individual and goal, so nothing is simulated twice.
+
+Keyed by the individual's tree text and the goal distance (column ``goal`` of the
+per-case rows), it serves both fixed fitness cases and cases that change between
+generations: an individual judged on new goals is simulated only on the goals it
+has not met yet.  It remembers the order in which results were added, which is
+what the checkpoint journal (:mod:`luxogp.checkpoint`) appends and replays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from luxogp.fitness import COL
+
+_GOAL = COL["goal"]
+
+
+class CaseCache:
+    """Per-case rows by ``(key, goal)``; ``added`` lists every ``(key, rows)`` in the order added."""
+
+    def __init__(self, entries: Iterable[tuple[str, np.ndarray]] = ()) -> None:
+        self._rows: dict[str, dict[float, np.ndarray]] = {}
+        self.added: list[tuple[str, np.ndarray]] = []
+        for key, rows in entries:
+            self.add(key, rows)
+
+    def add(self, key: str, rows: np.ndarray) -> None:
+        rows = np.asarray(rows, dtype=float)
+        known = self._rows.setdefault(key, {})
+        for row in rows:
+            known[float(row[_GOAL])] = row
+        self.added.append((key, rows))
+
+    def missing(self, key: str, goals: Sequence[float]) -> tuple[float, ...]:
+        """The goals of ``goals`` that ``key`` has no result for yet."""
+        known = self._rows.get(key, {})
+        return tuple(g for g in goals if g not in known)
+
+    def get(self, key: str, goals: Sequence[float]) -> np.ndarray:
+        """The rows of ``key`` for ``goals``, in that order (every one must be known)."""
+        known = self._rows[key]
+        return np.stack([known[g] for g in goals])
+
+    def __contains__(self, key: str) -> bool:
+        return key in self._rows
+
+    def __len__(self) -> int:
+        """Entries added (journal lines), not individuals."""
+        return len(self.added)
+
+    def individuals(self) -> int:
+        return len(self._rows)

@@ -1,0 +1,200 @@
+"""The reliability levers: case pools and down-sampling, validation, lexicase, standing, the new log columns."""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import pandas as pd
+import pytest
+from helpers import tiny_config
+
+import luxogp
+from luxogp.analysis.evaluate import is_robust
+from luxogp.analysis.stats import wilson_interval
+from luxogp.api import resume_run
+from luxogp.cache import CaseCache
+from luxogp.config import FitnessConfig
+from luxogp.errors import ConfigError, Interrupted
+from luxogp.evolve import lexicase_errors
+from luxogp.fitness import CASE_COLUMNS, COL, case_fitness
+from luxogp.tasks.cases import CaseSchedule, case_schedule
+
+#: down-sampled, resampled every 2 generations, validated, lexicase
+LEVERS = {"cases.count": 6, "cases.subset": 2, "cases.resample_every": 2, "cases.sampling": "stratified",
+          "cases.validation": 3, "cases.validate_top": 2, "gp.selection": "lexicase", "fitness.must_stand": True,
+          "gp.population": 10, "gp.generations": 4, "task.duration": 0.4}
+
+
+# --------------------------------------------------------------------------- the schedule
+
+
+def test_subsets_take_one_goal_per_stratum_and_change_every_block():
+    pool = tuple(0.05 + 0.05 * i for i in range(12))
+    schedule = CaseSchedule(pool, subset=4, resample_every=3, seed=7)
+    subsets = [schedule.training(g) for g in range(12)]
+    for subset in subsets:
+        assert len(subset) == 4
+        for k, goal in enumerate(subset):  # the k-th goal comes from the k-th quarter of the sorted pool
+            assert pool.index(goal) // 3 == k
+    assert subsets[0] == subsets[1] == subsets[2] and subsets[3] == subsets[4] == subsets[5]
+    assert len({subsets[b * 3] for b in range(4)}) > 1  # new draws
+    assert schedule.training(5) == CaseSchedule(pool, 4, 3, seed=7).training(5)  # no state: a resume draws the same
+    assert CaseSchedule(pool, 4, 3, seed=8).training(0) != subsets[0] or CaseSchedule(pool, 4, 3, 8).training(3) \
+        != subsets[3]
+
+
+def test_without_subset_every_generation_sees_the_whole_pool():
+    schedule = CaseSchedule.fixed([0.1, 0.3, 0.5])
+    assert all(schedule.training(g) == (0.1, 0.3, 0.5) for g in range(5))
+    assert schedule.validation == ()
+
+
+def test_validation_goals_are_their_own_stream_and_cover_the_range(tiny):
+    cfg = tiny(**{"cases.count": 8, "cases.validation": 5, "cases.goal_range": [0.05, 0.60]}).cases
+    schedule = case_schedule(cfg, seed=3)
+    assert len(schedule.validation) == 5 and not set(schedule.validation) & set(schedule.pool)
+    width = 0.55 / 5
+    assert all(0.05 + i * width <= v <= 0.05 + (i + 1) * width for i, v in enumerate(schedule.validation))
+    assert case_schedule(cfg, seed=3) == schedule and case_schedule(cfg, seed=4).validation != schedule.validation
+
+
+def test_subset_larger_than_the_pool_is_a_config_error():
+    with pytest.raises(ConfigError, match="subset"):
+        tiny_config(**{"cases.count": 3, "cases.subset": 4})
+
+
+# --------------------------------------------------------------------------- the cache
+
+
+def rows(goals, main=0.5):
+    out = np.zeros((len(goals), len(CASE_COLUMNS)))
+    out[:, COL["goal"]] = goals
+    out[:, COL["main"]] = main
+    return out
+
+
+def test_the_cache_adds_goals_to_known_individuals_and_keeps_the_order():
+    cache = CaseCache()
+    cache.add("a", rows([0.1, 0.2]))
+    assert cache.missing("a", (0.1, 0.2, 0.3)) == (0.3,) and cache.missing("b", (0.1,)) == (0.1,)
+    cache.add("a", rows([0.3], main=0.7))
+    np.testing.assert_array_equal(cache.get("a", (0.3, 0.1))[:, COL["main"]], [0.7, 0.5])
+    assert len(cache) == 2 and cache.individuals() == 1
+    replayed = CaseCache(cache.added)
+    np.testing.assert_array_equal(replayed.get("a", (0.1, 0.2, 0.3)), cache.get("a", (0.1, 0.2, 0.3)))
+
+
+# --------------------------------------------------------------------------- standing on the X
+
+
+def case(goal=0.3, final=0.01, fall=0.0, speed=0.0):
+    row = rows([goal])[0]
+    row[COL["final_distance"]], row[COL["main"]] = final, final / 0.1
+    row[COL["fall"]], row[COL["end_speed"]] = fall, speed
+    return row
+
+
+def test_must_stand_a_lunge_near_the_x_cannot_outrank_a_hop_that_stands_short():
+    lunge, sliding, short = case(final=0.005, fall=1.0), case(final=0.002, speed=0.3), case(final=0.2)
+    plain, standing = FitnessConfig(), FitnessConfig(must_stand=True)
+    assert case_fitness([lunge], plain, 0.0)[0] < case_fitness([short], plain, 0.0)[0]  # as before: it wins
+    for unstable in (lunge, sliding):
+        assert case_fitness([unstable], standing, 0.0)[0] > case_fitness([short], standing, 0.0)[0]
+        assert case_fitness([unstable], standing, 1.0)[0] > case_fitness([short], standing, 1.0)[0]
+    assert case_fitness([short], standing, 1.0) == case_fitness([short], plain, 1.0)  # standing: unchanged
+
+
+def test_lexicase_errors_are_fitness_then_falls_then_moving_on():
+    cases = np.stack([case(fall=1.0), case(goal=0.5, final=0.1)])
+    cases[1, COL["still"]] = 0.4
+    errors = lexicase_errors(cases, FitnessConfig(), 0.5)
+    assert errors[:2] == case_fitness(cases, FitnessConfig(), 0.5)
+    assert errors[2:] == [1.0, 0.0, 0.0, 0.4]
+
+
+# --------------------------------------------------------------------------- runs with the levers
+
+
+@pytest.fixture(scope="module")
+def lever_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("levers") / "run"
+    luxogp.run(tiny_config(**LEVERS), out=out)
+    return out
+
+
+def test_a_run_with_every_lever_logs_its_budget_and_diversity(lever_run):
+    log = pd.read_csv(lever_run / "log.csv")
+    schedule = case_schedule(tiny_config(**LEVERS).cases, 1)
+    for column in ("simulations", "distinct", "best_validation", "best_of_run", "best_of_run_generation"):
+        assert column in log
+    # each generation: at most 2 training goals per new individual, 3 validation goals for at most 2 individuals
+    assert (log["simulations"] <= 2 * log["simulated"] + 3 * 2).all() and log["simulations"].iloc[0] >= 2 * 10
+    assert log["best_validation"].notna().all()
+    assert log["best_of_run"].is_monotonic_decreasing and log["best_of_run"].iloc[-1] == log["best_validation"].min()
+    cases = pd.read_csv(lever_run / "best_cases.csv")
+    assert tuple(cases["goal"]) == schedule.pool  # the best is reported on every training goal
+
+
+def test_a_lever_run_is_the_same_with_two_workers_and_after_a_resume(lever_run, tmp_path):
+    two = tmp_path / "two"
+    luxogp.run(tiny_config(workers=2, **LEVERS), out=two)
+    stopped = tmp_path / "stopped"
+    calls = iter(range(100))
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**LEVERS), out=stopped, stop=lambda: next(calls) == 2)
+    resume_run(stopped)
+    for other in (two, stopped):
+        log_a, log_b = (pd.read_csv(d / "log.csv").drop(columns="wall_s") for d in (lever_run, other))
+        pd.testing.assert_frame_equal(log_a, log_b, check_exact=True)
+        for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
+            assert (lever_run / name).read_bytes() == (other / name).read_bytes(), (other.name, name)
+
+
+def test_down_sampling_simulates_only_the_goals_an_individual_has_not_met():
+    out = luxogp.run(tiny_config(**{**LEVERS, "gp.selection": "tournament", "cases.validation": 0,
+                                    "gp.crossover_rate": 0.0}), write=False)
+    # reproduction only: after generation 0 no new individual, so only goals new to known ones cost anything
+    log = out.log
+    assert (log["simulated"].iloc[1:] <= log["simulated"].iloc[0]).all()
+    assert log.loc[1, "simulations"] == 0  # generation 1 reuses generation 0's subset (resample_every 2)
+
+
+# --------------------------------------------------------------------------- the target and its statistics
+
+
+def test_robust_needs_error_end_of_case_hits_and_few_falls():
+    good = {"goals": 20, "mean_final_error_m": 0.02, "within_tolerance_at_end": 10, "falls": 2}
+    assert is_robust(good)
+    assert not is_robust({**good, "mean_final_error_m": 0.031})
+    assert not is_robust({**good, "within_tolerance_at_end": 9})
+    assert not is_robust({**good, "falls": 3})
+
+
+def test_wilson_interval():
+    low, high = wilson_interval(0, 5)
+    assert low == 0.0 and high == pytest.approx(0.4345, abs=1e-4)
+    low, high = wilson_interval(4, 5)
+    assert low == pytest.approx(0.3755, abs=1e-4) and high == pytest.approx(0.9638, abs=1e-4)
+    with pytest.raises(ValueError):
+        wilson_interval(3, 2)
+
+
+def test_lexicase_draws_only_from_the_runs_stream():
+    a = luxogp.run(tiny_config(**{**LEVERS, "cases.validation": 0}), write=False)
+    random.seed(12345)  # the global stream must not matter
+    b = luxogp.run(tiny_config(**{**LEVERS, "cases.validation": 0}), write=False)
+    pd.testing.assert_frame_equal(a.log.drop(columns="wall_s"), b.log.drop(columns="wall_s"), check_exact=True)
+
+
+def test_a_simulation_budget_ends_the_run_and_a_resume_keeps_to_it(tmp_path):
+    budget = {**LEVERS, "gp.generations": 50, "gp.max_simulations": 60}
+    whole = luxogp.run(tiny_config(**budget), out=tmp_path / "whole")
+    spent = whole.log["simulations"].cumsum()
+    assert spent.iloc[-1] >= 60 and spent.iloc[-2] < 60 and len(whole.log) < 50
+    stopped = tmp_path / "stopped"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**budget), out=stopped, stop=lambda: True)
+    resumed = resume_run(stopped)
+    pd.testing.assert_frame_equal(whole.log.drop(columns="wall_s"), resumed.log.drop(columns="wall_s"),
+                                  check_exact=True)
