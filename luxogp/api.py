@@ -9,6 +9,7 @@
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -45,6 +46,7 @@ from luxogp.results import (
 from luxogp.tasks import case_schedule, make_task
 
 Hook = Callable[[Generation, list[Individual]], None]
+logger = logging.getLogger("luxogp.api")
 
 
 @dataclass
@@ -94,7 +96,12 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             atomic_write(run_dir / CONFIG, dump_config(config))
 
     rows: list[dict] = list(resume.rows) if resume is not None else []
-    identity = RunIdentity.of(config, character.digest, source, base_dir)
+    fingerprint = simulation_fingerprint(spec)
+    if resume is not None and resume.identity.fingerprint not in (None, fingerprint):
+        logger.warning("luxogp: this machine simulates differently from the one that started the run (fingerprint %s, "
+                    "not %s): the resumed run is valid, but not the same bits as an uninterrupted one",
+                    fingerprint, resume.identity.fingerprint)
+    identity = RunIdentity.of(config, character.digest, source, base_dir, fingerprint)
 
     def log_generation(gen: Generation, _population: list[Individual]) -> None:
         rows.append(gen.row())
@@ -131,6 +138,17 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             export_run(controller, run_dir, goals, config.export, character=str(sidecar))
     return RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation,
                      extras={"population": evolution.population})
+
+
+def simulation_fingerprint(spec: EvalSpec) -> str:
+    """How this machine simulates the run's world (:mod:`luxogp.sim.fingerprint`)."""
+    from luxogp.parallel import CaseRunner
+
+    runner = CaseRunner(spec)
+    try:
+        return runner.fingerprint
+    finally:
+        runner.close()
 
 
 def resume_run(run_dir: str | Path, overrides: Sequence[str] = (), hooks: Sequence[Hook] = (),

@@ -97,12 +97,13 @@ class RunIdentity:
     character_digest: str
     source: str | None  # the config file the run was started from (recorded in the controller file)
     base_dir: str | None  # where relative character paths were resolved
+    fingerprint: str | None = None  # how the machine that started the run simulates (luxogp.sim.fingerprint)
 
     @classmethod
     def of(cls, config: RunConfig, character_digest: str, source: str | None = None,
-           base_dir: Path | None = None) -> RunIdentity:
+           base_dir: Path | None = None, fingerprint: str | None = None) -> RunIdentity:
         return cls(config_hash(config), library_versions(), character_digest, source,
-                   str(Path(base_dir).resolve()) if base_dir is not None else None)
+                   str(Path(base_dir).resolve()) if base_dir is not None else None, fingerprint)
 
 
 # --------------------------------------------------------------------------- writing
@@ -130,7 +131,7 @@ class CheckpointWriter:
             "kind": KIND, "format": FORMAT,
             "config_sha256": self.identity.config_sha256, "versions": self.identity.versions,
             "character_digest": self.identity.character_digest, "source": self.identity.source,
-            "base_dir": self.identity.base_dir,
+            "base_dir": self.identity.base_dir, "fingerprint": self.identity.fingerprint,
             "next_generation": state.next_generation,
             "rows": [{k: _number(v) for k, v in row.items()} for row in rows],
             "rng": _rng_data(state.rng),
@@ -321,7 +322,7 @@ def read_checkpoint(run_dir: Path) -> Checkpoint:
         if not (isinstance(versions, dict) and all(isinstance(v, str) for v in versions.values())):
             raise ValueError("versions must map names to strings")
         identity = RunIdentity(_str(doc["config_sha256"]), dict(versions), _str(doc["character_digest"]),
-                               _opt_str(doc["source"]), _opt_str(doc["base_dir"]))
+                               _opt_str(doc["source"]), _opt_str(doc["base_dir"]), _opt_str(doc.get("fingerprint")))
         rows = [dict(row) for row in _list(doc["rows"])]
         for row in rows:
             for key, value in row.items():

@@ -70,6 +70,16 @@ class CaseRunner:
         self.character = load_character(spec.character)
         self.world = make_world(self.character, spec.sim)
         self.task = make_task(self.character, spec.task, spec.fitness)
+        self._fingerprint: str | None = None
+
+    @property
+    def fingerprint(self) -> str:
+        """How this process simulates (:mod:`luxogp.sim.fingerprint`), computed once."""
+        if self._fingerprint is None:
+            from luxogp.sim.fingerprint import fingerprint
+
+            self._fingerprint = fingerprint(self)
+        return self._fingerprint
 
     def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
             deadline: float = math.inf) -> np.ndarray:
@@ -173,15 +183,22 @@ class PoolEvaluator:
 _DASK_RUNNERS: dict[EvalSpec, CaseRunner] = {}
 
 
-def _dask_run_batch(spec: EvalSpec, batch: Sequence[Item], time_limit: float | None = None) -> list[np.ndarray]:
-    """Runs on a Dask worker: one world per worker process and spec, built on first use."""
+def _dask_run_batch(spec: EvalSpec, batch: Sequence[Item],
+                    time_limit: float | None = None) -> tuple[str, str, list[np.ndarray]]:
+    """Runs on a Dask worker: one world per worker process and spec, built on first use.
+
+    Returns the worker's address and simulation fingerprint with the results.
+    """
+    from distributed import get_worker
+
     runner = _DASK_RUNNERS.get(spec)
     if runner is None:
         for old in _DASK_RUNNERS.values():
             old.close()
         _DASK_RUNNERS.clear()
         runner = _DASK_RUNNERS[spec] = CaseRunner(spec)
-    return [runner.evaluate(trees, time_limit, goals) for trees, goals in batch]
+    results = [runner.evaluate(trees, time_limit, goals) for trees, goals in batch]
+    return get_worker().address, runner.fingerprint, results
 
 
 class DaskEvaluator:
@@ -211,6 +228,8 @@ class DaskEvaluator:
         self.batches_per_worker = batches_per_worker
         self.retries = retries
         self.time_limit = time_limit
+        self.fingerprint: str | None = None  # of the first worker that answered; every other must match it
+        self.first_worker = ""
 
     @property
     def workers(self) -> int:
@@ -220,7 +239,18 @@ class DaskEvaluator:
         chunks = split(items(batch, goals), self.workers * self.batches_per_worker)
         futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks,
                                   [self.time_limit] * len(chunks), pure=False, retries=self.retries)
-        return [cases for part in self.client.gather(futures) for cases in part]
+        parts = self.client.gather(futures)
+        for address, fingerprint, _ in parts:
+            if self.fingerprint is None:
+                self.fingerprint, self.first_worker = fingerprint, address
+            elif fingerprint != self.fingerprint:
+                from luxogp.errors import LuxoError
+
+                raise LuxoError(f"Dask worker {address} simulates differently from {self.first_worker} (fingerprint "
+                                f"{fingerprint} against {self.fingerprint}): their CPUs' maths libraries round "
+                                "differently, so the results would depend on which worker ran what; use workers "
+                                "of one kind of CPU")
+        return [cases for _, _, part in parts for cases in part]
 
     def close(self) -> None:
         self.client.close()

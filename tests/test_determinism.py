@@ -173,3 +173,79 @@ def test_a_dask_cluster_of_differently_set_workers_gives_the_same_run(probes, tm
     assert log.encode() == (probes["default"] / "log.csv").read_bytes()
     for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
         assert (tmp_path / "run" / name).read_bytes() == (probes["default"] / name).read_bytes(), name
+
+
+# --------------------------------------------------------------------------- what luxogp cannot make the same
+
+#: glibc's maths functions take their FMA code path only with both FMA and AVX2; this switches it off
+NO_FMA = {"GLIBC_TUNABLES": "glibc.cpu.hwcaps=-FMA,-AVX2"}
+FINGERPRINT = ("import sys; sys.path.insert(0, 'tests'); from helpers import tiny_config; "
+               "from luxogp.api import simulation_fingerprint; from luxogp.parallel import EvalSpec; "
+               "from luxogp.character import resolve_character; c = tiny_config(); "
+               "print(simulation_fingerprint(EvalSpec(str(resolve_character('lamp')), c.sim, c.task, c.fitness, ())))")
+
+
+def fingerprint_under(setting: dict[str, str]) -> str:
+    proc = subprocess.run([sys.executable, "-c", FINGERPRINT], env=environment(setting), cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return proc.stdout.strip()
+
+
+needs_fma = pytest.mark.skipif(not {"fma", "avx2"} <= cpu_flags(), reason="this CPU has no FMA path to switch off")
+
+
+@needs_fma
+def test_the_engine_rounds_differently_without_fma_and_the_fingerprint_tells():
+    """pybullet's libm calls differ on CPUs without FMA: not luxogp's to fix, but it must not go unnoticed."""
+    here = fingerprint_under({})
+    assert len(here) == 16 and fingerprint_under({}) == here
+    assert fingerprint_under(settings()["numpy-baseline"]) == here  # numpy's paths do not touch it
+    assert fingerprint_under(NO_FMA) != here
+
+
+@needs_fma
+def test_a_dask_cluster_whose_workers_simulate_differently_is_refused(tmp_path):
+    from distributed import Client, LocalCluster
+    from helpers import tiny_config
+
+    import luxogp
+    from luxogp.errors import LuxoError
+
+    logs = tmp_path / "workers"
+    logs.mkdir()
+    with LocalCluster(n_workers=0, processes=True, dashboard_address=None) as cluster, Client(cluster) as client:
+        workers = [dask_worker(cluster.scheduler_address, setting, logs) for setting in ({}, NO_FMA)]
+        try:
+            client.wait_for_workers(2, timeout=120)
+            dask = {"parallel.engine": "dask", "parallel.address": cluster.scheduler_address}
+            config = tiny_config(workers=2, **dask)
+            with pytest.raises(LuxoError, match="simulates differently"):
+                luxogp.run(config, write=False)
+        finally:
+            for worker in workers:
+                worker.terminate()
+            for worker in workers:
+                worker.wait(timeout=60)
+
+
+def test_a_resume_on_a_machine_that_simulates_differently_says_so(tmp_path, caplog):
+    from helpers import tiny_config
+
+    import luxogp
+    from luxogp.api import resume_run
+    from luxogp.errors import Interrupted
+
+    out = tmp_path / "run"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(), out=out, stop=lambda: True)
+    doc = json.loads((out / "checkpoint.json").read_text())
+    assert len(doc["fingerprint"]) == 16
+    resume_run(out)  # the same machine: nothing to say
+    assert "simulates differently" not in caplog.text
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(), out=tmp_path / "other", stop=lambda: True)
+    doc = json.loads((tmp_path / "other" / "checkpoint.json").read_text())
+    (tmp_path / "other" / "checkpoint.json").write_text(json.dumps({**doc, "fingerprint": "0123456789abcdef"}))
+    resume_run(tmp_path / "other")
+    assert "simulates differently" in caplog.text and "0123456789abcdef" in caplog.text
