@@ -198,3 +198,20 @@ def test_a_simulation_budget_ends_the_run_and_a_resume_keeps_to_it(tmp_path):
     resumed = resume_run(stopped)
     pd.testing.assert_frame_equal(whole.log.drop(columns="wall_s"), resumed.log.drop(columns="wall_s"),
                                   check_exact=True)
+
+
+def test_robust_table_reapplies_todays_target_to_published_sweeps():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    sweeps = root / "docs" / "results" / "sweeps"
+    proc = subprocess.run([sys.executable, str(root / "tools" / "robust_table.py"), str(sweeps / "generations"),
+                           "--baseline", str(sweeps / "table1_vs_tuned"), "--baseline-value", "tuned"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[2].startswith("| baseline: tuned | 5 | 0/5 | 0%–43% |")
+    g50 = next(line for line in lines if line.startswith("| generations: 50 |"))
+    assert "| 1/1 |" in g50  # the one run that meets the target, by today's rule too
