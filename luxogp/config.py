@@ -89,6 +89,11 @@ class GPConfig(Section):
     # a budget: the run ends after the generation in which this many fitness cases have been simulated
     # (validation included); generations is then the most it may take
     max_simulations: Annotated[int, Field(ge=1)] | None = None
+    # after the last generation, tune the constants of this many of the best controllers with sep-CMA-ES
+    # (luxogp.tune) on every training goal, spending at most tune_simulations cases (within max_simulations)
+    tune_top: Annotated[int, Field(ge=0, le=100)] = 0
+    tune_simulations: Annotated[int, Field(ge=1)] = 3000
+    tune_sigma: PositiveFloat = 0.1  # first step, as a fraction of each constant's size (at least 1)
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -101,6 +106,8 @@ class GPConfig(Section):
             raise ValueError("elitism must be smaller than the population")
         if self.constant_range[1] < self.constant_range[0]:
             raise ValueError("constant_range must be [low, high] with low <= high")
+        if self.tune_top and self.max_simulations is not None and self.tune_simulations >= self.max_simulations:
+            raise ValueError("tune_simulations must be smaller than max_simulations, which includes it")
         return self
 
 

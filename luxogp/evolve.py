@@ -46,9 +46,10 @@ from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
 from luxogp.fitness import COL, STYLE_TERMS, case_fitness, column_mean, fitness, hits, phase, style
 from luxogp.gp.rng import RNG, stream
-from luxogp.gp.tree import from_deap
+from luxogp.gp.tree import from_deap, to_deap
 from luxogp.selection import mad_epsilons, select_lexicase
 from luxogp.tasks.cases import CaseSchedule
+from luxogp.tune import tune
 
 
 class Fitness(base.Fitness):
@@ -175,16 +176,18 @@ class Evolution:
             begin = time.perf_counter()
             simulated, reused, simulations = self.assess(population, g)
             simulations += self.choose_best(population, g)
+            last = g == G - 1 or self.budget_spent(simulations)
+            if last and self.cfg.tune_top:
+                simulations += self.tune_best(population)
             record = self.record(population, g, simulated, reused, simulations, time.perf_counter() - begin)
             for hook in self.hooks:
                 hook(record, population)
             self.spent += simulations
-            if self.cfg.max_simulations is not None and self.spent >= self.cfg.max_simulations:
-                self.saved(population, G)  # the budget is spent: this was the last generation
+            if last:
+                self.saved(population, G)  # the last generation (of G, or of the budget)
                 break
-            if g < G - 1:
-                with stream(self.rng):
-                    population = self.breed(population, g)
+            with stream(self.rng):
+                population = self.breed(population, g)
             self.saved(population, g + 1)
         assert self.best is not None
         self.best.cases, _ = self.case_rows([self.best], self.schedule.pool)[0]  # reported on every training goal
@@ -283,6 +286,54 @@ class Evolution:
         if values[i] < self.best_final:
             self.best_final, self.best, self.best_generation = values[i], ranked[i].clone(), g
         return sum(cost for _, cost in scored)
+
+    def budget_spent(self, simulations: int) -> bool:
+        """After this generation's ``simulations`` the budget (less what tuning will take) is spent."""
+        cap = self.cfg.max_simulations
+        if cap is None:
+            return False
+        return self.spent + simulations >= cap - (self.cfg.tune_simulations if self.cfg.tune_top else 0)
+
+    def individual(self, trees) -> Individual:
+        return Individual([to_deap(tree, self.pset) for tree in trees])
+
+    def tune_best(self, population: list[Individual]) -> int:
+        """Tune the constants of the best of run and the next best of the last generation (:mod:`luxogp.tune`).
+
+        Each is tuned on every training goal at phi = 1; the best of run is then chosen among
+        them and the untuned best, on the validation goals if there are any, else on the
+        training goals.  Returns the cases simulated.
+        """
+        assert self.best is not None
+        pool, spent = self.schedule.pool, 0
+        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
+        picks, seen = [self.best], {self.best.key()}
+        for i in sorted(range(len(population)), key=final.__getitem__):
+            if len(picks) == self.cfg.tune_top:
+                break
+            if population[i].key() not in seen:
+                seen.add(population[i].key())
+                picks.append(population[i])
+        rng = random.Random(f"luxogp-tune:{self.seed}")
+        per_pick = self.cfg.tune_simulations // (len(picks) * len(pool))
+
+        def scores(individuals: list[Individual], goals: tuple[float, ...]) -> list[float]:
+            nonlocal spent
+            rows = self.case_rows(individuals, goals)
+            spent += sum(cost for _, cost in rows)
+            return [fitness(cases, self.fitness_cfg, 1.0) for cases, _ in rows]
+
+        contenders = [self.best]
+        for ind in picks:
+            trees, _ = tune(ind.tokens(), lambda batch: scores([self.individual(t) for t in batch], pool), per_pick,
+                            rng, self.cfg.tune_sigma)
+            contenders.append(self.individual(trees))
+        judge = self.schedule.validation or pool
+        values = scores(contenders, judge)
+        i = values.index(min(values))
+        self.best, self.best_final = contenders[i].clone(), values[i]
+        self.best.cases = self.case_rows([self.best], judge)[0][0]
+        return spent
 
     def record(self, population: list[Individual], g: int, simulated: int, reused: float, simulations: int,
                wall: float) -> Generation:
