@@ -1,9 +1,10 @@
-# The config for real work: a hopping skill that holds on goals it was not trained on.
-# Everything GP-97's Table 1 leaves fixed is made to generalise: a pool of 16 stratified goals
-# of which each generation sees a fresh one-per-quarter subset of 4, a case judged standing
-# (a fall or a base still moving after a 1 s rest window scores no better than not moving),
-# semi-dynamic epsilon-lexicase over the per-goal errors, and the best of run chosen on 8
-# validation goals. A budget of simulations, not a number of generations, ends the run.
+# The candidate config for real work: the best arm measured so far (docs/results.md §1,
+# "Reliable skills"), the tuned parameters with a 1 s rest window and the constants of the
+# 3 best controllers tuned by sep-CMA-ES after the last generation, in a budget of 25,000
+# simulated cases (about 11 min on one core). It gave 1 robust controller of 5 seeds, so it
+# is not yet the recipe the results page is after; the levers it does not use
+# (gp.selection: lexicase, cases.subset, cases.validation, fitness.must_stand) were measured
+# there and did not help at this budget.
 name: lamp_hop
 seed: 1
 character: lamp
@@ -11,27 +12,22 @@ task:
   name: hop
   duration: 3.0
   hit_tolerance: 0.015
-  rest_time: 1.0         # s after the allotment: the final distance is read at rest
+  rest_time: 1.0           # s after the allotment: the final distance is read at rest
 sim:
   dt: 1/240
 cases:
-  count: 16              # the training pool
+  count: 6
   goal_range: [0.05, 0.60]
-  sampling: stratified
-  subset: 4              # goals per generation, one from each quarter of the pool
-  resample_every: 1
-  validation: 8          # the best of run is chosen on these, never on the training goals
-  validate_top: 3
 gp:
-  population: 300
-  generations: 100       # at most; the budget below ends the run first
-  max_simulations: 25000
-  selection: lexicase
+  population: 250
+  generations: 30          # at most; the budget may end the run first
+  max_simulations: 25000   # tuning included
+  selection: tournament
   tournament_size: 6
-  crossover_rate: 0.9
+  crossover_rate: 0.8
+  tune_top: 3              # tune the constants of the best 3 after the last generation
+  tune_simulations: 3000
 fitness:
-  phase: constant
-  must_stand: true
-  rest_speed: 0.05       # m/s: faster than this at the end is still moving
+  phase: sqrt
 export:
-  clips: [0.10, 0.30, 0.50]  # three goals, not the 16 of the pool
+  clips: [0.10, 0.30, 0.50]
