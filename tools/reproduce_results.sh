@@ -12,7 +12,7 @@
 # run at once on one OUT (say one per core, with WORKERS=1): they share the runs.
 set -euo pipefail
 out=${1:-runs/sweeps}
-sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds levers_selection})
+sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds levers_lexicase levers_tune levers_selection})
 for name in "${sweeps[@]}"; do
   echo "== $name"
   luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name" ${WORKERS:+--workers "$WORKERS"}
