@@ -1,7 +1,7 @@
 # The candidate config for real work: the best arm measured so far (docs/results.md §1,
 # "Reliable skills"), the tuned parameters with a 1 s rest window and the constants of the
 # 3 best controllers tuned by sep-CMA-ES after the last generation, in a budget of 25,000
-# simulated cases (about 11 min on one core). It gave 1 robust controller of 5 seeds, so it
+# simulated cases (about 11 min on one core). It gave 1 robust controller in 10 seeds, so it
 # is not yet the recipe the results page is after; the levers it does not use
 # (gp.selection: lexicase, cases.subset, cases.validation, fitness.must_stand) were measured
 # there and did not help at this budget.
