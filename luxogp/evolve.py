@@ -175,11 +175,12 @@ class Evolution:
         for g in range(first, G):
             begin = time.perf_counter()
             simulated, reused, simulations = self.assess(population, g)
-            simulations += self.choose_best(population, g)
+            final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]  # each at phi = 1
+            simulations += self.choose_best(population, final, g)
             last = g == G - 1 or self.budget_spent(simulations)
             if last and self.cfg.tune_top:
-                simulations += self.tune_best(population)
-            record = self.record(population, g, simulated, reused, simulations, time.perf_counter() - begin)
+                simulations += self.tune_best(population, final)
+            record = self.record(population, final, g, simulated, reused, simulations, time.perf_counter() - begin)
             for hook in self.hooks:
                 hook(record, population)
             self.spent += simulations
@@ -263,9 +264,8 @@ class Evolution:
             simulations += cost
         return simulated, known / len(population), simulations
 
-    def choose_best(self, population: list[Individual], g: int) -> int:
-        """Update the best of run from generation g; returns the validation cases simulated."""
-        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
+    def choose_best(self, population: list[Individual], final: list[float], g: int) -> int:
+        """Update the best of run from generation g (``final``: fitness at phi = 1); returns the validation cases."""
         self.last_validation = math.nan
         if not self.schedule.validation:
             i = final.index(min(final))
@@ -297,7 +297,7 @@ class Evolution:
     def individual(self, trees) -> Individual:
         return Individual([to_deap(tree, self.pset) for tree in trees])
 
-    def tune_best(self, population: list[Individual]) -> int:
+    def tune_best(self, population: list[Individual], final: list[float]) -> int:
         """Tune the constants of the best of run and the next best of the last generation (:mod:`luxogp.tune`).
 
         Each is tuned on every training goal at phi = 1; the best of run is then chosen among
@@ -306,7 +306,6 @@ class Evolution:
         """
         assert self.best is not None
         pool, spent = self.schedule.pool, 0
-        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
         picks, seen = [self.best], {self.best.key()}
         for i in sorted(range(len(population)), key=final.__getitem__):
             if len(picks) == self.cfg.tune_top:
@@ -335,11 +334,10 @@ class Evolution:
         self.best.cases = self.case_rows([self.best], judge)[0][0]
         return spent
 
-    def record(self, population: list[Individual], g: int, simulated: int, reused: float, simulations: int,
-               wall: float) -> Generation:
+    def record(self, population: list[Individual], final: list[float], g: int, simulated: int, reused: float,
+               simulations: int, wall: float) -> Generation:
         values = [ind.fitness.values[0] for ind in population]
         best = population[values.index(min(values))]
-        final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]
         cases = best.cases
         return Generation(
             generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,

@@ -14,6 +14,7 @@ the order of its terms.  Element-wise IEEE arithmetic (``+ - * /`` and
 from __future__ import annotations
 
 import math
+import statistics
 from collections.abc import Iterable, Sequence
 
 
@@ -23,9 +24,9 @@ def fsum(values: Iterable[float]) -> float:
 
 
 def mean(values: Iterable[float]) -> float:
-    """The correctly rounded sum divided by the count; NaN for no values."""
+    """The correctly rounded sum divided by the count (``statistics.fmean``); NaN for no values."""
     items = [float(v) for v in values]
-    return math.fsum(items) / len(items) if items else math.nan
+    return statistics.fmean(items) if items else math.nan
 
 
 def nanmean(values: Iterable[float]) -> float:
@@ -41,10 +42,6 @@ def dot(values: Sequence[float], weights: Sequence[float]) -> float:
 
 
 def median(values: Iterable[float]) -> float:
-    """The middle value, or the mean of the two middle ones (exact: a selection, one addition)."""
-    items = sorted(float(v) for v in values)
-    n = len(items)
-    if not n:
-        return math.nan
-    mid = n // 2
-    return items[mid] if n % 2 else (items[mid - 1] + items[mid]) / 2.0
+    """``statistics.median`` (a selection and one halved addition: exact); NaN for no values."""
+    items = [float(v) for v in values]
+    return statistics.median(items) if items else math.nan

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from luxogp.config import FitnessConfig
-from luxogp.exact import dot, fsum, mean
+from luxogp.exact import dot, mean
 
 #: Per-case columns, in order.  Distances in metres, times in seconds, ``end_speed`` (the base's
 #: speed when the case is judged) in m/s.
@@ -99,4 +99,4 @@ def column_mean(cases: Cases, name: str) -> float:
 
 
 def hits(cases: Cases) -> int:
-    return int(fsum(r[COL["hit"]] for r in rows(cases)))
+    return sum(1 for r in rows(cases) if r[COL["hit"]])
