@@ -149,7 +149,7 @@ def random_batch(n=12, seed=0):
 
 
 def test_pool_evaluator_survives_a_worker_killed_mid_batch(spec, fault_counts):
-    batch = random_batch(16)
+    batch = random_batch(48)  # chunks long enough (~0.7 s) that the killer finds a worker busy on a loaded machine
     serial = SerialEvaluator(spec)
     try:
         expected = serial.evaluate(batch)
