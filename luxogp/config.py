@@ -94,6 +94,11 @@ class GPConfig(Section):
     tune_top: Annotated[int, Field(ge=0, le=100)] = 0
     tune_simulations: Annotated[int, Field(ge=1)] = 3000
     tune_sigma: PositiveFloat = 0.1  # first step, as a fraction of each constant's size (at least 1)
+    # islands: the population split into this many demes that breed apart; every migration_interval
+    # generations each sends copies of its migrants best to the next one in a ring, replacing its worst
+    islands: Annotated[int, Field(ge=1, le=1000)] = 1
+    migration_interval: Annotated[int, Field(ge=1)] = 5
+    migrants: Annotated[int, Field(ge=0)] = 2
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -102,8 +107,15 @@ class GPConfig(Section):
             raise ValueError("init_depth must be [min, max] with min <= max")
         if hi > self.max_depth:
             raise ValueError("init_depth max must not exceed max_depth")
-        if self.elitism >= self.population:
-            raise ValueError("elitism must be smaller than the population")
+        deme = self.population // self.islands
+        if deme < 2:
+            raise ValueError(f"population {self.population} is too small for {self.islands} islands "
+                             "(each needs at least 2 individuals)")
+        if self.elitism >= deme:
+            raise ValueError("elitism must be smaller than the population"
+                             + (" of an island" if self.islands > 1 else ""))
+        if self.islands > 1 and self.migrants >= deme:
+            raise ValueError(f"migrants must be smaller than an island's population ({deme})")
         if self.constant_range[1] < self.constant_range[0]:
             raise ValueError("constant_range must be [low, high] with low <= high")
         if self.tune_top and self.max_simulations is not None and self.tune_simulations >= self.max_simulations:

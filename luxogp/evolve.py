@@ -9,6 +9,12 @@ Choices the paper leaves open, made here:
   replaced by its parent.
 * Each generation is ``round(Pc * M)`` crossover offspring and the rest
   reproduction (copies), after ``gp.elitism`` best individuals (default 0).
+* With ``gp.islands`` k > 1 the population is k consecutive blocks that breed
+  apart (elitism, selection and crossover within a block), and every
+  ``gp.migration_interval`` generations each block's ``gp.migrants`` best
+  replace the next block's worst, in a ring: k starts in one run, with the
+  best of them spreading.  The evaluation, the cache and the best of run stay
+  those of the whole population.
   Optional subtree mutation applies to each offspring with ``gp.mutation_rate``.
 * Fitness-proportionate selection uses Koza's adjusted fitness 1 / (1 + f).
 * Best-of-run is judged on the fully phased fitness (phi = 1), the measure the
@@ -355,9 +361,35 @@ class Evolution:
     # ------------------------------------------------------------------ breeding
 
     def breed(self, population: list[Individual], g: int = 0) -> list[Individual]:
+        """The next generation: each island bred apart from its own members, after any migration."""
+        self._phi, self._lexicase = phase(g, self.cfg.generations, self.fitness_cfg.phase), None
+        demes = self.migrate(islands(population, self.cfg.islands), g)
+        return [child for deme in demes for child in self.breed_deme(deme)]
+
+    def migrate(self, demes: list[list[Individual]], g: int) -> list[list[Individual]]:
+        """Every ``migration_interval`` generations, island i's best replace island i+1's worst (a ring).
+
+        The migrants are copies taken before any island changes, with the fitness of the
+        generation just assessed, so they compete at once in the island they join.
+        """
+        cfg, k = self.cfg, len(demes)
+        if k == 1 or cfg.migrants == 0 or (g + 1) % cfg.migration_interval:
+            return demes
+        emigrants = [[ind.clone() for ind in sorted(deme, key=lambda ind: ind.fitness.values[0])[: cfg.migrants]]
+                     for deme in demes]
+        moved = []
+        for i, deme in enumerate(demes):
+            worst = sorted(range(len(deme)), key=lambda j: deme[j].fitness.values[0])[len(deme) - cfg.migrants:]
+            deme = list(deme)
+            for j, migrant in zip(sorted(worst), emigrants[(i - 1) % k], strict=True):
+                deme[j] = migrant
+            moved.append(deme)
+        return moved
+
+    def breed_deme(self, population: list[Individual]) -> list[Individual]:
+        """As many offspring as ``population`` has members, bred from it alone."""
         cfg = self.cfg
-        self._phi, self._lexicase = phase(g, cfg.generations, self.fitness_cfg.phase), None
-        M = cfg.population
+        M = len(population)
         ranked = sorted(population, key=lambda ind: ind.fitness.values[0])
         offspring = [ind.clone() for ind in ranked[: cfg.elitism]]
         n_cross = round(cfg.crossover_rate * (M - cfg.elitism))
@@ -407,6 +439,13 @@ class Evolution:
         return child
 
 
+def islands(population: list[Individual], k: int) -> list[list[Individual]]:
+    """The population's k islands: consecutive blocks, the first ``len % k`` one larger."""
+    size, extra = divmod(len(population), k)
+    bounds = list(itertools.accumulate([0] + [size + (i < extra) for i in range(k)]))
+    return [population[a:b] for a, b in itertools.pairwise(bounds)]
+
+
 def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> list[float]:
     """Lexicase's cases: per goal its phased fitness, and falling and moving on after the goal on their own."""
     per_goal = case_fitness(cases, cfg, phi)
@@ -425,5 +464,5 @@ def select_proportionate(population: list[Individual], k: int,
             for _ in range(k)]
 
 
-__all__ = ["STYLE_TERMS", "Evolution", "EvolutionState", "Fitness", "Generation", "Individual",
+__all__ = ["STYLE_TERMS", "Evolution", "EvolutionState", "Fitness", "Generation", "Individual", "islands",
            "select_proportionate"]

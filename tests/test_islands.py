@@ -1,0 +1,108 @@
+"""Islands: the population bred as separate demes, with ring migration of the best."""
+
+from __future__ import annotations
+
+import random
+
+import pandas as pd
+import pytest
+from deap import gp
+from helpers import tiny_config
+from test_evolve import make_evolution
+
+import luxogp
+from luxogp.api import resume_run
+from luxogp.errors import ConfigError, Interrupted
+from luxogp.evolve import Individual, islands
+from luxogp.gp.rng import RNG, stream
+
+
+def test_islands_are_consecutive_blocks_the_first_ones_larger():
+    blocks = islands(list(range(10)), 3)
+    assert blocks == [[0, 1, 2, 3], [4, 5, 6], [7, 8, 9]]
+    assert islands(list(range(4)), 1) == [[0, 1, 2, 3]]
+
+
+def tagged(evo, terminal: str, fit: float) -> Individual:
+    """An individual whose every tree is one terminal, with a known fitness."""
+    ind = Individual([gp.PrimitiveTree([evo.pset.mapping[terminal]]) for _ in range(evo.n_trees)])
+    ind.fitness.values = (fit,)
+    return ind
+
+
+def population(evo, per_island: int = 6):
+    """Island 0 is all ``t`` trees, island 1 all ``px`` trees; fitness rises with the index."""
+    return [tagged(evo, "t", float(i)) for i in range(per_island)] + \
+           [tagged(evo, "px", float(i)) for i in range(per_island)]
+
+
+def test_without_migration_offspring_come_from_their_own_island_only():
+    evo = make_evolution(population=12, islands=2, migration_interval=3, migrants=2)
+    with stream(random.Random(1)):
+        children = evo.breed(population(evo), g=0)  # (0 + 1) % 3: no migration
+    assert len(children) == 12
+    assert {str(t) for ind in children[:6] for t in ind} == {"t"}
+    assert {str(t) for ind in children[6:] for t in ind} == {"px"}
+
+
+def test_migration_sends_copies_of_the_best_around_the_ring_in_place_of_the_worst():
+    evo = make_evolution(population=12, islands=2, migration_interval=3, migrants=2)
+    pop = population(evo)
+    demes = evo.migrate(islands(pop, 2), g=2)  # (2 + 1) % 3 == 0
+    for i, source in ((0, pop[6:8]), (1, pop[0:2])):
+        deme = demes[i]
+        assert [ind.fitness.values[0] for ind in deme[:4]] == [0.0, 1.0, 2.0, 3.0]  # the best 4 stay
+        incoming = deme[4:]  # the worst two (fitness 4 and 5) were replaced
+        assert [ind.key() for ind in incoming] == [ind.key() for ind in source]
+        assert [ind.fitness.values[0] for ind in incoming] == [0.0, 1.0]
+        assert all(a is not b for a, b in zip(incoming, source, strict=True))  # copies
+    assert [ind.key() for ind in pop[:6]] == ["\n".join(["t"] * evo.n_trees)] * 6  # the old lists are untouched
+    assert evo.migrate(islands(pop, 2), g=1) == islands(pop, 2)
+
+
+def test_one_island_breeds_as_before():
+    """islands: 1 is the plain loop: the same offspring, drawn in the same order."""
+    a, b = make_evolution(), make_evolution(islands=1, migrants=5)
+    RNG.current = random.Random(0)
+    pop = a.initial_population()
+    for ind, fit in zip(pop, range(len(pop)), strict=True):
+        ind.fitness.values = (float(fit % 7),)
+    with stream(random.Random(4)):
+        one = a.breed(pop, 0)
+    with stream(random.Random(4)):
+        two = b.breed(pop, 0)
+    assert [ind.key() for ind in one] == [ind.key() for ind in two]
+
+
+ISLANDS = {"gp.population": 12, "gp.generations": 4, "gp.islands": 3, "gp.migration_interval": 2,
+           "gp.migrants": 1, "task.duration": 0.4, "cases.count": 2}
+
+
+def test_an_island_run_is_the_same_with_two_workers_and_after_a_resume(tmp_path):
+    one = tmp_path / "one"
+    luxogp.run(tiny_config(**ISLANDS), out=one)
+    two = tmp_path / "two"
+    luxogp.run(tiny_config(workers=2, **ISLANDS), out=two)
+    stopped = tmp_path / "stopped"
+    calls = iter(range(100))
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**ISLANDS), out=stopped, stop=lambda: next(calls) == 2)
+    resume_run(stopped)
+    plain = luxogp.run(tiny_config(**{**ISLANDS, "gp.islands": 1}), write=False)
+    log = pd.read_csv(one / "log.csv")
+    assert not log.drop(columns="wall_s").equals(plain.log.drop(columns="wall_s"))  # islands change the run
+    for other in (two, stopped):
+        other_log = pd.read_csv(other / "log.csv")
+        pd.testing.assert_frame_equal(log.drop(columns="wall_s"), other_log.drop(columns="wall_s"), check_exact=True)
+        for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
+            assert (one / name).read_bytes() == (other / name).read_bytes(), (other.name, name)
+
+
+@pytest.mark.parametrize(("settings", "message"), [
+    ({"gp.population": 5, "gp.islands": 3}, "too small for 3 islands"),
+    ({"gp.population": 12, "gp.islands": 3, "gp.migrants": 4}, "migrants must be smaller"),
+    ({"gp.population": 12, "gp.islands": 3, "gp.elitism": 4}, "of an island"),
+])
+def test_island_settings_that_cannot_work_are_config_errors(settings, message):
+    with pytest.raises(ConfigError, match=message):
+        tiny_config(**settings)
