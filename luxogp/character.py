@@ -9,8 +9,10 @@ line naming the file.
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,7 +22,9 @@ import yaml
 from defusedxml import ElementTree
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from luxogp import registry
 from luxogp.errors import CharacterError
+from luxogp.registry import Entry
 
 CHARACTER_FILE = "character.yaml"
 
@@ -138,15 +142,56 @@ class _Sidecar(BaseModel):
 # --------------------------------------------------------------------------- resolution
 
 
+#: folders (separated by os.pathsep) searched for character names after ./characters
+PATH_VARIABLE = "LUXOGP_CHARACTER_PATH"
+
+
 def character_search_path() -> list[Path]:
-    """Where character names are looked up: ./characters, then the bundled ones."""
+    """Where character names are looked up: ./characters, then $LUXOGP_CHARACTER_PATH, then the bundled ones."""
     package = Path(__file__).resolve().parent
-    paths = [Path.cwd() / "characters", package.parent / "characters", package / "_characters"]
+    extra = [Path(p) for p in os.environ.get(PATH_VARIABLE, "").split(os.pathsep) if p]
+    paths = [Path.cwd() / "characters", *extra, package.parent / "characters", package / "_characters"]
     unique: list[Path] = []
     for p in paths:
         if p not in unique:
             unique.append(p)
     return unique
+
+
+def available_characters() -> dict[str, Entry]:
+    """Every character a name finds, first on the search path, then those plugins register.
+
+    A registered character's target is the folder holding its ``character.yaml``.
+    """
+    found: dict[str, Entry] = {}
+    for root in character_search_path():
+        if not root.is_dir():
+            continue
+        for folder in sorted(root.iterdir()):
+            sidecar = folder / CHARACTER_FILE
+            if sidecar.is_file() and folder.name not in found:
+                found[folder.name] = Entry("character", folder.name, folder, _description(sidecar), _shown(root))
+    for entry in registry.characters.entries():
+        found.setdefault(entry.name, entry)
+    return found
+
+
+def _shown(root: Path) -> str:
+    """A search-path folder as ``luxogp list`` shows it: relative to the working directory when inside it."""
+    try:
+        return str(root.resolve().relative_to(Path.cwd().resolve())) or "."
+    except ValueError:
+        return str(root)
+
+
+def _description(sidecar: Path) -> str:
+    """The sidecar's one-line description, or '' (a broken sidecar is reported when it is loaded)."""
+    try:
+        raw = yaml.safe_load(sidecar.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return ""
+    text = raw.get("description", "") if isinstance(raw, dict) else ""
+    return str(text).strip().splitlines()[0] if str(text).strip() else ""
 
 
 def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
@@ -156,16 +201,23 @@ def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
     if relative_to is not None and not as_path.is_absolute():
         candidates.append(relative_to / as_path)
     candidates.append(as_path)
-    if "/" not in spec and "\\" not in spec:
+    by_name = "/" not in spec and "\\" not in spec
+    if by_name:
         candidates += [root / spec for root in character_search_path()]
     for c in candidates:
         if c.is_file():
             return c
         if c.is_dir() and (c / CHARACTER_FILE).is_file():
             return c / CHARACTER_FILE
-    known = sorted({p.name for root in character_search_path() if root.is_dir()
-                    for p in root.iterdir() if (p / CHARACTER_FILE).is_file()})
-    raise CharacterError(f"no character '{spec}' (known: {', '.join(known) or 'none'})")
+    known = available_characters()
+    if by_name and spec in known:
+        folder = Path(known[spec].load())
+        if (folder / CHARACTER_FILE).is_file():
+            return folder / CHARACTER_FILE
+        raise CharacterError(f"character '{spec}' ({known[spec].origin}) has no {CHARACTER_FILE} in its folder")
+    close = difflib.get_close_matches(spec, list(known), n=1)
+    hint = f"; did you mean '{close[0]}'?" if close else ""
+    raise CharacterError(f"no character '{spec}' (known: {', '.join(sorted(known)) or 'none'}){hint}")
 
 
 def load_character(spec: str | Path, relative_to: Path | None = None) -> Character:

@@ -53,6 +53,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_export_command(sub)
 
+    from luxogp.registry import REGISTRIES
+
+    p = sub.add_parser("list", help="the characters, tasks, terms, ... available, and where each comes from")
+    p.add_argument("kind", nargs="?", choices=list(REGISTRIES), metavar="KIND",
+                   help=f"one of: {', '.join(REGISTRIES)} (default: all)")
+
     p = sub.add_parser("evaluate", help="a controller on held-out goals: per-goal results, CSV and a plot")
     p.add_argument("controller", type=Path,
                    help="controller file (.sexp), a run folder, or a sweep folder (every run's best: heldout.csv)")
@@ -319,7 +325,23 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"run": cmd_run, "replay": cmd_replay, "check": cmd_check, "export": cmd_export,
+def cmd_list(args: argparse.Namespace) -> int:
+    from luxogp.registry import REGISTRIES, catalog
+
+    kinds = [args.kind] if args.kind else list(REGISTRIES)
+    for n, kind in enumerate(kinds):
+        entries = catalog(kind)
+        if len(kinds) > 1:
+            print(("\n" if n else "") + f"{kind}:")
+        width = max((len(e.name) for e in entries), default=0)
+        for e in entries:
+            print(f"  {e.name:<{width}}  {e.description or '-'}  [{e.origin}]")
+        if not entries:
+            print("  (none)")
+    return 0
+
+
+COMMANDS = {"run": cmd_run, "list": cmd_list, "replay": cmd_replay, "check": cmd_check, "export": cmd_export,
             "evaluate": cmd_evaluate, "sweep": cmd_sweep, "plot": cmd_plot}
 
 if __name__ == "__main__":

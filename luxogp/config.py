@@ -12,15 +12,21 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, Field, ValidationError, model_validator
+from pydantic import AfterValidator, BaseModel, Field, ValidationError, model_validator
 
+from luxogp import registry
 from luxogp.errors import ConfigError
 from luxogp.export.settings import ExportConfig
 from luxogp.schema import Float, NonNegFloat, PositiveFloat, Probability, Section
 
 
+def registered(reg: registry.Registry) -> AfterValidator:
+    """A config string that must name a plugin of ``reg`` (unknown: the known ones and a did-you-mean)."""
+    return AfterValidator(reg.check)
+
+
 class TaskConfig(Section):
-    name: Literal["hop"] = "hop"
+    name: Annotated[str, registered(registry.tasks)] = "hop"
     duration: PositiveFloat = 3.0
     hit_tolerance: PositiveFloat = 0.015
     # s the case runs on after the allotment, the controller still acting: the final distance
@@ -34,7 +40,7 @@ class TaskConfig(Section):
 
 
 class SimConfig(Section):
-    backend: Literal["pybullet"] = "pybullet"
+    backend: Annotated[str, registered(registry.backends)] = "pybullet"
     dt: PositiveFloat = 1 / 240
     gravity: NonNegFloat = 9.81
     solver_iterations: Annotated[int, Field(ge=1, le=1000)] = 5
@@ -54,7 +60,7 @@ class CasesConfig(Section):
     goal_range: tuple[NonNegFloat, NonNegFloat] = (0.05, 0.60)
     min_spacing: NonNegFloat | None = None
     # poisson: Poisson-disk over the range; stratified: one goal drawn in each of count equal bins
-    sampling: Literal["poisson", "stratified"] = "poisson"
+    sampling: Annotated[str, registered(registry.samplers)] = "poisson"
     # down-sampling: each generation is judged on this many of the count goals (none: on all of them),
     # a seeded subset drawn anew every resample_every generations, spread over the pool's strata
     subset: Annotated[int, Field(ge=1, le=1000)] | None = None
@@ -78,7 +84,7 @@ class GPConfig(Section):
     population: Annotated[int, Field(ge=2, le=1_000_000)] = 400
     generations: Annotated[int, Field(ge=1, le=100_000)] = 50
     # lexicase: semi-dynamic epsilon-lexicase over the per-case errors (luxogp.selection)
-    selection: Literal["tournament", "proportionate", "lexicase"] = "tournament"
+    selection: Annotated[str, registered(registry.selections)] = "tournament"
     tournament_size: Annotated[int, Field(ge=1, le=1000)] = 6
     crossover_rate: Probability = 0.9
     mutation_rate: Probability = 0.0
@@ -131,7 +137,7 @@ class StyleWeights(Section):
 
 
 class FitnessConfig(Section):
-    phase: Literal["sqrt", "linear", "constant"] = "sqrt"
+    phase: Annotated[str, registered(registry.phases)] = "sqrt"
     distance_unit: PositiveFloat = 0.1
     weights: StyleWeights = StyleWeights()
     failure_penalty: PositiveFloat = 100.0
@@ -254,8 +260,9 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
         message = f"unknown key '{key}'" + (f" (did you mean '{hint}'?)" if hint else "")
     else:
         got = _lookup(raw, loc)
-        shown = f" (got {got!r})" if got is not _MISSING else ""
-        message = f"{key}: {first['msg']}{shown}"
+        msg = first["msg"].removeprefix("Value error, ")
+        shown = f" (got {got!r})" if got is not _MISSING and f"'{got}'" not in msg else ""
+        message = f"{key}: {msg}{shown}"
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
     return message

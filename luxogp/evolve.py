@@ -35,7 +35,6 @@ Choices the paper leaves open, made here:
 
 from __future__ import annotations
 
-import bisect
 import itertools
 import math
 import random
@@ -44,16 +43,17 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from deap import base, gp, tools
+from deap import base, gp
 
 from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
 from luxogp.fitness import COL, STYLE_TERMS, case_fitness, column_mean, fitness, hits, phase, style
-from luxogp.gp.rng import RNG, stream
+from luxogp.gp.rng import stream
 from luxogp.gp.tree import from_deap, to_deap
-from luxogp.selection import mad_epsilons, select_lexicase
+from luxogp.registry import selections
+from luxogp.selection import mad_epsilons, select_proportionate
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tune import tune
 
@@ -164,6 +164,7 @@ class Evolution:
         self.last_validation = math.nan
         self.spent = 0
         self._phi, self._lexicase = 0.0, None  # the generation being bred: its phase, its lexicase errors
+        self._select = None  # the selection method, loaded on first use
         self.population: list[Individual] = []
 
     # ------------------------------------------------------------------ the loop
@@ -406,17 +407,22 @@ class Evolution:
         return offspring
 
     def select(self, population: list[Individual], k: int) -> list[Individual]:
+        """k parents by the configured selection method (:data:`luxogp.registry.selections`)."""
         if k <= 0:
             return []
-        if self.cfg.selection == "tournament":
-            return tools.selTournament(population, k, tournsize=self.cfg.tournament_size)
-        if self.cfg.selection == "lexicase":
-            if self._lexicase is None or self._lexicase[0] is not population:
-                errors = [lexicase_errors(ind.cases, self.fitness_cfg, self._phi) for ind in population]
-                self._lexicase = (population, errors, mad_epsilons(errors))
-            _, errors, eps = self._lexicase
-            return [population[i] for i in select_lexicase(errors, k, self.rng, eps)]
-        return select_proportionate(population, k, self.rng)
+        if self._select is None:
+            self._select = selections.get(self.cfg.selection)
+        return self._select(population, k, self)
+
+    def case_errors(self, population: list[Individual]) -> tuple[list[list[float]], list[float]]:
+        """Lexicase's per-case errors of ``population`` in the generation being bred, and their MAD epsilons.
+
+        Kept while the same population list is being selected from.
+        """
+        if self._lexicase is None or self._lexicase[0] is not population:
+            errors = [lexicase_errors(ind.cases, self.fitness_cfg, self._phi) for ind in population]
+            self._lexicase = (population, errors, mad_epsilons(errors))
+        return self._lexicase[1], self._lexicase[2]
 
     def crossover(self, a: Individual, b: Individual) -> list[Individual]:
         c1, c2 = a.clone(), b.clone()
@@ -451,17 +457,6 @@ def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> list[f
     per_goal = case_fitness(cases, cfg, phi)
     rows = cases.tolist()
     return [*per_goal, *(r[COL["fall"]] for r in rows), *(r[COL["still"]] for r in rows)]
-
-
-def select_proportionate(population: list[Individual], k: int,
-                         rng: random.Random | None = None) -> list[Individual]:
-    """Fitness-proportionate (roulette) selection on Koza's adjusted fitness 1 / (1 + f)."""
-    adjusted = [1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population]
-    cumulative = list(itertools.accumulate(adjusted))  # in order, in plain floats
-    total = cumulative[-1]
-    draw = (rng or RNG).random
-    return [population[min(bisect.bisect_left(cumulative, draw() * total), len(population) - 1)]
-            for _ in range(k)]
 
 
 __all__ = ["STYLE_TERMS", "Evolution", "EvolutionState", "Fitness", "Generation", "Individual", "islands",

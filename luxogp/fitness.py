@@ -33,15 +33,30 @@ Cases = np.ndarray | Sequence[Sequence[float]]
 
 
 def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
-    """phi(g): 0 at the first generation, 1 at the last (``constant`` is always 1)."""
-    if kind == "constant" or generations <= 1:
-        return 1.0
-    x = min(max(generation / (generations - 1), 0.0), 1.0)
-    if kind == "sqrt":
-        return math.sqrt(x)
-    if kind == "linear":
-        return x
-    raise ValueError(f"unknown phase kind {kind!r}")
+    """phi(g) of the phase function ``kind`` (:data:`luxogp.registry.phases`): from 0 at the start to 1 at the end."""
+    from luxogp.registry import RegistryError, phases
+
+    try:
+        fn = phases.get(kind)
+    except RegistryError as exc:
+        raise ValueError(exc.message) from None
+    return float(fn(generation, generations))
+
+
+def _progress(generation: int, generations: int) -> float:
+    return 1.0 if generations <= 1 else min(max(generation / (generations - 1), 0.0), 1.0)
+
+
+def phase_sqrt(generation: int, generations: int) -> float:
+    return math.sqrt(_progress(generation, generations))
+
+
+def phase_linear(generation: int, generations: int) -> float:
+    return _progress(generation, generations)
+
+
+def phase_constant(generation: int, generations: int) -> float:
+    return 1.0
 
 
 def rows(cases: Cases) -> list[list[float]]:

@@ -18,14 +18,18 @@ halving), so the selections are the same bits on every CPU (see :mod:`luxogp.exa
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
 import operator
 import random
 from collections.abc import Sequence
+from typing import Any
 
 from luxogp.exact import median
 
-__all__ = ["mad_epsilons", "select_lexicase", "select_tournament"]
+__all__ = ["lexicase", "mad_epsilons", "proportionate", "select_lexicase", "select_proportionate",
+           "select_tournament", "tournament"]
 
 
 def _columns(errors: Sequence[Sequence[float]]) -> list[list[float]]:
@@ -145,3 +149,35 @@ def select_tournament(fitness: Sequence[float], k: int, rng: random.Random, size
                 best, best_value = i, values[i]
         selected.append(best)
     return selected
+
+
+# --------------------------------------------------------------------------- the registered methods
+#
+# A selection method (luxogp.registry.selections) is ``method(population, k, run)`` -> k parents, where
+# ``run`` is the luxogp.evolve.Evolution breeding: ``run.rng`` is the only random stream it may draw
+# from, ``run.cfg`` the gp section, ``run.case_errors(population)`` lexicase's per-case errors.
+
+
+def tournament(population: list, k: int, run: Any) -> list:
+    """The best of ``gp.tournament_size`` drawn with replacement, k times."""
+    fitness = [ind.fitness.values[0] for ind in population]
+    return [population[i] for i in select_tournament(fitness, k, run.rng, run.cfg.tournament_size)]
+
+
+def proportionate(population: list, k: int, run: Any) -> list:
+    return select_proportionate(population, k, run.rng)
+
+
+def lexicase(population: list, k: int, run: Any) -> list:
+    errors, eps = run.case_errors(population)
+    return [population[i] for i in select_lexicase(errors, k, run.rng, eps)]
+
+
+def select_proportionate(population: list, k: int, rng: random.Random) -> list:
+    """Fitness-proportionate (roulette) selection on Koza's adjusted fitness 1 / (1 + f)."""
+    adjusted = [1.0 / (1.0 + max(ind.fitness.values[0], 0.0)) for ind in population]
+    cumulative = list(itertools.accumulate(adjusted))  # in order, in plain floats
+    total = cumulative[-1]
+    draw = rng.random
+    return [population[min(bisect.bisect_left(cumulative, draw() * total), len(population) - 1)]
+            for _ in range(k)]

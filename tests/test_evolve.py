@@ -85,7 +85,7 @@ def test_tournament_beats_random_and_proportionate_prefers_fit():
     chosen = [pop.index(i) for i in evo.select(pop, 400)]
     assert np.mean(chosen) < 10
     RNG.current = random.Random(4)
-    roulette = [pop.index(i) for i in select_proportionate(pop, 4000)]
+    roulette = [pop.index(i) for i in select_proportionate(pop, 4000, random.Random(4))]
     counts = np.bincount(roulette, minlength=40)
     assert counts[0] > counts[10] > counts[39] > 0
 

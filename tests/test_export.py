@@ -6,7 +6,6 @@ import base64
 import json
 import math
 import os
-import typing
 from pathlib import Path
 
 import numpy as np
@@ -22,13 +21,14 @@ from export_helpers import (
     usd_world_poses,
 )
 
+from luxogp import registry
 from luxogp.api import load_controller
 from luxogp.cli import main
 from luxogp.errors import LuxoError
 from luxogp.export import formats as formats_module
-from luxogp.export.formats import EXPORTERS, ExportOptions, export, export_bytes, format_for
+from luxogp.export.formats import ExportOptions, export, export_bytes, exporters, format_for
 from luxogp.export.motion import Motion, frame_steps, record_motions
-from luxogp.export.settings import ExportConfig, Format
+from luxogp.export.settings import ExportConfig
 from luxogp.export.transforms import compose, quat_angle, quat_from_rpy
 from luxogp.gp import controller_from_text
 
@@ -149,9 +149,12 @@ def test_a_controller_that_fails_holds_its_last_pose(ctx):
 
 
 def test_exporters_are_keyed_by_suffix_and_cover_the_config_formats():
-    assert set(EXPORTERS) == {".usda", ".usdc", ".usdz", ".glb", ".gltf", ".gif", ".png"}
-    for fmt in typing.get_args(Format):
-        assert f".{fmt}" in EXPORTERS
+    assert set(exporters()) == {".usda", ".usdc", ".usdz", ".glb", ".gltf", ".gif", ".png"}
+    for fmt in ExportConfig().formats:
+        assert f".{fmt}" in exporters()
+    assert ExportConfig(formats=["usdz", "gltf"]).formats == ["usdz", "gltf"]
+    with pytest.raises(ValueError, match="unknown exporter 'glbb'.*did you mean 'glb'"):
+        ExportConfig(formats=["glbb"])
     assert format_for("A.USDA").suffix == ".usda"
 
 
@@ -461,7 +464,8 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(motions, tmp_path, 
 
 
 def test_a_writer_that_fails_writes_no_file(motions, tmp_path, monkeypatch):
-    monkeypatch.setitem(EXPORTERS, ".glb", formats_module.Format(".glb", "export_helpers:failing_writer", True, ""))
+    failing = formats_module.Format(".glb", "export_helpers:failing_writer", True, "")
+    monkeypatch.setitem(registry.exporters._entries, "glb", registry.Entry("exporters", "glb", failing, "", "test"))
     with pytest.raises(RuntimeError, match="half-way"):
         export(motions, tmp_path / "x.glb")
     assert list(tmp_path.iterdir()) == []

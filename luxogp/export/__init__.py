@@ -7,8 +7,8 @@ pxr and the renderer are imported only when a USD file or a preview is written.
 """
 
 from luxogp.export.cli import export_controller, export_run
-from luxogp.export.formats import EXPORTERS, ExportOptions, export, export_bytes
+from luxogp.export.formats import ExportOptions, export, export_bytes, exporters
 from luxogp.export.motion import Motion, record_motions
 
-__all__ = ["EXPORTERS", "ExportOptions", "Motion", "export", "export_bytes", "export_controller", "export_run",
+__all__ = ["ExportOptions", "Motion", "export", "export_bytes", "exporters", "export_controller", "export_run",
            "record_motions"]

@@ -2,7 +2,7 @@
 
     luxogp export runs/quick --goal 0.2 --goal 0.35 --goal 0.5 -o lamp.glb -o lamp.usda
 
-The format comes from each output's suffix (see :data:`luxogp.export.formats.EXPORTERS`);
+The format comes from each output's suffix (see :func:`luxogp.export.formats.exporters`);
 a run folder stands for its ``best_controller.sexp``.
 """
 
@@ -15,7 +15,7 @@ from pathlib import Path
 
 from luxogp.argtypes import goal_distance, positive_number
 from luxogp.errors import LuxoError
-from luxogp.export.formats import EXPORTERS, ExportOptions, check_writable, export, format_for
+from luxogp.export.formats import ExportOptions, check_writable, export, exporters, format_for
 from luxogp.export.motion import DEFAULT_FPS
 from luxogp.export.settings import ExportConfig
 
@@ -127,7 +127,7 @@ def _size(text: str) -> tuple[int, int]:
 
 def add_export_command(subparsers) -> argparse.ArgumentParser:
     """Register ``luxogp export`` on the main parser's subparsers."""
-    formats = ", ".join(f"{s} ({f.description})" for s, f in EXPORTERS.items())
+    formats = ", ".join(f"{s} ({f.description})" for s, f in exporters().items())
     p = subparsers.add_parser(
         "export", help="simulate a controller and write its motion as USD, glTF or a preview",
         description=f"Simulate a controller for each goal and write the motion. Formats, by suffix: {formats}. "

@@ -42,27 +42,34 @@ class Format:
         return fn(motions, options)
 
 
-_FORMATS = [
-    Format(".usda", "luxogp.export.usd:usda_bytes", False, "USD, text"),
-    Format(".usdc", "luxogp.export.usd:usdc_bytes", False, "USD, binary crate"),
-    Format(".usdz", "luxogp.export.usd:usdz_bytes", False, "USD, zip package"),
-    Format(".glb", "luxogp.export.gltf:glb_bytes", True, "glTF 2.0, binary"),
-    Format(".gltf", "luxogp.export.gltf:gltf_bytes", True, "glTF 2.0, JSON with the buffer embedded"),
-    Format(".gif", "luxogp.export.preview:gif_bytes", True, "preview animation rendered on the CPU"),
-    Format(".png", "luxogp.export.preview:filmstrip_bytes", True, "filmstrip of overlaid poses"),
-]
+USDA = Format(".usda", "luxogp.export.usd:usda_bytes", False, "USD, text")
+USDC = Format(".usdc", "luxogp.export.usd:usdc_bytes", False, "USD, binary crate")
+USDZ = Format(".usdz", "luxogp.export.usd:usdz_bytes", False, "USD, zip package")
+GLB = Format(".glb", "luxogp.export.gltf:glb_bytes", True, "glTF 2.0, binary")
+GLTF = Format(".gltf", "luxogp.export.gltf:gltf_bytes", True, "glTF 2.0, JSON with the buffer embedded")
+GIF = Format(".gif", "luxogp.export.preview:gif_bytes", True, "preview animation rendered on the CPU")
+PNG = Format(".png", "luxogp.export.preview:filmstrip_bytes", True, "filmstrip of overlaid poses")
 
-#: file suffix -> exporter
-EXPORTERS: dict[str, Format] = {f.suffix: f for f in _FORMATS}
+
+def exporters() -> dict[str, Format]:
+    """File suffix -> exporter, for every registered exporter (:data:`luxogp.registry.exporters`).
+
+    An exporter plugin is a :class:`Format` registered under its suffix without the dot.
+    """
+    from luxogp.registry import exporters as registry
+
+    return {f".{name}": registry.get(name) for name in registry.names()}
 
 
 def format_for(path: str | Path) -> Format:
+    from luxogp.registry import exporters as registry
+
     suffix = Path(path).suffix.lower()
-    if suffix not in EXPORTERS:
-        known = " ".join(EXPORTERS)
+    if not suffix or suffix[1:] not in registry:
+        known = " ".join(f".{name}" for name in registry.names())
         shown = f"'{suffix}'" if suffix else "no suffix"
         raise LuxoError(f"cannot export to {shown}: the format comes from the suffix ({known})", path)
-    return EXPORTERS[suffix]
+    return registry.get(suffix[1:])
 
 
 def export_bytes(motions: Motion | Sequence[Motion], suffix: str, options: ExportOptions | None = None) -> bytes:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, field_validator
+from pydantic import AfterValidator, Field, field_validator
 
+from luxogp import registry
 from luxogp.schema import NonNegFloat, PositiveFloat, Section
 
-Format = Literal["usda", "usdc", "usdz", "glb", "gltf"]
+#: an exporter's name (:data:`luxogp.registry.exporters`), its file suffix without the dot
+Format = Annotated[str, AfterValidator(registry.exporters.check)]
 
 
 class ExportConfig(Section):

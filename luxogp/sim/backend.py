@@ -52,13 +52,8 @@ class World(Protocol):
         """Release the engine."""
 
 
-BACKENDS = {"pybullet": "luxogp.sim.pybullet_backend:PyBulletWorld"}
-
-
 def make_world(character: Character, sim: SimConfig) -> World:
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
-    import importlib
+    from luxogp.registry import backends
 
-    module, _, attr = BACKENDS[sim.backend].partition(":")
-    cls = getattr(importlib.import_module(module), attr)
-    return cls(character, sim)
+    return backends.get(sim.backend)(character, sim)

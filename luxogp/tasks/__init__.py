@@ -11,12 +11,11 @@ if TYPE_CHECKING:
     from luxogp.character import Character
     from luxogp.config import FitnessConfig, TaskConfig
 
-#: config ``task.name`` -> task class
-TASKS = {"hop": HopTask}
-
-
 def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) -> HopTask:
-    return TASKS[task.name](character, task, fitness)
+    """The configured task (:data:`luxogp.registry.tasks`) for a character."""
+    from luxogp.registry import tasks
+
+    return tasks.get(task.name)(character, task, fitness)
 
 
-__all__ = ["TASKS", "CaseSchedule", "HopTask", "case_schedule", "fitness_case_goals", "make_task", "poisson_disk_1d"]
+__all__ = ["CaseSchedule", "HopTask", "case_schedule", "fitness_case_goals", "make_task", "poisson_disk_1d"]

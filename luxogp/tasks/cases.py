@@ -54,12 +54,26 @@ def stratified_1d(count: int, low: float, high: float, rng: np.random.Generator)
 def fitness_case_goals(count: int, goal_range: tuple[float, float], seed: int,
                        min_spacing: float | None = None, sampling: str = "poisson") -> np.ndarray:
     """The run's fitness cases: sorted goal distances (m), reproducible from the seed."""
+    from luxogp.registry import RegistryError, samplers
+
     rng = np.random.default_rng([seed, 0x60A1])  # a stream of its own, apart from evolution's
-    if sampling == "stratified":
-        return stratified_1d(count, goal_range[0], goal_range[1], rng)
-    if sampling != "poisson":
-        raise ValueError(f"unknown sampling {sampling!r}")
+    try:
+        sampler = samplers.get(sampling)
+    except RegistryError as exc:
+        raise ValueError(exc.message) from None
+    return np.asarray(sampler(count, goal_range, rng, min_spacing), dtype=float)
+
+
+def poisson_goals(count: int, goal_range: tuple[float, float], rng: np.random.Generator,
+                  min_spacing: float | None = None) -> np.ndarray:
+    """The ``poisson`` case sampler."""
     return poisson_disk_1d(count, goal_range[0], goal_range[1], rng, min_spacing)
+
+
+def stratified_goals(count: int, goal_range: tuple[float, float], rng: np.random.Generator,
+                     min_spacing: float | None = None) -> np.ndarray:
+    """The ``stratified`` case sampler (``min_spacing`` does not apply)."""
+    return stratified_1d(count, goal_range[0], goal_range[1], rng)
 
 
 @dataclass(frozen=True)

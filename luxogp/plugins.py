@@ -1,0 +1,48 @@
+"""luxogp's own plugins, registered by name (:mod:`luxogp.registry`).
+
+Targets are ``"module:attr"`` strings, so that registering loads nothing: a
+backend's engine, an exporter's pxr or a task's numpy code is imported only
+when a run uses it.
+"""
+
+from __future__ import annotations
+
+from luxogp import registry as r
+
+
+def register() -> None:
+    r.tasks.register("hop", "luxogp.tasks.hop:HopTask",
+                     "GP-97's hop: bring the base to rest on an X at a goal distance")
+
+    for name, text in (("early", "lateness: time to first reach the goal, over the allotment (1 if never)"),
+                       ("still", "motion after the goal was first reached, in distance units"),
+                       ("fall", "1 if a fall link touched the floor or the base tipped past max_tilt"),
+                       ("neutral", "mean distance of the final pose from neutral, per joint range")):
+        r.terms.register(name, "luxogp.tasks.hop:HopTask", text)
+
+    r.selections.register("tournament", "luxogp.selection:tournament",
+                          "the best of gp.tournament_size individuals drawn at random")
+    r.selections.register("proportionate", "luxogp.selection:proportionate",
+                          "roulette on Koza's adjusted fitness 1 / (1 + f)")
+    r.selections.register("lexicase", "luxogp.selection:lexicase",
+                          "semi-dynamic epsilon-lexicase over per-goal fitness, falls and motion after the goal")
+
+    r.phases.register("sqrt", "luxogp.fitness:phase_sqrt", "phi = sqrt(g / (G - 1)), GP-97's phase-in of style")
+    r.phases.register("linear", "luxogp.fitness:phase_linear", "phi = g / (G - 1)")
+    r.phases.register("constant", "luxogp.fitness:phase_constant", "phi = 1 from the first generation")
+
+    r.samplers.register("poisson", "luxogp.tasks.cases:poisson_goals",
+                        "Poisson-disk goals over the range (GP-97's spread of fitness cases)")
+    r.samplers.register("stratified", "luxogp.tasks.cases:stratified_goals",
+                        "one goal drawn in each of count equal bins, so both ends are always trained")
+
+    r.backends.register("pybullet", "luxogp.sim.pybullet_backend:PyBulletWorld",
+                        "Bullet through pybullet, one direct client per process")
+
+    for fmt in ("usda", "usdc", "usdz", "glb", "gltf", "gif", "png"):
+        r.exporters.register(fmt, f"luxogp.export.formats:{fmt.upper()}", _EXPORT_TEXT[fmt])
+
+
+_EXPORT_TEXT = {"usda": "USD, text", "usdc": "USD, binary crate", "usdz": "USD, zip package",
+                "glb": "glTF 2.0, binary", "gltf": "glTF 2.0, JSON with the buffer embedded",
+                "gif": "preview animation rendered on the CPU", "png": "filmstrip of overlaid poses"}

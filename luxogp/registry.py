@@ -1,0 +1,229 @@
+"""Named plugins, one mechanism for every kind.
+
+A :class:`Registry` maps a name to an :class:`Entry`: what to load (an object,
+or ``"module:attr"`` imported only when it is used), a one-line description,
+where it came from, and optionally the pydantic model of its parameters.
+
+luxogp's own plugins are registered explicitly in :mod:`luxogp.plugins`.  Other
+packages register through the entry-point group ``luxogp.plugins``: each entry
+point names a function of no arguments that calls ``register`` on the
+registries it fills, for example in the plugin's ``pyproject.toml``::
+
+    [project.entry-points."luxogp.plugins"]
+    my_lamp_tasks = "my_lamp_tasks:register"
+
+The group is read the first time a name is looked up that no registry knows,
+or a kind is listed: never on ``import luxogp`` (Gymnasium removed its
+import-time plugin loading for the start-up cost and surprises it brought).
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+import importlib.metadata
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+from luxogp.errors import LuxoError
+
+#: the entry-point group third-party packages register through
+GROUP = "luxogp.plugins"
+BUILTIN = "luxogp"
+
+
+class RegistryError(LuxoError):
+    """An unknown name, a clash of names, or a plugin that cannot be loaded."""
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One registered plugin."""
+
+    kind: str  # what it is, in a message: "task", "selection method", ...
+    name: str
+    target: Any  # the object, or "module:attr"
+    description: str
+    origin: str  # "luxogp" for the built-ins, else the distribution that registered it
+    params: Any = None  # a pydantic model of the plugin's own config parameters, if it has any
+
+    def load(self) -> Any:
+        """The plugin object (importing its module on first use)."""
+        if not isinstance(self.target, str):
+            return self.target
+        module, _, attr = self.target.partition(":")
+        try:
+            obj = importlib.import_module(module)
+            for part in attr.split(".") if attr else ():
+                obj = getattr(obj, part)
+        except (ImportError, AttributeError) as exc:
+            raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}) cannot be loaded from "
+                                f"{self.target}: {exc}") from None
+        return obj
+
+
+class Registry:
+    """The plugins of one kind, by name."""
+
+    def __init__(self, kind: str, singular: str) -> None:
+        self.kind, self.singular = kind, singular
+        self._entries: dict[str, Entry] = {}
+
+    def register(self, name: str, target: Any, description: str = "", *, params: Any = None) -> Entry:
+        """Add a plugin; the same name from two origins is an error, not a silent override."""
+        if not isinstance(name, str) or not name or name != name.strip():
+            raise RegistryError(f"a {self.singular} name must be a non-empty string without spaces at the ends, "
+                                f"got {name!r}")
+        origin = _origin
+        old = self._entries.get(name)
+        if old is not None and (old.origin, old.target) != (origin, target):
+            raise RegistryError(f"{self.singular} '{name}' is registered twice: by {old.origin} and by {origin}")
+        entry = Entry(self.singular, name, target, description.strip().splitlines()[0] if description.strip() else "",
+                      origin, params)
+        self._entries[name] = entry
+        return entry
+
+    def entry(self, name: str) -> Entry:
+        """The entry called ``name``; unknown is one line listing the known ones, with a did-you-mean."""
+        _builtins()
+        if name not in self._entries:
+            load_plugins()
+        if name not in self._entries:
+            raise RegistryError(self.unknown(name))
+        return self._entries[name]
+
+    def get(self, name: str) -> Any:
+        """The plugin object called ``name``."""
+        return self.entry(name).load()
+
+    def check(self, name: str) -> str:
+        """``name`` if it is known; a ``ValueError`` (for pydantic validators) if not."""
+        try:
+            self.entry(name)
+        except RegistryError as exc:
+            raise ValueError(exc.message) from None
+        return name
+
+    def unknown(self, name: str) -> str:
+        _builtins()
+        known = sorted(self._entries)
+        close = difflib.get_close_matches(str(name), known, n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        return f"unknown {self.singular} '{name}' (known: {', '.join(known) or 'none'}){hint}"
+
+    def names(self) -> list[str]:
+        _builtins()
+        load_plugins()
+        return sorted(self._entries)
+
+    def entries(self) -> list[Entry]:
+        _builtins()
+        load_plugins()
+        return [self._entries[n] for n in sorted(self._entries)]
+
+    def __contains__(self, name: object) -> bool:
+        _builtins()
+        if name not in self._entries:
+            load_plugins()
+        return name in self._entries
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names())
+
+    def unregister(self, name: str) -> None:
+        """Remove a plugin (for tests that register throw-away ones)."""
+        self._entries.pop(name, None)
+
+
+characters = Registry("characters", "character")
+tasks = Registry("tasks", "task")
+terms = Registry("terms", "style term")
+selections = Registry("selections", "selection method")
+phases = Registry("phases", "phase function")
+samplers = Registry("samplers", "case sampler")
+backends = Registry("backends", "physics backend")
+exporters = Registry("exporters", "exporter")
+
+#: every kind, by the name ``luxogp list`` takes
+REGISTRIES: dict[str, Registry] = {r.kind: r for r in (characters, tasks, terms, selections, phases, samplers,
+                                                        backends, exporters)}
+
+_origin = BUILTIN
+_loaded = False
+_loading = False
+_have_builtins = False
+
+
+def _builtins() -> None:
+    """Register luxogp's own plugins (:mod:`luxogp.plugins`) on first use."""
+    global _have_builtins
+    if not _have_builtins:
+        _have_builtins = True
+        from luxogp import plugins
+
+        with registering_as(BUILTIN):
+            plugins.register()
+
+
+@contextmanager
+def registering_as(origin: str) -> Iterator[None]:
+    """Attribute the registrations made inside to ``origin``."""
+    global _origin
+    before, _origin = _origin, origin
+    try:
+        yield
+    finally:
+        _origin = before
+
+
+def load_plugins(force: bool = False) -> None:
+    """Call every ``luxogp.plugins`` entry point once (again with ``force``, as after installing one)."""
+    global _loaded, _loading
+    if (_loaded and not force) or _loading:
+        return
+    _loading = True
+    try:
+        for ep in sorted(importlib.metadata.entry_points(group=GROUP), key=lambda ep: ep.name):
+            dist = ep.dist.name if ep.dist is not None else ep.value
+            try:
+                register: Callable[[], Any] = ep.load()
+            except Exception as exc:  # noqa: BLE001 - any failure of a third-party import is one line
+                raise RegistryError(f"plugin '{ep.name}' of {dist} cannot be imported ({ep.value}): "
+                                    f"{type(exc).__name__}: {exc}") from None
+            with registering_as(dist):
+                try:
+                    register()
+                except RegistryError:
+                    raise
+                except Exception as exc:  # noqa: BLE001
+                    raise RegistryError(f"plugin '{ep.name}' of {dist} failed to register: "
+                                        f"{type(exc).__name__}: {exc}") from None
+        _loaded = True
+    finally:
+        _loading = False
+
+
+def registry(kind: str) -> Registry:
+    """The registry of ``kind`` ('tasks', 'terms', ...); unknown kinds with a did-you-mean."""
+    if kind not in REGISTRIES:
+        close = difflib.get_close_matches(kind, list(REGISTRIES), n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        raise RegistryError(f"unknown kind of plugin '{kind}' (known: {', '.join(REGISTRIES)}){hint}")
+    return REGISTRIES[kind]
+
+
+def catalog(kind: str) -> list[Entry]:
+    """What ``luxogp list KIND`` shows: every plugin of a kind, characters found on disk included."""
+    reg = registry(kind)
+    if reg is characters:
+        from luxogp.character import available_characters
+
+        return [e for _, e in sorted(available_characters().items())]
+    return reg.entries()
+
+
+__all__ = ["GROUP", "REGISTRIES", "Entry", "Registry", "RegistryError", "backends", "catalog", "characters",
+           "exporters", "load_plugins", "phases", "registering_as", "registry", "samplers", "selections", "tasks",
+           "terms"]

@@ -1,0 +1,199 @@
+"""Contract tests: every registered plugin of each kind, built-in or not, keeps the same promises.
+
+Parametrised over the registries, so a new built-in is covered by being registered; the
+test plugin (``tests/plugins``) runs through the same checks in ``test_registry.py``.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import numpy as np
+import pytest
+from deap import gp
+from export_helpers import gltf_reports, usd_errors
+from helpers import tiny_config
+
+from luxogp import registry
+from luxogp.api import ControllerContext, cases_frame
+from luxogp.character import load_character, resolve_character
+from luxogp.config import FitnessConfig, GPConfig, SimConfig, TaskConfig
+from luxogp.evolve import Evolution, Individual
+from luxogp.export.formats import ExportOptions, export
+from luxogp.export.motion import record_motions
+from luxogp.fitness import CASE_COLUMNS, fitness
+from luxogp.gp import make_pset
+from luxogp.gp.controller import Controller
+from luxogp.gp.rng import stream
+from luxogp.gp.tree import from_deap
+from luxogp.parallel import CaseRunner, EvalSpec
+from luxogp.tasks import make_task
+from luxogp.tasks.cases import CaseSchedule
+
+BUILTIN = {kind: [e.name for e in reg.entries() if e.origin == registry.BUILTIN]
+           for kind, reg in registry.REGISTRIES.items()}
+CHARACTERS = [e.name for e in registry.catalog("characters")]
+SIM = SimConfig()
+TASK = TaskConfig(duration=0.8)
+
+
+def random_trees(terminals, n_trees: int, seed: int):
+    """A seeded random controller (ramped half-and-half trees) as token trees."""
+    pset = make_pset(terminals)
+    with stream(random.Random(seed)):
+        return tuple(tuple(from_deap(gp.PrimitiveTree(gp.genHalfAndHalf(pset, 2, 4)))) for _ in range(n_trees))
+
+
+def simulate(character: str, task: TaskConfig, backend: str, goals, seed: int = 7) -> np.ndarray:
+    sidecar = resolve_character(character)
+    ch = load_character(sidecar)
+    spec = EvalSpec(str(sidecar), SimConfig(backend=backend), task, FitnessConfig(), tuple(goals))
+    runner = CaseRunner(spec)
+    try:
+        trees = random_trees(runner.task.terminals, ch.n_joints, seed)
+        return runner.run(trees, goals)
+    finally:
+        runner.close()
+
+
+# --------------------------------------------------------------------------- characters, tasks, terms, backends
+
+
+@pytest.mark.parametrize("character", CHARACTERS)
+@pytest.mark.parametrize("backend", BUILTIN["backends"])
+def test_a_character_simulates_a_random_controller_the_same_twice_with_finite_terms(character, backend):
+    goals = (0.1, 0.3)
+    a = simulate(character, TASK, backend, goals)
+    b = simulate(character, TASK, backend, goals)
+    assert a.shape == (2, len(CASE_COLUMNS))
+    assert a.tobytes() == b.tobytes()
+    frame = cases_frame(a, FitnessConfig())
+    for term in BUILTIN["terms"]:
+        assert np.isfinite(frame[term]).all() and (frame[term] >= 0).all(), term
+    assert np.isfinite(frame["fitness"]).all()
+
+
+@pytest.mark.parametrize("task", BUILTIN["tasks"])
+def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
+    cfg = TaskConfig(name=task, duration=0.8)
+    ch = load_character("lamp")
+    made = make_task(ch, cfg, FitnessConfig())
+    assert len(made.terminals) == len(set(made.terminals)) and "t" in made.terminals
+    assert all(f"a{i}" in made.terminals for i in range(ch.n_joints))
+    rows = simulate("lamp", cfg, "pybullet", (0.2,))
+    assert math.isfinite(fitness(rows, FitnessConfig(), 1.0))
+
+
+@pytest.mark.parametrize("term", BUILTIN["terms"])
+def test_every_term_is_a_weighted_column_of_each_case(term):
+    assert term in CASE_COLUMNS
+    assert hasattr(FitnessConfig().weights, term)
+    rows = simulate("lamp", TASK, "pybullet", (0.2,))
+    heavier = FitnessConfig(weights={term: 5.0})
+    frame = cases_frame(rows, FitnessConfig())
+    assert fitness(rows, heavier, 1.0) >= fitness(rows, FitnessConfig(), 1.0) - 1e-12
+    assert math.isfinite(float(frame[term].iloc[0]))
+
+
+# --------------------------------------------------------------------------- selection, phases, samplers
+
+
+class FakeRun:
+    """What a selection method may use: the run's stream, its gp section, lexicase's errors."""
+
+    def __init__(self, seed: int, population) -> None:
+        self.rng = random.Random(seed)
+        self.cfg = GPConfig(population=len(population), tournament_size=3)
+        evo = Evolution(make_pset(("t",)), 1, self.cfg, FitnessConfig(), lambda b, g: [], seed,
+                        CaseSchedule.fixed((0.1, 0.2)))
+        self._evo = evo
+
+    def case_errors(self, population):
+        return self._evo.case_errors(population)
+
+
+def population_of(n: int = 20):
+    pset = make_pset(("t",))
+    out = []
+    for i in range(n):
+        ind = Individual([gp.PrimitiveTree([pset.mapping["t"]])])
+        rows = np.zeros((2, len(CASE_COLUMNS)))
+        rows[:, CASE_COLUMNS.index("main")] = [i / 3, (n - 1 - i) / 3 + (i % 3) / 7]  # trade-offs for lexicase
+        ind.cases = rows
+        ind.fitness.values = (fitness(rows, FitnessConfig(), 0.5),)
+        out.append(ind)
+    return out
+
+
+def indices(population, chosen) -> list[int]:
+    """Where each chosen parent is in the population (by identity: the trees are all alike)."""
+    where = {id(ind): i for i, ind in enumerate(population)}
+    return [where[id(p)] for p in chosen]
+
+
+@pytest.mark.parametrize("method", BUILTIN["selections"])
+def test_a_selection_method_draws_only_from_the_runs_stream(method):
+    select = registry.selections.get(method)
+    pop = population_of()
+    random.seed(1)
+    a = indices(pop, select(pop, 30, FakeRun(5, pop)))
+    random.seed(2)  # the global stream must not matter
+    state = random.getstate()
+    b = indices(pop, select(pop, 30, FakeRun(5, pop)))
+    assert random.getstate() == state  # ... and must not be drawn from
+    assert a == b and len(a) == 30
+    c = indices(pop, select(pop, 30, FakeRun(6, pop)))
+    assert c != a  # another stream, other parents
+
+
+@pytest.mark.parametrize("name", BUILTIN["phases"])
+def test_a_phase_function_runs_from_its_start_to_one(name):
+    fn = registry.phases.get(name)
+    values = [fn(g, 10) for g in range(10)]
+    assert all(0.0 <= v <= 1.0 for v in values) and values[-1] == 1.0
+    assert values == sorted(values)  # never takes style weight back
+
+
+@pytest.mark.parametrize("name", BUILTIN["samplers"])
+def test_a_case_sampler_is_seeded_and_stays_in_the_range(name):
+    fn = registry.samplers.get(name)
+    a = fn(8, (0.05, 0.60), np.random.default_rng(3), None)
+    b = fn(8, (0.05, 0.60), np.random.default_rng(3), None)
+    assert len(a) == 8 and np.array_equal(a, b) and ((a >= 0.05) & (a <= 0.60)).all()
+    assert not np.array_equal(a, fn(8, (0.05, 0.60), np.random.default_rng(4), None))
+
+
+# --------------------------------------------------------------------------- exporters
+
+
+@pytest.fixture(scope="module")
+def short_motions():
+    cfg = tiny_config()
+    sidecar = resolve_character("lamp")
+    ch = load_character(sidecar)
+    terminals = make_task(ch, cfg.task, cfg.fitness).terminals
+    ctl = Controller(ch.actuated, terminals, random_trees(terminals, ch.n_joints, 3), {})
+    ctx = ControllerContext(ctl, ch, sidecar, cfg.sim, TaskConfig(duration=0.5), cfg.fitness)
+    return record_motions(ctx, [0.2, 0.4], 24)
+
+
+@pytest.mark.parametrize("name", BUILTIN["exporters"])
+def test_an_exporters_files_pass_the_official_validators(name, short_motions, tmp_path):
+    paths = export(short_motions, tmp_path / f"clip.{name}", ExportOptions())
+    assert paths and all(p.stat().st_size > 0 for p in paths)
+    if name.startswith("usd"):
+        from pxr import Usd
+
+        for path in paths:
+            assert usd_errors(Usd.Stage.Open(str(path))) == [], path
+    elif name in ("glb", "gltf"):
+        for report in gltf_reports(paths):
+            assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"][:3]
+            assert report["info"]["animationCount"] == len(short_motions)
+    else:
+        from PIL import Image
+
+        for path in paths:
+            with Image.open(path) as image:
+                assert image.size[0] > 0 and image.format.lower() == name

@@ -1,0 +1,191 @@
+"""The registries: names, did-you-mean, entry-point plugins loaded lazily, ``luxogp list``."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from helpers import ROOT, tiny_config
+
+import luxogp
+from luxogp import registry
+from luxogp.character import load_character, resolve_character
+from luxogp.config import TaskConfig
+from luxogp.errors import CharacterError, ConfigError
+from luxogp.fitness import CASE_COLUMNS
+from luxogp.registry import REGISTRIES, RegistryError
+
+PLUGINS = ROOT / "tests" / "plugins"
+
+
+@pytest.fixture
+def clean_registries():
+    """Leave the registries as they were (a test may load the test plugin or register throw-away names)."""
+    registry._builtins()
+    saved = {kind: dict(reg._entries) for kind, reg in REGISTRIES.items()}
+    loaded = registry._loaded
+    yield
+    for kind, reg in REGISTRIES.items():
+        reg._entries.clear()
+        reg._entries.update(saved[kind])
+    registry._loaded = loaded
+    sys.modules.pop("luxogp_testplugin", None)
+
+
+@pytest.fixture
+def test_plugin(clean_registries, monkeypatch):
+    """tests/plugins on the path, as if ``pip install`` had put luxogp-testplugin there."""
+    monkeypatch.syspath_prepend(str(PLUGINS))
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(PLUGINS), os.environ.get("PYTHONPATH")])))
+    registry.load_plugins(force=True)
+    return PLUGINS
+
+
+def cli(*args, env_extra=None, cwd=None):
+    env = {**os.environ, **(env_extra or {})}
+    return subprocess.run([sys.executable, "-m", "luxogp", *args], capture_output=True, text=True, env=env,
+                          cwd=cwd, timeout=120)
+
+
+# --------------------------------------------------------------------------- names
+
+
+def test_every_kind_has_its_builtins_with_a_description():
+    expected = {"tasks": {"hop"}, "terms": {"early", "still", "fall", "neutral"},
+                "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
+                "samplers": {"poisson", "stratified"}, "backends": {"pybullet"},
+                "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
+    for kind, names in expected.items():
+        builtins = {e.name for e in REGISTRIES[kind].entries() if e.origin == "luxogp"}
+        assert builtins == names, kind
+        for name in names:
+            entry = REGISTRIES[kind].entry(name)
+            assert entry.description and "\n" not in entry.description
+            assert entry.load() is not None  # every target imports
+    assert "lamp" in {e.name for e in registry.catalog("characters")}
+
+
+def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
+    with pytest.raises(RegistryError, match=r"unknown selection method 'lexicas' \(known: .*lexicase.*\); "
+                                            r"did you mean 'lexicase'\?"):
+        registry.selections.get("lexicas")
+    with pytest.raises(RegistryError, match="did you mean 'tasks'"):
+        registry.registry("taks")
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("task.name", "hopp", "task.name: unknown task 'hopp' (known: hop); did you mean 'hop'?"),
+    ("sim.backend", "bullet", "sim.backend: unknown physics backend 'bullet' (known: pybullet)"),
+    ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
+    ("fitness.phase", "sqr", "did you mean 'sqrt'?"),
+    ("cases.sampling", "stratify", "did you mean 'stratified'?"),
+    ("export.formats", ["glbb"], "export.formats.0: unknown exporter 'glbb'"),
+])
+def test_the_config_is_validated_against_the_registries(key, value, message):
+    with pytest.raises(ConfigError) as err:
+        tiny_config(**{key: value})
+    assert message in str(err.value) and "\n" not in str(err.value) and "Value error" not in str(err.value)
+
+
+def test_a_name_registered_twice_by_different_origins_is_an_error(clean_registries):
+    with registry.registering_as("someone-else"):
+        with pytest.raises(RegistryError, match="'tournament' is registered twice: by luxogp and by someone-else"):
+            registry.selections.register("tournament", "elsewhere:select")
+        registry.selections.register("mine", "elsewhere:select", "a selection method\nwith a long story")
+    assert registry.selections.entry("mine").description == "a selection method"
+    with pytest.raises(RegistryError, match=r"selection method 'mine' \(someone-else\) cannot be loaded from "
+                                            r"elsewhere:select"):
+        registry.selections.get("mine")
+
+
+# --------------------------------------------------------------------------- entry-point plugins
+
+
+def test_plugins_are_not_loaded_on_import():
+    code = ("import sys, luxogp, luxogp.config, luxogp.registry as r; "
+            "print(r._loaded, 'luxogp_testplugin' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                         env={**os.environ, "PYTHONPATH": str(PLUGINS)})
+    assert out.stdout.split() == ["False", "False"], out.stderr
+
+
+def test_luxogp_list_shows_a_plugin_with_its_origin():
+    out = cli("list", env_extra={"PYTHONPATH": str(PLUGINS)})
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    for kind in REGISTRIES:
+        assert f"{kind}:" in lines
+    assert any(line.split()[:1] == ["stick"] and "[luxogp-testplugin]" in line for line in lines)
+    assert any(line.split()[:1] == ["stick_hop"] and "[luxogp-testplugin]" in line for line in lines)
+    assert any(line.split()[:1] == ["uniform"] and "[luxogp-testplugin]" in line for line in lines)
+    one = cli("list", "tasks", env_extra={"PYTHONPATH": str(PLUGINS)})
+    assert one.stdout.split("\n")[0].split()[0] == "hop" and "stick" not in one.stdout.split()
+    bad = cli("list", "taks")
+    assert bad.returncode == 2 and "invalid choice: 'taks'" in bad.stderr
+
+
+def test_a_run_uses_a_plugins_character_task_selection_and_phase(test_plugin, tmp_path):
+    settings = {"character": "stick", "task.name": "stick_hop", "gp.selection": "uniform", "fitness.phase": "half"}
+    one = luxogp.run(tiny_config(**settings), out=tmp_path / "one")
+    assert (one.log["phase"] == 0.5).all()
+    text = (tmp_path / "one" / "best_controller.sexp").read_text()
+    assert '(character "stick")' in text and '(name "stick_hop")' in text and "(terminals t a0 s0" in text
+    two = luxogp.run(tiny_config(workers=2, **settings), out=tmp_path / "two")  # the workers find it too
+    pd.testing.assert_frame_equal(one.log.drop(columns="wall_s"), two.log.drop(columns="wall_s"), check_exact=True)
+    assert len(one.controller.trees) == 1  # one tree: the stick has one actuated joint
+
+
+def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, monkeypatch):
+    dist = tmp_path / "broken_plugin-1.0.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: broken-plugin\nVersion: 1.0\n")
+    (dist / "entry_points.txt").write_text("[luxogp.plugins]\nbroken = broken_plugin:register\n")
+    (tmp_path / "broken_plugin.py").write_text("def register():\n    raise RuntimeError('no licence file')\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with pytest.raises(RegistryError, match="plugin 'broken' of broken-plugin failed to register: "
+                                            "RuntimeError: no licence file"):
+        registry.load_plugins(force=True)
+    sys.modules.pop("broken_plugin", None)
+    (tmp_path / "broken_plugin.py").write_text("import not_a_module_anywhere\n")
+    with pytest.raises(RegistryError, match="plugin 'broken' of broken-plugin cannot be imported"):
+        registry.load_plugins(force=True)
+    sys.modules.pop("broken_plugin", None)
+
+
+# --------------------------------------------------------------------------- characters by name
+
+
+def test_characters_are_found_on_the_character_path(tmp_path, monkeypatch):
+    shelf = tmp_path / "shelf"
+    shutil.copytree(ROOT / "characters" / "lamp", shelf / "lamp2")
+    with pytest.raises(CharacterError, match=r"no character 'lamp2' \(known: lamp\)"):
+        resolve_character("lamp2")
+    monkeypatch.setenv("LUXOGP_CHARACTER_PATH", os.pathsep.join([str(tmp_path / "nowhere"), str(shelf)]))
+    assert resolve_character("lamp2") == shelf / "lamp2" / "character.yaml"
+    assert load_character("lamp2").n_joints == 3
+    out = cli("list", "characters", env_extra={"LUXOGP_CHARACTER_PATH": str(shelf)})
+    assert [line.split()[0] for line in out.stdout.splitlines()] == ["lamp", "lamp2"]
+    with pytest.raises(CharacterError, match="did you mean 'lamp'"):
+        resolve_character("lamb")
+
+
+def test_a_path_still_names_a_character(tmp_path):
+    folder = tmp_path / "my lamp"
+    shutil.copytree(ROOT / "characters" / "lamp", folder)
+    assert resolve_character(str(folder)) == folder / "character.yaml"
+    assert Path(resolve_character(str(folder / "character.yaml"))).name == "character.yaml"
+
+
+def test_the_plugins_character_and_task_keep_the_contract(test_plugin):
+    from test_contracts import simulate
+
+    a = simulate("stick", TaskConfig(name="stick_hop", duration=0.8), "pybullet", (0.1, 0.3))
+    b = simulate("stick", TaskConfig(name="stick_hop", duration=0.8), "pybullet", (0.1, 0.3))
+    known = [i for i, c in enumerate(CASE_COLUMNS) if c != "time_to_goal"]  # NaN when the goal was not met
+    assert a.tobytes() == b.tobytes() and np.isfinite(a[:, known]).all()
