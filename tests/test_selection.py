@@ -299,3 +299,25 @@ def test_tournament_all_tied_returns_the_first_drawn():
 def test_tournament_rejects_bad_input(fitness, k, size):
     with pytest.raises(ValueError):
         select_tournament(fitness, k, random.Random(0), size=size)
+
+
+def test_tournament_draws_what_deaps_seltournament_drew_under_the_runs_stream():
+    """Runs from before selection became a registry (DEAP's selTournament) evolve the same today."""
+    from deap import tools
+
+    from luxogp.evolve import Fitness
+    from luxogp.gp.rng import stream
+
+    class Ind(list):
+        def __init__(self, value):
+            super().__init__()
+            self.fitness = Fitness()
+            self.fitness.values = (value,)
+
+    rnd = random.Random(11)
+    population = [Ind(float(rnd.choice([0.5, 1.0, 1.5, rnd.random() * 3]))) for _ in range(60)]  # with ties
+    with stream(random.Random(5)):
+        deap_picks = [id(p) for p in tools.selTournament(population, 200, tournsize=6)]
+    fitness = [p.fitness.values[0] for p in population]
+    ours = [id(population[i]) for i in select_tournament(fitness, 200, random.Random(5), 6)]
+    assert ours == deap_picks
