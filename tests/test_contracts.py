@@ -74,6 +74,24 @@ def test_a_character_simulates_a_random_controller_the_same_twice_with_finite_te
     assert np.isfinite(frame["fitness"]).all()
 
 
+@pytest.mark.parametrize("character", CHARACTERS)
+def test_a_characters_pd_gains_hold_its_neutral_pose_against_gravity(character):
+    """A controller that asks for the neutral pose stands still: no fall, no drift, the pose kept."""
+    from luxogp.gp.tree import Const
+
+    sidecar = resolve_character(character)
+    ch = load_character(sidecar)
+    runner = CaseRunner(EvalSpec(str(sidecar), SIM, TaskConfig(duration=2.0), FitnessConfig(), (0.1,)))
+    try:
+        rows = runner.run(tuple((Const(0.0),) for _ in range(ch.n_joints)), (0.1,))
+    finally:
+        runner.close()
+    case = cases_frame(rows, FitnessConfig()).iloc[0]
+    assert case["fall"] == 0 and not case["failed"]
+    assert abs(case["final_distance"] - 0.1) < 0.005  # the base stayed where it started
+    assert case["neutral"] < 0.02 and case["end_speed"] < 0.01  # within 2 % of each joint's range, at rest
+
+
 @pytest.mark.parametrize("task", BUILTIN["tasks"])
 def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
     cfg = TaskConfig(name=task, duration=0.8)
@@ -197,3 +215,22 @@ def test_an_exporters_files_pass_the_official_validators(name, short_motions, tm
         for path in paths:
             with Image.open(path) as image:
                 assert image.size[0] > 0 and image.format.lower() == name
+
+
+@pytest.mark.parametrize("character", CHARACTERS)
+def test_every_characters_motion_exports_cleanly_to_usd_and_gltf(character, tmp_path):
+    from pxr import Usd
+
+    sidecar = resolve_character(character)
+    ch = load_character(sidecar)
+    cfg = tiny_config()
+    terminals = make_task(ch, cfg.task, cfg.fitness).terminals
+    ctl = Controller(ch.actuated, terminals, random_trees(terminals, ch.n_joints, 5), {})
+    motions = record_motions(ControllerContext(ctl, ch, sidecar, cfg.sim, TaskConfig(duration=0.5), cfg.fitness),
+                             [0.2], 24)
+    (usd,) = export(motions, tmp_path / f"{character}.usda")
+    assert usd_errors(Usd.Stage.Open(str(usd))) == []
+    (glb,) = export(motions, tmp_path / f"{character}.glb")
+    (report,) = gltf_reports([glb])
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"][:3]
+    assert report["info"]["animationCount"] == 1
