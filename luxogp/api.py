@@ -26,7 +26,7 @@ from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_ch
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
-from luxogp.fitness import CASE_COLUMNS, case_fitness, style
+from luxogp.fitness import Layout, case_fitness, layout_of, style
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
@@ -112,13 +112,15 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     evaluator = make_evaluator(spec, workers, config.parallel)
     try:
         pset = make_pset(task.terminals, config.gp.constant_range)
-        start = resume.state(pset, character.n_joints) if resume is not None else None  # checked before writing
+        start = (resume.state(pset, character.n_joints, len(task.layout.columns))  # checked before writing
+                 if resume is not None else None)
         save = None
         if run_dir is not None:
             writer = resume.writer() if resume is not None else CheckpointWriter(run_dir, identity)
             save = lambda state: writer(state, rows)  # noqa: E731
         evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
-                              schedule, hooks=[log_generation, *hooks], checkpoint=save, stop=stop)
+                              schedule, hooks=[log_generation, *hooks], checkpoint=save, stop=stop,
+                              layout=task.layout)
         best = evolution.run(start)
     finally:
         evaluator.close()
@@ -126,7 +128,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     log = pd.DataFrame(rows)
     meta = controller_meta(config, spec_name, character, evolution, source)
     controller = Controller(character.actuated, task.terminals, best.tokens(), meta)
-    cases = cases_frame(best.cases, config.fitness)
+    cases = cases_frame(best.cases, config.fitness, task.layout)
     if run_dir is not None:
         atomic_write(run_dir / BEST, controller_text(controller))
         write_table(cases, run_dir / BEST_CASES)
@@ -190,13 +192,14 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
             "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}
 
 
-def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig) -> pd.DataFrame:
-    """Per-case table: raw terms, the weighted style sum and the fully phased fitness."""
-    frame = pd.DataFrame(cases, columns=list(CASE_COLUMNS))
+def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig, layout: Layout | None = None) -> pd.DataFrame:
+    """Per-case table: raw terms (the task's columns), the weighted style sum and the fully phased fitness."""
+    layout = layout_of(layout)
+    frame = pd.DataFrame(cases, columns=list(layout.columns))
     frame["hit"] = frame["hit"].astype(bool)
     frame["failed"] = frame["failed"].astype(bool)
-    frame["style"] = style(cases, fitness_cfg)  # plain floats summed exactly: the same bits on every CPU
-    frame["fitness"] = case_fitness(cases, fitness_cfg, 1.0)
+    frame["style"] = style(cases, fitness_cfg, layout)  # plain floats summed exactly: the same bits on every CPU
+    frame["fitness"] = case_fitness(cases, fitness_cfg, 1.0, layout)
     return frame
 
 
@@ -213,6 +216,13 @@ class ControllerContext:
     sim: SimConfig
     task: TaskConfig
     fitness: FitnessConfig
+
+    @property
+    def layout(self) -> Layout:
+        """The per-case columns and style terms of the controller's task."""
+        from luxogp.registry import tasks
+
+        return tasks.get(self.task.name).layout
 
     def runner(self, goals: Sequence[float] = ()):
         from luxogp.parallel import CaseRunner
@@ -261,5 +271,5 @@ def replay(controller: str | Path | Controller | ControllerContext, goals: float
         cases = runner.run(ctx.controller.trees, goals)
     finally:
         runner.close()
-    return cases_frame(cases, ctx.fitness)
+    return cases_frame(cases, ctx.fitness, ctx.layout)
 

@@ -13,9 +13,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from luxogp.fitness import COL
-
-_GOAL = COL["goal"]
+_GOAL = 0  # a row's first column is its case parameter, the goal (luxogp.fitness.Layout.params)
 
 
 class CaseCache:

@@ -47,7 +47,6 @@ from luxogp.cache import CaseCache
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import EvolutionState, Individual
-from luxogp.fitness import CASE_COLUMNS
 from luxogp.gp.io import parse_tree
 from luxogp.gp.sexpr import SexprError, atom_text, parse
 from luxogp.gp.tree import Op, Token, Var, from_deap, to_deap
@@ -241,8 +240,11 @@ class Checkpoint:
             raise CheckpointError(f"was made with other library versions: {', '.join(diff) or 'different set'}; "
                                   "resume it with those versions", self.path)
 
-    def state(self, pset: gp.PrimitiveSet, n_trees: int) -> EvolutionState:
-        """The evolution state, trees rebuilt through the strict parser against ``pset``."""
+    def state(self, pset: gp.PrimitiveSet, n_trees: int, columns: int) -> EvolutionState:
+        """The evolution state, trees rebuilt through the strict parser against ``pset``.
+
+        ``columns``: the width of the task's per-case rows (:class:`luxogp.fitness.Layout`).
+        """
         doc = self.doc
         terminals = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}
         try:
@@ -251,10 +253,10 @@ class Checkpoint:
             best_ind = None
             if best is not None:
                 best_ind = _individual(best["trees"], pset, terminals, n_trees)
-                best_ind.cases = _cases(best["cases"])
+                best_ind.cases = _cases(best["cases"], columns)
                 if best["fitness"] is not None:
                     best_ind.fitness.values = (_float(best["fitness"]),)
-            cache = self._cache()
+            cache = self._cache(columns)
             return EvolutionState(
                 next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
                 best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]),
@@ -273,7 +275,7 @@ class Checkpoint:
             raise ValueError("negative journal counts")
         return entries, size
 
-    def _cache(self) -> CaseCache:
+    def _cache(self, columns: int) -> CaseCache:
         """The journal's entries that this checkpoint counts (what a killed run wrote after them is ignored)."""
         entries, size = self._journal()
         path = self.path.parent / CACHE_JOURNAL
@@ -292,7 +294,7 @@ class Checkpoint:
             key, cases = _list(json.loads(line.decode("utf-8"), parse_constant=_refuse_constant))
             if not isinstance(key, str):
                 raise ValueError("a cache key is not text")
-            cache.add(key, _cases(cases))
+            cache.add(key, _cases(cases, columns))
         return cache
 
     def writer(self) -> CheckpointWriter:
@@ -354,13 +356,13 @@ def _individual(trees: Any, pset: gp.PrimitiveSet, terminals: set[str], n_trees:
     return Individual(out)
 
 
-def _cases(data: Any) -> np.ndarray:
+def _cases(data: Any, columns: int) -> np.ndarray:
     rows = _list(data)
     if not all(isinstance(row, list) and all(type(x) is float or type(x) is int for x in row) for row in rows):
         rows = [[_float(x) for x in _list(row)] for row in rows]  # "nan", "inf", or an error
     array = np.array(rows, dtype=float)
-    if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] != len(CASE_COLUMNS):
-        raise ValueError(f"per-case results must be a non-empty table of {len(CASE_COLUMNS)} columns")
+    if array.ndim != 2 or array.shape[0] == 0 or array.shape[1] != columns:
+        raise ValueError(f"per-case results must be a non-empty table of {columns} columns")
     return array
 
 

@@ -129,22 +129,19 @@ class GPConfig(Section):
         return self
 
 
-class StyleWeights(Section):
-    early: NonNegFloat = 0.25
-    still: NonNegFloat = 0.5
-    fall: NonNegFloat = 1.0
-    neutral: NonNegFloat = 0.25
-
-
 class FitnessConfig(Section):
     phase: Annotated[str, registered(registry.phases)] = "sqrt"
     distance_unit: PositiveFloat = 0.1
-    weights: StyleWeights = StyleWeights()
+    # style term -> weight; the terms are the task's (luxogp list terms), each left out at its default
+    weights: dict[str, NonNegFloat] = Field(default_factory=dict)
     failure_penalty: PositiveFloat = 100.0
     # a case that fell or is still moving faster than rest_speed (m/s) at its end scores its main goal
     # no better than not having moved: a lunge that lands near the X cannot outrank a hop that stands on it
     must_stand: bool = False
     rest_speed: PositiveFloat = 0.05
+
+    def __hash__(self) -> int:  # frozen, but with a dict field: hash the weights as items
+        return hash(tuple((k, tuple(v.items()) if isinstance(v, dict) else v) for k, v in self.__dict__.items()))
 
 
 class ParallelConfig(Section):
@@ -179,6 +176,21 @@ class RunConfig(Section):
     parallel: ParallelConfig = ParallelConfig()
     output: OutputConfig = OutputConfig()
     export: ExportConfig = ExportConfig()
+
+    @model_validator(mode="after")
+    def _task_terms(self) -> RunConfig:
+        """Check the style weights against the task's terms and fill in the defaults, in the task's order."""
+        layout = registry.tasks.get(self.task.name).layout
+        for term in self.fitness.weights:
+            if term not in layout.terms:
+                known = list(layout.terms)
+                close = difflib.get_close_matches(term, known, n=1)
+                hint = f"; did you mean '{close[0]}'?" if close else ""
+                raise ValueError(f"fitness.weights.{term}: task '{self.task.name}' has no style term '{term}' "
+                                 f"(its terms: {', '.join(known)}){hint}")
+        full = {t: float(self.fitness.weights.get(t, default)) for t, default in layout.terms.items()}
+        object.__setattr__(self.fitness, "weights", full)
+        return self
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data, as written to the run folder's ``config.yaml``."""
@@ -254,7 +266,7 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     errors = exc.errors()
     first = errors[0]
     loc = [str(p) for p in first["loc"]]
-    key = ".".join(loc) if loc else "(top level)"
+    key = ".".join(loc) if loc else ""
     if first["type"] == "extra_forbidden":
         hint = _suggest(loc)
         message = f"unknown key '{key}'" + (f" (did you mean '{hint}'?)" if hint else "")
@@ -262,7 +274,7 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
         got = _lookup(raw, loc)
         msg = first["msg"].removeprefix("Value error, ")
         shown = f" (got {got!r})" if got is not _MISSING and f"'{got}'" not in msg else ""
-        message = f"{key}: {msg}{shown}"
+        message = f"{key}: {msg}{shown}" if key else msg
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
     return message

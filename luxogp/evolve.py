@@ -49,7 +49,7 @@ from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
-from luxogp.fitness import COL, STYLE_TERMS, case_fitness, column_mean, fitness, hits, phase, style
+from luxogp.fitness import Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, style
 from luxogp.gp.rng import stream
 from luxogp.gp.tree import from_deap, to_deap
 from luxogp.registry import selections
@@ -145,7 +145,8 @@ class Evolution:
 
     def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
                  evaluate: Evaluate, seed: int, schedule: CaseSchedule, hooks: Sequence[Hook] = (),
-                 checkpoint: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> None:
+                 checkpoint: Checkpoint | None = None, stop: Callable[[], bool] | None = None,
+                 layout: Layout | None = None) -> None:
         self.pset = pset
         self.n_trees = n_trees
         self.cfg = gp_cfg
@@ -156,6 +157,7 @@ class Evolution:
         self.hooks = list(hooks)
         self.checkpoint = checkpoint
         self.stop = stop  # asked after every checkpoint: True ends the run with Interrupted
+        self.layout = layout_of(layout)  # the task's per-case columns and style terms
         self.rng = random.Random(seed)
         self.cache = CaseCache()
         self.best: Individual | None = None
@@ -182,7 +184,7 @@ class Evolution:
         for g in range(first, G):
             begin = time.perf_counter()
             simulated, reused, simulations = self.assess(population, g)
-            final = [fitness(ind.cases, self.fitness_cfg, 1.0) for ind in population]  # each at phi = 1
+            final = [fitness(ind.cases, self.fitness_cfg, 1.0, self.layout) for ind in population]  # each at phi = 1
             simulations += self.choose_best(population, final, g)
             last = g == G - 1 or self.budget_spent(simulations)
             if last and self.cfg.tune_top:
@@ -266,7 +268,7 @@ class Evolution:
         simulated = simulations = 0
         for ind, (cases, cost) in zip(population, self.case_rows(population, goals), strict=True):
             ind.cases = cases
-            ind.fitness.values = (fitness(cases, self.fitness_cfg, phi),)
+            ind.fitness.values = (fitness(cases, self.fitness_cfg, phi, self.layout),)
             simulated += cost > 0
             simulations += cost
         return simulated, known / len(population), simulations
@@ -287,7 +289,7 @@ class Evolution:
             if len(ranked) == self.schedule.validate_top:
                 break
         scored = self.case_rows(ranked, self.schedule.validation)
-        values = [fitness(cases, self.fitness_cfg, 1.0) for cases, _ in scored]
+        values = [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in scored]
         i = values.index(min(values))
         self.last_validation = values[i]
         if values[i] < self.best_final:
@@ -327,7 +329,7 @@ class Evolution:
             nonlocal spent
             rows = self.case_rows(individuals, goals)
             spent += sum(cost for _, cost in rows)
-            return [fitness(cases, self.fitness_cfg, 1.0) for cases, _ in rows]
+            return [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in rows]
 
         contenders = [self.best]
         for ind in picks:
@@ -345,15 +347,15 @@ class Evolution:
                simulations: int, wall: float) -> Generation:
         values = [ind.fitness.values[0] for ind in population]
         best = population[values.index(min(values))]
-        cases = best.cases
+        cases, failed = best.cases, self.layout.index["failed"]
         return Generation(
             generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,
             phase=phase(g, self.cfg.generations, self.fitness_cfg.phase),
             best_fitness=min(values), mean_fitness=mean(values), median_fitness=median(values),
-            best_main=column_mean(cases, "main"), best_style=mean(style(cases, self.fitness_cfg)),
-            best_hits=hits(cases), best_final_fitness=min(final),
-            mean_size=sum(ind.size for ind in population) / len(population),
-            failed_cases=sum(int(row[COL["failed"]]) for ind in population for row in ind.cases.tolist()),
+            best_main=column_mean(cases, "main", self.layout),
+            best_style=mean(style(cases, self.fitness_cfg, self.layout)), best_hits=hits(cases, self.layout),
+            best_final_fitness=min(final), mean_size=sum(ind.size for ind in population) / len(population),
+            failed_cases=sum(int(row[failed]) for ind in population for row in ind.cases.tolist()),
             wall_s=wall, simulations=simulations, distinct=len({ind.key() for ind in population}) / len(population),
             best_validation=self.last_validation, best_of_run=self.best_final,
             best_of_run_generation=self.best_generation, best=best,
@@ -420,7 +422,7 @@ class Evolution:
         Kept while the same population list is being selected from.
         """
         if self._lexicase is None or self._lexicase[0] is not population:
-            errors = [lexicase_errors(ind.cases, self.fitness_cfg, self._phi) for ind in population]
+            errors = [lexicase_errors(ind.cases, self.fitness_cfg, self._phi, self.layout) for ind in population]
             self._lexicase = (population, errors, mad_epsilons(errors))
         return self._lexicase[1], self._lexicase[2]
 
@@ -452,12 +454,14 @@ def islands(population: list[Individual], k: int) -> list[list[Individual]]:
     return [population[a:b] for a, b in itertools.pairwise(bounds)]
 
 
-def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float) -> list[float]:
-    """Lexicase's cases: per goal its phased fitness, and falling and moving on after the goal on their own."""
-    per_goal = case_fitness(cases, cfg, phi)
+def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float, layout: Layout | None = None) -> list[float]:
+    """Lexicase's cases: per goal its phased fitness, then each of the task's ``lexicase`` terms per goal
+    (for hop: falling, and moving on after the goal)."""
+    layout = layout_of(layout)
+    per_goal = case_fitness(cases, cfg, phi, layout)
     rows = cases.tolist()
-    return [*per_goal, *(r[COL["fall"]] for r in rows), *(r[COL["still"]] for r in rows)]
+    return [*per_goal, *(r[layout.index[term]] for term in layout.lexicase for r in rows)]
 
 
-__all__ = ["STYLE_TERMS", "Evolution", "EvolutionState", "Fitness", "Generation", "Individual", "islands",
+__all__ = ["Evolution", "EvolutionState", "Fitness", "Generation", "Individual", "islands",
            "select_proportionate"]

@@ -15,21 +15,70 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cache, cached_property
+from typing import ClassVar
 
 import numpy as np
 
 from luxogp.config import FitnessConfig
 from luxogp.exact import dot, mean
 
-#: Per-case columns, in order.  Distances in metres, times in seconds, ``end_speed`` (the base's
-#: speed when the case is judged) in m/s.
-CASE_COLUMNS = ("goal", "final_distance", "hit", "time_to_goal", "main", "early", "still",
-                "fall", "neutral", "failed", "end_speed")
-STYLE_TERMS = ("early", "still", "fall", "neutral")
-COL = {name: i for i, name in enumerate(CASE_COLUMNS)}
-_STYLE_COLS = tuple(COL[t] for t in STYLE_TERMS)
-
 Cases = np.ndarray | Sequence[Sequence[float]]
+
+
+@dataclass(frozen=True)
+class Layout:
+    """What a task's per-case rows hold, by name: the task declares it, fitness reads it.
+
+    ``columns`` are the row's columns in order, the case's parameters first (``params``:
+    what identifies a fitness case, the goal for hop); ``terms`` the style terms with their
+    default weights, in the order they are summed.  Every task reports ``main`` (the main
+    goal in distance units), ``hit``, ``failed`` and ``end_speed`` (m/s when judged);
+    ``fall`` names the column that is 1 when the case fell and ``unmoved`` the column whose
+    value over the distance unit is the main goal of not moving at all (``must_stand``).
+    ``lexicase`` lists the terms lexicase selection treats as cases of their own.
+    """
+
+    columns: tuple[str, ...]
+    terms: dict[str, float]
+    params: tuple[str, ...] = ("goal",)
+    fall: str = "fall"
+    unmoved: str = "goal"
+    lexicase: tuple[str, ...] = ()
+
+    REQUIRED: ClassVar[tuple[str, ...]] = ("main", "hit", "failed", "end_speed")
+
+    def __post_init__(self) -> None:
+        if len(set(self.columns)) != len(self.columns):
+            raise ValueError(f"a column is listed twice in {self.columns}")
+        needed = (*self.REQUIRED, *self.terms, *self.lexicase, self.fall, self.unmoved)
+        missing = [c for c in needed if c not in self.columns]
+        if missing:
+            raise ValueError(f"the layout lacks the column(s) {', '.join(missing)}")
+        if self.columns[: len(self.params)] != self.params:
+            raise ValueError(f"the case parameters {self.params} must be the first columns")
+
+    @cached_property
+    def index(self) -> dict[str, int]:
+        return {name: i for i, name in enumerate(self.columns)}
+
+    @cached_property
+    def term_index(self) -> tuple[int, ...]:
+        return tuple(self.index[t] for t in self.terms)
+
+
+@cache
+def default_layout() -> Layout:
+    """The layout of the default task (what ``task.name`` is when a config does not say)."""
+    from luxogp.config import TaskConfig
+    from luxogp.registry import tasks
+
+    return tasks.get(TaskConfig.model_fields["name"].default).layout
+
+
+def layout_of(layout: Layout | None) -> Layout:
+    return default_layout() if layout is None else layout
 
 
 def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
@@ -64,54 +113,64 @@ def rows(cases: Cases) -> list[list[float]]:
     return cases.tolist() if isinstance(cases, np.ndarray) else [list(map(float, r)) for r in cases]
 
 
-def weights(cfg: FitnessConfig) -> tuple[float, ...]:
-    """The style weights in :data:`STYLE_TERMS` order."""
-    w = cfg.weights
-    return (w.early, w.still, w.fall, w.neutral)
+def weights(cfg: FitnessConfig, layout: Layout | None = None) -> tuple[float, ...]:
+    """The style weights in the order of the layout's terms (a term the config leaves out: its default)."""
+    layout = layout_of(layout)
+    return tuple(float(cfg.weights.get(t, default)) for t, default in layout.terms.items())
 
 
-def case_style(row: Sequence[float], cfg: FitnessConfig) -> float:
+def case_style(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> float:
     """One case's weighted style sum."""
-    return dot([row[i] for i in _STYLE_COLS], weights(cfg))
+    layout = layout_of(layout)
+    return dot([row[i] for i in layout.term_index], weights(cfg, layout))
 
 
-def style(cases: Cases, cfg: FitnessConfig) -> list[float]:
+def style(cases: Cases, cfg: FitnessConfig, layout: Layout | None = None) -> list[float]:
     """Weighted style sum of every case."""
-    return [case_style(r, cfg) for r in rows(cases)]
+    layout = layout_of(layout)
+    w = weights(cfg, layout)
+    return [dot([r[i] for i in layout.term_index], w) for r in rows(cases)]
 
 
-def stood(row: Sequence[float], cfg: FitnessConfig) -> bool:
+def stood(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> bool:
     """The case ended standing still: it did not fall and the base is slower than ``rest_speed``."""
-    return not row[COL["fall"]] and row[COL["end_speed"]] <= cfg.rest_speed
+    col = layout_of(layout).index
+    return not row[col[layout_of(layout).fall]] and row[col["end_speed"]] <= cfg.rest_speed
 
 
-def case_main(row: Sequence[float], cfg: FitnessConfig) -> float:
+def case_main(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> float:
     """The main goal as selection sees it.
 
     With ``must_stand`` a case that fell, or is still moving when it is judged, scores no
     better than not having moved at all (the goal distance): whatever it lands near, it
     cannot outrank a case that stands anywhere nearer the X than the start.
     """
-    main = row[COL["main"]]
-    if cfg.must_stand and not row[COL["failed"]] and not stood(row, cfg):
-        return max(main, row[COL["goal"]] / cfg.distance_unit)
+    layout = layout_of(layout)
+    col = layout.index
+    main = row[col["main"]]
+    if cfg.must_stand and not row[col["failed"]] and not stood(row, cfg, layout):
+        return max(main, row[col[layout.unmoved]] / cfg.distance_unit)
     return main
 
 
-def case_fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> list[float]:
-    """main + phi * style of every case."""
-    return [case_main(r, cfg) + phi * case_style(r, cfg) for r in rows(cases)]
+def case_fitness(cases: Cases, cfg: FitnessConfig, phi: float, layout: Layout | None = None) -> list[float]:
+    """main + phi * sum of w_k term_k, of every case."""
+    layout = layout_of(layout)
+    w = weights(cfg, layout)
+    return [case_main(r, cfg, layout) + phi * dot([r[i] for i in layout.term_index], w) for r in rows(cases)]
 
 
-def fitness(cases: Cases, cfg: FitnessConfig, phi: float) -> float:
+def fitness(cases: Cases, cfg: FitnessConfig, phi: float, layout: Layout | None = None) -> float:
     """The individual's fitness: mean over its fitness cases."""
-    return mean(case_fitness(cases, cfg, phi))
+    return mean(case_fitness(cases, cfg, phi, layout))
 
 
-def column_mean(cases: Cases, name: str) -> float:
-    """The mean of one per-case term over the cases."""
-    return mean(r[COL[name]] for r in rows(cases))
+def column_mean(cases: Cases, name: str, layout: Layout | None = None) -> float:
+    """The mean of one per-case column over the cases."""
+    i = layout_of(layout).index[name]
+    return mean(r[i] for r in rows(cases))
 
 
-def hits(cases: Cases) -> int:
-    return sum(1 for r in rows(cases) if r[COL["hit"]])
+def hits(cases: Cases, layout: Layout | None = None) -> int:
+    i = layout_of(layout).index["hit"]
+    return sum(1 for r in rows(cases) if r[i])

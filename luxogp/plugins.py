@@ -14,11 +14,10 @@ def register() -> None:
     r.tasks.register("hop", "luxogp.tasks.hop:HopTask",
                      "GP-97's hop: bring the base to rest on an X at a goal distance")
 
-    for name, text in (("early", "lateness: time to first reach the goal, over the allotment (1 if never)"),
-                       ("still", "motion after the goal was first reached, in distance units"),
-                       ("fall", "1 if a fall link touched the floor or the base tipped past max_tilt"),
-                       ("neutral", "mean distance of the final pose from neutral, per joint range")):
-        r.terms.register(name, "luxogp.tasks.hop:HopTask", text)
+    from luxogp.tasks import hop  # its style terms are declared with it
+
+    for name in hop.LAYOUT.terms:
+        r.terms.register(name, "luxogp.tasks.hop:HopTask", f"{hop.TERMS_HELP[name]} (hop)")
 
     r.selections.register("tournament", "luxogp.selection:tournament",
                           "the best of gp.tournament_size individuals drawn at random")

@@ -56,7 +56,9 @@ def test_resolved_config_round_trips(tmp_path):
     ({"sim": {"dt": 0}}, "sim.dt"),
     ({"sim": {"dt": ".nan"}}, "sim.dt"),
     ({"task": {"duration": "long"}}, "task.duration"),
-    ({"fitness": {"weights": {"fal": 1}}}, "did you mean 'fitness.weights.fall'"),
+    ({"fitness": {"weights": {"fal": 1}}},
+     "fitness.weights.fal: task 'hop' has no style term 'fal' (its terms: early, still, fall, neutral); "
+     "did you mean 'fall'?"),
     ({"gp": 5}, "gp"),
     ({"seed": -1}, "seed"),
 ])

@@ -22,7 +22,7 @@ from luxogp.config import FitnessConfig, GPConfig, SimConfig, TaskConfig
 from luxogp.evolve import Evolution, Individual
 from luxogp.export.formats import ExportOptions, export
 from luxogp.export.motion import record_motions
-from luxogp.fitness import CASE_COLUMNS, fitness
+from luxogp.fitness import fitness
 from luxogp.gp import make_pset
 from luxogp.gp.controller import Controller
 from luxogp.gp.rng import stream
@@ -30,6 +30,7 @@ from luxogp.gp.tree import from_deap
 from luxogp.parallel import CaseRunner, EvalSpec
 from luxogp.tasks import make_task
 from luxogp.tasks.cases import CaseSchedule
+from luxogp.tasks.hop import CASE_COLUMNS
 
 BUILTIN = {kind: [e.name for e in reg.entries() if e.origin == registry.BUILTIN]
            for kind, reg in registry.REGISTRIES.items()}
@@ -105,8 +106,8 @@ def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
 
 @pytest.mark.parametrize("term", BUILTIN["terms"])
 def test_every_term_is_a_weighted_column_of_each_case(term):
-    assert term in CASE_COLUMNS
-    assert hasattr(FitnessConfig().weights, term)
+    task = registry.terms.get(term)  # a term's target is the task that computes it
+    assert term in task.layout.terms and term in task.layout.columns
     rows = simulate("lamp", TASK, "pybullet", (0.2,))
     heavier = FitnessConfig(weights={term: 5.0})
     frame = cases_frame(rows, FitnessConfig())

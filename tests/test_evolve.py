@@ -9,10 +9,10 @@ from deap import gp
 
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.evolve import Evolution, Individual, select_proportionate
-from luxogp.fitness import CASE_COLUMNS, COL
 from luxogp.gp import make_pset
 from luxogp.gp.rng import RNG
 from luxogp.tasks.cases import CaseSchedule
+from luxogp.tasks.hop import CASE_COLUMNS, COL
 
 TERMS = ("t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
 

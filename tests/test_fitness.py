@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from luxogp.config import FitnessConfig, TaskConfig
-from luxogp.fitness import COL, case_fitness, fitness, hits, phase, style
+from luxogp.fitness import case_fitness, fitness, hits, phase, style
 from luxogp.sim.backend import State
-from luxogp.tasks.hop import HopTask
+from luxogp.tasks.hop import COL, HopTask
 
 
 def at(lamp, x, *, q=None, fall=False, up=1.0, vel=(0.0, 0.0, 0.0), force=8.0):

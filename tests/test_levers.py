@@ -17,8 +17,9 @@ from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig
 from luxogp.errors import ConfigError, Interrupted
 from luxogp.evolve import lexicase_errors
-from luxogp.fitness import CASE_COLUMNS, COL, case_fitness
+from luxogp.fitness import case_fitness
 from luxogp.tasks.cases import CaseSchedule, case_schedule
+from luxogp.tasks.hop import CASE_COLUMNS, COL
 
 #: down-sampled, resampled every 2 generations, validated, lexicase
 LEVERS = {"cases.count": 6, "cases.subset": 2, "cases.resample_every": 2, "cases.sampling": "stratified",

@@ -9,7 +9,6 @@ import pytest
 from deap import gp
 
 from luxogp.config import load_config
-from luxogp.fitness import COL
 from luxogp.gp.controller import compile_trees, controller_code
 from luxogp.gp.io import parse_tree
 from luxogp.gp.primitives import make_pset
@@ -20,6 +19,7 @@ from luxogp.sim import make_world, simulate
 from luxogp.sim.program import CLOCK_EVERY, ControllerCode, OutOfTime, callable_code, clock
 from luxogp.sim.spring import make_spring
 from luxogp.tasks import make_task
+from luxogp.tasks.hop import COL
 
 DURATION = 1.0
 

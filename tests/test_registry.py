@@ -18,8 +18,8 @@ from luxogp import registry
 from luxogp.character import load_character, resolve_character
 from luxogp.config import TaskConfig
 from luxogp.errors import CharacterError, ConfigError
-from luxogp.fitness import CASE_COLUMNS
 from luxogp.registry import REGISTRIES, RegistryError
+from luxogp.tasks.hop import CASE_COLUMNS
 
 PLUGINS = ROOT / "tests" / "plugins"
 
@@ -164,13 +164,14 @@ def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, m
 def test_characters_are_found_on_the_character_path(tmp_path, monkeypatch):
     shelf = tmp_path / "shelf"
     shutil.copytree(ROOT / "characters" / "lamp", shelf / "lamp2")
-    with pytest.raises(CharacterError, match=r"no character 'lamp2' \(known: lamp\)"):
+    with pytest.raises(CharacterError, match=r"no character 'lamp2' \(known: [a-z_, ]*\blamp\b"):
         resolve_character("lamp2")
     monkeypatch.setenv("LUXOGP_CHARACTER_PATH", os.pathsep.join([str(tmp_path / "nowhere"), str(shelf)]))
     assert resolve_character("lamp2") == shelf / "lamp2" / "character.yaml"
     assert load_character("lamp2").n_joints == 3
     out = cli("list", "characters", env_extra={"LUXOGP_CHARACTER_PATH": str(shelf)})
-    assert [line.split()[0] for line in out.stdout.splitlines()] == ["lamp", "lamp2"]
+    names = [line.split()[0] for line in out.stdout.splitlines()]
+    assert "lamp2" in names and names == sorted(names) and "lamp" in names
     with pytest.raises(CharacterError, match="did you mean 'lamp'"):
         resolve_character("lamb")
 

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from luxogp.config import load_config
-from luxogp.fitness import COL
 from luxogp.gp import controller_from_text
 from luxogp.parallel import CaseRunner, EvalSpec
 from luxogp.sim import make_world, simulate
 from luxogp.tasks import make_task
+from luxogp.tasks.hop import COL
 
 
 def spec_for(lamp_sidecar, goals=(0.2,), **overrides):

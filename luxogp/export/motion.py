@@ -151,7 +151,7 @@ def record_motions(ctx, goals: Sequence[float], fps: float = DEFAULT_FPS,
                 stopped_at = float(steps[last[0]] * dt)
                 pos[last[0] + 1:] = pos[last[0]]
                 quat[last[0] + 1:] = quat[last[0]]
-            summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness).iloc[0].to_dict().items()}
+            summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness, ctx.layout).iloc[0].to_dict().items()}
             motions.append(Motion.from_world(
                 name=name, character=ctx.character, goal=goal, fps=fps, dt=dt, steps=steps,
                 world_pos=pos, world_quat=quat, goal_point=goal_point(ctx, goal),

@@ -25,7 +25,7 @@ import numpy as np
 from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.exact import mean
-from luxogp.fitness import CASE_COLUMNS, COL
+from luxogp.fitness import Layout
 from luxogp.sim.backend import State
 from luxogp.sim.program import StepCode, compile_function, kernel_source
 
@@ -33,11 +33,29 @@ DEG = 180.0 / math.pi
 CM = 100.0
 MAX_SPEED = 20.0  # m/s: a base faster than this means the simulation blew up
 
+#: A case's row.  Distances in metres, times in seconds, ``end_speed`` (the base's speed when the
+#: case is judged) in m/s.  The style terms (GP-97 §3.5), with their default weights:
+LAYOUT = Layout(
+    columns=("goal", "final_distance", "hit", "time_to_goal", "main", "early", "still", "fall", "neutral",
+             "failed", "end_speed"),
+    terms={"early": 0.25, "still": 0.5, "fall": 1.0, "neutral": 0.25},
+    lexicase=("fall", "still"),  # falling and moving on after the goal are lexicase cases of their own
+)
+CASE_COLUMNS = LAYOUT.columns
+COL = LAYOUT.index
+TERMS_HELP = {
+    "early": "lateness: time to first reach the goal, over the allotment (1 if never)",
+    "still": "motion after the goal was first reached, in distance units",
+    "fall": "1 if a fall link touched the floor or the base tipped past max_tilt",
+    "neutral": "mean distance of the final pose from neutral, per joint range",
+}
+
 
 class HopTask:
     """Factory of episodes, one per fitness case (goal distance)."""
 
     name = "hop"
+    layout = LAYOUT
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
         self.character = character
@@ -164,7 +182,7 @@ class HopEpisode:
         self.failed = True
 
     def result(self, character: Character) -> np.ndarray:
-        """The case's raw terms, in :data:`luxogp.fitness.CASE_COLUMNS` order."""
+        """The case's raw terms, in :data:`CASE_COLUMNS` order."""
         self.finish()
         row = np.zeros(len(CASE_COLUMNS))
         row[COL["goal"]] = self.goal
