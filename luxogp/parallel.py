@@ -84,8 +84,9 @@ class CaseRunner:
     def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
             deadline: float = math.inf) -> np.ndarray:
         from luxogp.sim import simulate
+        from luxogp.sim.program import build_program
 
-        program = self.world.program(controller_code(trees, self.task.terminals), self.task)
+        program = build_program(self.world, controller_code(trees, self.task.terminals), self.task)
         goals = self.spec.goals if goals is None else goals
         return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.case_time, on_step,
                                   deadline) for g in goals])

@@ -16,7 +16,7 @@ from luxogp.gp.rng import stream
 from luxogp.gp.sexpr import parse
 from luxogp.gp.tree import from_deap
 from luxogp.sim import make_world, simulate
-from luxogp.sim.program import CLOCK_EVERY, ControllerCode, OutOfTime, callable_code, clock
+from luxogp.sim.program import CLOCK_EVERY, ControllerCode, OutOfTime, build_program, callable_code, clock
 from luxogp.sim.spring import make_spring
 from luxogp.tasks import make_task
 from luxogp.tasks.hop import COL
@@ -89,7 +89,7 @@ def test_only_the_sensors_a_controller_reads_are_computed(setup):
     world, task = setup
     code = controller_code(trees_of("(* a1 2)", "vx", "(ifltz 1 s0 t)"), task.terminals)
     assert list(code.args) == ["t", "a1", "vx"]  # s0 sits in a branch that is never taken
-    source = world.program(code, task).source()
+    source = build_program(world, code, task).source()
     assert "force / weight" not in source and "vx * 100.0" in source
 
 
@@ -140,4 +140,32 @@ def test_a_controller_reading_an_unknown_terminal_is_refused(setup):
     world, task = setup
     code = ControllerCode(("o = s0",), ("o", "o", "o"), {"nope": "s0"})
     with pytest.raises(ValueError, match="nope"):
-        world.program(code, task).source()
+        build_program(world, code, task).source()
+
+
+# --------------------------------------------------------------------------- the plain-Python path
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_hop_through_the_plain_python_adapters_is_bit_for_bit_its_fast_path(setup, seed):
+    """The built-in task and backend, run through plain_step_code / plain_engine_code, one call per step."""
+    world, task = setup
+    pset = make_pset(task.terminals)
+    with stream(random.Random(seed)):
+        trees = tuple(tuple(from_deap(gp.PrimitiveTree(gp.genHalfAndHalf(pset, 2, 5)))) for _ in range(3))
+    code = controller_code(trees, task.terminals)
+    fast, plain = build_program(world, code, task), build_program(world, code, task, plain=True)
+    assert "_observe(" in plain.source() and "_read()" in plain.source() and "_observe(" not in fast.source()
+    for goal in (0.1, 0.35, 0.6):
+        a = simulate(world, fast, task.episode(goal), DURATION)
+        b = simulate(world, plain, task.episode(goal), DURATION)
+        assert a.tobytes() == b.tobytes(), goal
+
+
+def test_a_failing_case_fails_the_same_on_the_plain_path(setup):
+    world, task = setup
+    code = controller_code(trees_of("(* 1e300 (* 1e300 t))", "0", "0"), task.terminals)  # inf after t > 0
+    fast, plain = build_program(world, code, task), build_program(world, code, task, plain=True)
+    a = simulate(world, fast, task.episode(0.2), DURATION)
+    b = simulate(world, plain, task.episode(0.2), DURATION)
+    assert a[COL["failed"]] == 1.0 and a.tobytes() == b.tobytes()

@@ -190,3 +190,18 @@ def test_the_plugins_character_and_task_keep_the_contract(test_plugin):
     b = simulate("stick", TaskConfig(name="stick_hop", duration=0.8), "pybullet", (0.1, 0.3))
     known = [i for i, c in enumerate(CASE_COLUMNS) if c != "time_to_goal"]  # NaN when the goal was not met
     assert a.tobytes() == b.tobytes() and np.isfinite(a[:, known]).all()
+
+
+def test_a_plain_python_task_with_its_own_term_runs_and_is_listed(test_plugin, tmp_path):
+    settings = {"task.name": "reach", "fitness.weights": {"tilt": 2.0}}
+    one = luxogp.run(tiny_config(**settings), out=tmp_path / "one")
+    two = luxogp.run(tiny_config(workers=2, **settings), out=tmp_path / "two")
+    pd.testing.assert_frame_equal(one.log.drop(columns="wall_s"), two.log.drop(columns="wall_s"), check_exact=True)
+    cases = pd.read_csv(tmp_path / "one" / "best_cases.csv")
+    assert list(cases.columns[:8]) == ["goal", "final_distance", "hit", "main", "failed", "end_speed", "fall", "tilt"]
+    assert np.isfinite(cases["tilt"]).all() and (cases["tilt"] >= 0).all()
+    assert "(weights\n      (fall 1.0)\n      (tilt 2.0))" in (tmp_path / "one" / "best_controller.sexp").read_text()
+    with pytest.raises(ConfigError, match="task 'reach' has no style term 'early'"):
+        tiny_config(**{"task.name": "reach", "fitness.weights": {"early": 1.0}})
+    out = cli("list", "terms", env_extra={"PYTHONPATH": str(PLUGINS)})
+    assert any(line.split()[:1] == ["tilt"] and "[luxogp-testplugin]" in line for line in out.stdout.splitlines())

@@ -7,6 +7,9 @@ Figures, on the lamp with a 3 s allotment at 240 Hz:
     (joint states, torques, step);
   * luxogp's evaluation path on a seeded ramped half-and-half population and on
     trees from an evolved run, and the ratio to the floor;
+  * the plain-Python path (a task's per-step observe and a backend's read/step called
+    through luxogp.sim.program's adapters, as a third-party plugin runs) on the same
+    evolved trees, and its ratio to the fast path;
   * a straightforward reference (DEAP gp.compile per tree, per-joint pybullet
     queries and motor calls every step, one process) and the speed-up over it;
   * simulations per second with 1 and 2 worker processes, and the scaling;
@@ -38,10 +41,13 @@ import luxogp  # noqa: E402
 from luxogp.character import resolve_character  # noqa: E402
 from luxogp.config import load_config  # noqa: E402
 from luxogp.evolve import Generation, Individual  # noqa: E402
+from luxogp.gp.controller import controller_code  # noqa: E402
 from luxogp.gp.primitives import make_pset  # noqa: E402
 from luxogp.gp.rng import stream  # noqa: E402
 from luxogp.gp.tree import Const, Op, Var, from_deap  # noqa: E402
 from luxogp.parallel import CaseRunner, EvalSpec, PoolEvaluator  # noqa: E402
+from luxogp.sim import simulate  # noqa: E402
+from luxogp.sim.program import build_program  # noqa: E402
 
 GOALS = (0.12, 0.33, 0.51)
 
@@ -85,6 +91,13 @@ def floor_run(runner: CaseRunner, sims: int) -> None:
             tau = [min(max(kp[i] * (neutral[i] - js[i][0]) - kd[i] * js[i][1], -lim[i]), lim[i]) for i in range(3)]
             pb.setJointMotorControlArray(body, ids, pb.TORQUE_CONTROL, forces=tau, **client)
             pb.stepSimulation(cid)
+
+
+def plain_run(runner: CaseRunner, trees) -> None:
+    """As ``runner.run``, with the task and the backend through the plain-Python adapters."""
+    program = build_program(runner.world, controller_code(trees, runner.task.terminals), runner.task, plain=True)
+    for goal in runner.spec.goals:
+        simulate(runner.world, program, runner.task.episode(goal), runner.spec.task.case_time)
 
 
 REF_NAMES = {"+": "add", "-": "sub", "*": "mul", "%": "pdiv", "ifltz": "ifltz"}
@@ -220,6 +233,7 @@ def main() -> None:
     fig["luxogp_constant_ms"] = per_sim(lambda: [runner.run(zero) for _ in range(3)], 3 * sims, repeat)
     fig["luxogp_ramped_ms"] = per_sim(lambda: [runner.run(t) for t in ramped], n_pop * sims, repeat)
     fig["luxogp_evolved_ms"] = per_sim(lambda: [runner.run(t) for t in evolved], len(evolved) * sims, repeat)
+    fig["plain_evolved_ms"] = per_sim(lambda: [plain_run(runner, t) for t in evolved], len(evolved) * sims, repeat)
     ref_pset = reference_pset(terminals)
     n_ref = max(3, n_pop // 4)
     fig["reference_ramped_ms"] = per_sim(lambda: reference_run(runner, ramped[:n_ref], ref_pset), n_ref * sims, 1)
@@ -249,6 +263,8 @@ def main() -> None:
          f"{fig['luxogp_ramped_ms'] / floor:.2f} x floor"),
         (f"luxogp path, evolved trees ({len(evolved)})", f"{fig['luxogp_evolved_ms']:7.2f} ms/sim",
          f"{fig['luxogp_evolved_ms'] / floor:.2f} x floor"),
+        ("plain-Python task and backend (adapters), evolved trees", f"{fig['plain_evolved_ms']:7.2f} ms/sim",
+         f"{fig['plain_evolved_ms'] / fig['luxogp_evolved_ms']:.2f} x fast path"),
         (f"reference (gp.compile, per-joint calls), {n_ref} ramped", f"{fig['reference_ramped_ms']:7.2f} ms/sim",
          f"luxogp {fig['reference_ramped_ms'] / fig['luxogp_ramped_subset_ms']:.2f} x faster"),
         ("throughput, 1 worker process", f"{rate1:7.1f} sims/s", ""),

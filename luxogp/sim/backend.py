@@ -1,4 +1,10 @@
-"""The small interface every physics backend implements."""
+"""The small interface every physics backend implements: reset, read, step, link poses, close.
+
+A backend is plain Python: :func:`luxogp.sim.program.build_program` runs any world through
+its ``read`` and ``step``, one call each per physics step.  A backend may also offer
+``engine_code()`` (:class:`luxogp.sim.program.EngineCode`), its reads and writes as lines
+the case program inlines; the pybullet backend does, and that is its fast path.
+"""
 
 from __future__ import annotations
 
@@ -36,14 +42,6 @@ class World(Protocol):
 
     def step(self, torques: Sequence[float]) -> None:
         """Apply joint torques (N m) for one time step and advance."""
-
-    def program(self, controller, task):
-        """A :class:`luxogp.sim.program.CaseProgram`: the controller's code fused with
-        this world's engine calls, the task's step code and the character's springs."""
-
-    def run_case(self, program, episode, duration: float, on_step=None, deadline: float = ...) -> None:
-        """Reset, run the program for ``duration`` (or until a failure), calling
-        ``on_step(k, world)`` after each read, and hand the statistics to the episode."""
 
     def link_poses(self) -> list[tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
         """World position and xyzw quaternion of every link frame, in ``character.link_order()``."""

@@ -8,7 +8,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from luxogp.sim.backend import World
-from luxogp.sim.program import CaseProgram, ControllerCode, callable_code
+from luxogp.sim.program import CaseProgram, ControllerCode, build_program, callable_code, run_case
 
 
 def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[..., Sequence[float]], episode,
@@ -27,6 +27,6 @@ def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[.
     if not isinstance(controller, CaseProgram):
         if not isinstance(controller, ControllerCode):
             controller = callable_code(controller, episode.task.terminals, world.character.n_joints)
-        controller = world.program(controller, episode.task)
-    world.run_case(controller, episode, duration, on_step, deadline)
+        controller = build_program(world, controller, episode.task)
+    run_case(world, controller, episode, duration, on_step, deadline)
     return episode.result(world.character)

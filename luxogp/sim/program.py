@@ -21,6 +21,13 @@ The same :class:`StepCode` also builds a generator that takes states one at a
 time (:func:`kernel_source`), for tests and for callers outside the loop.  All
 source is generated from validated numbers and our own names, never from user
 text.
+
+:func:`build_program` assembles a case program outside any backend.  A backend
+or task written as plain Python needs no source lines: a backend with only
+``reset/read/step`` is called through :func:`plain_engine_code`, a task whose
+episodes have a per-step ``observe(state, t)`` and an end-of-case ``result``
+through :func:`plain_step_code`, one call per step each.  The built-ins keep
+their hand-written fast path (``engine_code()``, ``step_code``).
 """
 
 from __future__ import annotations
@@ -156,12 +163,18 @@ def spring_case_lines(character) -> tuple[str, ...]:
 
 
 class CaseProgram:
-    """One controller fused with a world and a task; runs any of the task's fitness cases."""
+    """One controller fused with a world and a task; runs any of the task's fitness cases.
 
-    def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str]) -> None:
+    ``plain``: the task's step code is :func:`plain_step_code`, so the case's argument is
+    the episode itself and the episode is told how the case ended by :func:`run_case`.
+    """
+
+    def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str],
+                 plain: bool = False) -> None:
         self._parts = (engine, task, controller, spring)
         self._names = (engine.names, task.consts, controller.names)
         self._fns: dict[bool, Callable] = {}
+        self.plain = plain
 
     def source(self, hooked: bool = False) -> str:
         return case_source(*self._parts, hooked)
@@ -174,3 +187,66 @@ class CaseProgram:
     def __call__(self, case_args: Sequence[Any], steps: int, dt: float, deadline: float = math.inf,
                  on_step: Callable[[int], None] | None = None):
         return self.function(on_step is not None)(*case_args, steps, dt, deadline, on_step)
+
+
+# --------------------------------------------------------------------------- assembly, and the plain-Python path
+
+
+def plain_engine_code(world) -> EngineCode:
+    """A backend's ``read()`` and ``step(torques)`` as case-program lines: one call each per step."""
+    n = world.character.n_joints
+    qs, dqs = ", ".join(f"q{i}" for i in range(n)), ", ".join(f"dq{i}" for i in range(n))
+    read = ("_s = _read()", f"({qs},) = _s.q", f"({dqs},) = _s.dq", "(x, y, z) = _s.base_pos",
+            "(vx, vy, vz) = _s.base_vel", "up_z = _s.base_up_z", "force = _s.floor_force", "fall = _s.fall_contact")
+    apply = (f"_apply(({', '.join(f'tau{i}' for i in range(n))},))",)
+    return EngineCode(read, apply, {"_read": world.read, "_apply": world.step})
+
+
+def plain_step_code(task) -> StepCode:
+    """A task written as plain Python, as case-program lines: its episode's ``observe`` once per step.
+
+    The case's argument is the episode (``task.episode(goal)``): ``observe(state, t)`` takes the
+    step's :class:`~luxogp.sim.backend.State` and returns False when the case has failed; its
+    ``sensors`` are then the task's terminals, in order.  :func:`run_case` ends the case with
+    ``fail()`` (if it failed) and ``finish()``; the row is the episode's ``result(character)``.
+    """
+    from luxogp.sim.backend import State
+
+    n = task.character.n_joints
+    qs, dqs = ", ".join(f"q{i}" for i in range(n)), ", ".join(f"dq{i}" for i in range(n))
+    step = (f"if not _observe(_State(({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall), t):",
+            "    failed = True", "    break", "_sv = _ep.sensors")
+    return StepCode(args=("_ep",), consts={"_State": State}, init=("_observe = _ep.observe",), step=step,
+                    sensors={name: f"_sv[{i}]" for i, name in enumerate(task.terminals)}, outputs=("None",))
+
+
+def build_program(world, controller: ControllerCode, task, plain: bool = False) -> CaseProgram:
+    """The controller fused with the world's engine calls, the task's step code and the character's springs.
+
+    Each side uses its fast path when it has one (a backend's ``engine_code()``, a task's
+    ``step_code``) unless ``plain`` asks for the plain-Python adapters (to test them, or to
+    measure what they cost).
+    """
+    fast_engine = None if plain else getattr(world, "engine_code", None)
+    engine = fast_engine() if fast_engine is not None else plain_engine_code(world)
+    fast_task = None if plain else getattr(task, "step_code", None)
+    steps = fast_task if fast_task is not None else plain_step_code(task)
+    return CaseProgram(engine, steps, controller, spring_case_lines(world.character), plain=fast_task is None)
+
+
+def run_case(world, program: CaseProgram, episode, duration: float, on_step=None, deadline: float = math.inf) -> None:
+    """Reset the world, run the case program for ``duration``, hand the statistics to the episode.
+
+    ``on_step(k, world)`` is called after each read (k = 0 is the start state).
+    """
+    world.reset()
+    hook = None if on_step is None else (lambda k: on_step(k, world))
+    steps = round(duration / world.dt)
+    if program.plain:
+        failed, _ = program((episode,), steps, world.dt, deadline, hook)
+        if failed:
+            episode.fail()
+        episode.finish()
+    else:
+        failed, outputs = program(episode.case_args(), steps, world.dt, deadline, hook)
+        episode.finish_case(failed, outputs)

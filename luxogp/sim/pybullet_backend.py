@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import contextlib
-import math
 from collections.abc import Sequence
 
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import State
 from luxogp.sim.bullet import pb
-from luxogp.sim.program import CaseProgram, ControllerCode, EngineCode, spring_case_lines
+from luxogp.sim.program import EngineCode
 
 _joint_states = pb.getJointStates
 _base_pose = pb.getBasePositionAndOrientation
@@ -86,8 +85,6 @@ class PyBulletWorld:
         # restoring it then replaces whatever contacts the previous case left behind
         # (a state saved before the first step lets them leak into the next case).
         self._start = pb.saveState(physicsClientId=cid)
-        self._engine_code = self.engine_code()
-        self._spring = spring_case_lines(self.character)  # the same for every controller
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
@@ -142,18 +139,6 @@ class PyBulletWorld:
                  "body": self.body, "ids": list(self.joint_ids), "cid": self.cid, "floor": self.floor,
                  "fall_ids": self._fall_ids}
         return EngineCode(read, apply, names)
-
-    def program(self, controller: ControllerCode, task) -> CaseProgram:
-        """The controller fused with this world and the task's step code (compiled on first run)."""
-        return CaseProgram(self._engine_code, task.step_code, controller, self._spring)
-
-    def run_case(self, program: CaseProgram, episode, duration: float, on_step=None,
-                 deadline: float = math.inf) -> None:
-        """Reset, then run the case program for ``duration``; ``on_step(k, world)`` after each read."""
-        self.reset()
-        hook = None if on_step is None else (lambda k: on_step(k, self))
-        failed, outputs = program(episode.case_args(), round(duration / self.dt), self.dt, deadline, hook)
-        episode.finish_case(failed, outputs)
 
     def step(self, torques: Sequence[float]) -> None:
         _set_torques(self.body, self.joint_ids, _TORQUE, forces=torques, physicsClientId=self.cid)

@@ -1,5 +1,8 @@
 """A plugin package as a third party writes one, found through the ``luxogp.plugins`` entry point.
 
+It brings a character, two tasks (one a subclass of hop, one in plain Python with a style
+term of its own), a selection method and a phase function.
+
 The tests put ``tests/plugins`` on the path; ``luxogp_testplugin-0.1.dist-info`` there is
 what ``pip install`` of a package with this in its ``pyproject.toml`` would leave::
 
@@ -9,8 +12,12 @@ what ``pip install`` of a package with this in its ``pyproject.toml`` would leav
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
+import numpy as np
+
+from luxogp.fitness import Layout
 from luxogp.tasks.hop import HopTask
 
 HERE = Path(__file__).resolve().parent
@@ -21,6 +28,62 @@ class StickHop(HopTask):
     """The hop task under another name (a plugin task may subclass a built-in one)."""
 
     name = "stick_hop"
+
+
+class Reach:
+    """A task in plain Python, with a style term of its own: come to rest at the goal, staying upright.
+
+    No source lines: ``luxogp.sim.program.plain_step_code`` calls ``observe`` once per step.
+    """
+
+    name = "reach"
+    layout = Layout(columns=("goal", "final_distance", "hit", "main", "failed", "end_speed", "fall", "tilt"),
+                    terms={"fall": 1.0, "tilt": 0.5})
+
+    def __init__(self, character, task, fitness):
+        self.character, self.task, self.fitness = character, task, fitness
+        self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "px", "vx", "goal_dist")
+
+    def episode(self, goal):
+        return ReachEpisode(self, goal)
+
+
+class ReachEpisode:
+    def __init__(self, task, goal):
+        self.task, self.goal = task, goal
+        x0, y0, _ = task.character.start_position
+        self.gx, self.gy = x0 + goal, y0
+        self.neutral = [float(q) for q in task.character.neutral]
+        self.min_up = math.cos(task.character.max_tilt)
+        self.failed = self.fell = self.hit = False
+        self.tilt, self.pos, self.speed, self.sensors = 0.0, None, math.nan, ()
+
+    def observe(self, state, t):
+        x, y, _ = state.base_pos
+        vx, vy, vz = state.base_vel
+        if not abs(vx) + abs(vy) + abs(vz) < 20.0:
+            return False  # the simulation blew up
+        dist = math.hypot(x - self.gx, y - self.gy)
+        self.hit = self.hit or (dist <= self.task.task.hit_tolerance and t <= self.task.task.duration)
+        self.fell = self.fell or state.fall_contact or state.base_up_z < self.min_up
+        self.tilt = max(self.tilt, 1.0 - state.base_up_z)
+        self.pos, self.speed = (x, y), math.sqrt(vx * vx + vy * vy + vz * vz)
+        self.sensors = (t, *(math.degrees(q - n) for q, n in zip(state.q, self.neutral, strict=True)),
+                        100.0 * (x - self.gx), 100.0 * vx, 100.0 * dist)
+        return True
+
+    def fail(self):
+        self.failed = True
+
+    def finish(self):
+        pass
+
+    def result(self, character):
+        if self.failed or self.pos is None:
+            return np.array([self.goal, math.nan, 0.0, self.task.fitness.failure_penalty, 1.0, math.nan, 1.0, 1.0])
+        final = math.hypot(self.pos[0] - self.gx, self.pos[1] - self.gy)
+        return np.array([self.goal, final, float(self.hit), final / self.task.fitness.distance_unit, 0.0,
+                         self.speed, float(self.fell), self.tilt])
 
 
 def pick_random(population, k, run):
@@ -41,3 +104,5 @@ def register():
     registry.tasks.register("stick_hop", "luxogp_testplugin:StickHop", "hop, registered by a plugin")
     registry.selections.register("uniform", "luxogp_testplugin:pick_random", "parents drawn uniformly at random")
     registry.phases.register("half", "luxogp_testplugin:half", "phi = 0.5 throughout")
+    registry.tasks.register("reach", "luxogp_testplugin:Reach", "come to rest on the goal, upright (plain Python)")
+    registry.terms.register("tilt", "luxogp_testplugin:Reach", "the most the base tipped, 1 - up_z (reach)")
