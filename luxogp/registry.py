@@ -118,6 +118,11 @@ class Registry:
         load_plugins()
         return sorted(self._entries)
 
+    def builtin_entries(self) -> list[Entry]:
+        """luxogp's own entries, without reading the entry points."""
+        _builtins()
+        return [self._entries[n] for n in sorted(self._entries) if self._entries[n].origin == BUILTIN]
+
     def entries(self) -> list[Entry]:
         _builtins()
         load_plugins()

@@ -152,6 +152,12 @@ def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, m
                                             "RuntimeError: no licence file"):
         registry.load_plugins(force=True)
     sys.modules.pop("broken_plugin", None)
+    out = cli("list", env_extra={"PYTHONPATH": str(tmp_path)})
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr == ("luxogp: error: plugin 'broken' of broken-plugin failed to register: "
+                          "RuntimeError: no licence file\n")
+    assert cli("check", str(ROOT / "configs" / "lamp_hop_quick.yaml"), env_extra={"PYTHONPATH": str(tmp_path)}
+               ).returncode == 0  # built-in names never read the entry points
     (tmp_path / "broken_plugin.py").write_text("import not_a_module_anywhere\n")
     with pytest.raises(RegistryError, match="plugin 'broken' of broken-plugin cannot be imported"):
         registry.load_plugins(force=True)

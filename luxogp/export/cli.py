@@ -127,10 +127,11 @@ def _size(text: str) -> tuple[int, int]:
 
 def add_export_command(subparsers) -> argparse.ArgumentParser:
     """Register ``luxogp export`` on the main parser's subparsers."""
-    formats = ", ".join(f"{s} ({f.description})" for s, f in exporters().items())
+    formats = ", ".join(f"{s} ({f.description})" for s, f in exporters(plugins=False).items())
     p = subparsers.add_parser(
         "export", help="simulate a controller and write its motion as USD, glTF or a preview",
-        description=f"Simulate a controller for each goal and write the motion. Formats, by suffix: {formats}. "
+        description=f"Simulate a controller for each goal and write the motion. Formats, by suffix: {formats}; "
+                    "plugins may add others (luxogp list exporters). "
                     "Formats that hold one clip (USD) write one file per goal, the clip's name added to the stem.")
     p.add_argument("source", type=Path, metavar="CONTROLLER_OR_RUN_DIR",
                    help="controller file (.sexp) or a run folder (its best_controller.sexp)")

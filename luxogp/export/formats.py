@@ -51,14 +51,17 @@ GIF = Format(".gif", "luxogp.export.preview:gif_bytes", True, "preview animation
 PNG = Format(".png", "luxogp.export.preview:filmstrip_bytes", True, "filmstrip of overlaid poses")
 
 
-def exporters() -> dict[str, Format]:
+def exporters(plugins: bool = True) -> dict[str, Format]:
     """File suffix -> exporter, for every registered exporter (:data:`luxogp.registry.exporters`).
 
     An exporter plugin is a :class:`Format` registered under its suffix without the dot.
+    ``plugins=False``: luxogp's own only, without reading the entry points (for help texts).
     """
+    from luxogp.registry import BUILTIN
     from luxogp.registry import exporters as registry
 
-    return {f".{name}": registry.get(name) for name in registry.names()}
+    entries = registry.entries() if plugins else registry.builtin_entries()
+    return {f".{e.name}": e.load() for e in entries if plugins or e.origin == BUILTIN}
 
 
 def format_for(path: str | Path) -> Format:
