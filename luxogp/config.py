@@ -32,6 +32,9 @@ class TaskConfig(Section):
     # s the case runs on after the allotment, the controller still acting: the final distance
     # and pose are read at its end (hits count only within the allotment)
     rest_time: NonNegFloat = 0.0
+    # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
+    # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
+    goal_sensor: Literal["allotment", "always"] = "allotment"
 
     @property
     def case_time(self) -> float:

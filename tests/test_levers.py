@@ -216,3 +216,31 @@ def test_robust_table_reapplies_todays_target_to_published_sweeps():
     assert lines[2].startswith("| baseline: tuned | 5 | 0/5 | 0%–43% |")
     g50 = next(line for line in lines if line.startswith("| generations: 50 |"))
     assert "| 1/1 |" in g50  # the one run that meets the target, by today's rule too
+
+
+# --------------------------------------------------------------------------- the goal sensor
+
+
+@pytest.mark.parametrize(("mode", "seen"), [("allotment", 0.0), ("always", 1.0)])
+def test_the_goal_sensor_sees_an_arrival_in_the_rest_window_only_when_asked(mode, seen):
+    from luxogp.character import load_character
+    from luxogp.config import TaskConfig
+    from luxogp.sim.backend import State
+    from luxogp.tasks.hop import HopTask
+
+    lamp = load_character("lamp")
+    task = HopTask(lamp, TaskConfig(duration=1.0, rest_time=1.0, goal_sensor=mode), FitnessConfig())
+    episode = task.episode(0.2)
+    x0, y0, z0 = lamp.start_position
+    at = task.terminals.index("goal_met")
+    q, dq = tuple(lamp.neutral.tolist()), (0.0,) * 3
+
+    def state(x):
+        return State(q, dq, (x, y0, z0), (0.0, 0.0, 0.0), 1.0, 8.0, False)
+
+    assert episode.observe(state(x0), 0.5) and episode.sensors[at] == 0.0
+    assert episode.observe(state(x0 + 0.2), 1.5)  # on the X, in the rest window
+    assert episode.sensors[at] == seen
+    episode.finish()
+    assert episode.time_to_goal is None  # a hit counts only within the allotment, either way
+    assert ("met = 1.0" in "\n".join(task.step_code.step)) == (mode == "always")

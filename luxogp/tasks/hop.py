@@ -78,6 +78,9 @@ class HopTask:
         sensors |= {"s0": "force / weight", "px": f"px * {CM!r}", "py": f"py * {CM!r}", "pz": f"z * {CM!r}",
                     "vx": f"vx * {CM!r}", "vy": f"vy * {CM!r}", "vz": f"vz * {CM!r}",
                     "goal_met": "0.0 if t_goal is None else 1.0", "goal_dist": f"dist * {CM!r}"}
+        always = self.task.goal_sensor == "always"
+        if always:  # the sensor also sees an arrival in the rest window (hits count only within the allotment)
+            sensors["goal_met"] = "met"
         assert tuple(sensors) == self.terminals
         step = (
             # a base faster than MAX_SPEED, or a non-finite position, means the simulation blew up
@@ -87,6 +90,7 @@ class HopTask:
             "px = x - gx",
             "py = y - gy",
             "dist = sqrt(px * px + py * py)",
+            *(("if dist <= tol:", "    met = 1.0") if always else ()),
             "if t_goal is None:",
             "    if dist <= tol and t <= hit_until:",
             "        t_goal = t",
@@ -105,7 +109,8 @@ class HopTask:
             consts={"tol": self.task.hit_tolerance, "hit_until": self.task.duration + 1e-9,
                     "weight": ch.total_mass * 9.81,
                     "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
-            init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0"),
+            init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0",
+                  *(("met = 0.0",) if always else ())),
             step=step, sensors=sensors,
             outputs=("t_goal", "path", "fell", f"({qs},)", "(x, y, z)", "sqrt(vx * vx + vy * vy + vz * vz)"),
         )
