@@ -87,9 +87,9 @@ def hopper() -> Robot:
         Link("thigh", Box(0.022, 0.022, leg), 1200.0, (0, 0, leg / 2), (0, 0, 0), WHITE, "leg_white"),
         Link("body", body, 700.0, (0, 0, body.z / 2), (0, 0, 0), RED, "body_red"),
     ]
-    joints = [Joint("ankle", "foot", "shin", (0, 0, foot.z / 2 + 0.005), -60.0, 60.0),
-              Joint("knee", "shin", "thigh", (0, 0, leg), -150.0, 0.0),
-              Joint("hip", "thigh", "body", (0, 0, leg), -60.0, 120.0)]
+    joints = [Joint("ankle", "foot", "shin", (0, 0, foot.z / 2 + 0.005), -60.0, 60.0, effort=4.0),
+              Joint("knee", "shin", "thigh", (0, 0, leg), -150.0, 0.0, effort=4.0),
+              Joint("hip", "thigh", "body", (0, 0, leg), -60.0, 120.0, effort=4.0)]
     return Robot("hopper", links, joints, "foot 14 x 7 cm, shin and thigh 14 cm, an 8 x 8 x 6 cm body")
 
 

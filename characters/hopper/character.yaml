@@ -10,7 +10,7 @@ neutral_deg: {ankle: 25.0, knee: -50.0, hip: 25.0}
 pd:                  # kd is kept low: the PD law is explicit, and kd dt / I must stay well under 2
   kp: 8.0            # N m / rad          for the lightest link (the shin, I = 3.5e-4 kg m^2 at the ankle)
   kd: 0.05           # N m s / rad
-  torque_limit: 8.0  # N m
+  torque_limit: 4.0  # N m (more flings the light hopper metres away)
 fall_links: [thigh, body]
 max_tilt_deg: 60.0
 start:

@@ -79,7 +79,7 @@
     <origin xyz="0 0 0.015" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.04719755" upper="1.04719755"
-           effort="6" velocity="30"/>
+           effort="4" velocity="30"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 
@@ -89,7 +89,7 @@
     <origin xyz="0 0 0.14" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-2.61799388" upper="0"
-           effort="6" velocity="30"/>
+           effort="4" velocity="30"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 
@@ -99,7 +99,7 @@
     <origin xyz="0 0 0.14" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.04719755" upper="2.0943951"
-           effort="6" velocity="30"/>
+           effort="4" velocity="30"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 
