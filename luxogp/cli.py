@@ -326,7 +326,13 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from luxogp.registry import REGISTRIES, catalog
+    from luxogp.character import available_characters
+    from luxogp.registry import REGISTRIES, task_terms
+
+    def catalog(kind: str):
+        if kind == "characters":
+            return [e for _, e in sorted(available_characters().items())]
+        return task_terms() if kind == "terms" else REGISTRIES[kind].entries()
 
     kinds = [args.kind] if args.kind else list(REGISTRIES)
     for n, kind in enumerate(kinds):

@@ -4,7 +4,7 @@ A :class:`Registry` maps a name to an :class:`Entry`: what to load (an object,
 or ``"module:attr"`` imported only when it is used), a one-line description,
 where it came from, and optionally the pydantic model of its parameters.
 
-luxogp's own plugins are registered explicitly in :mod:`luxogp.plugins`.  Other
+luxogp's own plugins are listed, as data, in :mod:`luxogp.plugins`.  Other
 packages register through the entry-point group ``luxogp.plugins``: each entry
 point names a function of no arguments that calls ``register`` on the
 registries it fills, for example in the plugin's ``pyproject.toml``::
@@ -162,14 +162,15 @@ _have_builtins = False
 
 
 def _builtins() -> None:
-    """Register luxogp's own plugins (:mod:`luxogp.plugins`) on first use."""
+    """Register luxogp's own plugins (:data:`luxogp.plugins.BUILTINS`) on first use."""
     global _have_builtins
     if not _have_builtins:
         _have_builtins = True
-        from luxogp import plugins
+        from luxogp.plugins import BUILTINS
 
         with registering_as(BUILTIN):
-            plugins.register()
+            for kind, name, target, description in BUILTINS:
+                REGISTRIES[kind].register(name, target, description)
 
 
 @contextmanager
@@ -219,16 +220,19 @@ def registry(kind: str) -> Registry:
     return REGISTRIES[kind]
 
 
-def catalog(kind: str) -> list[Entry]:
-    """What ``luxogp list KIND`` shows: every plugin of a kind, characters found on disk included."""
-    reg = registry(kind)
-    if reg is characters:
-        from luxogp.character import available_characters
+def task_terms() -> list[Entry]:
+    """Every style term: those the registered tasks declare (``layout.terms``), and any registered apart."""
+    found = {e.name: e for e in terms.entries()}
+    for task in tasks.entries():
+        cls = task.load()
+        helps = getattr(cls, "TERMS_HELP", {})
+        for term in cls.layout.terms:
+            if term not in found:
+                text = f"{helps.get(term, '')} ({task.name})".strip()
+                found[term] = Entry(terms.singular, term, task.target, text, task.origin)
+    return [found[n] for n in sorted(found)]
 
-        return [e for _, e in sorted(available_characters().items())]
-    return reg.entries()
 
-
-__all__ = ["GROUP", "REGISTRIES", "Entry", "Registry", "RegistryError", "backends", "catalog", "characters",
-           "exporters", "load_plugins", "phases", "registering_as", "registry", "samplers", "selections", "tasks",
-           "terms"]
+__all__ = ["GROUP", "REGISTRIES", "Entry", "Registry", "RegistryError", "backends", "characters",
+           "exporters", "load_plugins", "phases", "registering_as", "registry", "samplers", "selections", "task_terms",
+           "tasks", "terms"]

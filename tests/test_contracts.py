@@ -17,7 +17,7 @@ from helpers import tiny_config
 
 from luxogp import registry
 from luxogp.api import ControllerContext, cases_frame
-from luxogp.character import load_character, resolve_character
+from luxogp.character import available_characters, load_character, resolve_character
 from luxogp.config import FitnessConfig, GPConfig, SimConfig, TaskConfig
 from luxogp.evolve import Evolution, Individual
 from luxogp.export.formats import ExportOptions, export
@@ -34,7 +34,8 @@ from luxogp.tasks.hop import CASE_COLUMNS
 
 BUILTIN = {kind: [e.name for e in reg.entries() if e.origin == registry.BUILTIN]
            for kind, reg in registry.REGISTRIES.items()}
-CHARACTERS = [e.name for e in registry.catalog("characters")]
+BUILTIN["terms"] = [e.name for e in registry.task_terms() if e.origin == registry.BUILTIN]  # the tasks declare them
+CHARACTERS = [e.name for e in available_characters().values()]
 SIM = SimConfig()
 TASK = TaskConfig(duration=0.8)
 
@@ -106,7 +107,7 @@ def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
 
 @pytest.mark.parametrize("term", BUILTIN["terms"])
 def test_every_term_is_a_weighted_column_of_each_case(term):
-    task = registry.terms.get(term)  # a term's target is the task that computes it
+    task = {e.name: e for e in registry.task_terms()}[term].load()  # the task that declares it
     assert term in task.layout.terms and term in task.layout.columns
     rows = simulate("lamp", TASK, "pybullet", (0.2,))
     heavier = FitnessConfig(weights={term: 5.0})

@@ -15,7 +15,7 @@ from helpers import ROOT, tiny_config
 
 import luxogp
 from luxogp import registry
-from luxogp.character import load_character, resolve_character
+from luxogp.character import available_characters, load_character, resolve_character
 from luxogp.config import TaskConfig
 from luxogp.errors import CharacterError, ConfigError
 from luxogp.registry import REGISTRIES, RegistryError
@@ -62,13 +62,14 @@ def test_every_kind_has_its_builtins_with_a_description():
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet"},
                 "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
     for kind, names in expected.items():
-        builtins = {e.name for e in REGISTRIES[kind].entries() if e.origin == "luxogp"}
+        entries = registry.task_terms() if kind == "terms" else REGISTRIES[kind].entries()
+        builtins = {e.name for e in entries if e.origin == "luxogp"}
         assert builtins == names, kind
         for name in names:
-            entry = REGISTRIES[kind].entry(name)
+            entry = {e.name: e for e in entries}[name]
             assert entry.description and "\n" not in entry.description
             assert entry.load() is not None  # every target imports
-    assert "lamp" in {e.name for e in registry.catalog("characters")}
+    assert "lamp" in {e.name for e in available_characters().values()}
 
 
 def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():

@@ -43,7 +43,7 @@ LAYOUT = Layout(
 )
 CASE_COLUMNS = LAYOUT.columns
 COL = LAYOUT.index
-TERMS_HELP = {
+TERMS_HELP = {  # what ``luxogp list terms`` shows
     "early": "lateness: time to first reach the goal, over the allotment (1 if never)",
     "still": "motion after the goal was first reached, in distance units",
     "fall": "1 if a fall link touched the floor or the base tipped past max_tilt",
@@ -56,6 +56,7 @@ class HopTask:
 
     name = "hop"
     layout = LAYOUT
+    TERMS_HELP = TERMS_HELP
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
         self.character = character
