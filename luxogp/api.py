@@ -85,7 +85,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     if resume is not None:
         resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
-    schedule = case_schedule(config.cases, config.seed)
+    schedule = case_schedule(config.cases, config.seed, task)
     goals = np.array(schedule.pool)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
     if resume is not None:
@@ -112,8 +112,8 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     evaluator = make_evaluator(spec, workers, config.parallel)
     try:
         pset = make_pset(task.terminals, config.gp.constant_range)
-        start = (resume.state(pset, character.n_joints, len(task.layout.columns))  # checked before writing
-                 if resume is not None else None)
+        start = (resume.state(pset, character.n_joints, len(task.layout.columns), len(task.layout.params))
+                 if resume is not None else None)  # checked before writing
         save = None
         if run_dir is not None:
             writer = resume.writer() if resume is not None else CheckpointWriter(run_dir, identity)
@@ -218,11 +218,16 @@ class ControllerContext:
     fitness: FitnessConfig
 
     @property
-    def layout(self) -> Layout:
-        """The per-case columns and style terms of the controller's task."""
+    def task_class(self):
+        """The controller's task (:data:`luxogp.registry.tasks`)."""
         from luxogp.registry import tasks
 
-        return tasks.get(self.task.name).layout
+        return tasks.get(self.task.name)
+
+    @property
+    def layout(self) -> Layout:
+        """The per-case columns and style terms of the controller's task."""
+        return self.task_class.layout
 
     def runner(self, goals: Sequence[float] = ()):
         from luxogp.parallel import CaseRunner

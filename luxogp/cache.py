@@ -1,7 +1,9 @@
-"""The evaluation cache: per-case results by individual and goal, so nothing is simulated twice.
+"""The evaluation cache: per-case results by individual and fitness case, so nothing is simulated twice.
 
-Keyed by the individual's tree text and the goal distance (column ``goal`` of the
-per-case rows), it serves both fixed fitness cases and cases that change between
+Keyed by the individual's tree text and the fitness case: the case's parameters,
+the first columns of its row (:attr:`luxogp.fitness.Layout.params`; hop has one,
+the goal distance, and a case is then that float; a task with several has tuples
+of them).  It serves both fixed fitness cases and cases that change between
 generations: an individual judged on new goals is simulated only on the goals it
 has not met yet.  It remembers the order in which results were added, which is
 what the checkpoint journal (:mod:`luxogp.checkpoint`) appends and replays.
@@ -13,15 +15,21 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-_GOAL = 0  # a row's first column is its case parameter, the goal (luxogp.fitness.Layout.params)
+Case = float | tuple[float, ...]
+
+
+def case_of(row, params: int = 1) -> Case:
+    """The fitness case a row belongs to: its first ``params`` columns (one: a plain float)."""
+    return float(row[0]) if params == 1 else tuple(float(v) for v in row[:params])
 
 
 class CaseCache:
-    """Per-case rows by ``(key, goal)``; ``added`` lists every ``(key, rows)`` in the order added."""
+    """Per-case rows by ``(key, case)``; ``added`` lists every ``(key, rows)`` in the order added."""
 
-    def __init__(self, entries: Iterable[tuple[str, np.ndarray]] = ()) -> None:
-        self._rows: dict[str, dict[float, np.ndarray]] = {}
+    def __init__(self, entries: Iterable[tuple[str, np.ndarray]] = (), params: int = 1) -> None:
+        self._rows: dict[str, dict[Case, np.ndarray]] = {}
         self.added: list[tuple[str, np.ndarray]] = []
+        self.params = params
         for key, rows in entries:
             self.add(key, rows)
 
@@ -29,15 +37,15 @@ class CaseCache:
         rows = np.asarray(rows, dtype=float)
         known = self._rows.setdefault(key, {})
         for row in rows:
-            known[float(row[_GOAL])] = row
+            known[case_of(row, self.params)] = row
         self.added.append((key, rows))
 
-    def missing(self, key: str, goals: Sequence[float]) -> tuple[float, ...]:
+    def missing(self, key: str, goals: Sequence[Case]) -> tuple[float, ...]:
         """The goals of ``goals`` that ``key`` has no result for yet."""
         known = self._rows.get(key, {})
         return tuple(g for g in goals if g not in known)
 
-    def get(self, key: str, goals: Sequence[float]) -> np.ndarray:
+    def get(self, key: str, goals: Sequence[Case]) -> np.ndarray:
         """The rows of ``key`` for ``goals``, in that order (every one must be known)."""
         known = self._rows[key]
         return np.stack([known[g] for g in goals])

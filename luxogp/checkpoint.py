@@ -241,10 +241,11 @@ class Checkpoint:
             raise CheckpointError(f"was made with other library versions: {', '.join(diff) or 'different set'}; "
                                   "resume it with those versions", self.path)
 
-    def state(self, pset: gp.PrimitiveSet, n_trees: int, columns: int) -> EvolutionState:
+    def state(self, pset: gp.PrimitiveSet, n_trees: int, columns: int, params: int = 1) -> EvolutionState:
         """The evolution state, trees rebuilt through the strict parser against ``pset``.
 
-        ``columns``: the width of the task's per-case rows (:class:`luxogp.fitness.Layout`).
+        ``columns``: the width of the task's per-case rows, ``params`` how many of them name
+        the case (:class:`luxogp.fitness.Layout`).
         """
         doc = self.doc
         terminals = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}
@@ -257,7 +258,7 @@ class Checkpoint:
                 best_ind.cases = _cases(best["cases"], columns)
                 if best["fitness"] is not None:
                     best_ind.fitness.values = (_float(best["fitness"]),)
-            cache = self._cache(columns)
+            cache = self._cache(columns, params)
             return EvolutionState(
                 next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
                 best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]),
@@ -276,7 +277,7 @@ class Checkpoint:
             raise ValueError("negative journal counts")
         return entries, size
 
-    def _cache(self, columns: int) -> CaseCache:
+    def _cache(self, columns: int, params: int = 1) -> CaseCache:
         """The journal's entries that this checkpoint counts (what a killed run wrote after them is ignored)."""
         entries, size = self._journal()
         path = self.path.parent / CACHE_JOURNAL
@@ -290,7 +291,7 @@ class Checkpoint:
         lines = data.split(b"\n")
         if len(data) != size or lines[-1] != b"" or len(lines) - 1 != entries:
             raise ValueError(f"{CACHE_JOURNAL} holds less than the checkpoint counts")
-        cache = CaseCache()
+        cache = CaseCache(params=params)
         for line in lines[:-1]:
             key, cases = _list(json.loads(line.decode("utf-8"), parse_constant=_refuse_constant))
             if not isinstance(key, str):

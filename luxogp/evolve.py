@@ -159,7 +159,7 @@ class Evolution:
         self.stop = stop  # asked after every checkpoint: True ends the run with Interrupted
         self.layout = layout_of(layout)  # the task's per-case columns and style terms
         self.rng = random.Random(seed)
-        self.cache = CaseCache()
+        self.cache = CaseCache(params=len(self.layout.params))
         self.best: Individual | None = None
         self.best_final = float("inf")
         self.best_generation = -1

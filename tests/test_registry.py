@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -15,9 +17,10 @@ from helpers import ROOT, tiny_config
 
 import luxogp
 from luxogp import registry
+from luxogp.api import resume_run
 from luxogp.character import available_characters, load_character, resolve_character
 from luxogp.config import TaskConfig
-from luxogp.errors import CharacterError, ConfigError
+from luxogp.errors import CharacterError, ConfigError, Interrupted
 from luxogp.registry import REGISTRIES, RegistryError
 from luxogp.tasks.hop import CASE_COLUMNS
 
@@ -212,3 +215,28 @@ def test_a_plain_python_task_with_its_own_term_runs_and_is_listed(test_plugin, t
         tiny_config(**{"task.name": "reach", "fitness.weights": {"early": 1.0}})
     out = cli("list", "terms", env_extra={"PYTHONPATH": str(PLUGINS)})
     assert any(line.split()[:1] == ["tilt"] and "[luxogp-testplugin]" in line for line in out.stdout.splitlines())
+
+
+def test_a_task_whose_cases_have_two_parameters_runs_resumes_and_exports(test_plugin, tmp_path):
+    settings = {"task.name": "reach_aside", "cases.validation": 2, "export.enabled": True, "export.preview": False}
+    luxogp.run(tiny_config(**settings), out=tmp_path / "one")
+    cases = pd.read_csv(tmp_path / "one" / "best_cases.csv")
+    assert list(cases.columns[:2]) == ["goal", "side"] and cases["side"].abs().max() <= 0.1
+    assert len(set(zip(cases["goal"], cases["side"], strict=True))) == 2  # two cases, each its own cache entry
+    stopped = tmp_path / "stopped"
+    calls = iter(range(100))
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**settings), out=stopped, stop=lambda: next(calls) == 1)
+    resume_run(stopped)
+    for name in ("best_controller.sexp", "best_cases.csv", "cache.jsonl"):
+        assert (tmp_path / "one" / name).read_bytes() == (stopped / name).read_bytes(), name
+    clips = sorted(p.name for p in (tmp_path / "one").glob("best_motion_reach_*.usda"))
+    assert len(clips) == 2 and all(re.fullmatch(r"best_motion_reach_0\.\d{3}m_[+-]0\.\d{3}m\.usda", c) for c in clips)
+    from luxogp.export.motion import record_motions
+
+    ctx = luxogp.load_controller(tmp_path / "one" / "best_controller.sexp")
+    case = (float(cases["goal"].iloc[0]), float(cases["side"].iloc[0]))
+    (motion,) = record_motions(ctx, [case], fps=12)
+    x0, y0, _ = ctx.character.start_position
+    assert motion.goal_point == (x0 + case[0], y0 + case[1], 0.0)
+    assert motion.goal == math.hypot(case[0], case[1]) and motion.name == f"reach_{case[0]:.3f}m_{case[1]:+.3f}m"

@@ -109,23 +109,32 @@ def clip_name(task: str, goal: float) -> str:
     return f"{task}_{goal:.3f}m"
 
 
-def record_motions(ctx, goals: Sequence[float], fps: float = DEFAULT_FPS,
+def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
                    names: Sequence[str] | None = None) -> list[Motion]:
-    """Simulate ``ctx`` (a :class:`luxogp.api.ControllerContext`) for each goal and record it."""
+    """Simulate ``ctx`` (a :class:`luxogp.api.ControllerContext`) for each fitness case and record it.
+
+    A case is a goal distance, or for a task whose cases have several parameters a tuple of them.
+    """
     from luxogp.api import cases_frame
 
-    goals = [float(g) for g in goals]
+    goals = [tuple(float(v) for v in g) if isinstance(g, (tuple, list, np.ndarray)) else float(g) for g in goals]
     if not goals:
         raise LuxoError("no goal to export (give at least one --goal)")
     for g in goals:
-        if not (math.isfinite(g) and g >= 0):
+        if isinstance(g, tuple):
+            if not all(math.isfinite(v) for v in g):
+                raise LuxoError(f"a fitness case's parameters must be finite numbers, got {g!r}")
+        elif not (math.isfinite(g) and g >= 0):
             raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
     dt, duration = ctx.sim.dt, ctx.task.case_time
     steps = frame_steps(duration, dt, fps)
     frames_at: dict[int, list[int]] = {}
     for f, k in enumerate(steps):
         frames_at.setdefault(int(k), []).append(f)
-    names = list(names) if names is not None else unique_names([clip_name(ctx.task.name, g) for g in goals])
+    task_cls = ctx.task_class
+    named = getattr(task_cls, "case_name", None)
+    names = list(names) if names is not None else unique_names(
+        [named(g) if named is not None else clip_name(ctx.task.name, g) for g in goals])
 
     runner = ctx.runner(goals)
     motions = []
@@ -147,23 +156,32 @@ def record_motions(ctx, goals: Sequence[float], fps: float = DEFAULT_FPS,
             stopped_at = None
             if last[0] < len(steps) - 1:  # the case ended early: hold the last pose to the end
                 if last[0] < 0:
-                    raise LuxoError(f"the simulation for goal {goal:g} m produced no frame")
+                    raise LuxoError(f"the simulation for {name} produced no frame")
                 stopped_at = float(steps[last[0]] * dt)
                 pos[last[0] + 1:] = pos[last[0]]
                 quat[last[0] + 1:] = quat[last[0]]
             summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness, ctx.layout).iloc[0].to_dict().items()}
+            point = goal_point(ctx, goal)
+            x0, y0, _ = ctx.character.start_position
+            distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
             motions.append(Motion.from_world(
-                name=name, character=ctx.character, goal=goal, fps=fps, dt=dt, steps=steps,
-                world_pos=pos, world_quat=quat, goal_point=goal_point(ctx, goal),
+                name=name, character=ctx.character, goal=distance, fps=fps, dt=dt, steps=steps,
+                world_pos=pos, world_quat=quat, goal_point=point,
                 gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary))
     finally:
         runner.close()
     return motions
 
 
-def goal_point(ctx, goal: float) -> tuple[float, float, float]:
-    """Where the goal lies on the floor: ``goal`` metres ahead of the start along its heading."""
+def goal_point(ctx, goal) -> tuple[float, float, float]:
+    """Where the goal lies on the floor: ``goal`` metres ahead of the start along its heading.
+
+    A task whose cases have several parameters says where: ``Task.goal_point(character, case)``.
+    """
     ch: Character = ctx.character
+    placed = getattr(ctx.task_class, "goal_point", None)
+    if placed is not None:
+        return tuple(float(v) for v in placed(ch, goal))
     x0, y0, _ = ch.start_position
     return (x0 + goal * math.cos(ch.start_yaw), y0 + goal * math.sin(ch.start_yaw), 0.0)
 

@@ -29,7 +29,10 @@ def probe_trees(terminals, n_joints: int):
 
 
 def fingerprint(runner) -> str:
-    """The fingerprint of a :class:`luxogp.parallel.CaseRunner`'s world (one case, a few ms)."""
+    """The fingerprint of a :class:`luxogp.parallel.CaseRunner`'s world (one case, a few ms).
+
+    A task whose fitness cases have several parameters names its probe case (``probe_case``).
+    """
     trees = probe_trees(runner.task.terminals, runner.character.n_joints)
-    cases = np.asarray(runner.run(trees, (PROBE_GOAL,)), dtype="<f8")
+    cases = np.asarray(runner.run(trees, (getattr(runner.task, "probe_case", PROBE_GOAL),)), dtype="<f8")
     return hashlib.sha256(cases.tobytes()).hexdigest()[:16]

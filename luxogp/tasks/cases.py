@@ -111,8 +111,18 @@ class CaseSchedule:
         return tuple(self.pool[rng.randrange(lo, hi)] for lo, hi in itertools.pairwise(bounds))
 
 
-def case_schedule(cases, seed: int) -> CaseSchedule:
-    """The schedule a :class:`luxogp.config.CasesConfig` describes for a run's seed."""
+def case_schedule(cases, seed: int, task=None) -> CaseSchedule:
+    """The schedule a :class:`luxogp.config.CasesConfig` describes for a run's seed.
+
+    A task whose cases have several parameters draws them itself: ``task.fitness_cases(cases,
+    seed, stream)`` gives the training cases (``stream`` "training") or the validation ones
+    ("validation"), each a tuple in the order of its ``layout.params``.
+    """
+    draw = getattr(task, "fitness_cases", None)
+    if draw is not None:
+        validation = tuple(draw(cases, seed, "validation")) if cases.validation else ()
+        return CaseSchedule(tuple(draw(cases, seed, "training")), cases.subset, cases.resample_every, seed,
+                            validation, cases.validate_top)
     pool = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling)
     validation: tuple[float, ...] = ()
     if cases.validation:

@@ -1,7 +1,8 @@
 """A plugin package as a third party writes one, found through the ``luxogp.plugins`` entry point.
 
-It brings a character, two tasks (one a subclass of hop, one in plain Python with a style
-term of its own), a selection method and a phase function.
+It brings a character, three tasks (a subclass of hop; one in plain Python with a style term
+of its own; and one whose fitness cases have two parameters), a selection method and a phase
+function.
 
 The tests put ``tests/plugins`` on the path; ``luxogp_testplugin-0.1.dist-info`` there is
 what ``pip install`` of a package with this in its ``pyproject.toml`` would leave::
@@ -86,6 +87,47 @@ class ReachEpisode:
                          self.speed, float(self.fell), self.tilt])
 
 
+class ReachAside(Reach):
+    """Reach with a fitness case of two parameters: a goal ``goal`` metres ahead and ``side`` to the left."""
+
+    name = "reach_aside"
+    layout = Layout(columns=("goal", "side", "final_distance", "hit", "main", "failed", "end_speed", "fall", "tilt"),
+                    terms={"fall": 1.0, "tilt": 0.5}, params=("goal", "side"))
+    probe_case = (0.3, 0.0)  # the case luxogp.sim.fingerprint simulates
+
+    @staticmethod
+    def fitness_cases(cases, seed, stream):
+        """A jittered grid over goal_range x [-0.1, 0.1] m, a stream of its own per seed and use."""
+        rng = np.random.default_rng([seed, 0 if stream == "training" else 1])
+        n = cases.count if stream == "training" else cases.validation
+        low, high = cases.goal_range
+        return [(float(low + (i + rng.uniform()) * (high - low) / n), float(rng.uniform(-0.1, 0.1)))
+                for i in range(n)]
+
+    @staticmethod
+    def goal_point(character, case):
+        x0, y0, _ = character.start_position
+        return (x0 + case[0], y0 + case[1], 0.0)
+
+    @staticmethod
+    def case_name(case):
+        return f"reach_{case[0]:.3f}m_{case[1]:+.3f}m"
+
+    def episode(self, case):
+        return ReachAsideEpisode(self, case)
+
+
+class ReachAsideEpisode(ReachEpisode):
+    def __init__(self, task, case):
+        super().__init__(task, case[0])
+        self.case = case
+        self.gx, self.gy = task.goal_point(task.character, case)[:2]
+
+    def result(self, character):
+        row = super().result(character)
+        return np.concatenate([[self.case[0], self.case[1]], row[1:]])
+
+
 def pick_random(population, k, run):
     """A selection method that draws parents uniformly from the run's own stream."""
     return [population[run.rng.randrange(len(population))] for _ in range(k)]
@@ -105,4 +147,6 @@ def register():
     registry.selections.register("uniform", "luxogp_testplugin:pick_random", "parents drawn uniformly at random")
     registry.phases.register("half", "luxogp_testplugin:half", "phi = 0.5 throughout")
     registry.tasks.register("reach", "luxogp_testplugin:Reach", "come to rest on the goal, upright (plain Python)")
+    registry.tasks.register("reach_aside", "luxogp_testplugin:ReachAside",
+                            "reach, to a goal off the line: a fitness case of two parameters")
     registry.terms.register("tilt", "luxogp_testplugin:Reach", "the most the base tipped, 1 - up_z (reach)")
