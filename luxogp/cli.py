@@ -205,6 +205,7 @@ def _controller_path(path: Path) -> Path:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
     from luxogp.analysis.evaluate import robust_rule
+    from luxogp.api import load_controller
 
     if args.controller.is_dir() and (args.controller / "summary.csv").is_file():
         return _evaluate_sweep(args)
@@ -216,7 +217,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         rows = [{k: _jsonable(v) for k, v in row.items()} for row in evaluation.cases.to_dict("records")]
         print(json.dumps({"summary": {k: _jsonable(v) for k, v in evaluation.summary.items()}, "goals": rows}))
         return 0
-    columns = ["goal", "final_distance", "hit", "time_to_goal", "early", "still", "fall", "neutral", "fitness"]
+    layout = load_controller(path, args.character).layout
+    columns = [c for c in (*layout.params, "final_distance", "hit", "time_to_goal", *layout.terms, "fitness")
+               if c in evaluation.cases]
     print(evaluation.cases[columns].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     s = evaluation.summary
     print(f"\n{s['goals']} goals: mean final error {100 * s['mean_final_error_m']:.2f} cm "

@@ -92,11 +92,11 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         "hit_rate": int(cases["hit"].sum()) / len(cases),
         "within_tolerance_at_end": int((cases["final_distance"] <= tol).sum()),
         "mean_time_to_goal_s": nanmean(col("time_to_goal")) if cases["hit"].any() else math.nan,
-        "falls": int(cases["fall"].sum()),
+        "falls": int(cases[ctx.layout.fall].sum()),
         "failed": int(cases["failed"].sum()),
         "mean_fitness": nanmean(col("fitness")),
     }
-    for term in ("early", "still", "fall", "neutral"):
+    for term in ctx.layout.terms:  # the task's style terms
         summary[f"mean_{term}"] = nanmean(col(term))
     summary["robust"] = is_robust(summary)
     return Evaluation(cases, summary)
