@@ -188,7 +188,8 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
     }
     if source:
         origin["config"] = source
-    return {"character": spec_name, "character_digest": character.digest, "task": dump["task"],
+    task = {k: v for k, v in dump["task"].items() if not (k == "params" and not v)}  # hop has none
+    return {"character": spec_name, "character_digest": character.digest, "task": task,
             "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}
 
 

@@ -35,11 +35,43 @@ class TaskConfig(Section):
     # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
     # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
     goal_sensor: Literal["allotment", "always"] = "allotment"
+    # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
+    params: dict[str, Any] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _task_params(self) -> TaskConfig:
+        model = getattr(registry.tasks.get(self.name), "Params", None)
+        if model is None:
+            if self.params:
+                raise ValueError(f"task.params: task '{self.name}' takes no params "
+                                 f"(got {', '.join(map(str, self.params))})")
+            return self
+        try:
+            checked = model.model_validate(self.params).model_dump(mode="python")
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            where = ".".join(str(p) for p in err["loc"])
+            what = "unknown key" if err["type"] == "extra_forbidden" else err["msg"]
+            raise ValueError(f"task.params.{where}: {what} (task '{self.name}')") from None
+        object.__setattr__(self, "params", checked)
+        return self
+
+    def __hash__(self) -> int:  # frozen, but with a dict field
+        return hash(tuple((k, _frozen(v)) for k, v in self.__dict__.items()))
 
     @property
     def case_time(self) -> float:
         """How long a fitness case is simulated: the allotment and the rest window."""
         return self.duration + self.rest_time
+
+
+def _frozen(value: Any) -> Any:
+    """A hashable copy of plain config data (dicts and lists inside)."""
+    if isinstance(value, dict):
+        return tuple((k, _frozen(v)) for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return tuple(_frozen(v) for v in value)
+    return value
 
 
 class SimConfig(Section):
@@ -144,7 +176,7 @@ class FitnessConfig(Section):
     rest_speed: PositiveFloat = 0.05
 
     def __hash__(self) -> int:  # frozen, but with a dict field: hash the weights as items
-        return hash(tuple((k, tuple(v.items()) if isinstance(v, dict) else v) for k, v in self.__dict__.items()))
+        return hash(tuple((k, _frozen(v)) for k, v in self.__dict__.items()))
 
 
 class ParallelConfig(Section):
@@ -276,8 +308,8 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     else:
         got = _lookup(raw, loc)
         msg = first["msg"].removeprefix("Value error, ")
-        shown = f" (got {got!r})" if got is not _MISSING and f"'{got}'" not in msg else ""
-        message = f"{key}: {msg}{shown}" if key else msg
+        shown = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and f"'{got}'" not in msg else ""
+        message = msg if not key or msg.startswith(f"{key}.") else f"{key}: {msg}{shown}"
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
     return message

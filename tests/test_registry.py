@@ -240,3 +240,18 @@ def test_a_task_whose_cases_have_two_parameters_runs_resumes_and_exports(test_pl
     x0, y0, _ = ctx.character.start_position
     assert motion.goal_point == (x0 + case[0], y0 + case[1], 0.0)
     assert motion.goal == math.hypot(case[0], case[1]) and motion.name == f"reach_{case[0]:.3f}m_{case[1]:+.3f}m"
+
+
+def test_a_task_brings_its_own_parameter_model(test_plugin, tmp_path):
+    cfg = tiny_config(**{"task.name": "reach_aside", "task.params": {"side_range": 0.02}})
+    assert cfg.task.params == {"side_range": 0.02}
+    assert tiny_config(**{"task.name": "reach_aside"}).task.params == {"side_range": 0.1}  # the model's default
+    run = luxogp.run(cfg, out=tmp_path / "narrow")
+    assert run.best_cases["side"].abs().max() <= 0.02
+    assert "(params\n      (side_range 0.02))" in (tmp_path / "narrow" / "best_controller.sexp").read_text()
+    with pytest.raises(ConfigError, match=r"task\.params\.side_rang: unknown key \(task 'reach_aside'\)$"):
+        tiny_config(**{"task.name": "reach_aside", "task.params": {"side_rang": 0.02}})
+    with pytest.raises(ConfigError, match=r"task\.params\.side_range: Input should be less than or equal to 0\.5"):
+        tiny_config(**{"task.name": "reach_aside", "task.params": {"side_range": 2}})
+    with pytest.raises(ConfigError, match=r"task\.params: task 'hop' takes no params \(got side_range\)$"):
+        tiny_config(**{"task.params": {"side_range": 0.02}})

@@ -17,6 +17,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
 
 from luxogp.fitness import Layout
 from luxogp.tasks.hop import HopTask
@@ -95,13 +96,19 @@ class ReachAside(Reach):
                     terms={"fall": 1.0, "tilt": 0.5}, params=("goal", "side"))
     probe_case = (0.3, 0.0)  # the case luxogp.sim.fingerprint simulates
 
-    @staticmethod
-    def fitness_cases(cases, seed, stream):
-        """A jittered grid over goal_range x [-0.1, 0.1] m, a stream of its own per seed and use."""
+    class Params(BaseModel):
+        """The task's own parameters: ``task.params`` in a config."""
+
+        model_config = ConfigDict(extra="forbid")
+        side_range: float = Field(0.1, ge=0.0, le=0.5)  # m, the most a goal lies to either side
+
+    def fitness_cases(self, cases, seed, stream):
+        """A jittered grid over goal_range x [-side_range, side_range], a stream of its own per seed and use."""
+        side = self.task.params["side_range"]  # checked against Params by the config
         rng = np.random.default_rng([seed, 0 if stream == "training" else 1])
         n = cases.count if stream == "training" else cases.validation
         low, high = cases.goal_range
-        return [(float(low + (i + rng.uniform()) * (high - low) / n), float(rng.uniform(-0.1, 0.1)))
+        return [(float(low + (i + rng.uniform()) * (high - low) / n), float(rng.uniform(-side, side)))
                 for i in range(n)]
 
     @staticmethod
