@@ -1,0 +1,52 @@
+;; luxogp controller: one expression per actuated joint giving its desired angle
+;; in degrees relative to the joint's neutral angle, evaluated every time step.
+;; Read it back with luxogp.gp.io.read_controller (a strict parser; nothing is evaluated).
+(luxogp-controller
+  (format 1)
+  (luxogp "0.1.0")
+  (character "lamp")
+  (character_digest "13e16aa836c4d3ca")
+  (terminals t a0 a1 a2 s0 px py pz vx vy vz goal_met goal_dist)
+  (task
+    (name "hop")
+    (duration 3.0)
+    (hit_tolerance 0.015)
+    (rest_time 1.0))
+  (sim
+    (backend "pybullet")
+    (dt 0.004166666666666667)
+    (gravity 9.81)
+    (solver_iterations 5)
+    (floor_friction 0.8)
+    (self_collision false)
+    (settle_time 0.25))
+  (fitness
+    (phase "sqrt")
+    (distance_unit 0.1)
+    (weights
+      (early 0.25)
+      (still 0.5)
+      (fall 1.0)
+      (neutral 0.25))
+    (failure_penalty 100.0)
+    (must_stand false)
+    (rest_speed 0.05))
+  (origin
+    (run "lamp_hop_tuned")
+    (seed 5)
+    (generation 18)
+    (fitness 0.3687836050954581)
+    (population 250)
+    (generations 30)
+    (luxogp "0.1.0"))
+  (joint j0 (ifltz (% (% goal_dist vz) vz) (+ px pz) (+ t (- pz -1.822706422786715))))
+  (joint j1 (% (* 21.782616533158578 a1) 23.5368526977523))
+  (joint j2 (+ (ifltz (+ a1 goal_met)
+                      (+ (- (ifltz vx vy pz) (ifltz py a1 px))
+                         (- (* goal_met px) (ifltz a2 vy goal_met)))
+                      (% (% (+ vx px) (- goal_met vx))
+                         (ifltz (* goal_met px) (- vy goal_dist) (* vy goal_met))))
+               (- (+ (% (+ vx px) (- goal_met vx))
+                     (ifltz (% t pz) (ifltz a2 vy goal_met) (* a2 py)))
+                  (* (+ (* -21.991801989576558 a2) (+ a1 goal_met))
+                     (* (* px goal_dist) (- pz py)))))))
