@@ -166,6 +166,9 @@ class GPConfig(Section):
 
 class FitnessConfig(Section):
     phase: Annotated[str, registered(registry.phases)] = "sqrt"
+    # the phase's clock: "generations" (GP-97: g / (G - 1)) or "simulations" (the share of gp.max_simulations
+    # spent before the generation, tuning's share left out), so that phi reaches 1 when a budget ends the run
+    phase_clock: Literal["generations", "simulations"] = "generations"
     distance_unit: PositiveFloat = 0.1
     # style term -> weight; the terms are the task's (luxogp list terms), each left out at its default
     weights: dict[str, NonNegFloat] = Field(default_factory=dict)
@@ -223,6 +226,8 @@ class RunConfig(Section):
                 hint = f"; did you mean '{close[0]}'?" if close else ""
                 raise ValueError(f"fitness.weights.{term}: task '{self.task.name}' has no style term '{term}' "
                                  f"(its terms: {', '.join(known)}){hint}")
+        if self.fitness.phase_clock == "simulations" and self.gp.max_simulations is None:
+            raise ValueError("fitness.phase_clock: 'simulations' needs gp.max_simulations (a budget to measure by)")
         full = {t: float(self.fitness.weights.get(t, default)) for t, default in layout.terms.items()}
         object.__setattr__(self.fitness, "weights", full)
         return self

@@ -49,7 +49,7 @@ from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
-from luxogp.fitness import Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, style
+from luxogp.fitness import Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, phase_at, style
 from luxogp.gp.rng import stream
 from luxogp.gp.tree import from_deap, to_deap
 from luxogp.registry import selections
@@ -263,7 +263,7 @@ class Evolution:
         were all known, and the fitness cases simulated.
         """
         goals = self.schedule.training(g)
-        phi = phase(g, self.cfg.generations, self.fitness_cfg.phase)
+        phi = self._phi = self.phase(g)
         known = sum(not self.cache.missing(ind.key(), goals) for ind in population)
         simulated = simulations = 0
         for ind, (cases, cost) in zip(population, self.case_rows(population, goals), strict=True):
@@ -272,6 +272,13 @@ class Evolution:
             simulated += cost > 0
             simulations += cost
         return simulated, known / len(population), simulations
+
+    def phase(self, g: int) -> float:
+        """phi for generation g: by generations (GP-97), or by the share of the budget spent before it."""
+        if self.fitness_cfg.phase_clock == "simulations" and self.cfg.max_simulations is not None:
+            budget = self.cfg.max_simulations - (self.cfg.tune_simulations if self.cfg.tune_top else 0)
+            return phase_at(self.spent / budget, self.fitness_cfg.phase)
+        return phase(g, self.cfg.generations, self.fitness_cfg.phase)
 
     def choose_best(self, population: list[Individual], final: list[float], g: int) -> int:
         """Update the best of run from generation g (``final``: fitness at phi = 1); returns the validation cases."""
@@ -350,7 +357,7 @@ class Evolution:
         cases, failed = best.cases, self.layout.index["failed"]
         return Generation(
             generation=g, individuals=self.cfg.population * (g + 1), simulated=simulated, reused=reused,
-            phase=phase(g, self.cfg.generations, self.fitness_cfg.phase),
+            phase=self._phi,
             best_fitness=min(values), mean_fitness=mean(values), median_fitness=median(values),
             best_main=column_mean(cases, "main", self.layout),
             best_style=mean(style(cases, self.fitness_cfg, self.layout)), best_hits=hits(cases, self.layout),
@@ -365,7 +372,7 @@ class Evolution:
 
     def breed(self, population: list[Individual], g: int = 0) -> list[Individual]:
         """The next generation: each island bred apart from its own members, after any migration."""
-        self._phi, self._lexicase = phase(g, self.cfg.generations, self.fitness_cfg.phase), None
+        self._lexicase = None  # self._phi: the phase the population was assessed at
         demes = self.migrate(islands(population, self.cfg.islands), g)
         return [child for deme in demes for child in self.breed_deme(deme)]
 

@@ -82,29 +82,38 @@ def layout_of(layout: Layout | None) -> Layout:
 
 
 def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
-    """phi(g) of the phase function ``kind`` (:data:`luxogp.registry.phases`): from 0 at the start to 1 at the end."""
+    """phi at generation g of G: the phase function ``kind`` at the run's progress g / (G - 1)."""
+    return phase_at(progress(generation, generations), kind)
+
+
+def phase_at(x: float, kind: str = "sqrt") -> float:
+    """phi of the phase function ``kind`` (:data:`luxogp.registry.phases`) at progress x in [0, 1]."""
     from luxogp.registry import RegistryError, phases
 
     try:
         fn = phases.get(kind)
     except RegistryError as exc:
         raise ValueError(exc.message) from None
-    return float(fn(generation, generations))
+    return float(fn(min(max(x, 0.0), 1.0)))
 
 
-def _progress(generation: int, generations: int) -> float:
+def progress(generation: int, generations: int) -> float:
+    """How far a run of G generations is at generation g: 0 at the first, 1 at the last."""
     return 1.0 if generations <= 1 else min(max(generation / (generations - 1), 0.0), 1.0)
 
 
-def phase_sqrt(generation: int, generations: int) -> float:
-    return math.sqrt(_progress(generation, generations))
+# The built-in phase functions: phi(x) of the run's progress x, from 0 (its start) to 1 (its end).
 
 
-def phase_linear(generation: int, generations: int) -> float:
-    return _progress(generation, generations)
+def phase_sqrt(x: float) -> float:
+    return math.sqrt(x)
 
 
-def phase_constant(generation: int, generations: int) -> float:
+def phase_linear(x: float) -> float:
+    return x
+
+
+def phase_constant(x: float) -> float:
     return 1.0
 
 

@@ -170,7 +170,7 @@ def test_a_selection_method_draws_only_from_the_runs_stream(method):
 @pytest.mark.parametrize("name", BUILTIN["phases"])
 def test_a_phase_function_runs_from_its_start_to_one(name):
     fn = registry.phases.get(name)
-    values = [fn(g, 10) for g in range(10)]
+    values = [fn(g / 9) for g in range(10)]
     assert all(0.0 <= v <= 1.0 for v in values) and values[-1] == 1.0
     assert values == sorted(values)  # never takes style weight back
 

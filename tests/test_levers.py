@@ -244,3 +244,22 @@ def test_the_goal_sensor_sees_an_arrival_in_the_rest_window_only_when_asked(mode
     episode.finish()
     assert episode.time_to_goal is None  # a hit counts only within the allotment, either way
     assert ("met = 1.0" in "\n".join(task.step_code.step)) == (mode == "always")
+
+
+def test_the_phase_can_run_on_the_budget_so_it_reaches_one_when_the_budget_ends(tmp_path):
+    budget = {**LEVERS, "gp.selection": "tournament", "gp.generations": 50, "gp.max_simulations": 60,
+              "fitness.phase_clock": "simulations"}
+    whole = luxogp.run(tiny_config(**budget), out=tmp_path / "whole")
+    log = whole.log
+    spent_before = log["simulations"].cumsum().shift(fill_value=0)
+    assert log["phase"].iloc[0] == 0.0 and len(log) < 50
+    assert (log["phase"] == (spent_before / 60).clip(upper=1.0) ** 0.5).all()  # sqrt of the share spent
+    by_generation = luxogp.run(tiny_config(**{**budget, "fitness.phase_clock": "generations"}), write=False)
+    assert by_generation.log["phase"].iloc[-1] < log["phase"].iloc[-1]  # the generation clock lags a budget
+    stopped = tmp_path / "stopped"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**budget), out=stopped, stop=lambda: True)
+    pd.testing.assert_frame_equal(log.drop(columns="wall_s"), resume_run(stopped).log.drop(columns="wall_s"),
+                                  check_exact=True)
+    with pytest.raises(ConfigError, match="phase_clock: 'simulations' needs gp.max_simulations"):
+        tiny_config(**{"fitness.phase_clock": "simulations"})

@@ -140,7 +140,7 @@ def pick_random(population, k, run):
     return [population[run.rng.randrange(len(population))] for _ in range(k)]
 
 
-def half(generation, generations):
+def half(x):
     """A phase function: style at half weight throughout."""
     return 0.5
 
