@@ -67,7 +67,7 @@ class CheckpointError(LuxoError):
 #: Settings added after checkpoints were first written, with their defaults: at the default
 #: they hash as if absent, so a run checkpointed before they existed still resumes.
 LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", "goal_sensor"): "allotment",
-         ("task", "params"): {},
+         ("task", "params"): {}, ("fitness", "phase_clock"): "generations",
          ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2}
 
 
