@@ -9,7 +9,6 @@ line naming the file.
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import math
 import os
@@ -215,9 +214,8 @@ def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
         if (folder / CHARACTER_FILE).is_file():
             return folder / CHARACTER_FILE
         raise CharacterError(f"character '{spec}' ({known[spec].origin}) has no {CHARACTER_FILE} in its folder")
-    close = difflib.get_close_matches(spec, list(known), n=1)
-    hint = f"; did you mean '{close[0]}'?" if close else ""
-    raise CharacterError(f"no character '{spec}' (known: {', '.join(sorted(known)) or 'none'}){hint}")
+    raise CharacterError(f"no character '{spec}' (known: {', '.join(sorted(known)) or 'none'})"
+                         f"{registry.did_you_mean(spec, known)}")
 
 
 def load_character(spec: str | Path, relative_to: Path | None = None) -> Character:

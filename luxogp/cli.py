@@ -205,7 +205,6 @@ def _controller_path(path: Path) -> Path:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
     from luxogp.analysis.evaluate import robust_rule
-    from luxogp.api import load_controller
 
     if args.controller.is_dir() and (args.controller / "summary.csv").is_file():
         return _evaluate_sweep(args)
@@ -217,7 +216,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         rows = [{k: _jsonable(v) for k, v in row.items()} for row in evaluation.cases.to_dict("records")]
         print(json.dumps({"summary": {k: _jsonable(v) for k, v in evaluation.summary.items()}, "goals": rows}))
         return 0
-    layout = load_controller(path, args.character).layout
+    layout = evaluation.layout
     columns = [c for c in (*layout.params, "final_distance", "hit", "time_to_goal", *layout.terms, "fitness")
                if c in evaluation.cases]
     print(evaluation.cases[columns].to_string(index=False, float_format=lambda v: f"{v:.4f}"))

@@ -56,22 +56,10 @@ class TaskConfig(Section):
         object.__setattr__(self, "params", checked)
         return self
 
-    def __hash__(self) -> int:  # frozen, but with a dict field
-        return hash(tuple((k, _frozen(v)) for k, v in self.__dict__.items()))
-
     @property
     def case_time(self) -> float:
         """How long a fitness case is simulated: the allotment and the rest window."""
         return self.duration + self.rest_time
-
-
-def _frozen(value: Any) -> Any:
-    """A hashable copy of plain config data (dicts and lists inside)."""
-    if isinstance(value, dict):
-        return tuple((k, _frozen(v)) for k, v in value.items())
-    if isinstance(value, (list, tuple)):
-        return tuple(_frozen(v) for v in value)
-    return value
 
 
 class SimConfig(Section):
@@ -178,9 +166,6 @@ class FitnessConfig(Section):
     must_stand: bool = False
     rest_speed: PositiveFloat = 0.05
 
-    def __hash__(self) -> int:  # frozen, but with a dict field: hash the weights as items
-        return hash(tuple((k, _frozen(v)) for k, v in self.__dict__.items()))
-
 
 class ParallelConfig(Section):
     engine: Literal["local", "dask"] = "local"
@@ -221,11 +206,8 @@ class RunConfig(Section):
         layout = registry.tasks.get(self.task.name).layout
         for term in self.fitness.weights:
             if term not in layout.terms:
-                known = list(layout.terms)
-                close = difflib.get_close_matches(term, known, n=1)
-                hint = f"; did you mean '{close[0]}'?" if close else ""
                 raise ValueError(f"fitness.weights.{term}: task '{self.task.name}' has no style term '{term}' "
-                                 f"(its terms: {', '.join(known)}){hint}")
+                                 f"(its terms: {', '.join(layout.terms)}){registry.did_you_mean(term, layout.terms)}")
         if self.fitness.phase_clock == "simulations" and self.gp.max_simulations is None:
             raise ValueError("fitness.phase_clock: 'simulations' needs gp.max_simulations (a budget to measure by)")
         full = {t: float(self.fitness.weights.get(t, default)) for t, default in layout.terms.items()}

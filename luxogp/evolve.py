@@ -275,8 +275,8 @@ class Evolution:
 
     def phase(self, g: int) -> float:
         """phi for generation g: by generations (GP-97), or by the share of the budget spent before it."""
-        if self.fitness_cfg.phase_clock == "simulations" and self.cfg.max_simulations is not None:
-            budget = self.cfg.max_simulations - (self.cfg.tune_simulations if self.cfg.tune_top else 0)
+        budget = self.search_budget()
+        if self.fitness_cfg.phase_clock == "simulations" and budget is not None:
             return phase_at(self.spent / budget, self.fitness_cfg.phase)
         return phase(g, self.cfg.generations, self.fitness_cfg.phase)
 
@@ -303,12 +303,15 @@ class Evolution:
             self.best_final, self.best, self.best_generation = values[i], ranked[i].clone(), g
         return sum(cost for _, cost in scored)
 
+    def search_budget(self) -> int | None:
+        """The cases evolution may simulate: ``gp.max_simulations`` less tuning's share (None: no budget)."""
+        cap = self.cfg.max_simulations
+        return None if cap is None else cap - (self.cfg.tune_simulations if self.cfg.tune_top else 0)
+
     def budget_spent(self, simulations: int) -> bool:
         """After this generation's ``simulations`` the budget (less what tuning will take) is spent."""
-        cap = self.cfg.max_simulations
-        if cap is None:
-            return False
-        return self.spent + simulations >= cap - (self.cfg.tune_simulations if self.cfg.tune_top else 0)
+        budget = self.search_budget()
+        return budget is not None and self.spent + simulations >= budget
 
     def individual(self, trees) -> Individual:
         return Individual([to_deap(tree, self.pset) for tree in trees])

@@ -128,12 +128,6 @@ def weights(cfg: FitnessConfig, layout: Layout | None = None) -> tuple[float, ..
     return tuple(float(cfg.weights.get(t, default)) for t, default in layout.terms.items())
 
 
-def case_style(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> float:
-    """One case's weighted style sum."""
-    layout = layout_of(layout)
-    return dot([row[i] for i in layout.term_index], weights(cfg, layout))
-
-
 def style(cases: Cases, cfg: FitnessConfig, layout: Layout | None = None) -> list[float]:
     """Weighted style sum of every case."""
     layout = layout_of(layout)
@@ -143,8 +137,8 @@ def style(cases: Cases, cfg: FitnessConfig, layout: Layout | None = None) -> lis
 
 def stood(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> bool:
     """The case ended standing still: it did not fall and the base is slower than ``rest_speed``."""
-    col = layout_of(layout).index
-    return not row[col[layout_of(layout).fall]] and row[col["end_speed"]] <= cfg.rest_speed
+    layout = layout_of(layout)
+    return not row[layout.index[layout.fall]] and row[layout.index["end_speed"]] <= cfg.rest_speed
 
 
 def case_main(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = None) -> float:

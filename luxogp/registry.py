@@ -34,6 +34,12 @@ GROUP = "luxogp.plugins"
 BUILTIN = "luxogp"
 
 
+def did_you_mean(name: object, known) -> str:
+    """``"; did you mean 'x'?"`` for the known name closest to ``name``, or "" if none is close."""
+    close = difflib.get_close_matches(str(name), list(known), n=1)
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
 class RegistryError(LuxoError):
     """An unknown name, a clash of names, or a plugin that cannot be loaded."""
 
@@ -109,9 +115,7 @@ class Registry:
     def unknown(self, name: str) -> str:
         _builtins()
         known = sorted(self._entries)
-        close = difflib.get_close_matches(str(name), known, n=1)
-        hint = f"; did you mean '{close[0]}'?" if close else ""
-        return f"unknown {self.singular} '{name}' (known: {', '.join(known) or 'none'}){hint}"
+        return f"unknown {self.singular} '{name}' (known: {', '.join(known) or 'none'}){did_you_mean(name, known)}"
 
     def names(self) -> list[str]:
         _builtins()
@@ -214,9 +218,8 @@ def load_plugins(force: bool = False) -> None:
 def registry(kind: str) -> Registry:
     """The registry of ``kind`` ('tasks', 'terms', ...); unknown kinds with a did-you-mean."""
     if kind not in REGISTRIES:
-        close = difflib.get_close_matches(kind, list(REGISTRIES), n=1)
-        hint = f"; did you mean '{close[0]}'?" if close else ""
-        raise RegistryError(f"unknown kind of plugin '{kind}' (known: {', '.join(REGISTRIES)}){hint}")
+        raise RegistryError(f"unknown kind of plugin '{kind}' (known: {', '.join(REGISTRIES)})"
+                            f"{did_you_mean(kind, REGISTRIES)}")
     return REGISTRIES[kind]
 
 
@@ -233,6 +236,6 @@ def task_terms() -> list[Entry]:
     return [found[n] for n in sorted(found)]
 
 
-__all__ = ["GROUP", "REGISTRIES", "Entry", "Registry", "RegistryError", "backends", "characters",
+__all__ = ["GROUP", "REGISTRIES", "Entry", "Registry", "RegistryError", "backends", "characters", "did_you_mean",
            "exporters", "load_plugins", "phases", "registering_as", "registry", "samplers", "selections", "task_terms",
            "tasks", "terms"]

@@ -24,5 +24,17 @@ NonNegFloat = Annotated[float, BeforeValidator(_number), Field(ge=0, allow_inf_n
 Probability = Annotated[float, BeforeValidator(_number), Field(ge=0, le=1, allow_inf_nan=False)]
 
 
+def _frozen(value: Any) -> Any:
+    """A hashable copy of plain config data (dicts and lists inside)."""
+    if isinstance(value, dict):
+        return tuple((k, _frozen(v)) for k, v in value.items())
+    if isinstance(value, (list, tuple)):
+        return tuple(_frozen(v) for v in value)
+    return value
+
+
 class Section(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+    def __hash__(self) -> int:  # frozen; hashable even with dict fields (weights, task params)
+        return hash(tuple((k, _frozen(v)) for k, v in self.__dict__.items()))

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_lamp import Box, Cylinder, Link, link_xml  # noqa: E402 - the lamp's shapes and inertia maths
+from make_lamp import Box, Cylinder, Link, joint_xml, link_xml  # noqa: E402 - the lamp's shapes and URDF writing
 
 CHARACTERS = Path(__file__).resolve().parent.parent / "characters"
 GREY, WHITE, YELLOW = (0.20, 0.22, 0.25, 1.0), (0.85, 0.85, 0.82, 1.0), (0.95, 0.75, 0.20, 1.0)
@@ -55,27 +55,13 @@ class Robot:
         for name, rgba in materials.items():
             parts.append(f'  <material name="{name}"><color rgba="{" ".join(f"{v:g}" for v in rgba)}"/></material>')
         parts += [link_xml(link) for link in self.links]
-        parts += [joint_xml(j) for j in self.joints]
+        parts += [joint_xml(j.name, j.parent, j.child, j.xyz, j.lower, j.upper, j.axis, j.effort, j.velocity)
+                  for j in self.joints]
         parts.append("</robot>\n")
         return "\n".join(parts)
 
     def mass(self) -> float:
         return sum(link.density * link.shape.volume() for link in self.links)
-
-
-def joint_xml(j: Joint) -> str:
-    origin = " ".join(f"{v:.6g}" for v in j.xyz)
-    axis = " ".join(str(a) for a in j.axis)
-    return f"""  <joint name="{j.name}" type="revolute">
-    <parent link="{j.parent}"/>
-    <child link="{j.child}"/>
-    <origin xyz="{origin}" rpy="0 0 0"/>
-    <axis xyz="{axis}"/>
-    <limit lower="{math.radians(j.lower):.9g}" upper="{math.radians(j.upper):.9g}"
-           effort="{j.effort:g}" velocity="{j.velocity:g}"/>
-    <dynamics damping="0" friction="0"/>
-  </joint>
-"""
 
 
 def hopper() -> Robot:

@@ -126,15 +126,16 @@ def link_xml(link: Link) -> str:
 """
 
 
-def joint_xml(name, parent, child, xyz, lower, upper) -> str:
+def joint_xml(name, parent, child, xyz, lower, upper, axis=(0, 1, 0), effort=EFFORT, velocity=VELOCITY) -> str:
+    """A revolute joint; limits in degrees, the axis in the parent frame (pitch by default, as the lamp's)."""
     origin = " ".join(f"{v:.6g}" for v in xyz)
     return f"""  <joint name="{name}" type="revolute">
     <parent link="{parent}"/>
     <child link="{child}"/>
     <origin xyz="{origin}" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/>
+    <axis xyz="{' '.join(str(a) for a in axis)}"/>
     <limit lower="{math.radians(lower):.9g}" upper="{math.radians(upper):.9g}"
-           effort="{EFFORT:g}" velocity="{VELOCITY:g}"/>
+           effort="{effort:g}" velocity="{velocity:g}"/>
     <dynamics damping="0" friction="0"/>
   </joint>
 """

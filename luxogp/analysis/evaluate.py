@@ -13,6 +13,7 @@ import pandas as pd
 from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
+from luxogp.fitness import Layout
 from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 
@@ -60,6 +61,7 @@ def parse_goals(text: str) -> list[float]:
 class Evaluation:
     cases: pd.DataFrame  # one row per goal, columns as best_cases.csv
     summary: dict[str, float]
+    layout: Layout | None = None  # the task's columns and terms
 
     def write(self, stem: Path) -> list[Path]:
         """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance); makes stem's folder."""
@@ -99,7 +101,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     for term in ctx.layout.terms:  # the task's style terms
         summary[f"mean_{term}"] = nanmean(col(term))
     summary["robust"] = is_robust(summary)
-    return Evaluation(cases, summary)
+    return Evaluation(cases, summary, ctx.layout)
 
 
 def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:

@@ -57,11 +57,10 @@ def exporters(plugins: bool = True) -> dict[str, Format]:
     An exporter plugin is a :class:`Format` registered under its suffix without the dot.
     ``plugins=False``: luxogp's own only, without reading the entry points (for help texts).
     """
-    from luxogp.registry import BUILTIN
     from luxogp.registry import exporters as registry
 
     entries = registry.entries() if plugins else registry.builtin_entries()
-    return {f".{e.name}": e.load() for e in entries if plugins or e.origin == BUILTIN}
+    return {f".{e.name}": e.load() for e in entries}
 
 
 def format_for(path: str | Path) -> Format:

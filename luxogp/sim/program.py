@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 import time
+import weakref
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -227,11 +228,23 @@ def build_program(world, controller: ControllerCode, task, plain: bool = False) 
     ``step_code``) unless ``plain`` asks for the plain-Python adapters (to test them, or to
     measure what they cost).
     """
-    fast_engine = None if plain else getattr(world, "engine_code", None)
-    engine = fast_engine() if fast_engine is not None else plain_engine_code(world)
+    fast_engine, spring = _world_parts(world)
+    engine = fast_engine if fast_engine is not None and not plain else plain_engine_code(world)
     fast_task = None if plain else getattr(task, "step_code", None)
     steps = fast_task if fast_task is not None else plain_step_code(task)
-    return CaseProgram(engine, steps, controller, spring_case_lines(world.character), plain=fast_task is None)
+    return CaseProgram(engine, steps, controller, spring, plain=fast_task is None)
+
+
+#: per world, made once (a program is built per controller): its fast engine lines, if it has them, and its
+#: character's springs.  Neither refers back to the world, so an entry goes when its world does.
+_PARTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _world_parts(world) -> tuple[EngineCode | None, tuple[str, ...]]:
+    if world not in _PARTS:
+        fast = getattr(world, "engine_code", None)
+        _PARTS[world] = (fast() if fast is not None else None, spring_case_lines(world.character))
+    return _PARTS[world]
 
 
 def run_case(world, program: CaseProgram, episode, duration: float, on_step=None, deadline: float = math.inf) -> None:
