@@ -238,9 +238,7 @@ class DaskEvaluator:
 
     def evaluate(self, batch: Sequence[Trees], goals: Sequence[Goals | None] | None = None) -> list[np.ndarray]:
         chunks = split(items(batch, goals), self.workers * self.batches_per_worker)
-        futures = self.client.map(_dask_run_batch, [self.spec] * len(chunks), chunks,
-                                  [self.time_limit] * len(chunks), pure=False, retries=self.retries)
-        parts = self.client.gather(futures)
+        parts = self._run(chunks)
         for address, fingerprint, _ in parts:
             if self.fingerprint is None:
                 self.fingerprint, self.first_worker = fingerprint, address
@@ -252,6 +250,27 @@ class DaskEvaluator:
                                 "differently, so the results would depend on which worker ran what; use workers "
                                 "of one kind of CPU")
         return [cases for _, _, part in parts for cases in part]
+
+    def _run(self, chunks: list) -> list:
+        """Every chunk's result.  A chunk whose task the scheduler cancelled (it can forget a task whose
+        worker died mid-run) is submitted again, up to ``retries`` times; results do not depend on where
+        a chunk runs."""
+        from concurrent.futures import CancelledError
+
+        parts: list = [None] * len(chunks)
+        for attempt in range(self.retries + 1):
+            todo = [i for i, part in enumerate(parts) if part is None]
+            if not todo:
+                break
+            futures = self.client.map(_dask_run_batch, [self.spec] * len(todo), [chunks[i] for i in todo],
+                                      [self.time_limit] * len(todo), pure=False, retries=self.retries)
+            for i, future in zip(todo, futures, strict=True):
+                try:
+                    parts[i] = future.result()
+                except CancelledError:
+                    if attempt == self.retries:
+                        raise
+        return parts
 
     def close(self) -> None:
         self.client.close()
