@@ -267,11 +267,28 @@ def load_controller(path_or_controller: str | Path | Controller, character: str 
     return ControllerContext(ctl, ch, sidecar, sim, task, fit)
 
 
-def replay(controller: str | Path | Controller | ControllerContext, goals: float | Sequence[float],
+def check_cases(cases: list, layout: Layout, task: str) -> list:
+    """The held-out cases, checked against what the task's cases are made of (``layout.params``)."""
+    n = len(layout.params)
+    arity = len(cases[0]) if cases and isinstance(cases[0], tuple) else 1
+    if arity != n:
+        form = "@".join(layout.params)
+        raise LuxoError(f"task '{task}' takes cases of {n} parameter{'s' if n > 1 else ''} ({form}); "
+                        f"--goals gave {arity}" + (f": write each as {form}, e.g. 0.05:0.60:5@-60:60:4"
+                                                   if n > 1 else ""))
+    return cases
+
+
+def replay(controller: str | Path | Controller | ControllerContext, goals: float | tuple | Sequence,
            character: str | None = None) -> pd.DataFrame:
-    """Simulate a controller for each goal; one row per goal, columns as in ``best_cases.csv``."""
+    """Simulate a controller for each goal; one row per goal, columns as in ``best_cases.csv``.
+
+    A goal is a distance, or for a task whose cases have several parameters a tuple of them.
+    """
     ctx = controller if isinstance(controller, ControllerContext) else load_controller(controller, character)
-    goals = [goals] if isinstance(goals, (int, float)) else list(goals)
+    goals = [goals] if isinstance(goals, (int, float, tuple)) else list(goals)
+    goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
+                        ctx.layout, ctx.task.name)
     runner = ctx.runner(goals)
     try:
         cases = runner.run(ctx.controller.trees, goals)

@@ -20,6 +20,16 @@ def goal_distance(text: str) -> float:
     return value
 
 
+def goal_case(text: str) -> float | tuple[float, ...]:
+    """A goal distance (m), or a case of several parameters joined by ``@`` (``0.3@45``)."""
+    if "@" not in text:
+        return goal_distance(text)
+    values = tuple(_number(v) for v in text.split("@"))
+    if not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"a case's parameters must be finite numbers, got {text!r}")
+    return values
+
+
 def positive_number(text: str) -> float:
     value = _number(text)
     if not math.isfinite(value) or value <= 0:

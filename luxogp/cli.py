@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from luxogp import __version__
-from luxogp.argtypes import goal_distance
+from luxogp.argtypes import goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.cli import add_export_command, cmd_export
 
@@ -43,7 +43,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("replay", help="simulate a controller for one goal and print the case's result")
     p.add_argument("controller", type=Path, help="controller file (.sexp)")
-    p.add_argument("--goal", type=goal_distance, required=True, help="goal distance (m)")
+    p.add_argument("--goal", type=goal_case, required=True,
+                   help="goal distance (m), or a case of several parameters joined by @ (0.3@45)")
     p.add_argument("--character", help="character to use instead of the one the file names")
     p.add_argument("--json", action="store_true", help="print JSON with the columns of best_cases.csv")
 
@@ -62,7 +63,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="a controller on held-out goals: per-goal results, CSV and a plot")
     p.add_argument("controller", type=Path,
                    help="controller file (.sexp), a run folder, or a sweep folder (every run's best: heldout.csv)")
-    p.add_argument("--goals", default="0.05:0.60:20", help="LOW:HIGH:N or 0.1,0.2,... in metres (default %(default)s)")
+    p.add_argument("--goals", default="0.05:0.60:20",
+                   help="LOW:HIGH:N or 0.1,0.2,... in metres (default %(default)s); for a task whose cases have "
+                        "several parameters, points joined by @, each part a number or LOW:HIGH:N "
+                        "(0.05:0.60:5@-60:60:4: a grid of 20 goals at distance@bearing)")
     p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
     p.add_argument("--character", help="character to use instead of the one the file names")
     p.add_argument("--duration", type=float, metavar="S",

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 BUILTINS: tuple[tuple[str, str, str, str], ...] = (
     ("tasks", "hop", "luxogp.tasks.hop:HopTask", "GP-97's hop: bring the base to rest on an X at a goal distance"),
+    ("tasks", "goal_in_plane", "luxogp.tasks.plane:GoalInPlaneTask",
+     "hop to an X at a distance and a bearing: cases over an annulus sector"),
     ("selections", "tournament", "luxogp.selection:tournament",
      "the best of gp.tournament_size individuals drawn at random"),
     ("selections", "proportionate", "luxogp.selection:proportionate",

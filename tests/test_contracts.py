@@ -101,8 +101,12 @@ def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
     made = make_task(ch, cfg, FitnessConfig())
     assert len(made.terminals) == len(set(made.terminals)) and "t" in made.terminals
     assert all(f"a{i}" in made.terminals for i in range(ch.n_joints))
-    rows = simulate("lamp", cfg, "pybullet", (0.2,))
-    assert math.isfinite(fitness(rows, FitnessConfig(), 1.0))
+    case = getattr(made, "probe_case", 0.2)  # a task whose cases have several parameters names one
+    rows = simulate("lamp", cfg, "pybullet", (case,))
+    assert rows.shape == (1, len(made.layout.columns))
+    params = rows[0, : len(made.layout.params)].tolist()
+    assert params == pytest.approx(list(case) if isinstance(case, tuple) else [case])  # the row names its case
+    assert math.isfinite(fitness(rows, FitnessConfig(), 1.0, made.layout))
 
 
 @pytest.mark.parametrize("term", BUILTIN["terms"])

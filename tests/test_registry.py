@@ -60,7 +60,7 @@ def cli(*args, env_extra=None, cwd=None):
 
 
 def test_every_kind_has_its_builtins_with_a_description():
-    expected = {"tasks": {"hop"}, "terms": {"early", "still", "fall", "neutral"},
+    expected = {"tasks": {"hop", "goal_in_plane"}, "terms": {"early", "still", "fall", "neutral"},
                 "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet"},
                 "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
@@ -84,7 +84,7 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 
 
 @pytest.mark.parametrize(("key", "value", "message"), [
-    ("task.name", "hopp", "task.name: unknown task 'hopp' (known: hop); did you mean 'hop'?"),
+    ("task.name", "hopp", "task.name: unknown task 'hopp' (known: goal_in_plane, hop); did you mean 'hop'?"),
     ("sim.backend", "bullet", "sim.backend: unknown physics backend 'bullet' (known: pybullet)"),
     ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
     ("fitness.phase", "sqr", "did you mean 'sqrt'?"),
@@ -129,7 +129,8 @@ def test_luxogp_list_shows_a_plugin_with_its_origin():
     assert any(line.split()[:1] == ["stick_hop"] and "[luxogp-testplugin]" in line for line in lines)
     assert any(line.split()[:1] == ["uniform"] and "[luxogp-testplugin]" in line for line in lines)
     one = cli("list", "tasks", env_extra={"PYTHONPATH": str(PLUGINS)})
-    assert one.stdout.split("\n")[0].split()[0] == "hop" and "stick" not in one.stdout.split()
+    names = [line.split()[0] for line in one.stdout.splitlines() if line.strip()]
+    assert {"hop", "goal_in_plane"} <= set(names) and "stick" not in one.stdout.split()
     bad = cli("list", "taks")
     assert bad.returncode == 2 and "invalid choice: 'taks'" in bad.stderr
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.api import ControllerContext, load_controller, replay
+from luxogp.api import ControllerContext, check_cases, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
 from luxogp.fitness import Layout
@@ -39,22 +39,53 @@ def robust_rule() -> str:
             f"within the hit tolerance, falls on at most {ROBUST_FALL_RATE:.0%}")
 
 
-def parse_goals(text: str) -> list[float]:
-    """``a:b:N`` (N evenly spaced goals on [a, b]) or ``0.1,0.2,...`` (metres)."""
+GOALS_FORMS = ("LOW:HIGH:N (N evenly spaced), a comma-separated list, or for a task whose cases have "
+               "several parameters points such as 0.3@45 (each parameter a number or LOW:HIGH:N, joined by @)")
+
+
+def parse_goals(text: str) -> list[float | tuple[float, ...]]:
+    """Held-out cases: goal distances (m), or points of several parameters.
+
+    Items are separated by commas; an item is one field, or several joined by ``@`` (a
+    case of several parameters, in the task's order: ``0.3@45`` is 0.3 m at 45 degrees for
+    ``goal_in_plane``).  A field is a number or ``LOW:HIGH:N`` (N evenly spaced values); an
+    item stands for every combination of its fields, so ``0.05:0.60:5@-60:60:4`` is a grid
+    of 20 cases.
+    """
+    import itertools
+
+    cases: list[float | tuple[float, ...]] = []
     try:
-        if ":" in text:
-            low, high, count = text.split(":")
-            n = int(count)
-            if n < 1 or n > 10_000:
-                raise ValueError
-            goals = np.linspace(float(low), float(high), n).tolist()
-        else:
-            goals = [float(g) for g in text.split(",") if g.strip()]
+        for item in text.split(","):
+            if not item.strip():
+                continue
+            fields = [_field(f) for f in item.split("@")]
+            if len(fields) == 1:
+                cases += fields[0]
+            else:
+                cases += [tuple(c) for c in itertools.product(*fields)]
     except ValueError:
-        raise LuxoError(f"--goals expects LOW:HIGH:N or a comma-separated list of metres, got {text!r}") from None
-    if not goals or not all(math.isfinite(g) and g >= 0 for g in goals):
-        raise LuxoError(f"--goals must be finite distances >= 0 m, got {text!r}")
-    return goals
+        raise LuxoError(f"--goals expects {GOALS_FORMS}; got {text!r}") from None
+    values = [v for c in cases for v in (c if isinstance(c, tuple) else (c,))]
+    if not cases or not all(math.isfinite(v) for v in values):
+        raise LuxoError(f"--goals must give finite numbers, got {text!r}")
+    if not all(c >= 0 for c in cases if not isinstance(c, tuple)):
+        raise LuxoError(f"--goals must be distances >= 0 m, got {text!r}")
+    if len({len(c) if isinstance(c, tuple) else 1 for c in cases}) > 1:
+        raise LuxoError(f"--goals mixes cases of different numbers of parameters: {text!r}")
+    if len(cases) > 10_000:
+        raise LuxoError(f"--goals gives {len(cases)} cases; at most 10,000")
+    return cases
+
+
+def _field(text: str) -> list[float]:
+    if ":" not in text:
+        return [float(text)]
+    low, high, count = text.split(":")
+    n = int(count)
+    if n < 1 or n > 10_000:
+        raise ValueError
+    return np.linspace(float(low), float(high), n).tolist()
 
 
 @dataclass
@@ -73,7 +104,7 @@ class Evaluation:
         return [csv, plot_errors(self, stem.with_suffix(".png"))]
 
 
-def evaluate(controller: str | Path | Controller | ControllerContext, goals: list[float],
+def evaluate(controller: str | Path | Controller | ControllerContext, goals: list,
              character: str | None = None, duration: float | None = None) -> Evaluation:
     """Replay ``controller`` on ``goals``; ``duration`` (s) replaces the allotment it was evolved with."""
     ctx = controller if isinstance(controller, ControllerContext) else load_controller(controller, character)
@@ -81,7 +112,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         if not (math.isfinite(duration) and duration > 0):
             raise LuxoError(f"duration must be a positive number of seconds, got {duration!r}")
         ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
-    cases = replay(ctx, goals)
+    cases = replay(ctx, check_cases(list(goals), ctx.layout, ctx.task.name))
     tol = ctx.task.hit_tolerance
     col = lambda name: cases[name].to_numpy(float).tolist()  # noqa: E731 - plain floats, exact sums below
     summary = {

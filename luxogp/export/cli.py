@@ -13,7 +13,7 @@ import csv
 from collections.abc import Sequence
 from pathlib import Path
 
-from luxogp.argtypes import goal_distance, positive_number
+from luxogp.argtypes import goal_case, positive_number
 from luxogp.errors import LuxoError
 from luxogp.export.formats import ExportOptions, check_writable, export, exporters, format_for
 from luxogp.export.motion import DEFAULT_FPS
@@ -135,8 +135,9 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                     "Formats that hold one clip (USD) write one file per goal, the clip's name added to the stem.")
     p.add_argument("source", type=Path, metavar="CONTROLLER_OR_RUN_DIR",
                    help="controller file (.sexp) or a run folder (its best_controller.sexp)")
-    p.add_argument("--goal", type=goal_distance, action="append", default=[], metavar="D",
-                   help="goal distance in metres, one clip each (repeatable; default: the run's fitness cases)")
+    p.add_argument("--goal", type=goal_case, action="append", default=[], metavar="D",
+                   help="goal distance in metres, or a case of several parameters joined by @ (0.3@45), one clip each "
+                        "(repeatable; default: the run's fitness cases)")
     p.add_argument("-o", "--output", type=Path, action="append", required=True, metavar="FILE",
                    help="output file; its suffix picks the format (repeatable)")
     p.add_argument("--fps", type=positive_number, default=DEFAULT_FPS,

@@ -115,7 +115,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
 
     A case is a goal distance, or for a task whose cases have several parameters a tuple of them.
     """
-    from luxogp.api import cases_frame
+    from luxogp.api import cases_frame, check_cases
 
     goals = [tuple(float(v) for v in g) if isinstance(g, (tuple, list, np.ndarray)) else float(g) for g in goals]
     if not goals:
@@ -126,6 +126,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
                 raise LuxoError(f"a fitness case's parameters must be finite numbers, got {g!r}")
         elif not (math.isfinite(g) and g >= 0):
             raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
+    goals = check_cases(goals, ctx.layout, ctx.task.name)
     dt, duration = ctx.sim.dt, ctx.task.case_time
     steps = frame_steps(duration, dt, fps)
     frames_at: dict[int, list[int]] = {}

@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, Field, field_validator
 
 from luxogp import registry
-from luxogp.schema import NonNegFloat, PositiveFloat, Section
+from luxogp.schema import Float, NonNegFloat, PositiveFloat, Section
 
 #: an exporter's name (:data:`luxogp.registry.exporters`), its file suffix without the dot
 Format = Annotated[str, AfterValidator(registry.exporters.check)]
@@ -17,8 +17,9 @@ class ExportConfig(Section):
     enabled: bool = True
     formats: list[Format] = Field(default_factory=lambda: ["usda", "glb"])
     fps: PositiveFloat = 24.0
-    # "cases": one clip per fitness case of the run; or a list of goal distances (m).
-    clips: Literal["cases"] | Annotated[list[NonNegFloat], Field(min_length=1)] = "cases"
+    # "cases": one clip per fitness case of the run; or a list of goal distances (m), or for a task whose
+    # cases have several parameters a list of them ([[0.3, 45], ...]: goal_in_plane's distance and bearing)
+    clips: Literal["cases"] | Annotated[list[NonNegFloat | tuple[Float, ...]], Field(min_length=1)] = "cases"
     physics: bool = False  # USD: UsdPhysics rigid bodies, masses, joints, articulation root
     ground: bool = True
     goal_marker: bool = True

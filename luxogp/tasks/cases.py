@@ -37,6 +37,30 @@ def poisson_disk_1d(count: int, low: float, high: float, rng: np.random.Generato
     return np.array(sorted(samples))
 
 
+def poisson_disk(count: int, draw, distance, rng: np.random.Generator, spacing: float,
+                 max_tries: int = 10_000) -> list[tuple[float, ...]]:
+    """``count`` points from ``draw(rng)``, each at least ``spacing`` from the others by ``distance``.
+
+    Dart throwing over any region: ``draw`` gives a candidate (uniform over the region's
+    area, so the cases spread evenly), ``distance(a, b)`` compares two.  When the spacing
+    cannot be met after ``max_tries`` candidates it is halved, as in :func:`poisson_disk_1d`.
+    The points come back in the order they were accepted.
+    """
+    if count < 1:
+        raise ValueError("count must be at least 1")
+    points: list[tuple[float, ...]] = []
+    tries = 0
+    while len(points) < count:
+        candidate = tuple(float(v) for v in draw(rng))
+        if all(distance(candidate, p) >= spacing for p in points):
+            points.append(candidate)
+        tries += 1
+        if tries >= max_tries:
+            spacing /= 2
+            tries = 0
+    return points
+
+
 def stratified_1d(count: int, low: float, high: float, rng: np.random.Generator) -> np.ndarray:
     """One sample drawn uniformly in each of ``count`` equal bins of [low, high] (a jittered grid).
 

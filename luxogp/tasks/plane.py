@@ -1,0 +1,135 @@
+"""A goal anywhere on the floor: hop to an X at a distance and a bearing (GP-97's hop, turned).
+
+A fitness case is ``(goal, bearing)``: ``goal`` metres from the start, ``bearing`` degrees
+counter-clockwise from the character's start heading (left is positive, z up).  The cases
+are spread over the annulus sector ``cases.goal_range`` x ``task.params.bearing_range`` by
+Poisson-disk sampling over its area, so that near and far, left and right are all trained.
+The sensors and terms are hop's; ``py`` and ``vy`` now carry the sideways part of the way.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from luxogp.errors import LuxoError
+from luxogp.fitness import Layout
+from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
+from luxogp.tasks.hop import HopEpisode, HopTask
+
+Bearing = Field(ge=-180.0, le=180.0)
+
+LAYOUT = Layout(
+    columns=("goal", "bearing", *HOP_LAYOUT.columns[1:]),
+    terms=dict(HOP_LAYOUT.terms),
+    params=("goal", "bearing"),
+    lexicase=HOP_LAYOUT.lexicase,
+)
+
+
+class PlaneParams(BaseModel):
+    """``task.params`` of goal_in_plane."""
+
+    model_config = ConfigDict(extra="forbid")
+    # degrees from the start heading, counter-clockwise: the sector the goals are drawn in
+    bearing_range: tuple[float, float] = (-60.0, 60.0)
+
+    @model_validator(mode="after")
+    def _ordered(self) -> PlaneParams:
+        low, high = self.bearing_range
+        if not (-180.0 <= low <= high <= 180.0):
+            raise ValueError(f"bearing_range must be [low, high] degrees with -180 <= low <= high <= 180, "
+                             f"got [{low:g}, {high:g}]")
+        return self
+
+
+def sector_point(r: float, bearing_deg: float) -> tuple[float, float]:
+    """The offset (m) of a goal at distance ``r`` and ``bearing_deg`` from a start heading along +x."""
+    b = math.radians(bearing_deg)
+    return r * math.cos(b), r * math.sin(b)
+
+
+def sector_area(goal_range: tuple[float, float], bearing_range: tuple[float, float]) -> float:
+    (r0, r1), (b0, b1) = goal_range, bearing_range
+    return 0.5 * (r1 * r1 - r0 * r0) * math.radians(b1 - b0)
+
+
+def sector_cases(count: int, goal_range: tuple[float, float], bearing_range: tuple[float, float],
+                 rng: np.random.Generator, sampling: str = "poisson",
+                 min_spacing: float | None = None) -> list[tuple[float, float]]:
+    """``count`` goals (distance m, bearing deg) over the sector, sorted by distance then bearing.
+
+    ``poisson``: Poisson-disk over the sector's area, at least ``min_spacing`` metres apart
+    on the floor (default: half the even spacing, sqrt(area / count) / 2).  ``stratified``:
+    one goal in each of ``count`` rings of equal area, at a uniform bearing.
+    """
+    (r0, r1), (b0, b1) = goal_range, bearing_range
+
+    def radius(u: float) -> float:  # area-uniform: r^2 uniform on [r0^2, r1^2]
+        return math.sqrt(r0 * r0 + u * (r1 * r1 - r0 * r0))
+
+    if sampling == "stratified":
+        cases = [(radius((i + float(rng.uniform())) / count), float(rng.uniform(b0, b1))) for i in range(count)]
+    else:
+        area = sector_area(goal_range, bearing_range)
+        spacing = 0.5 * math.sqrt(area / count) if min_spacing is None else min_spacing
+
+        def draw(g: np.random.Generator) -> tuple[float, float]:
+            return radius(float(g.uniform())), float(g.uniform(b0, b1))
+
+        def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+            (ax, ay), (bx, by) = sector_point(*a), sector_point(*b)
+            return math.hypot(ax - bx, ay - by)
+
+        cases = poisson_disk(count, draw, apart, rng, spacing)
+    return sorted((float(r), float(b)) for r, b in cases)
+
+
+class GoalInPlaneTask(HopTask):
+    """Hop to an X at a distance and a bearing; fitness cases over an annulus sector."""
+
+    name = "goal_in_plane"
+    layout = LAYOUT
+    Params = PlaneParams
+    probe_case = (0.3, 30.0)  # the case luxogp.sim.fingerprint simulates
+
+    def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
+        """The training cases (``cases.sampling``) or the validation ones (stratified, a stream of their own)."""
+        bearing_range = tuple(self.task.params["bearing_range"])
+        if cases.sampling not in ("poisson", "stratified"):
+            raise LuxoError(f"cases.sampling: task '{self.name}' draws its goals by poisson or stratified, "
+                             f"not {cases.sampling!r}")
+        if stream == "training":
+            rng = np.random.default_rng([seed, 0x60A1])
+            return sector_cases(cases.count, cases.goal_range, bearing_range, rng, cases.sampling, cases.min_spacing)
+        rng = np.random.default_rng([seed, 0x7A11D])
+        return sector_cases(cases.validation, cases.goal_range, bearing_range, rng, "stratified")
+
+    @staticmethod
+    def goal_point(character, case) -> tuple[float, float, float]:
+        x0, y0, _ = character.start_position
+        dx, dy = sector_point(case[0], case[1] + math.degrees(character.start_yaw))
+        return (x0 + dx, y0 + dy, 0.0)
+
+    @staticmethod
+    def case_name(case) -> str:
+        return f"goal_in_plane_{case[0]:.3f}m_{case[1]:+.0f}deg"
+
+    def episode(self, case) -> PlaneEpisode:
+        return PlaneEpisode(self, case)
+
+
+class PlaneEpisode(HopEpisode):
+    """A hop case whose X lies at a bearing; its row carries the bearing after the distance."""
+
+    def __init__(self, task: GoalInPlaneTask, case) -> None:
+        goal, bearing = (float(v) for v in case)
+        super().__init__(task, goal)
+        self.bearing = bearing
+        self.gx, self.gy, _ = task.goal_point(task.character, (goal, bearing))
+
+    def result(self, character) -> np.ndarray:
+        return np.insert(super().result(character), 1, self.bearing)

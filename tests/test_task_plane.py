@@ -1,0 +1,114 @@
+"""goal_in_plane: goals at a distance and a bearing, over an annulus sector."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from helpers import ROOT
+
+from luxogp.analysis import evaluate, parse_goals
+from luxogp.api import check_cases, replay, run
+from luxogp.character import load_character
+from luxogp.config import CasesConfig, FitnessConfig, TaskConfig, load_config
+from luxogp.errors import ConfigError, LuxoError
+from luxogp.tasks import make_task
+from luxogp.tasks.plane import LAYOUT, GoalInPlaneTask, sector_cases, sector_point
+
+CONFIG = ROOT / "configs" / "swivel_lamp_goal_in_plane.yaml"
+
+
+def plane_task(bearing_range=(-60.0, 60.0), character="swivel_lamp"):
+    cfg = TaskConfig(name="goal_in_plane", params={"bearing_range": list(bearing_range)})
+    return make_task(load_character(character), cfg, FitnessConfig())
+
+
+@pytest.mark.parametrize("sampling", ["poisson", "stratified"])
+def test_sector_cases_cover_the_sector_sorted_and_seeded(sampling):
+    rng = lambda: np.random.default_rng(3)  # noqa: E731
+    cases = sector_cases(40, (0.1, 0.5), (-60.0, 60.0), rng(), sampling)
+    assert cases == sector_cases(40, (0.1, 0.5), (-60.0, 60.0), rng(), sampling)
+    assert cases == sorted(cases) and len(cases) == 40
+    r, b = np.array(cases).T
+    assert r.min() >= 0.1 and r.max() <= 0.5 and b.min() >= -60 and b.max() <= 60
+    assert (b < -20).sum() >= 5 and (b > 20).sum() >= 5  # both sides trained, not only straight ahead
+    assert (r > 0.4).sum() >= 5  # the far end too (area-uniform: more goals far than near)
+
+
+def test_poisson_cases_keep_their_spacing_on_the_floor():
+    cases = sector_cases(12, (0.1, 0.5), (-60.0, 60.0), np.random.default_rng(1), min_spacing=0.08)
+    points = [sector_point(*c) for c in cases]
+    gaps = [math.dist(p, q) for i, p in enumerate(points) for q in points[i + 1:]]
+    assert min(gaps) >= 0.08
+
+
+def test_the_goal_lies_at_its_bearing_counter_clockwise_from_the_heading():
+    task = plane_task()
+    ch = task.character
+    x0, y0, _ = ch.start_position
+    assert task.goal_point(ch, (0.3, 0.0))[:2] == pytest.approx((x0 + 0.3, y0))
+    assert task.goal_point(ch, (0.3, 90.0))[:2] == pytest.approx((x0, y0 + 0.3))  # left of the heading
+    ep = task.episode((0.3, -90.0))
+    assert (ep.gx, ep.gy) == pytest.approx((x0, y0 - 0.3))
+    assert task.case_name((0.3, -45.0)) == "goal_in_plane_0.300m_-45deg"
+
+
+def test_the_cases_of_a_run_come_from_the_sector_and_validation_from_a_stream_of_its_own():
+    task = plane_task((-30.0, 30.0))
+    cases = CasesConfig(count=6, goal_range=(0.1, 0.4), validation=4)
+    train = task.fitness_cases(cases, 5, "training")
+    assert train == task.fitness_cases(cases, 5, "training") != task.fitness_cases(cases, 6, "training")
+    valid = task.fitness_cases(cases, 5, "validation")
+    assert len(train) == 6 and len(valid) == 4 and not set(train) & set(valid)
+    assert all(-30 <= b <= 30 for _, b in train + valid)
+
+
+def test_bad_params_are_one_line_config_errors(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(CONFIG.read_text().replace("bearing_range: [-45, 45]", "bearing_range: [60, -60]"))
+    with pytest.raises(ConfigError, match="bearing_range must be"):
+        load_config(bad)
+    bad.write_text(CONFIG.read_text().replace("bearing_range: [-45, 45]", "bearing: 3"))
+    with pytest.raises(ConfigError, match="task.params.bearing: unknown key"):
+        load_config(bad)
+
+
+def test_held_out_points_parse_as_grids_and_lists():
+    assert parse_goals("0.3@45") == [(0.3, 45.0)]
+    grid = parse_goals("0.1:0.5:5@-60:60:4")
+    assert len(grid) == 20 and grid[0] == (0.1, -60.0) and grid[-1] == (0.5, 60.0)
+    assert parse_goals("0.3@45,0.2@-10") == [(0.3, 45.0), (0.2, -10.0)]
+    for bad in ["0.3@", "0.3@x", "0.3@45,0.2", "0.1:0.5@1:2:0"]:
+        with pytest.raises(LuxoError):
+            parse_goals(bad)
+
+
+def test_a_case_of_the_wrong_shape_is_named_with_the_form_the_task_wants():
+    with pytest.raises(LuxoError, match=r"takes cases of 2 parameters \(goal@bearing\)"):
+        check_cases([0.3], LAYOUT, "goal_in_plane")
+    with pytest.raises(LuxoError, match="takes cases of 1 parameter"):
+        check_cases([(0.3, 45.0)], make_task(load_character("lamp"), TaskConfig(), FitnessConfig()).layout, "hop")
+
+
+def test_a_short_run_trains_on_the_sector_and_replays_its_cases(tmp_path):
+    cfg = load_config(CONFIG, overrides={
+        "gp.population": 10, "gp.generations": 2, "gp.max_simulations": None, "gp.tune_top": 0,
+        "cases.count": 3, "cases.subset": None, "cases.validation": 2, "task.duration": 0.5, "task.rest_time": 0.0,
+        "workers": 1, "output.plots": False, "export.formats": ["glb"], "export.preview": False})
+    result = run(cfg, tmp_path / "run")
+    best = result.best_cases
+    assert list(best.columns[:2]) == ["goal", "bearing"]
+    again = replay(result.run_dir / "best_controller.sexp", list(zip(best["goal"], best["bearing"], strict=True)))
+    assert again["final_distance"].tolist() == best["final_distance"].tolist()  # bit for bit
+    evaluation = evaluate(result.run_dir / "best_controller.sexp", parse_goals("0.2:0.4:2@-30:30:2"))
+    assert evaluation.summary["goals"] == 4 and sorted(set(evaluation.cases["bearing"])) == [-30.0, 30.0]
+    assert (result.run_dir / "best_motion.glb").is_file()
+
+
+def test_the_task_is_a_hop_with_the_bearing_after_the_distance():
+    from luxogp.tasks.hop import HopTask
+
+    assert issubclass(GoalInPlaneTask, HopTask) and plane_task().terminals[-2:] == ("goal_met", "goal_dist")
+    assert LAYOUT.params == ("goal", "bearing") and LAYOUT.columns[2:] == make_task(
+        load_character("lamp"), TaskConfig(), FitnessConfig()).layout.columns[1:]
