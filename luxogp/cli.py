@@ -230,8 +230,24 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
           f"hits {s['hits']}/{s['goals']} within the allotment, {s['within_tolerance_at_end']}/{s['goals']} "
           f"within {100 * s['hit_tolerance_m']:g} cm at the end, falls {s['falls']}")
     print(f"robust: {'yes' if s['robust'] else 'no'} ({robust_rule()})")
+    if evaluation.keys is not None:
+        _print_keys(evaluation)
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
+
+
+def _print_keys(evaluation) -> None:
+    """The deviation at each key: per key over the goals, then overall."""
+    keys = evaluation.keys
+    per_key = keys.groupby(["key", "t"], sort=True).agg(
+        weight=("weight", "first"), deviation=("deviation", "mean"), angle_deg=("angle_deg", "mean"),
+        height_cm=("height_m", lambda v: 100 * v.mean()), position_cm=("position_m", lambda v: 100 * v.mean()))
+    print("\nkey poses, mean over the goals (deviation in [0, 1]; joints in degrees, base in cm; "
+          "NaN: the key does not say):")
+    print(per_key.reset_index().to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    s = evaluation.summary
+    print(f"mean joint deviation at the keys {s['mean_key_angle_deg']:.1f} deg, base off its keyed height "
+          f"{100 * s['mean_key_height_m']:.1f} cm, off its keyed position {100 * s['mean_key_position_m']:.1f} cm")
 
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:

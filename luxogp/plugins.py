@@ -13,6 +13,8 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
     ("tasks", "hop", "luxogp.tasks.hop:HopTask", "GP-97's hop: bring the base to rest on an X at a goal distance"),
     ("tasks", "goal_in_plane", "luxogp.tasks.plane:GoalInPlaneTask",
      "hop to an X at a distance and a bearing: cases over an annulus sector"),
+    ("tasks", "keyframes", "luxogp.tasks.keys:KeyframesTask",
+     "hop to the X through an animator's key poses (joint angles, base height or position at key times)"),
     ("selections", "tournament", "luxogp.selection:tournament",
      "the best of gp.tournament_size individuals drawn at random"),
     ("selections", "proportionate", "luxogp.selection:proportionate",

@@ -226,13 +226,18 @@ def registry(kind: str) -> Registry:
 def task_terms() -> list[Entry]:
     """Every style term: those the registered tasks declare (``layout.terms``), and any registered apart."""
     found = {e.name: e for e in terms.entries()}
+    declared: dict[str, list] = {}  # term -> the tasks that declare it, and its help
     for task in tasks.entries():
         cls = task.load()
         helps = getattr(cls, "TERMS_HELP", {})
         for term in cls.layout.terms:
-            if term not in found:
-                text = f"{helps.get(term, '')} ({task.name})".strip()
-                found[term] = Entry(terms.singular, term, task.target, text, task.origin)
+            declared.setdefault(term, []).append((task, helps.get(term, "")))
+    for term, by in declared.items():
+        if term not in found:
+            first = by[0][0]
+            help_text = next((h for _, h in by if h), "")
+            text = f"{help_text} ({', '.join(t.name for t, _ in by)})".strip()
+            found[term] = Entry(terms.singular, term, first.target, text, first.origin)
     return [found[n] for n in sorted(found)]
 
 

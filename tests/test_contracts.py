@@ -71,7 +71,7 @@ def test_a_character_simulates_a_random_controller_the_same_twice_with_finite_te
     assert a.shape == (2, len(CASE_COLUMNS))
     assert a.tobytes() == b.tobytes()
     frame = cases_frame(a, FitnessConfig())
-    for term in BUILTIN["terms"]:
+    for term in make_task(load_character(character), TASK, FitnessConfig()).layout.terms:  # hop's
         assert np.isfinite(frame[term]).all() and (frame[term] >= 0).all(), term
     assert np.isfinite(frame["fitness"]).all()
 
@@ -96,7 +96,8 @@ def test_a_characters_pd_gains_hold_its_neutral_pose_against_gravity(character):
 
 @pytest.mark.parametrize("task", BUILTIN["tasks"])
 def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
-    cfg = TaskConfig(name=task, duration=0.8)
+    params = getattr(registry.tasks.get(task), "example_params", {})  # a task that needs params gives an example
+    cfg = TaskConfig(name=task, duration=0.8, params=params)
     ch = load_character("lamp")
     made = make_task(ch, cfg, FitnessConfig())
     assert len(made.terminals) == len(set(made.terminals)) and "t" in made.terminals
@@ -113,10 +114,11 @@ def test_a_task_declares_its_sensors_and_gives_finite_fitness(task):
 def test_every_term_is_a_weighted_column_of_each_case(term):
     task = {e.name: e for e in registry.task_terms()}[term].load()  # the task that declares it
     assert term in task.layout.terms and term in task.layout.columns
-    rows = simulate("lamp", TASK, "pybullet", (0.2,))
+    cfg = TaskConfig(name=task.name, duration=0.8, params=getattr(task, "example_params", {}))
+    rows = simulate("lamp", cfg, "pybullet", (getattr(task, "probe_case", 0.2),))
     heavier = FitnessConfig(weights={term: 5.0})
-    frame = cases_frame(rows, FitnessConfig())
-    assert fitness(rows, heavier, 1.0) >= fitness(rows, FitnessConfig(), 1.0) - 1e-12
+    frame = cases_frame(rows, FitnessConfig(), task.layout)
+    assert fitness(rows, heavier, 1.0, task.layout) >= fitness(rows, FitnessConfig(), 1.0, task.layout) - 1e-12
     assert math.isfinite(float(frame[term].iloc[0]))
 
 

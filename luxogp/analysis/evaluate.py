@@ -93,6 +93,7 @@ class Evaluation:
     cases: pd.DataFrame  # one row per goal, columns as best_cases.csv
     summary: dict[str, float]
     layout: Layout | None = None  # the task's columns and terms
+    keys: pd.DataFrame | None = None  # a task with key poses: the deviation at each key, a row per (goal, key)
 
     def write(self, stem: Path) -> list[Path]:
         """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance); makes stem's folder."""
@@ -101,7 +102,10 @@ class Evaluation:
         except OSError as exc:
             raise LuxoError(f"cannot make the output folder: {exc.strerror}", stem.parent) from None
         csv = write_table(self.cases, stem.with_suffix(".csv"))
-        return [csv, plot_errors(self, stem.with_suffix(".png"))]
+        written = [csv, plot_errors(self, stem.with_suffix(".png"))]
+        if self.keys is not None:
+            written.append(write_table(self.keys, stem.with_name(f"{stem.name}_keys.csv")))
+        return written
 
 
 def evaluate(controller: str | Path | Controller | ControllerContext, goals: list,
@@ -132,7 +136,14 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     for term in ctx.layout.terms:  # the task's style terms
         summary[f"mean_{term}"] = nanmean(col(term))
     summary["robust"] = is_robust(summary)
-    return Evaluation(cases, summary, ctx.layout)
+    keys = None
+    report = getattr(ctx.task_class, "key_report", None)
+    if report is not None:
+        keys = report(ctx, list(goals))
+        summary["mean_key_angle_deg"] = nanmean(keys["angle_deg"].to_numpy(float).tolist())
+        summary["mean_key_height_m"] = nanmean(keys["height_m"].to_numpy(float).tolist())
+        summary["mean_key_position_m"] = nanmean(keys["position_m"].to_numpy(float).tolist())
+    return Evaluation(cases, summary, ctx.layout, keys)
 
 
 def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:

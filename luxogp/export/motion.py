@@ -17,7 +17,7 @@ import numpy as np
 
 from luxogp.character import Character
 from luxogp.errors import LuxoError
-from luxogp.export.transforms import quat_continuous, quat_normalize, relative
+from luxogp.export.transforms import compose, quat_continuous, quat_from_rpy, quat_normalize, relative
 
 DEFAULT_FPS = 24.0
 
@@ -47,6 +47,7 @@ class Motion:
     gravity: float = 9.81  # m/s^2, for physics-aware exports
     stopped_at: float | None = None  # sim time the case ended early (controller failure), else None
     summary: dict[str, Any] = field(default_factory=dict)
+    ghosts: tuple[Ghost, ...] = ()  # poses to draw over the motion: a task's key poses
 
     @property
     def n_frames(self) -> int:
@@ -87,6 +88,50 @@ class Motion:
                    fps=float(fps), dt=float(dt), steps=np.asarray(steps, dtype=int), links=links,
                    parents=parents, world_pos=pos, world_quat=quat, local_pos=local_pos,
                    local_quat=local_quat, **extra)
+
+
+@dataclass(frozen=True, eq=False)
+class Ghost:
+    """A pose drawn over a motion, not part of it: the key pose an animator asked for at time ``t``."""
+
+    t: float
+    label: str
+    world_pos: np.ndarray  # (L, 3), links as in the motion
+    world_quat: np.ndarray  # (L, 4)
+
+
+def _axis_quat(axis: Sequence[float], angle: float) -> np.ndarray:
+    a = np.asarray(axis, dtype=float)
+    a = a / (np.linalg.norm(a) or 1.0)
+    return np.array([*(a * math.sin(angle / 2)), math.cos(angle / 2)])
+
+
+def pose_links(character: Character, root_pos: Sequence[float], root_quat: Sequence[float],
+               q: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """Forward kinematics: every link frame (``character.link_order()``) for the root's frame and joint angles.
+
+    ``q`` gives the actuated joints' angles (rad, absolute, in ``character.actuated`` order);
+    other joints are held at 0.  Revolute and continuous joints turn about their axis,
+    prismatic ones slide along it.
+    """
+    angles = dict(zip(character.actuated, (float(v) for v in q), strict=True))
+    by_child = {j.child: j for j in character.joints.values()}
+    frames: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for link in character.link_order():
+        if link == character.root:
+            frames[link] = (np.asarray(root_pos, dtype=float), quat_normalize(np.asarray(root_quat, dtype=float)))
+            continue
+        joint = by_child[link]
+        value = angles.get(joint.name, 0.0)
+        offset, turn = np.asarray(joint.xyz, dtype=float), quat_from_rpy(joint.rpy)
+        if joint.type in ("revolute", "continuous"):
+            turn = quat_normalize(np.asarray(compose(np.zeros(3), turn, np.zeros(3), _axis_quat(joint.axis, value))[1]))
+        elif joint.type == "prismatic":
+            offset = offset + np.asarray(compose(np.zeros(3), turn, np.asarray(joint.axis) * value,
+                                                 np.array([0.0, 0.0, 0.0, 1.0]))[0])
+        frames[link] = compose(*frames[joint.parent], offset, turn)
+    order = character.link_order()
+    return np.array([frames[n][0] for n in order]), np.array([frames[n][1] for n in order])
 
 
 def link_parents(character: Character, links: Sequence[str]) -> tuple[int, ...]:
@@ -138,6 +183,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
         [named(g) if named is not None else clip_name(ctx.task.name, g) for g in goals])
 
     runner = ctx.runner(goals)
+    keyed = getattr(runner.task, "ghost_poses", None)  # a task with poses to draw over its motion
     motions = []
     try:
         n_links = len(ctx.character.link_order())
@@ -145,13 +191,16 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             pos = np.full((len(steps), n_links, 3), np.nan)
             quat = np.full((len(steps), n_links, 4), np.nan)
             last = [-1]
+            states: list = []
 
-            def on_step(k: int, world, pos=pos, quat=quat, last=last) -> None:
+            def on_step(k: int, world, pos=pos, quat=quat, last=last, states=states) -> None:
                 for f in frames_at.get(k, ()):
                     poses = world.link_poses()
                     pos[f] = [p for p, _ in poses]
                     quat[f] = [q for _, q in poses]
                     last[0] = f
+                if keyed is not None:
+                    states.append((world.read(), world.link_poses()[0]))
 
             case = runner.run(ctx.controller.trees, [goal], on_step)
             stopped_at = None
@@ -165,10 +214,13 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             point = goal_point(ctx, goal)
             x0, y0, _ = ctx.character.start_position
             distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
+            ghosts = () if keyed is None else tuple(
+                Ghost(t, label, *pose_links(ctx.character, root_pos, root_quat, q))
+                for t, label, q, root_pos, root_quat in keyed(goal, states, dt))
             motions.append(Motion.from_world(
                 name=name, character=ctx.character, goal=distance, fps=fps, dt=dt, steps=steps,
                 world_pos=pos, world_quat=quat, goal_point=point,
-                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary))
+                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary, ghosts=ghosts))
     finally:
         runner.close()
     return motions

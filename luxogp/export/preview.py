@@ -85,12 +85,20 @@ class _Scene:
 
     def pose(self, motion: Motion, frame: int) -> None:
         """Put every visual where its link is at ``frame`` (and the marker at the goal)."""
+        self.pose_links(motion.world_pos[frame], motion.world_quat[frame])
+        self.place_marker(motion)
+
+    def pose_links(self, world_pos: np.ndarray, world_quat: np.ndarray) -> None:
+        """Put every visual where its link is, from the link frames (``[link]``) of one pose."""
         pb, cid = self.pb, self.cid
         for link, body in self.visual_bodies:
             # The visual's URDF origin is applied here, so that every pose comes from one place.
             offset, rotation = self._offsets[body]
-            pos, quat = compose(motion.world_pos[frame, link], motion.world_quat[frame, link], offset, rotation)
+            pos, quat = compose(world_pos[link], world_quat[link], offset, rotation)
             pb.resetBasePositionAndOrientation(body, pos.tolist(), quat.tolist(), physicsClientId=cid)
+
+    def place_marker(self, motion: Motion) -> None:
+        pb, cid = self.pb, self.cid
         for body in self.marker_ids:
             pb.resetBasePositionAndOrientation(body, motion.goal_point, (0, 0, 0, 1), physicsClientId=cid)
 
@@ -240,8 +248,12 @@ def pose_frames(motion: Motion, max_poses: int = 10) -> list[int]:
     return frames
 
 
+GHOST_RGB = np.array([40.0, 110.0, 230.0])  # the tint of a key pose drawn over the motion
+GHOST_ALPHA = 0.45
+
+
 def filmstrip_image(scene: _Scene, motion: Motion, view, projection, width: int, height: int) -> np.ndarray:
-    """Poses of one clip overlaid on its background, the oldest faintest."""
+    """Poses of one clip overlaid on its background, the oldest faintest; its ghosts (key poses) tinted on top."""
     frames = pose_frames(motion)
     scene.pose(motion, 0)
     scene.hide_character()
@@ -254,6 +266,12 @@ def filmstrip_image(scene: _Scene, motion: Motion, view, projection, width: int,
         on = np.isin(mask & ((1 << 24) - 1), ids)
         alpha = 0.25 + 0.75 * (k / max(1, len(frames) - 1)) ** 1.5
         out[on] = alpha * image[on] + (1 - alpha) * out[on]
+    for ghost in motion.ghosts:
+        scene.pose_links(ghost.world_pos, ghost.world_quat)
+        image, mask = scene.render(view, projection, width, height, segmentation=True, shadow=False)
+        on = np.isin(mask & ((1 << 24) - 1), ids)
+        shade = image[on].mean(axis=1, keepdims=True) / 255.0  # keep the shading, in the ghost's tint
+        out[on] = GHOST_ALPHA * (0.5 + 0.5 * shade) * GHOST_RGB + (1 - GHOST_ALPHA) * out[on]
     return out.round().astype(np.uint8)
 
 
@@ -279,11 +297,19 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
         ax.imshow(strip, extent=extent, origin="upper", interpolation="lanczos")
         goal = float(np.hypot(*(np.array(motion.goal_point[:2]) - origin)))
         ax.axvline(goal, color="tab:red", lw=0.8, ls="--")
+        heading = np.array([math.cos(motion.character.start_yaw), math.sin(motion.character.start_yaw)])
+        for ghost in motion.ghosts:  # label each key pose above its highest point
+            top = int(np.argmax(ghost.world_pos[:, 2]))
+            along = float((ghost.world_pos[top, :2] - origin) @ heading)
+            ax.annotate(ghost.label, (along, float(ghost.world_pos[top, 2])), xytext=(0, 6),
+                        textcoords="offset points", ha="center", fontsize=8, color=GHOST_RGB / 255.0)
         ax.set_ylabel("height (m)")
         step = pose_interval(motion) / motion.fps
         s = motion.summary
         result = f", final distance {100 * s['final_distance']:.1f} cm" if s.get("final_distance") is not None else ""
-        ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{result}", fontsize=10)
+        keys = ", key poses in blue" if motion.ghosts else ""
+        ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{keys}{result}",
+                     fontsize=10)
     axes[-1, 0].set_xlabel("distance along the start heading (m)")
     out = io.BytesIO()
     fig.savefig(out, format="png", dpi=100)

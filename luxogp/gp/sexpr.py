@@ -113,11 +113,25 @@ def atom_text(value: Any) -> str:
     return quote(str(value))
 
 
+#: the head of a mapping that is an item of a list: ``(keys (- (t 0.4) ...) (- (t 0.7) ...))``
+ITEM = "-"
+
+
 def data_form(key: str, value: Any, indent: str = "  ") -> str:
-    """``(key value)``, ``(key v1 v2 ...)`` for lists, nested forms for mappings."""
+    """``(key value)``, ``(key v1 v2 ...)`` for lists, nested forms for mappings.
+
+    A list of mappings is written as ``(key (- ...) (- ...))``, an item's empty or nil
+    fields left out (they read back as absent, so a model's defaults fill them in).
+    """
     if isinstance(value, dict):
         inner = "\n".join(data_form(k, v, indent + "  ") for k, v in value.items())
         return f"{indent}({key}\n{inner})"
+    if isinstance(value, (list, tuple)) and value and all(isinstance(v, dict) for v in value):
+        items = []
+        for item in value:
+            kept = {k: v for k, v in item.items() if v is not None and v != {}}
+            items.append(data_form(ITEM, kept, indent + "  ") if kept else f"{indent}  ({ITEM})")
+        return f"{indent}({key}\n" + "\n".join(items) + ")"
     if isinstance(value, (list, tuple)):
         return f"{indent}({key} {' '.join(atom_text(v) for v in value)})".rstrip()
     return f"{indent}({key} {atom_text(value)})"
@@ -126,10 +140,21 @@ def data_form(key: str, value: Any, indent: str = "  ") -> str:
 def form_data(form: list[Any]) -> Any:
     """Inverse of :func:`data_form` for the value part of ``(key ...)``."""
     rest = form[1:]
+    if rest and all(isinstance(x, list) and x and x[0] == Symbol(ITEM) for x in rest):
+        return [{y[0].name: form_data(y) for y in x[1:] if _keyed(y)} if all(_keyed(y) for y in x[1:])
+                else _not_a_mapping() for x in rest]
     if rest and all(isinstance(x, list) and x and isinstance(x[0], Symbol) for x in rest):
         return {x[0].name: form_data(x) for x in rest}
     values = [_plain(x) for x in rest]
     return values[0] if len(values) == 1 else values
+
+
+def _keyed(x: Any) -> bool:
+    return isinstance(x, list) and bool(x) and isinstance(x[0], Symbol) and x[0].name != ITEM
+
+
+def _not_a_mapping() -> Any:
+    raise SexprError(f"a ({ITEM} ...) item must hold (key value) forms")
 
 
 def _plain(x: Any) -> Any:
