@@ -274,8 +274,8 @@ def check_cases(cases: list, layout: Layout, task: str) -> list:
     if arity != n:
         form = "@".join(layout.params)
         raise LuxoError(f"task '{task}' takes cases of {n} parameter{'s' if n > 1 else ''} ({form}); "
-                        f"--goals gave {arity}" + (f": write each as {form}, e.g. 0.05:0.60:5@-60:60:4"
-                                                   if n > 1 else ""))
+                        f"--goals gave {arity}" + (f": write each as {form}, e.g. "
+                                                   + "@".join(["LOW:HIGH:N"] * n) if n > 1 else ""))
     return cases
 
 

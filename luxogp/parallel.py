@@ -68,8 +68,8 @@ class CaseRunner:
 
         self.spec = spec
         self.character = load_character(spec.character)
-        self.world = make_world(self.character, spec.sim)
         self.task = make_task(self.character, spec.task, spec.fitness)
+        self.world = make_world(self.character, spec.sim, getattr(self.task, "props", ()))
         self._fingerprint: str | None = None
 
     @property

@@ -15,6 +15,8 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
      "hop to an X at a distance and a bearing: cases over an annulus sector"),
     ("tasks", "keyframes", "luxogp.tasks.keys:KeyframesTask",
      "hop to the X through an animator's key poses (joint angles, base height or position at key times)"),
+    ("tasks", "limbo", "luxogp.tasks.limbo:LimboTask",
+     "GP-97's limbo: hop to the X under a pole across the path without touching it"),
     ("selections", "tournament", "luxogp.selection:tournament",
      "the best of gp.tournament_size individuals drawn at random"),
     ("selections", "proportionate", "luxogp.selection:proportionate",

@@ -60,7 +60,8 @@ def cli(*args, env_extra=None, cwd=None):
 
 
 def test_every_kind_has_its_builtins_with_a_description():
-    expected = {"tasks": {"hop", "goal_in_plane", "keyframes"}, "terms": {"early", "still", "fall", "neutral", "keys"},
+    expected = {"tasks": {"hop", "goal_in_plane", "keyframes", "limbo"},
+                "terms": {"early", "still", "fall", "neutral", "keys", "pole"},
                 "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet"},
                 "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
@@ -84,7 +85,8 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 
 
 @pytest.mark.parametrize(("key", "value", "message"), [
-    ("task.name", "hopp", "task.name: unknown task 'hopp' (known: goal_in_plane, hop, keyframes); did you mean 'hop'?"),
+    ("task.name", "hopp",
+     "task.name: unknown task 'hopp' (known: goal_in_plane, hop, keyframes, limbo); did you mean 'hop'?"),
     ("sim.backend", "bullet", "sim.backend: unknown physics backend 'bullet' (known: pybullet)"),
     ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
     ("fitness.phase", "sqr", "did you mean 'sqrt'?"),

@@ -40,8 +40,11 @@ def resolve_source(source: str | Path) -> Path:
     return path
 
 
-def case_goals(controller_path: Path) -> list[float]:
-    """The fitness-case goals of the run a controller came from (its folder's best_cases.csv), if any."""
+def case_goals(controller_path: Path, params: Sequence[str] = ("goal",)) -> list:
+    """The fitness cases of the run a controller came from (its folder's best_cases.csv), if any.
+
+    A case is its goal, or for a task whose cases have several ``params`` a tuple of them.
+    """
     from luxogp.results import BEST_CASES
 
     table = controller_path.parent / BEST_CASES
@@ -49,7 +52,10 @@ def case_goals(controller_path: Path) -> list[float]:
         return []
     try:
         with open(table, newline="", encoding="utf-8") as fh:
-            return [float(row["goal"]) for row in csv.DictReader(fh)]
+            rows = list(csv.DictReader(fh))
+        if len(params) == 1:
+            return [float(row[params[0]]) for row in rows]
+        return [tuple(float(row[p]) for p in params) for row in rows]
     except (OSError, KeyError, ValueError) as exc:
         raise LuxoError(f"cannot read the fitness-case goals: {exc}", table) from None
 
@@ -71,11 +77,11 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
             raise LuxoError("is given twice as an output", out)
         seen.add(out.resolve())
     path = resolve_source(source)
-    goals = list(goals) or case_goals(path)
+    ctx = load_controller(path, character=character)
+    goals = list(goals) or case_goals(path, ctx.layout.params)
     if not goals:
         raise LuxoError("give at least one --goal D (metres); this controller has no run's fitness cases beside it",
                         path)
-    ctx = load_controller(path, character=character)
     for out in outputs:
         check_writable(out)  # before the simulation: refuse an output folder that cannot be written
     motions = record_motions(ctx, goals, fps)

@@ -29,7 +29,7 @@ from luxogp import __version__
 from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
-from luxogp.export.geometry import TriMesh, box, in_link_frame
+from luxogp.export.geometry import TriMesh, box, cylinder, in_link_frame
 from luxogp.export.motion import Motion
 from luxogp.export.transforms import normalize, quat_continuous, z_up_to_y_up_points, z_up_to_y_up_quats
 
@@ -184,7 +184,18 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
         nodes.append({"name": "GoalMarker", "mesh": len(meshes) - 1,
                       "translation": _floats(z_up_to_y_up_points(np.array(first.goal_point)))})
 
-    animations = [_animation(buf, m, link_nodes, marker) for m in motions]
+    prop_nodes: dict[str, int] = {}  # the task's props (limbo's pole): a node each, placed per clip
+    for placed in first.props:
+        prop = placed.prop
+        mesh = cylinder(prop.size[0], prop.size[1]) if prop.shape == "cylinder" else box(prop.size)
+        meshes.append({"name": prop.name, "primitives": [_primitive(buf, mesh, materials.get(prop.name, prop.rgba))]})
+        prop_nodes[prop.name] = len(nodes)
+        scene_nodes.append(len(nodes))
+        nodes.append({"name": prop.name, "mesh": len(meshes) - 1,
+                      "translation": _floats(z_up_to_y_up_points(np.array(placed.position))),
+                      "rotation": _floats(normalize(z_up_to_y_up_quats(np.array(placed.quaternion))))})
+
+    animations = [_animation(buf, m, link_nodes, marker, prop_nodes) for m in motions]
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": f"luxogp {__version__}",
                   "extras": {"fps": first.fps, "character": ch.name, "up_axis": "Y (converted from Z-up)",
@@ -202,7 +213,8 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
     return doc, buf.bytes()
 
 
-def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int | None) -> dict[str, Any]:
+def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int | None,
+               prop_nodes: dict[str, int] | None = None) -> dict[str, Any]:
     times = buf.add(motion.times.astype(np.float32), "SCALAR", bounds=True)
     samplers: list[dict[str, Any]] = []
     channels: list[dict[str, Any]] = []
@@ -222,6 +234,15 @@ def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int 
                        bounds=True)
         goal = z_up_to_y_up_points(np.array([motion.goal_point, motion.goal_point]))
         channel(marker, "translation", ends, goal, "VEC3")
+    for placed in motion.props:  # each prop where this clip's case put it, held by two keys
+        node = (prop_nodes or {}).get(placed.prop.name)
+        if node is None:
+            raise LuxoError(f"clip {motion.name} has a prop {placed.prop.name!r} the first clip lacks")
+        ends = buf.add(np.array([0.0, max(motion.duration, 1.0 / motion.fps)], dtype=np.float32), "SCALAR",
+                       bounds=True)
+        channel(node, "translation", ends, z_up_to_y_up_points(np.array([placed.position] * 2)), "VEC3")
+        rot = normalize(z_up_to_y_up_quats(np.array([placed.quaternion] * 2)))
+        channel(node, "rotation", ends, rot, "VEC4")
     return {"name": motion.name, "samplers": samplers, "channels": channels,
             "extras": {"goal": motion.goal, "fps": motion.fps, "frames": motion.n_frames}}
 

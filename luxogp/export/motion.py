@@ -18,6 +18,7 @@ import numpy as np
 from luxogp.character import Character
 from luxogp.errors import LuxoError
 from luxogp.export.transforms import compose, quat_continuous, quat_from_rpy, quat_normalize, relative
+from luxogp.sim.backend import Prop
 
 DEFAULT_FPS = 24.0
 
@@ -48,6 +49,7 @@ class Motion:
     stopped_at: float | None = None  # sim time the case ended early (controller failure), else None
     summary: dict[str, Any] = field(default_factory=dict)
     ghosts: tuple[Ghost, ...] = ()  # poses to draw over the motion: a task's key poses
+    props: tuple[PlacedProp, ...] = ()  # the task's static props where this clip's case put them (limbo's pole)
 
     @property
     def n_frames(self) -> int:
@@ -88,6 +90,15 @@ class Motion:
                    fps=float(fps), dt=float(dt), steps=np.asarray(steps, dtype=int), links=links,
                    parents=parents, world_pos=pos, world_quat=quat, local_pos=local_pos,
                    local_quat=local_quat, **extra)
+
+
+@dataclass(frozen=True)
+class PlacedProp:
+    """A task's prop (:class:`luxogp.sim.backend.Prop`) at its pose for one clip (xyzw quaternion)."""
+
+    prop: Prop
+    position: tuple[float, float, float]
+    quaternion: tuple[float, float, float, float]
 
 
 @dataclass(frozen=True, eq=False)
@@ -214,13 +225,17 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             point = goal_point(ctx, goal)
             x0, y0, _ = ctx.character.start_position
             distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
+            placed = getattr(runner.task.episode(goal), "prop_poses", None)
+            poses = placed() if placed is not None else {}
+            props = tuple(PlacedProp(p, *(tuple(map(float, v)) for v in poses[p.name]))
+                          for p in getattr(runner.task, "props", ()) if p.name in poses)
             ghosts = () if keyed is None else tuple(
                 Ghost(t, label, *pose_links(ctx.character, root_pos, root_quat, q))
                 for t, label, q, root_pos, root_quat in keyed(goal, states, dt))
             motions.append(Motion.from_world(
                 name=name, character=ctx.character, goal=distance, fps=fps, dt=dt, steps=steps,
                 world_pos=pos, world_quat=quat, goal_point=point,
-                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary, ghosts=ghosts))
+                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary, ghosts=ghosts, props=props))
     finally:
         runner.close()
     return motions

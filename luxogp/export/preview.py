@@ -52,6 +52,16 @@ class _Scene:
             for v in ch.links[link].visuals:
                 self.visual_bodies.append((i, self._body(self._shape(v), v.xyz, quat_from_rpy(v.rpy))))
         self.character_ids = {b for _, b in self.visual_bodies}
+        self.prop_ids: dict[str, int] = {}  # the task's props (limbo's pole), placed per clip
+        for placed in motions[0].props:
+            prop = placed.prop
+            if prop.shape == "cylinder":
+                shape = pb.createVisualShape(pb.GEOM_CYLINDER, radius=prop.size[0], length=prop.size[1],
+                                             rgbaColor=prop.rgba, physicsClientId=cid)
+            else:
+                shape = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[v / 2 for v in prop.size],
+                                             rgbaColor=prop.rgba, physicsClientId=cid)
+            self.prop_ids[prop.name] = self._body(shape)
         self.marker_ids: list[int] = []
         if ground:
             cx, cy, half = ground_square(motions)
@@ -98,7 +108,12 @@ class _Scene:
             pb.resetBasePositionAndOrientation(body, pos.tolist(), quat.tolist(), physicsClientId=cid)
 
     def place_marker(self, motion: Motion) -> None:
+        """The goal marker at the clip's goal, and the task's props where its case put them."""
         pb, cid = self.pb, self.cid
+        for placed in motion.props:
+            if placed.prop.name in self.prop_ids:
+                pb.resetBasePositionAndOrientation(self.prop_ids[placed.prop.name], list(placed.position),
+                                                   list(placed.quaternion), physicsClientId=cid)
         for body in self.marker_ids:
             pb.resetBasePositionAndOrientation(body, motion.goal_point, (0, 0, 0, 1), physicsClientId=cid)
 

@@ -105,7 +105,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics)
     if options.physics:
         _define_physics(stage, motion, root.GetPath(), link_paths, names)
-    if options.ground or options.goal_marker:
+    if options.ground or options.goal_marker or motion.props:
         _define_environment(stage, motion, options, root_name)
     return stage
 
@@ -350,6 +350,24 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
         if options.physics:
             UsdPhysics.CollisionAPI.Apply(ground.GetPrim())
             UsdPhysics.MeshCollisionAPI.Apply(ground.GetPrim()).CreateApproximationAttr(UsdPhysics.Tokens.none)
+    for placed in motion.props:  # the task's props (limbo's pole), where this clip's case put them
+        prop = placed.prop
+        xform = UsdGeom.Xform.Define(stage, env_path.AppendChild(_identifier(prop.name)))
+        xform.GetPrim().SetDocumentation(f"The task's prop {prop.name!r}, as the case placed it; it collides.")
+        xform.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*placed.position))
+        xform.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(placed.quaternion))
+        if prop.shape == "cylinder":
+            shape = UsdGeom.Cylinder.Define(stage, xform.GetPath().AppendChild("Shape"))
+            shape.CreateRadiusAttr(float(prop.size[0]))
+            shape.CreateHeightAttr(float(prop.size[1]))
+            shape.CreateAxisAttr(UsdGeom.Tokens.z)
+        else:
+            shape = UsdGeom.Cube.Define(stage, xform.GetPath().AppendChild("Shape"))
+            shape.CreateSizeAttr(1.0)
+            shape.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*prop.size))
+        _finish_gprim(shape, prop.rgba, looks.get(prop.name, prop.rgba))
+        if options.physics:
+            UsdPhysics.CollisionAPI.Apply(shape.GetPrim())
     if options.goal_marker:
         marker = UsdGeom.Xform.Define(stage, env_path.AppendChild("GoalMarker"))
         marker.GetPrim().SetDocumentation(f"The goal, {motion.goal:g} m from the start.")

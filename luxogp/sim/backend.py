@@ -1,5 +1,9 @@
 """The small interface every physics backend implements: reset, read, step, link poses, close.
 
+A task may put static props in the world (:class:`Prop`: the limbo pole); a backend that
+takes ``props`` builds them once and moves them per case with ``place``, and reports in
+``State.touch`` whether any of a prop's ``touch_links`` touches it.
+
 A backend is plain Python: :func:`luxogp.sim.program.build_program` runs any world through
 its ``read`` and ``step``, one call each per physics step.  A backend may also offer
 ``engine_code()`` (:class:`luxogp.sim.program.EngineCode`), its reads and writes as lines
@@ -26,6 +30,22 @@ class State(NamedTuple):
     base_up_z: float  # z component of the base's up axis (1 = upright)
     floor_force: float  # normal force of the floor on the base, N
     fall_contact: bool  # a fall link touches the floor
+    touch: bool = False  # a prop's touch link touches that prop
+
+
+class Prop(NamedTuple):
+    """A static obstacle a task puts in the world, posed anew for every case.
+
+    ``shape`` is "box" (``size``: full extents x, y, z) or "cylinder" (``size``: radius,
+    length, along its local z).  Contact of any of ``touch_links`` (character links) with
+    it sets ``State.touch``.
+    """
+
+    name: str
+    shape: str
+    size: tuple[float, ...]
+    rgba: tuple[float, float, float, float] = (0.8, 0.55, 0.2, 1.0)
+    touch_links: tuple[str, ...] = ()
 
 
 class World(Protocol):
@@ -49,9 +69,19 @@ class World(Protocol):
     def close(self) -> None:
         """Release the engine."""
 
+    # A backend that takes props also has:
+    # def place(self, name: str, position, quaternion) -> None: put prop ``name`` there (after a reset)
 
-def make_world(character: Character, sim: SimConfig) -> World:
+
+def make_world(character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> World:
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
+    from luxogp.errors import LuxoError
     from luxogp.registry import backends
 
-    return backends.get(sim.backend)(character, sim)
+    make = backends.get(sim.backend)
+    if not props:
+        return make(character, sim)
+    if not getattr(make, "takes_props", False):
+        raise LuxoError(f"sim.backend: backend '{sim.backend}' cannot hold props "
+                        f"({', '.join(p.name for p in props)}), which this task needs")
+    return make(character, sim, props=tuple(props))

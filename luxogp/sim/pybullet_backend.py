@@ -7,7 +7,7 @@ from collections.abc import Sequence
 
 from luxogp.character import Character
 from luxogp.config import SimConfig
-from luxogp.sim.backend import State
+from luxogp.sim.backend import Prop, State
 from luxogp.sim.bullet import pb
 from luxogp.sim.program import EngineCode
 
@@ -21,12 +21,15 @@ _TORQUE = pb.TORQUE_CONTROL
 
 
 class PyBulletWorld:
-    """A floor and one character in a DIRECT-mode pybullet client."""
+    """A floor, one character and a task's props in a DIRECT-mode pybullet client."""
 
-    def __init__(self, character: Character, sim: SimConfig) -> None:
+    takes_props = True
+
+    def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
         self.character = character
         self.dt = sim.dt
         self._sim = sim
+        self.props = tuple(props)
         self.cid = pb.connect(pb.DIRECT)
         self._closed = False
         try:
@@ -67,6 +70,16 @@ class PyBulletWorld:
         self.joint_ids = [names[n] for n in ch.actuated]
         self._link_ids = [link_index[n] for n in ch.link_order()]
         self._fall_ids = frozenset(link_index[n] for n in ch.fall_links)
+        self._props: dict[str, int] = {}
+        self._touch: list[tuple[int, frozenset[int]]] = []  # (prop body, the link ids whose contact counts)
+        for prop in self.props:
+            body = self._prop_body(prop)
+            self._props[prop.name] = body
+            if prop.touch_links:
+                missing = [n for n in prop.touch_links if n not in link_index]
+                if missing:
+                    raise ValueError(f"{ch.name} has no link {', '.join(missing)} (touch_links of {prop.name})")
+                self._touch.append((body, frozenset(link_index[n] for n in prop.touch_links)))
 
         for link in [-1, *range(pb.getNumJoints(self.body, physicsClientId=cid))]:
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
@@ -85,6 +98,26 @@ class PyBulletWorld:
         # restoring it then replaces whatever contacts the previous case left behind
         # (a state saved before the first step lets them leak into the next case).
         self._start = pb.saveState(physicsClientId=cid)
+
+    def _prop_body(self, prop: Prop) -> int:
+        """A static body for a prop, parked out of reach until a case places it."""
+        cid = self.cid
+        if prop.shape == "box":
+            half = [v / 2 for v in prop.size]
+            col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+        elif prop.shape == "cylinder":
+            col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=prop.size[0], height=prop.size[1],
+                                          physicsClientId=cid)
+        else:
+            raise ValueError(f"prop {prop.name}: unknown shape {prop.shape!r} (box or cylinder)")
+        body = pb.createMultiBody(0, col, basePosition=(0.0, 0.0, -10.0), physicsClientId=cid)
+        pb.changeDynamics(body, -1, lateralFriction=self._sim.floor_friction, physicsClientId=cid)
+        return body
+
+    def place(self, name: str, position: Sequence[float], quaternion: Sequence[float]) -> None:
+        """Put prop ``name`` at a pose (xyzw), for the case about to run."""
+        pb.resetBasePositionAndOrientation(self._props[name], list(position), list(quaternion),
+                                           physicsClientId=self.cid)
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
@@ -112,7 +145,8 @@ class PyBulletWorld:
                 force += contact[9]
             elif contact[3] in self._fall_ids:
                 fall = True
-        return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall)
+        touch = any(contact[3] in ids for prop, ids in self._touch for contact in _contacts(body, prop, -2, -1, cid))
+        return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall, touch)
 
     def engine_code(self) -> EngineCode:
         """This world's reads and writes of a step, as lines a case program inlines."""
@@ -131,13 +165,20 @@ class PyBulletWorld:
             "        force += contact[9]",
             "    elif contact[3] in fall_ids:",
             "        fall = True",
+            "touch = False",
         )
+        for k in range(len(self._touch)):  # each prop whose contact counts: one more query a step
+            read += (f"for contact in _contacts(body, prop{k}, -2, -1, cid):",
+                     f"    if contact[3] in touch_ids{k}:",
+                     "        touch = True")
         apply = (f"_set_torques(body, ids, _TORQUE, forces=({', '.join(f'tau{i}' for i in range(n))},){client})",
                  "_step(cid)")
         names = {"_joint_states": _joint_states, "_base_pose": _base_pose, "_base_velocity": _base_velocity,
                  "_contacts": _contacts, "_set_torques": _set_torques, "_step": _step, "_TORQUE": _TORQUE,
                  "body": self.body, "ids": list(self.joint_ids), "cid": self.cid, "floor": self.floor,
                  "fall_ids": self._fall_ids}
+        for k, (prop, ids) in enumerate(self._touch):
+            names |= {f"prop{k}": prop, f"touch_ids{k}": ids}
         return EngineCode(read, apply, names)
 
     def step(self, torques: Sequence[float]) -> None:

@@ -168,7 +168,7 @@ class HopEpisode:
             next(self._kernel)
         try:
             self.sensors = self._kernel.send((t, s.q, s.dq, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
-                                              s.fall_contact))
+                                              s.fall_contact, s.touch))
         except StopIteration as end:
             self._kernel = None
             self.finish_case(*end.value)

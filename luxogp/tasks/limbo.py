@@ -1,0 +1,169 @@
+"""Limbo (GP-97, Figure 4): hop to the X under a pole across the path, without touching it.
+
+A fitness case is ``(goal, pole_height)``: the X ``goal`` metres ahead, and a pole (a
+static cylinder across the heading, ``pole_distance`` metres from the start) whose axis is
+``pole_height`` metres above the floor.  The cases are Poisson-disk samples over the box
+``cases.goal_range`` x ``task.params.height_range``.  One style term is added to hop's, as
+in the paper: ``pole``, 1 if any of ``contact_links`` (the head, by default) touched the
+pole during the case, with a large default weight.  The pole collides with the whole
+character, so squeezing through it is not free either.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator, model_validator
+
+from luxogp.errors import LuxoError
+from luxogp.fitness import Layout
+from luxogp.sim.backend import Prop
+from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
+from luxogp.tasks.hop import HopEpisode, HopTask
+
+POLE = "limbo_pole"
+POLE_RGBA = (0.85, 0.55, 0.15, 1.0)
+
+LAYOUT = Layout(
+    columns=("goal", "pole_height", *HOP_LAYOUT.columns[1:], "pole_distance", "pole"),
+    terms={**HOP_LAYOUT.terms, "pole": 5.0},  # GP-97: "a large penalty for hitting his head on the limbo pole"
+    params=("goal", "pole_height"),
+    lexicase=(*HOP_LAYOUT.lexicase, "pole"),
+)
+
+
+class LimboParams(BaseModel):
+    """``task.params`` of limbo."""
+
+    model_config = ConfigDict(extra="forbid")
+    pole_distance: PositiveFloat = 0.18  # m from the start along the heading, to the pole's axis
+    height_range: tuple[PositiveFloat, PositiveFloat] = (0.22, 0.32)  # m, the pole's axis above the floor
+    pole_radius: PositiveFloat = 0.01  # m
+    pole_length: PositiveFloat = 0.8  # m, across the path
+    contact_links: list[str] = Field(default_factory=lambda: ["head"], min_length=1)  # whose touch counts
+
+    @field_validator("contact_links", mode="before")
+    @classmethod
+    def _one_link(cls, value):  # a controller file writes a list of one as that one
+        return [value] if isinstance(value, str) else value
+
+    @model_validator(mode="after")
+    def _ordered(self) -> LimboParams:
+        low, high = self.height_range
+        if high < low:
+            raise ValueError(f"height_range must be [low, high] with low <= high, got [{low:g}, {high:g}]")
+        if low <= self.pole_radius:
+            raise ValueError("height_range must keep the pole above the floor (low > pole_radius)")
+        return self
+
+
+def box_cases(count: int, goal_range: tuple[float, float], height_range: tuple[float, float],
+              rng: np.random.Generator, sampling: str = "poisson") -> list[tuple[float, float]]:
+    """``count`` (goal, pole height) cases over the box, sorted: Poisson-disk, or one per goal stratum."""
+    (g0, g1), (h0, h1) = goal_range, height_range
+    if sampling == "stratified":
+        cases = [(g0 + (i + float(rng.uniform())) * (g1 - g0) / count, float(rng.uniform(h0, h1)))
+                 for i in range(count)]
+    else:
+        wg, wh = (g1 - g0) or 1.0, (h1 - h0) or 1.0
+
+        def draw(g: np.random.Generator) -> tuple[float, float]:
+            return float(g.uniform(g0, g1)), float(g.uniform(h0, h1))
+
+        def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:  # in units of the box's sides
+            return math.hypot((a[0] - b[0]) / wg, (a[1] - b[1]) / wh)
+
+        cases = poisson_disk(count, draw, apart, rng, 0.5 / math.sqrt(count))
+    return sorted((float(g), float(h)) for g, h in cases)
+
+
+class LimboTask(HopTask):
+    """Hop to the X under the limbo pole; a large penalty for touching it."""
+
+    name = "limbo"
+    layout = LAYOUT
+    Params = LimboParams
+    probe_case = (0.4, 0.27)  # the case luxogp.sim.fingerprint simulates
+    TERMS_HELP = {**HopTask.TERMS_HELP, "pole": "1 if a contact link (the head by default) touched the limbo pole"}
+
+    def __init__(self, character, task, fitness) -> None:
+        from luxogp.registry import did_you_mean
+
+        params = task.params
+        for name in params["contact_links"]:
+            if name not in character.links:
+                raise LuxoError(f"task.params.contact_links: {character.name} has no link {name!r} "
+                                f"(it has {', '.join(character.links)}){did_you_mean(name, character.links)}")
+        self.props = (Prop(POLE, "cylinder", (params["pole_radius"], params["pole_length"]), POLE_RGBA,
+                           tuple(params["contact_links"])),)
+        super().__init__(character, task, fitness)
+
+    def _step_code(self):
+        import dataclasses
+
+        base = super()._step_code()
+        return dataclasses.replace(base, init=(*base.init, "touched = False"),
+                                   step=(*base.step, "if touch:", "    touched = True"),
+                                   outputs=(*base.outputs, "touched"))
+
+    def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
+        params = self.task.params
+        if cases.goal_range[0] <= params["pole_distance"]:
+            raise LuxoError(f"cases.goal_range: every goal must lie beyond the pole (task.params.pole_distance "
+                            f"{params['pole_distance']:g} m), got [{cases.goal_range[0]:g}, {cases.goal_range[1]:g}]")
+        if cases.sampling not in ("poisson", "stratified"):
+            raise LuxoError(f"cases.sampling: task '{self.name}' draws its cases by poisson or stratified, "
+                            f"not {cases.sampling!r}")
+        heights = tuple(params["height_range"])
+        if stream == "training":
+            return box_cases(cases.count, cases.goal_range, heights, np.random.default_rng([seed, 0x60A1]),
+                             cases.sampling)
+        return box_cases(cases.validation, cases.goal_range, heights, np.random.default_rng([seed, 0x7A11D]),
+                         "stratified")
+
+    @staticmethod
+    def case_name(case) -> str:
+        return f"limbo_{case[0]:.3f}m_pole{100 * case[1]:.0f}cm"
+
+    @staticmethod
+    def goal_point(character, case) -> tuple[float, float, float]:
+        x0, y0, _ = character.start_position
+        return (x0 + case[0] * math.cos(character.start_yaw), y0 + case[0] * math.sin(character.start_yaw), 0.0)
+
+    def pole_pose(self, height: float) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """Where the pole is for a case: across the heading, its axis ``height`` above the floor."""
+        ch = self.character
+        x0, y0, _ = ch.start_position
+        d, yaw = self.task.params["pole_distance"], ch.start_yaw
+        # the cylinder's own z axis laid along the side: a quarter turn about x, then the start yaw about z
+        cz, sz, c = math.cos(yaw / 2), math.sin(yaw / 2), math.sqrt(0.5)
+        quat = (c * cz, c * sz, c * sz, c * cz)  # qz(yaw) * qx(pi/2), xyzw
+        return (x0 + d * math.cos(yaw), y0 + d * math.sin(yaw), float(height)), quat
+
+    def episode(self, case) -> LimboEpisode:
+        return LimboEpisode(self, case)
+
+
+class LimboEpisode(HopEpisode):
+    """A hop case with the pole at its height; its row names the pole and whether it was touched."""
+
+    def __init__(self, task: LimboTask, case) -> None:
+        goal, height = (float(v) for v in case)
+        super().__init__(task, goal)
+        self.pole_height = height
+        self.touched = False
+
+    def prop_poses(self) -> dict:
+        return {POLE: self.task.pole_pose(self.pole_height)}
+
+    def finish_case(self, failed: bool, outputs: tuple) -> None:
+        super().finish_case(failed, outputs[:-1])
+        self.touched = bool(outputs[-1])
+
+    def result(self, character) -> np.ndarray:
+        row = super().result(character)
+        failed = bool(row[HOP_LAYOUT.index["failed"]])
+        touched = 1.0 if failed or self.touched else 0.0
+        return np.concatenate([[row[0], self.pole_height], row[1:], [self.task.task.params["pole_distance"], touched]])
