@@ -33,6 +33,6 @@ gp:
   tune_simulations: 3000
 fitness:
   phase: sqrt
-  weights: {keys: 2.0}
+  weights: {keys: 3.0}   # every key missed entirely (30 degrees, 10 cm) weighs as 30 cm of final distance
 export:
   clips: [0.10, 0.25, 0.40]

@@ -50,10 +50,10 @@ def col(row, name):
 def test_a_pose_held_from_the_start_meets_its_key_and_another_misses_it_by_its_angle():
     task = keys_task([{"t": 0.5, "joints": {"j0": 10.0, "j1": -10.0}}])
     row, _ = run_case(task, hold((10.0, -10.0, 0.0)))
-    assert col(row, "key_angle") < 2.5 and col(row, "keys") < 0.02  # the springs hold it within a few degrees
+    assert col(row, "key_angle") < 2.5 and col(row, "keys") < 0.1  # the springs hold it within a few degrees
     far, _ = run_case(task, hold((-10.0, 10.0, 0.0)))
     assert col(far, "key_angle") == pytest.approx(20.0, abs=3.0)  # 20 degrees off on both keyed joints
-    assert col(far, "keys") > col(row, "keys") + 0.05
+    assert col(far, "keys") == pytest.approx(col(far, "key_angle") / 30.0, abs=1e-9)  # over angle_scale, 30 deg
     assert 0.0 <= col(far, "keys") <= 1.0
 
 

@@ -5,8 +5,8 @@ The config lists keys (``task.params.keys``): at time ``t``, joint angles by joi
 ``min_height`` it must at least reach, or a ``position`` on the floor: ``goal`` for the X,
 or ``[ahead, left]`` metres from the start), each key with a ``weight``.  The ``keys``
 style term is the weighted mean deviation from the keys at their times, each part
-normalised to [0, 1] (an angle over its joint's range, a distance over
-``distance_scale``), so evolution fills in physically plausible motion around them.
+normalised to [0, 1] (an angle over ``angle_scale``, a distance over ``distance_scale``,
+each capped at 1), so evolution fills in physically plausible motion around them.
 
 The hop step code records the state at the first step at or after each key time; the row
 also reports the mean joint deviation in degrees (``key_angle``) and the base's distances
@@ -63,6 +63,7 @@ class KeysParams(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     keys: list[Key] = Field(min_length=1)
+    angle_scale: PositiveFloat = 30.0  # degrees: a joint this far from its key counts as missing it entirely
     distance_scale: PositiveFloat = 0.1  # m: a base this far from its key counts as missing it entirely
 
     @model_validator(mode="after")
@@ -110,13 +111,16 @@ def resolve_keys(character, params: dict, case_time: float) -> tuple[KeyPose, ..
 
 
 def key_deviation(key: KeyPose, q: Sequence[float], pos: Sequence[float], goal_xy: tuple[float, float],
-                  start_xy: tuple[float, float], yaw: float, span: Sequence[float], scale: float) -> dict:
-    """How far a state is from a key: the normalised deviation and its parts in degrees and metres."""
+                  start_xy: tuple[float, float], yaw: float, angle_scale: float, scale: float) -> dict:
+    """How far a state is from a key: the normalised deviation and its parts in degrees and metres.
+
+    ``angle_scale`` (rad) and ``scale`` (m) are the deviations that count as missing a part entirely.
+    """
     parts, angle, height, where = [], math.nan, math.nan, math.nan
     if key.joints:
         errors = [abs(q[i] - target) for i, target in key.joints]
         angle = math.degrees(mean(errors))
-        parts.append(mean(min(e / span[i], 1.0) for e, (i, _) in zip(errors, key.joints, strict=True)))
+        parts.append(mean(min(e / angle_scale, 1.0) for e in errors))
     x, y, z = pos
     if key.height is not None:
         height = abs(z - key.height)
@@ -224,15 +228,15 @@ class KeysEpisode(HopEpisode):
         """Per key: its deviation, in [0, 1], and the parts (a key the case never reached: NaN parts, 1)."""
         task = self.task
         x0, y0, _ = character.start_position
-        span = (character.upper - character.lower).tolist()
+        params = task.task.params
         out = []
         for key, snap in zip(task.keys, self.snapshots or (None,) * len(task.keys), strict=True):
             if snap is None:  # the case ended (failed) before the key
                 out.append({"deviation": 1.0, "angle_deg": math.nan, "height_m": math.nan, "position_m": math.nan})
                 continue
             q, pos = snap
-            out.append(key_deviation(key, q, pos, (self.gx, self.gy), (x0, y0), character.start_yaw, span,
-                                     task.task.params["distance_scale"]))
+            out.append(key_deviation(key, q, pos, (self.gx, self.gy), (x0, y0), character.start_yaw,
+                                     math.radians(params["angle_scale"]), params["distance_scale"]))
         return out
 
     def result(self, character) -> np.ndarray:
