@@ -39,7 +39,7 @@ class LimboParams(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     pole_distance: PositiveFloat = 0.18  # m from the start along the heading, to the pole's axis
-    height_range: tuple[PositiveFloat, PositiveFloat] = (0.22, 0.32)  # m, the pole's axis above the floor
+    height_range: tuple[PositiveFloat, PositiveFloat] = (0.24, 0.32)  # m, the pole's axis above the floor
     pole_radius: PositiveFloat = 0.01  # m
     pole_length: PositiveFloat = 0.8  # m, across the path
     contact_links: list[str] = Field(default_factory=lambda: ["head"], min_length=1)  # whose touch counts
