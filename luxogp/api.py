@@ -26,7 +26,7 @@ from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_ch
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
-from luxogp.fitness import Layout, case_fitness, layout_of, style
+from luxogp.fitness import Layout, cases_frame, check_cases
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
@@ -135,9 +135,9 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         if config.output.plots:
             plot_log(log, run_dir / PLOT, title=config.name)
         if config.export.enabled:
-            from luxogp.export.cli import export_run
+            from luxogp.export.run import export_run
 
-            export_run(controller, run_dir, goals, config.export, character=str(sidecar))
+            export_run(load_controller(controller, character=str(sidecar)), run_dir, goals, config.export)
     return RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation,
                      extras={"population": evolution.population})
 
@@ -191,17 +191,6 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
     task = {k: v for k, v in dump["task"].items() if not (k == "params" and not v)}  # hop has none
     return {"character": spec_name, "character_digest": character.digest, "task": task,
             "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}
-
-
-def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig, layout: Layout | None = None) -> pd.DataFrame:
-    """Per-case table: raw terms (the task's columns), the weighted style sum and the fully phased fitness."""
-    layout = layout_of(layout)
-    frame = pd.DataFrame(cases, columns=list(layout.columns))
-    frame["hit"] = frame["hit"].astype(bool)
-    frame["failed"] = frame["failed"].astype(bool)
-    frame["style"] = style(cases, fitness_cfg, layout)  # plain floats summed exactly: the same bits on every CPU
-    frame["fitness"] = case_fitness(cases, fitness_cfg, 1.0, layout)
-    return frame
 
 
 # --------------------------------------------------------------------------- replay
@@ -265,18 +254,6 @@ def load_controller(path_or_controller: str | Path | Controller, character: str 
         raise ControllerFormatError(f"terminals {' '.join(ctl.terminals)} do not match the task's "
                                     f"({' '.join(expected)})", source)
     return ControllerContext(ctl, ch, sidecar, sim, task, fit)
-
-
-def check_cases(cases: list, layout: Layout, task: str) -> list:
-    """The held-out cases, checked against what the task's cases are made of (``layout.params``)."""
-    n = len(layout.params)
-    arity = len(cases[0]) if cases and isinstance(cases[0], tuple) else 1
-    if arity != n:
-        form = "@".join(layout.params)
-        raise LuxoError(f"task '{task}' takes cases of {n} parameter{'s' if n > 1 else ''} ({form}); "
-                        f"--goals gave {arity}" + (f": write each as {form}, e.g. "
-                                                   + "@".join(["LOW:HIGH:N"] * n) if n > 1 else ""))
-    return cases
 
 
 def replay(controller: str | Path | Controller | ControllerContext, goals: float | tuple | Sequence,

@@ -17,12 +17,16 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache, cached_property
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from luxogp.config import FitnessConfig
+from luxogp.errors import LuxoError
 from luxogp.exact import dot, mean
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 Cases = np.ndarray | Sequence[Sequence[float]]
 
@@ -177,3 +181,31 @@ def column_mean(cases: Cases, name: str, layout: Layout | None = None) -> float:
 def hits(cases: Cases, layout: Layout | None = None) -> int:
     i = layout_of(layout).index["hit"]
     return sum(1 for r in rows(cases) if r[i])
+
+
+# --------------------------------------------------------------------------- the per-case table
+
+
+def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig, layout: Layout | None = None) -> pd.DataFrame:
+    """Per-case table: raw terms (the task's columns), the weighted style sum and the fully phased fitness."""
+    import pandas as pd
+
+    layout = layout_of(layout)
+    frame = pd.DataFrame(cases, columns=list(layout.columns))
+    frame["hit"] = frame["hit"].astype(bool)
+    frame["failed"] = frame["failed"].astype(bool)
+    frame["style"] = style(cases, fitness_cfg, layout)  # plain floats summed exactly: the same bits on every CPU
+    frame["fitness"] = case_fitness(cases, fitness_cfg, 1.0, layout)
+    return frame
+
+
+def check_cases(cases: list, layout: Layout, task: str) -> list:
+    """The held-out cases, checked against what the task's cases are made of (``layout.params``)."""
+    n = len(layout.params)
+    arity = len(cases[0]) if cases and isinstance(cases[0], tuple) else 1
+    if arity != n:
+        form = "@".join(layout.params)
+        raise LuxoError(f"task '{task}' takes cases of {n} parameter{'s' if n > 1 else ''} ({form}); "
+                        f"--goals gave {arity}" + (f": write each as {form}, e.g. "
+                                                   + "@".join(["LOW:HIGH:N"] * n) if n > 1 else ""))
+    return cases

@@ -556,10 +556,10 @@ def test_cli_refuses_a_bad_goal_or_fps(controller_file, capsys):
 
 
 def test_export_run_writes_the_configured_formats_and_previews(ctx, tmp_path):
-    from luxogp.export.cli import export_run
+    from luxogp.export.run import export_run
 
     settings = ExportConfig(formats=["usda", "glb"], preview_size=(96, 64))
-    written = export_run(ctx.controller, tmp_path, [0.2, 0.3], settings, character="lamp")
+    written = export_run(ctx, tmp_path, [0.2, 0.3], settings)
     names = sorted(p.name for p in written)
     assert names == sorted(["best_motion_hop_0.200m.usda", "best_motion_hop_0.300m.usda", "best_motion.glb",
                             "preview.gif", "filmstrip.png"])

@@ -9,10 +9,11 @@ import pytest
 from helpers import ROOT
 
 from luxogp.analysis import evaluate, parse_goals
-from luxogp.api import check_cases, replay, run
+from luxogp.api import replay, run
 from luxogp.character import load_character
 from luxogp.config import CasesConfig, FitnessConfig, TaskConfig, load_config
 from luxogp.errors import ConfigError, LuxoError
+from luxogp.fitness import check_cases
 from luxogp.tasks import make_task
 from luxogp.tasks.plane import LAYOUT, GoalInPlaneTask, sector_cases, sector_point
 

@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.api import ControllerContext, check_cases, load_controller, replay
+from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
-from luxogp.fitness import Layout
+from luxogp.fitness import Layout, check_cases
 from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 

@@ -1,4 +1,4 @@
-"""``luxogp export`` and the export at the end of ``luxogp run``: thin shells over the exporters.
+"""``luxogp export``: a thin shell over the exporters (the end of ``luxogp run``: :mod:`luxogp.export.run`).
 
     luxogp export runs/quick --goal 0.2 --goal 0.35 --goal 0.5 -o lamp.glb -o lamp.usda
 
@@ -17,11 +17,6 @@ from luxogp.argtypes import goal_case, positive_number
 from luxogp.errors import LuxoError
 from luxogp.export.formats import ExportOptions, check_writable, export, exporters, format_for
 from luxogp.export.motion import DEFAULT_FPS
-from luxogp.export.settings import ExportConfig
-
-PREVIEW = "preview.gif"
-FILMSTRIP = "filmstrip.png"
-
 
 # --------------------------------------------------------------------------- Python API
 
@@ -88,33 +83,6 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
     written: list[Path] = []
     for out in outputs:
         written += export(motions, out, options)
-    return written
-
-
-def export_run(controller, run_dir: str | Path, goals: Sequence[float], settings: ExportConfig | None = None, *,
-               character: str | None = None) -> list[Path]:
-    """Write the best-of-run motion into a run folder, as the config's ``export:`` section says.
-
-    ``controller`` is a :class:`luxogp.gp.Controller` (or a controller file);
-    ``goals`` are the run's fitness cases, used when ``settings.clips`` is "cases".
-    """
-    from luxogp.api import load_controller
-    from luxogp.export.motion import record_motions
-
-    settings = settings or ExportConfig()
-    run_dir = Path(run_dir)
-    clips = list(goals) if settings.clips == "cases" else list(settings.clips)
-    ctx = load_controller(controller, character=character)
-    motions = record_motions(ctx, clips, settings.fps)
-    width, height = settings.preview_size
-    options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
-                            width=width, height=height)
-    written: list[Path] = []
-    for fmt in settings.formats:
-        written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)
-    if settings.preview:
-        written += export(motions, run_dir / PREVIEW, options)
-        written += export(motions, run_dir / FILMSTRIP, options)
     return written
 
 

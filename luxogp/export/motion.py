@@ -171,7 +171,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
 
     A case is a goal distance, or for a task whose cases have several parameters a tuple of them.
     """
-    from luxogp.api import cases_frame, check_cases
+    from luxogp.fitness import cases_frame, check_cases
 
     goals = [tuple(float(v) for v in g) if isinstance(g, (tuple, list, np.ndarray)) else float(g) for g in goals]
     if not goals:

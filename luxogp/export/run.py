@@ -1,0 +1,36 @@
+"""The export at the end of ``luxogp run``: the best-of-run motion into the run folder."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from luxogp.export.formats import ExportOptions, export
+from luxogp.export.motion import record_motions
+from luxogp.export.settings import ExportConfig
+
+PREVIEW = "preview.gif"
+FILMSTRIP = "filmstrip.png"
+
+
+def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig | None = None) -> list[Path]:
+    """Write the best-of-run motion into a run folder, as the config's ``export:`` section says.
+
+    ``ctx`` is the controller with what it needs to be simulated (a
+    :class:`luxogp.api.ControllerContext`); ``goals`` are the run's fitness cases, used when
+    ``settings.clips`` is "cases".
+    """
+    settings = settings or ExportConfig()
+    run_dir = Path(run_dir)
+    clips = list(goals) if settings.clips == "cases" else list(settings.clips)
+    motions = record_motions(ctx, clips, settings.fps)
+    width, height = settings.preview_size
+    options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
+                            width=width, height=height)
+    written: list[Path] = []
+    for fmt in settings.formats:
+        written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)
+    if settings.preview:
+        written += export(motions, run_dir / PREVIEW, options)
+        written += export(motions, run_dir / FILMSTRIP, options)
+    return written
