@@ -104,6 +104,8 @@ def test_a_short_run_trains_on_the_sector_and_replays_its_cases(tmp_path):
     assert again["final_distance"].tolist() == best["final_distance"].tolist()  # bit for bit
     evaluation = evaluate(result.run_dir / "best_controller.sexp", parse_goals("0.2:0.4:2@-30:30:2"))
     assert evaluation.summary["goals"] == 4 and sorted(set(evaluation.cases["bearing"])) == [-30.0, 30.0]
+    csv, png = evaluation.write(tmp_path / "heldout")  # a map of the goals, coloured by their final error
+    assert csv.is_file() and png.stat().st_size > 1000
     assert (result.run_dir / "best_motion.glb").is_file()
 
 

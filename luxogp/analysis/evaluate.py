@@ -178,11 +178,26 @@ def plot_errors(evaluation: Evaluation, path: Path) -> Path:
     cases = evaluation.cases
     fig, ax = plt.subplots(figsize=(6.4, 4), constrained_layout=True)
     hit = cases["hit"].astype(bool)
+    s = evaluation.summary
+    params = evaluation.layout.params if evaluation.layout is not None else ("goal",)
+    if len(params) > 1:  # cases of several parameters: the first two as axes, the final error as colour
+        x, y = cases[params[0]], cases[params[1]]
+        dots = ax.scatter(100 * x, y, c=100 * cases["final_distance"], cmap="viridis_r", s=60, zorder=3)
+        ax.scatter(100 * x[hit], y[hit], facecolors="none", edgecolors="tab:green", s=140, label="hit", zorder=4)
+        fig.colorbar(dots, ax=ax, label="final error (cm)")
+        ax.set_xlabel(f"{params[0]} (cm)")
+        ax.set_ylabel(params[1])
+        ax.set_title(f"{s['goals']} goals: mean error {100 * s['mean_final_error_m']:.1f} cm, {s['hits']} hits")
+        if hit.any():
+            ax.legend(fontsize=8)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=110)
+        plt.close(fig)
+        return atomic_write(path, buf.getvalue())
     ax.plot(100 * cases["goal"], 100 * cases["final_distance"], color="grey", lw=0.8)
     ax.scatter(100 * cases["goal"][hit], 100 * cases["final_distance"][hit], color="tab:green", label="hit", zorder=3)
     ax.scatter(100 * cases["goal"][~hit], 100 * cases["final_distance"][~hit], color="tab:red", marker="x",
                label="miss", zorder=3)
-    s = evaluation.summary
     tol_cm = 100 * s["hit_tolerance_m"]
     ax.axhline(tol_cm, color="tab:green", ls="--", lw=0.8, label=f"hit tolerance {tol_cm:g} cm")
     ax.set_xlabel("goal distance (cm)")
