@@ -230,6 +230,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
           f"hits {s['hits']}/{s['goals']} within the allotment, {s['within_tolerance_at_end']}/{s['goals']} "
           f"within {100 * s['hit_tolerance_m']:g} cm at the end, falls {s['falls']}")
     print(f"robust: {'yes' if s['robust'] else 'no'} ({robust_rule()})")
+    for column, what in getattr(evaluation.task_class, "counts", {}).items():
+        print(f"{what} on {s[f'{column}_count']}/{s['goals']}")
     if evaluation.keys is not None:
         _print_keys(evaluation)
     print("wrote " + ", ".join(str(p) for p in written))

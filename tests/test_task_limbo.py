@@ -175,4 +175,8 @@ def test_a_short_limbo_run_lists_the_pole_per_case_and_replays(tmp_path):
     again = replay(result.run_dir / "best_controller.sexp", list(zip(best["goal"], best["pole_height"], strict=True)))
     assert again["final_distance"].tolist() == best["final_distance"].tolist()
     assert again["pole"].tolist() == best["pole"].tolist()
+    from luxogp.analysis import evaluate
+
+    evaluation = evaluate(result.run_dir / "best_controller.sexp", [(0.4, 0.25), (0.45, 0.3)])
+    assert evaluation.summary["pole_count"] == int(evaluation.cases["pole"].sum())
     assert math.isfinite(float(best["fitness"].mean()))

@@ -94,6 +94,7 @@ class Evaluation:
     summary: dict[str, float]
     layout: Layout | None = None  # the task's columns and terms
     keys: pd.DataFrame | None = None  # a task with key poses: the deviation at each key, a row per (goal, key)
+    task_class: type | None = None  # the controller's task
 
     def write(self, stem: Path) -> list[Path]:
         """``<stem>.csv`` and ``<stem>.png`` (final error against goal distance); makes stem's folder."""
@@ -135,6 +136,8 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     }
     for term in ctx.layout.terms:  # the task's style terms
         summary[f"mean_{term}"] = nanmean(col(term))
+    for column in getattr(ctx.task_class, "counts", {}):  # cases a task counts (limbo: those that touched the pole)
+        summary[f"{column}_count"] = int((cases[column] > 0).sum())
     summary["robust"] = is_robust(summary)
     keys = None
     report = getattr(ctx.task_class, "key_report", None)
@@ -143,7 +146,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         summary["mean_key_angle_deg"] = nanmean(keys["angle_deg"].to_numpy(float).tolist())
         summary["mean_key_height_m"] = nanmean(keys["height_m"].to_numpy(float).tolist())
         summary["mean_key_position_m"] = nanmean(keys["position_m"].to_numpy(float).tolist())
-    return Evaluation(cases, summary, ctx.layout, keys)
+    return Evaluation(cases, summary, ctx.layout, keys, ctx.task_class)
 
 
 def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:

@@ -86,6 +86,7 @@ class LimboTask(HopTask):
     layout = LAYOUT
     Params = LimboParams
     probe_case = (0.4, 0.27)  # the case luxogp.sim.fingerprint simulates
+    counts = {"pole": "touched the pole"}  # what luxogp evaluate counts over the held-out cases
     TERMS_HELP = {**HopTask.TERMS_HELP, "pole": "1 if a contact link (the head by default) touched the limbo pole"}
 
     def __init__(self, character, task, fitness) -> None:
