@@ -19,8 +19,12 @@ PUBLISHED = sorted(p.stem for p in RESULTS.glob("*.sexp"))
 @pytest.mark.parametrize("name", PUBLISHED)
 def test_published_controller_replays_exactly(name):
     recorded = pd.read_csv(RESULTS / f"{name}_cases.csv")
-    replayed = api.replay(RESULTS / f"{name}.sexp", recorded["goal"].tolist())
-    for column in ("final_distance", "time_to_goal", "still", "neutral", "fitness"):
+    ctx = api.load_controller(RESULTS / f"{name}.sexp")
+    params = ctx.layout.params  # a task whose cases have several parameters records them all
+    cases = recorded["goal"].tolist() if len(params) == 1 else list(recorded[list(params)].itertuples(index=False,
+                                                                                                      name=None))
+    replayed = api.replay(ctx, cases)
+    for column in ("final_distance", "time_to_goal", "still", "neutral", "fitness", *ctx.layout.terms):
         np.testing.assert_array_equal(replayed[column].to_numpy(float), recorded[column].to_numpy(float), column)
     assert replayed["hit"].tolist() == recorded["hit"].tolist()
 
