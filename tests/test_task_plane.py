@@ -112,6 +112,21 @@ def test_a_short_run_trains_on_the_sector_and_replays_its_cases(tmp_path):
 def test_the_task_is_a_hop_with_the_bearing_after_the_distance():
     from luxogp.tasks.hop import HopTask
 
-    assert issubclass(GoalInPlaneTask, HopTask) and plane_task().terminals[-2:] == ("goal_met", "goal_dist")
+    assert issubclass(GoalInPlaneTask, HopTask)
+    assert plane_task().terminals[-3:] == ("goal_met", "goal_dist", "goal_bearing")
+
+
+def test_the_goal_bearing_sensor_points_from_the_base_to_the_x():
+    task = plane_task()
+    seen = []
+    kernel = task.kernel()(*task.episode((0.3, 40.0)).case_args())
+    next(kernel)
+    x0, y0, z0 = task.character.start_position
+    for xy in [(x0, y0), (x0 + 0.3, y0 + 0.3)]:
+        sensors = kernel.send((0.0, (0.0,) * 4, (0.0,) * 4, (*xy, z0), (0.0, 0.0, 0.0), 1.0, 0.0, False, False))
+        seen.append(sensors[task.terminals.index("goal_bearing")])
+    gx, gy, _ = task.goal_point(task.character, (0.3, 40.0))
+    assert seen[0] == pytest.approx(40.0)  # from the start: the case's own bearing
+    assert seen[1] == pytest.approx(math.degrees(math.atan2(gy - y0 - 0.3, gx - x0 - 0.3)))  # from elsewhere
     assert LAYOUT.params == ("goal", "bearing") and LAYOUT.columns[2:] == make_task(
         load_character("lamp"), TaskConfig(), FitnessConfig()).layout.columns[1:]

@@ -4,7 +4,9 @@ A fitness case is ``(goal, bearing)``: ``goal`` metres from the start, ``bearing
 counter-clockwise from the character's start heading (left is positive, z up).  The cases
 are spread over the annulus sector ``cases.goal_range`` x ``task.params.bearing_range`` by
 Poisson-disk sampling over its area, so that near and far, left and right are all trained.
-The sensors and terms are hop's; ``py`` and ``vy`` now carry the sideways part of the way.
+The sensors and terms are hop's, ``py`` and ``vy`` now carrying the sideways part of the way,
+and one more sensor: ``goal_bearing``, the direction from the base centre to the X in degrees
+from the start heading (counter-clockwise), which a turning character can steer by.
 """
 
 from __future__ import annotations
@@ -95,6 +97,18 @@ class GoalInPlaneTask(HopTask):
     layout = LAYOUT
     Params = PlaneParams
     probe_case = (0.3, 30.0)  # the case luxogp.sim.fingerprint simulates
+
+    def __init__(self, character, task, fitness) -> None:
+        import dataclasses
+
+        super().__init__(character, task, fitness)
+        self.terminals = (*self.terminals, "goal_bearing")
+        yaw_deg = math.degrees(character.start_yaw)
+        # atan2 of the X's offset from the base, in degrees from the start heading, wrapped to (-180, 180]
+        bearing = f"(_atan2(-py, -px) * {180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0"
+        base = self.step_code
+        self.step_code = dataclasses.replace(base, sensors={**base.sensors, "goal_bearing": bearing},
+                                             consts={**base.consts, "_atan2": math.atan2})
 
     def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
         """The training cases (``cases.sampling``) or the validation ones (stratified, a stream of their own)."""
