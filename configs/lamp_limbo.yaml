@@ -1,7 +1,8 @@
 # GP-97's "L*xo Learns to Limbo" (Figure 4): the lamp hops to the X under a pole across its path,
 # 18 cm from the start, for pole heights from 24 to 32 cm. One style term is added to hop's: a large
-# penalty (pole, weight 5) when the head touches the pole; a fall weighs 3 (GP-97's 1 let the lamp
-# lie down and crawl under every pole: docs/results.md section 4). Fitness cases are Poisson-disk samples
+# penalty (pole, weight 5) when the head touches the pole. At GP-97's fall weight of 1 the lamp learns
+# to lie down and crawl under every pole onto the X (a fall on every case); at 3 it learns nothing
+# (docs/results.md section 4). Fitness cases are Poisson-disk samples
 # over (goal distance, pole height); the best of run is chosen on validation cases it never trained
 # on. Held out: luxogp evaluate RUN --goals 0.35:0.55:5@0.24:0.32:4
 name: lamp_limbo
@@ -35,6 +36,5 @@ gp:
   tune_simulations: 4000
 fitness:
   phase: sqrt
-  weights: {fall: 3.0}
 export:
   clips: [[0.40, 0.24], [0.45, 0.28], [0.50, 0.32]]  # goal distance (m), pole height (m)

@@ -1,0 +1,55 @@
+;; luxogp controller: one expression per actuated joint giving its desired angle
+;; in degrees relative to the joint's neutral angle, evaluated every time step.
+;; Read it back with luxogp.gp.io.read_controller (a strict parser; nothing is evaluated).
+(luxogp-controller
+  (format 1)
+  (luxogp "0.1.0")
+  (character "lamp")
+  (character_digest "13e16aa836c4d3ca")
+  (terminals t a0 a1 a2 s0 px py pz vx vy vz goal_met goal_dist)
+  (task
+    (name "limbo")
+    (duration 2.5)
+    (hit_tolerance 0.015)
+    (rest_time 0.5)
+    (goal_sensor "allotment")
+    (params
+      (pole_distance 0.18)
+      (height_range 0.24 0.32)
+      (pole_radius 0.01)
+      (pole_length 0.8)
+      (contact_links "head")))
+  (sim
+    (backend "pybullet")
+    (dt 0.004166666666666667)
+    (gravity 9.81)
+    (solver_iterations 5)
+    (floor_friction 0.8)
+    (self_collision false)
+    (settle_time 0.25))
+  (fitness
+    (phase "sqrt")
+    (phase_clock "generations")
+    (distance_unit 0.1)
+    (weights
+      (early 0.25)
+      (still 0.5)
+      (fall 1.0)
+      (neutral 0.25)
+      (pole 5.0))
+    (failure_penalty 100.0)
+    (must_stand false)
+    (rest_speed 0.05))
+  (origin
+    (run "lamp_limbo")
+    (seed 1)
+    (generation 23)
+    (fitness 1.4651297250117146)
+    (population 250)
+    (generations 40)
+    (luxogp "0.1.0")
+    (config "configs/lamp_limbo.yaml"))
+  (joint j0 (* (* t a1) (% pz t)))
+  (joint j1 (- (+ (+ (+ (+ -11.26364312271486 (% px s0)) py) (% px s0)) (% px s0))
+               (ifltz (% -3.1397556840198284 a1) (- goal_met a0) (% goal_dist a1))))
+  (joint j2 (ifltz (% t t) goal_dist (% t t))))
