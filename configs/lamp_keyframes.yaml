@@ -24,8 +24,8 @@ cases:
   validate_top: 3
 gp:
   population: 250
-  generations: 40
-  max_simulations: 40000
+  generations: 30
+  max_simulations: 30000
   selection: tournament
   tournament_size: 6
   crossover_rate: 0.8
