@@ -6,13 +6,14 @@
 # Resumable: run it again after a stop and finished runs are skipped, an
 # interrupted run goes on from its checkpoint. Each sweep ends with its plots and
 # the held-out evaluation of its runs.
-# The whole list is about 17 hours of one core as timed here (the wall_s of every
-# run in the summary tables), so about 9 hours on 2 cores; `luxogp sweep --scheduler ADDR`
+# The sweeps up to levers_selection are about 17 hours of one core as timed here (the
+# wall_s of every run in the summary tables); the later ones about 12 more (the two
+# 60,000-case recipe arms alone 5 hours), so about 15 hours on 2 cores in all; `luxogp sweep --scheduler ADDR`
 # spreads a sweep over a Dask cluster instead. Several copies of this script can
 # run at once on one OUT (say one per core, with WORKERS=1): they share the runs.
 set -euo pipefail
 out=${1:-runs/sweeps}
-sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds levers_lexicase levers_tune levers_selection})
+sweeps=(${SWEEPS:-selection crossover generations population table1_vs_tuned rest_time phase population_seeds selection_seeds crossover_seeds levers_lexicase levers_tune levers_selection levers_tune_more levers_islands levers_goal_sensor levers_downsampled recipe_ds60k recipe_ds60k_fall keyframes_seeds})
 for name in "${sweeps[@]}"; do
   echo "== $name"
   luxogp sweep "configs/sweeps/$name.yaml" --out "$out/$name" ${WORKERS:+--workers "$WORKERS"}
