@@ -182,7 +182,8 @@ class KeyframesTask(HopTask):
         is the motion's own at the key's step with the keyed joints set to their angles and the
         base moved to its keyed height or position; a key after the motion ended is left out.
         """
-        gx, gy = self.episode(goal).gx, self.episode(goal).gy
+        episode = self.episode(goal)
+        gx, gy = episode.gx, episode.gy
         x0, y0, _ = self.character.start_position
         yaw = self.character.start_yaw
         out = []
@@ -255,9 +256,13 @@ class KeysEpisode(HopEpisode):
 
 
 def key_report(ctx, goals: Sequence[float]):
-    """Each goal's deviation at each key, a row per (goal, key): what ``luxogp evaluate`` prints."""
+    """Each goal's deviation at each key, a row per (goal, key): what ``luxogp evaluate`` prints.
+
+    The cases are simulated again, as the row's own columns were, and read per key.
+    """
     import pandas as pd
 
+    from luxogp.gp.controller import controller_code
     from luxogp.sim import simulate
     from luxogp.sim.program import build_program
 
@@ -265,13 +270,9 @@ def key_report(ctx, goals: Sequence[float]):
     rows = []
     try:
         task = runner.task
-        program = None
+        program = build_program(runner.world, controller_code(ctx.controller.trees, task.terminals), task)
         for goal in goals:
             episode = task.episode(goal)
-            if program is None:
-                from luxogp.gp.controller import controller_code
-
-                program = build_program(runner.world, controller_code(ctx.controller.trees, task.terminals), task)
             simulate(runner.world, program, episode, ctx.task.case_time)
             for k, (key, dev) in enumerate(zip(task.keys, episode.deviations(runner.character), strict=True)):
                 rows.append({"goal": goal, "key": k, "t": key.t, "weight": key.weight, **dev})
