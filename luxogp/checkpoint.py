@@ -68,7 +68,8 @@ class CheckpointError(LuxoError):
 #: they hash as if absent, so a run checkpointed before they existed still resumes.
 LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", "goal_sensor"): "allotment",
          ("task", "params"): {}, ("fitness", "phase_clock"): "generations",
-         ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2}
+         ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2,
+         ("task", "end_on_fall"): False}
 
 
 def config_hash(config: RunConfig) -> str:

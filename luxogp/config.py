@@ -35,6 +35,9 @@ class TaskConfig(Section):
     # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
     # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
     goal_sensor: Literal["allotment", "always"] = "allotment"
+    # a fall ends the case there and then: the final distance and pose are read at the fall (early
+    # termination), so a crawl cannot slide onto the X while a hop that falls late keeps its distance
+    end_on_fall: bool = False
     # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
     params: dict[str, Any] = Field(default_factory=dict)
 

@@ -263,3 +263,35 @@ def test_the_phase_can_run_on_the_budget_so_it_reaches_one_when_the_budget_ends(
                                   check_exact=True)
     with pytest.raises(ConfigError, match="phase_clock: 'simulations' needs gp.max_simulations"):
         tiny_config(**{"fitness.phase_clock": "simulations"})
+
+
+# --------------------------------------------------------------------------- a fall ends the case
+
+
+def test_a_fall_ends_the_case_where_it_happens_only_when_asked():
+    from luxogp.character import load_character
+    from luxogp.config import SimConfig, TaskConfig
+    from luxogp.sim import make_world, simulate
+    from luxogp.tasks.hop import HopTask
+
+    lamp = load_character("lamp")
+    topple = lambda *sensors: (50.0, 60.0, 60.0)  # noqa: E731 - leans the lamp over onto its shade
+    stand = lambda *sensors: (0.0, 0.0, 0.0)  # noqa: E731
+    world = make_world(lamp, SimConfig())
+    steps = []
+    try:
+        rows = {}
+        for end in (False, True):
+            task = HopTask(lamp, TaskConfig(duration=1.5, rest_time=0.5, end_on_fall=end), FitnessConfig())
+            rows[end] = simulate(world, topple, task.episode(0.3), 2.0, on_step=lambda k, w: steps.append((end, k)))
+            assert simulate(world, stand, task.episode(0.3), 2.0)[COL["fall"]] == 0.0  # standing: nothing ends
+    finally:
+        world.close()
+    on, off = rows[True], rows[False]
+    assert on[COL["fall"]] == off[COL["fall"]] == 1.0 and on[COL["failed"]] == 0.0  # a fall, not a failure
+    last_on = max(k for end, k in steps if end)
+    last_off = max(k for end, k in steps if not end)
+    assert last_on < last_off == 480  # the case stopped at the fall, the other ran its 2 s
+    assert on[COL["final_distance"]] != off[COL["final_distance"]]  # read where it fell
+    task = HopTask(lamp, TaskConfig(end_on_fall=True), FitnessConfig())
+    assert "    break" in task.step_code.step[task.step_code.step.index("    fell = True") + 1]

@@ -99,6 +99,7 @@ class HopTask:
             "    path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)",
             "if fall or up_z < min_up:",
             "    fell = True",
+            *(("    break",) if self.task.end_on_fall else ()),  # the case ends at the fall, not failed
             "lx = x",
             "ly = y",
             "lz = z",
