@@ -283,7 +283,8 @@ def test_a_fall_ends_the_case_where_it_happens_only_when_asked():
         rows = {}
         for end in (False, True):
             task = HopTask(lamp, TaskConfig(duration=1.5, rest_time=0.5, end_on_fall=end), FitnessConfig())
-            rows[end] = simulate(world, topple, task.episode(0.3), 2.0, on_step=lambda k, w: steps.append((end, k)))
+            rows[end] = simulate(world, topple, task.episode(0.3), 2.0,
+                                 on_step=lambda k, w, end=end: steps.append((end, k)))
             assert simulate(world, stand, task.episode(0.3), 2.0)[COL["fall"]] == 0.0  # standing: nothing ends
     finally:
         world.close()
