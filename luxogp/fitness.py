@@ -199,6 +199,17 @@ def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig, layout: Layout | 
     return frame
 
 
+def table_cases(frame: pd.DataFrame, layout: Layout | None = None) -> list:
+    """The fitness cases a per-case table (``best_cases.csv``) was recorded on, as replay takes them.
+
+    A goal each, or for a task whose cases have several parameters a tuple of them.
+    """
+    params = list(layout_of(layout).params)
+    if len(params) == 1:
+        return [float(v) for v in frame[params[0]]]
+    return [tuple(float(v) for v in row) for row in frame[params].itertuples(index=False, name=None)]
+
+
 def check_cases(cases: list, layout: Layout, task: str) -> list:
     """The held-out cases, checked against what the task's cases are made of (``layout.params``)."""
     n = len(layout.params)

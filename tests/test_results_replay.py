@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from luxogp import api
+from luxogp.fitness import table_cases
 
 RESULTS = Path(__file__).resolve().parent.parent / "docs" / "results"
 PUBLISHED = sorted(p.stem for p in RESULTS.glob("*.sexp"))
@@ -20,10 +21,7 @@ PUBLISHED = sorted(p.stem for p in RESULTS.glob("*.sexp"))
 def test_published_controller_replays_exactly(name):
     recorded = pd.read_csv(RESULTS / f"{name}_cases.csv")
     ctx = api.load_controller(RESULTS / f"{name}.sexp")
-    params = ctx.layout.params  # a task whose cases have several parameters records them all
-    cases = recorded["goal"].tolist() if len(params) == 1 else list(recorded[list(params)].itertuples(index=False,
-                                                                                                      name=None))
-    replayed = api.replay(ctx, cases)
+    replayed = api.replay(ctx, table_cases(recorded, ctx.layout))  # cases of several parameters: all of them
     for column in ("final_distance", "time_to_goal", "still", "neutral", "fitness", *ctx.layout.terms):
         np.testing.assert_array_equal(replayed[column].to_numpy(float), recorded[column].to_numpy(float), column)
     assert replayed["hit"].tolist() == recorded["hit"].tolist()

@@ -48,9 +48,7 @@ def case_goals(controller_path: Path, params: Sequence[str] = ("goal",)) -> list
     try:
         with open(table, newline="", encoding="utf-8") as fh:
             rows = list(csv.DictReader(fh))
-        if len(params) == 1:
-            return [float(row[params[0]]) for row in rows]
-        return [tuple(float(row[p]) for p in params) for row in rows]
+        return [float(row[params[0]]) if len(params) == 1 else tuple(float(row[p]) for p in params) for row in rows]
     except (OSError, KeyError, ValueError) as exc:
         raise LuxoError(f"cannot read the fitness-case goals: {exc}", table) from None
 

@@ -63,12 +63,14 @@ def replays(out: Path) -> None:
     import pandas as pd
 
     from luxogp import api
+    from luxogp.fitness import table_cases
     from luxogp.results import write_table
 
     (out / "replay").mkdir()
     for controller in sorted(RESULTS.glob("*.sexp")):
-        goals = pd.read_csv(RESULTS / f"{controller.stem}_cases.csv")["goal"].tolist()
-        write_table(api.replay(controller, goals), out / "replay" / f"{controller.stem}_cases.csv")
+        ctx = api.load_controller(controller)
+        goals = table_cases(pd.read_csv(RESULTS / f"{controller.stem}_cases.csv"), ctx.layout)
+        write_table(api.replay(ctx, goals), out / "replay" / f"{controller.stem}_cases.csv")
 
 
 def exports(out: Path) -> None:
