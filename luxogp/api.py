@@ -256,14 +256,15 @@ def load_controller(path_or_controller: str | Path | Controller, character: str 
     return ControllerContext(ctl, ch, sidecar, sim, task, fit)
 
 
-def replay(controller: str | Path | Controller | ControllerContext, goals: float | tuple | Sequence,
+def replay(controller: str | Path | Controller | ControllerContext, goals: float | Sequence,
            character: str | None = None) -> pd.DataFrame:
     """Simulate a controller for each goal; one row per goal, columns as in ``best_cases.csv``.
 
-    A goal is a distance, or for a task whose cases have several parameters a tuple of them.
+    A goal is a distance, or for a task whose cases have several parameters a tuple of them;
+    a sequence is always a sequence of goals.
     """
     ctx = controller if isinstance(controller, ControllerContext) else load_controller(controller, character)
-    goals = [goals] if isinstance(goals, (int, float, tuple)) else list(goals)
+    goals = [goals] if isinstance(goals, (int, float)) else list(goals)
     goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
                         ctx.layout, ctx.task.name)
     runner = ctx.runner(goals)

@@ -174,7 +174,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_replay(args: argparse.Namespace) -> int:
     from luxogp.api import replay
 
-    frame = replay(args.controller, args.goal, character=args.character)
+    frame = replay(args.controller, [args.goal], character=args.character)
     row = {k: _jsonable(v) for k, v in frame.iloc[0].to_dict().items()}
     if args.json:
         print(json.dumps(row))

@@ -13,7 +13,7 @@ import pandas as pd
 from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
-from luxogp.fitness import Layout, check_cases
+from luxogp.fitness import Layout
 from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
 
@@ -117,7 +117,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         if not (math.isfinite(duration) and duration > 0):
             raise LuxoError(f"duration must be a positive number of seconds, got {duration!r}")
         ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
-    cases = replay(ctx, check_cases(list(goals), ctx.layout, ctx.task.name))
+    cases = replay(ctx, goals)  # which checks the cases' shape against the task's
     tol = ctx.task.hit_tolerance
     col = lambda name: cases[name].to_numpy(float).tolist()  # noqa: E731 - plain floats, exact sums below
     summary = {

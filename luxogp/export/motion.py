@@ -17,7 +17,15 @@ import numpy as np
 
 from luxogp.character import Character
 from luxogp.errors import LuxoError
-from luxogp.export.transforms import compose, quat_continuous, quat_from_rpy, quat_normalize, relative
+from luxogp.export.transforms import (
+    compose,
+    quat_continuous,
+    quat_from_rpy,
+    quat_multiply,
+    quat_normalize,
+    quat_rotate,
+    relative,
+)
 from luxogp.sim.backend import Prop
 
 DEFAULT_FPS = 24.0
@@ -136,10 +144,9 @@ def pose_links(character: Character, root_pos: Sequence[float], root_quat: Seque
         value = angles.get(joint.name, 0.0)
         offset, turn = np.asarray(joint.xyz, dtype=float), quat_from_rpy(joint.rpy)
         if joint.type in ("revolute", "continuous"):
-            turn = quat_normalize(np.asarray(compose(np.zeros(3), turn, np.zeros(3), _axis_quat(joint.axis, value))[1]))
+            turn = quat_normalize(quat_multiply(turn, _axis_quat(joint.axis, value)))
         elif joint.type == "prismatic":
-            offset = offset + np.asarray(compose(np.zeros(3), turn, np.asarray(joint.axis) * value,
-                                                 np.array([0.0, 0.0, 0.0, 1.0]))[0])
+            offset = offset + quat_rotate(turn, np.asarray(joint.axis, dtype=float) * value)
         frames[link] = compose(*frames[joint.parent], offset, turn)
     order = character.link_order()
     return np.array([frames[n][0] for n in order]), np.array([frames[n][1] for n in order])
@@ -244,14 +251,16 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
 def goal_point(ctx, goal) -> tuple[float, float, float]:
     """Where the goal lies on the floor: ``goal`` metres ahead of the start along its heading.
 
-    A task whose cases have several parameters says where: ``Task.goal_point(character, case)``.
+    A case of several parameters lies its first parameter ahead, unless its task says where
+    (``Task.goal_point(character, case)``: goal_in_plane's bearing).
     """
     ch: Character = ctx.character
     placed = getattr(ctx.task_class, "goal_point", None)
     if placed is not None:
         return tuple(float(v) for v in placed(ch, goal))
+    ahead = goal[0] if isinstance(goal, tuple) else goal
     x0, y0, _ = ch.start_position
-    return (x0 + goal * math.cos(ch.start_yaw), y0 + goal * math.sin(ch.start_yaw), 0.0)
+    return (x0 + ahead * math.cos(ch.start_yaw), y0 + ahead * math.sin(ch.start_yaw), 0.0)
 
 
 def unique_names(names: Sequence[str]) -> list[str]:

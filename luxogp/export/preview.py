@@ -96,7 +96,7 @@ class _Scene:
     def pose(self, motion: Motion, frame: int) -> None:
         """Put every visual where its link is at ``frame`` (and the marker at the goal)."""
         self.pose_links(motion.world_pos[frame], motion.world_quat[frame])
-        self.place_marker(motion)
+        self.place_surroundings(motion)
 
     def pose_links(self, world_pos: np.ndarray, world_quat: np.ndarray) -> None:
         """Put every visual where its link is, from the link frames (``[link]``) of one pose."""
@@ -107,7 +107,7 @@ class _Scene:
             pos, quat = compose(world_pos[link], world_quat[link], offset, rotation)
             pb.resetBasePositionAndOrientation(body, pos.tolist(), quat.tolist(), physicsClientId=cid)
 
-    def place_marker(self, motion: Motion) -> None:
+    def place_surroundings(self, motion: Motion) -> None:
         """The goal marker at the clip's goal, and the task's props where its case put them."""
         pb, cid = self.pb, self.cid
         for placed in motion.props:

@@ -11,6 +11,7 @@ character, so squeezing through it is not free either.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -102,8 +103,6 @@ class LimboTask(HopTask):
         super().__init__(character, task, fitness)
 
     def _step_code(self):
-        import dataclasses
-
         base = super()._step_code()
         return dataclasses.replace(base, init=(*base.init, "touched = False"),
                                    step=(*base.step, "if touch:", "    touched = True"),
@@ -128,10 +127,6 @@ class LimboTask(HopTask):
     def case_name(case) -> str:
         return f"limbo_{case[0]:.3f}m_pole{100 * case[1]:.0f}cm"
 
-    @staticmethod
-    def goal_point(character, case) -> tuple[float, float, float]:
-        x0, y0, _ = character.start_position
-        return (x0 + case[0] * math.cos(character.start_yaw), y0 + case[0] * math.sin(character.start_yaw), 0.0)
 
     def pole_pose(self, height: float) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
         """Where the pole is for a case: across the heading, its axis ``height`` above the floor."""

@@ -11,6 +11,7 @@ from the start heading (counter-clockwise), which a turning character can steer 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -99,8 +100,6 @@ class GoalInPlaneTask(HopTask):
     probe_case = (0.3, 30.0)  # the case luxogp.sim.fingerprint simulates
 
     def __init__(self, character, task, fitness) -> None:
-        import dataclasses
-
         super().__init__(character, task, fitness)
         self.terminals = (*self.terminals, "goal_bearing")
         yaw_deg = math.degrees(character.start_yaw)
