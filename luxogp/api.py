@@ -25,7 +25,7 @@ from luxogp import __version__
 from luxogp.character import Character, load_character, resolve_character
 from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_checkpoint
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
-from luxogp.errors import ControllerFormatError, LuxoError
+from luxogp.errors import ConfigError, ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
 from luxogp.fitness import Layout, cases_frame, check_cases
 from luxogp.gp.controller import Controller
@@ -75,6 +75,19 @@ def character_of(config: RunConfig, base_dir: Path | None = None) -> tuple[str, 
     return config.character, sidecar, load_character(sidecar)
 
 
+def allowed_terminals(config: RunConfig, task: Any, source: str | None) -> tuple[str, ...]:
+    """The task's terminals less ``gp.exclude_terminals``; a name the task does not have is a config error."""
+    excluded = config.gp.exclude_terminals
+    for name in excluded:
+        if name not in task.terminals:
+            raise ConfigError(f"gp.exclude_terminals: task '{config.task.name}' on this character has no terminal "
+                              f"'{name}' (its terminals: {' '.join(task.terminals)})", source)
+    allowed = tuple(t for t in task.terminals if t not in excluded)
+    if not allowed:
+        raise ConfigError("gp.exclude_terminals leaves the trees no terminal to read", source)
+    return allowed
+
+
 def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False, write: bool = True,
         hooks: Sequence[Hook] = (), base_dir: Path | None = None, source: str | None = None,
         resume: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> RunResult:
@@ -88,6 +101,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     if resume is not None:
         resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
+    terminals = allowed_terminals(config, task, source)
     schedule = case_schedule(config.cases, config.seed, task)
     goals = np.array(schedule.pool)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
@@ -115,7 +129,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         workers = config.workers or default_workers()
         evaluator = make_evaluator(spec, workers, config.parallel)
         try:
-            pset = make_pset(task.terminals, config.gp.constant_range)
+            pset = make_pset(terminals, config.gp.constant_range)
             start = (resume.state(pset, character.n_joints, len(task.layout.columns), len(task.layout.params))
                      if resume is not None else None)  # checked before writing
             save = None

@@ -118,6 +118,9 @@ class GPConfig(Section):
     init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
     max_depth: Annotated[int, Field(ge=1, le=60)] = 17
     constant_range: tuple[Float, Float] = (-30.0, 30.0)
+    # sensors the trees may not read, e.g. [t]: without the clock a controller is a feedback law on the
+    # figure's state and the goal (checked against the task's terminals when the run starts)
+    exclude_terminals: list[str] = Field(default_factory=list)
     # a budget: the run ends after the generation in which this many fitness cases have been simulated
     # (validation included); generations is then the most it may take
     max_simulations: Annotated[int, Field(ge=1)] | None = None

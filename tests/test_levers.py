@@ -296,3 +296,45 @@ def test_a_fall_ends_the_case_where_it_happens_only_when_asked():
     assert on[COL["final_distance"]] != off[COL["final_distance"]]  # read where it fell
     task = HopTask(lamp, TaskConfig(end_on_fall=True), FitnessConfig())
     assert "    break" in task.step_code.step[task.step_code.step.index("    fell = True") + 1]
+
+
+# --------------------------------------------------------------------------- terminals left out
+
+
+def population_terminals(run_dir) -> set[str]:
+    """Every symbol the checkpointed population and the best controller's trees read."""
+    import json
+    import re
+
+    doc = json.loads((run_dir / "checkpoint.json").read_text())
+    lines = [line for trees in doc["population"] for line in trees] + doc["best"]["trees"]
+    return {tok for line in lines for tok in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", line)}
+
+
+def test_excluded_terminals_never_appear_in_a_tree_and_the_controller_still_replays(tmp_path):
+    settings = {"gp.population": 30, "gp.generations": 2, "gp.mutation_rate": 0.2}
+    with_clock = tmp_path / "clock"
+    luxogp.run(tiny_config(**settings), out=with_clock)
+    assert "t" in population_terminals(with_clock)  # 90 random trees read the clock somewhere
+
+    no_clock = tmp_path / "no_clock"
+    result = luxogp.run(tiny_config(**settings, **{"gp.exclude_terminals": ["t", "goal_dist"]}), out=no_clock)
+    used = population_terminals(no_clock)
+    assert not used & {"t", "goal_dist"}
+    assert used & {"px", "a0", "a1", "a2"}  # the others are still there
+    # the controller file lists the task's terminals as ever, so it loads and replays as any other
+    ctl = luxogp.read_controller(no_clock / "best_controller.sexp")
+    assert "t" in ctl.terminals
+    replay = luxogp.replay(no_clock / "best_controller.sexp", goals=[float(g) for g in result.best_cases["goal"]])
+    np.testing.assert_array_equal(replay["final_distance"].to_numpy(), result.best_cases["final_distance"].to_numpy())
+
+
+def test_an_unknown_excluded_terminal_is_a_config_error_before_the_run_folder_is_made(tmp_path):
+    out = tmp_path / "run"
+    with pytest.raises(ConfigError, match=r"gp.exclude_terminals: .* no terminal 'a7' \(its terminals: t a0"):
+        luxogp.run(tiny_config(**{"gp.exclude_terminals": ["a7"]}), out=out)
+    assert not out.exists()
+    terminals = ["t", "a0", "a1", "a2", "s0", "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist"]
+    with pytest.raises(ConfigError, match="leaves the trees no terminal"):
+        luxogp.run(tiny_config(**{"gp.exclude_terminals": terminals}), out=out)
+    assert not out.exists()
