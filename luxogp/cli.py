@@ -313,7 +313,8 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import CLAIMS, load_sweep, run_config, run_sweep
+    from luxogp.analysis.sweep import CLAIMS, load_sweep, run_config, run_folder, run_sweep
+    from luxogp.results import BEST
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
     from luxogp.progress import SweepProgress
@@ -351,8 +352,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from luxogp.report import write_sweep_report
 
     print(f"sweep folder: {out} (report: {write_sweep_report(out)[0]})")
+    taken = [run for run in taken if not (run_folder(out, *run) / BEST).exists()]  # some finished meanwhile
     if taken:
-        print(f"luxogp: {len(taken)} run(s) were under way in another process and are not in these tables yet; "
+        print(f"luxogp: {len(taken)} run(s) are under way in another process and are not in these tables yet; "
               f"the last process to finish writes them whole (a claim left by a dead process of another "
               f"machine stays in {shlex.quote(str(out / CLAIMS))}: delete it to run that run here)",
               file=sys.stderr)

@@ -256,7 +256,7 @@ def test_sweep_cli_says_which_runs_another_machine_holds(tmp_path):
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert "no finished runs yet" in proc.stdout and "Traceback" not in proc.stderr
-    assert "4 run(s) were under way in another process" in proc.stderr
+    assert "4 run(s) are under way in another process" in proc.stderr
     assert proc.stderr.count("under way in another process, left to it") == 4
     for command in (["evaluate", str(out)], ["plot", str(out)], ["plot", str(out), "--best-of-run"]):
         proc = subprocess.run([sys.executable, "-m", "luxogp", *command], capture_output=True, text=True, timeout=120)
