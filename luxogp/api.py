@@ -31,6 +31,7 @@ from luxogp.fitness import Layout, cases_frame, check_cases
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
+from luxogp.gp.transfer import adapt_trees
 from luxogp.parallel import EvalSpec, default_workers, make_evaluator
 from luxogp.results import (
     BEST,
@@ -88,6 +89,25 @@ def allowed_terminals(config: RunConfig, task: Any, source: str | None) -> tuple
     return allowed
 
 
+def start_trees(config: RunConfig, character: Character, terminals: Sequence[str],
+                base_dir: Path | None) -> list[list]:
+    """``gp.start_from``'s trees, adapted to this character and terminals."""
+    starts = []
+    for name in config.gp.start_from:
+        path = Path(name)
+        if not path.is_absolute() and base_dir is not None and (base_dir / path).is_file():
+            path = base_dir / path
+        if not path.is_file():
+            raise ConfigError(f"gp.start_from: no controller file '{name}'"
+                              + (f" (relative to {base_dir})" if base_dir is not None else ""))
+        source = read_controller(path)  # a ControllerFormatError names the file
+        try:
+            starts.append(adapt_trees(source, character.actuated, terminals))
+        except ValueError as exc:
+            raise ConfigError(f"gp.start_from: {exc}", path) from None
+    return starts
+
+
 def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False, write: bool = True,
         hooks: Sequence[Hook] = (), base_dir: Path | None = None, source: str | None = None,
         resume: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> RunResult:
@@ -102,6 +122,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         resume.check(config, character.digest)
     task = make_task(character, config.task, config.fitness)
     terminals = allowed_terminals(config, task, source)
+    starts = start_trees(config, character, terminals, base_dir) if resume is None else []  # else: checkpointed
     schedule = case_schedule(config.cases, config.seed, task)
     goals = np.array(schedule.pool)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
@@ -138,7 +159,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
                 save = lambda state: writer(state, rows)  # noqa: E731
             evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
                                   schedule, hooks=[log_generation, *hooks], checkpoint=save, stop=stop,
-                                  layout=task.layout)
+                                  layout=task.layout, starts=starts)
             best = evolution.run(start)
         finally:
             evaluator.close()
@@ -227,6 +248,8 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
     }
     if source:
         origin["config"] = source
+    if config.gp.start_from:
+        origin["start_from"] = list(config.gp.start_from)
     task = {k: v for k, v in dump["task"].items() if not (k == "params" and not v)}  # hop has none
     return {"character": spec_name, "character_digest": character.digest, "task": task,
             "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}

@@ -121,6 +121,11 @@ class GPConfig(Section):
     # sensors the trees may not read, e.g. [t]: without the clock a controller is a feedback law on the
     # figure's state and the goal (checked against the task's terminals when the run starts)
     exclude_terminals: list[str] = Field(default_factory=list)
+    # skills carried over: controller files (relative to the config file) whose trees seed the first
+    # generation, matched to this character's joints by name (luxogp.gp.transfer); start_share of the
+    # population are copies of them in turn, each keeping its own random tree for a joint they lack
+    start_from: list[str] = Field(default_factory=list)
+    start_share: Probability = 0.1
     # a budget: the run ends after the generation in which this many fitness cases have been simulated
     # (validation included); generations is then the most it may take
     max_simulations: Annotated[int, Field(ge=1)] | None = None
@@ -161,6 +166,9 @@ class GPConfig(Section):
                              f"({self.generations - 1})")
         if self.constant_range[1] < self.constant_range[0]:
             raise ValueError("constant_range must be [low, high] with low <= high")
+        if len(self.start_from) > self.population:
+            raise ValueError(f"start_from lists {len(self.start_from)} controllers for a population of "
+                             f"{self.population}")
         if self.tune_top and self.max_simulations is not None and self.tune_simulations >= self.max_simulations:
             raise ValueError("tune_simulations must be smaller than max_simulations, which includes it")
         return self

@@ -54,7 +54,7 @@ from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
 from luxogp.fitness import Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, phase_at, style
 from luxogp.gp.rng import stream
-from luxogp.gp.tree import from_deap, to_deap
+from luxogp.gp.tree import Token, from_deap, to_deap
 from luxogp.registry import selections
 from luxogp.selection import mad_epsilons, select_proportionate
 from luxogp.tasks.cases import CaseSchedule
@@ -150,8 +150,9 @@ class Evolution:
     def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
                  evaluate: Evaluate, seed: int, schedule: CaseSchedule, hooks: Sequence[Hook] = (),
                  checkpoint: Checkpoint | None = None, stop: Callable[[], bool] | None = None,
-                 layout: Layout | None = None) -> None:
+                 layout: Layout | None = None, starts: Sequence[Sequence[Sequence[Token] | None]] = ()) -> None:
         self.pset = pset
+        self.starts = [list(s) for s in starts]  # gp.start_from's trees per joint (None: keep a random one)
         self.n_trees = n_trees
         self.cfg = gp_cfg
         self.fitness_cfg = fitness_cfg
@@ -234,7 +235,8 @@ class Evolution:
         return self.population
 
     def initial_population(self) -> list[Individual]:
-        """Ramped half-and-half, with duplicates redrawn (up to a limit) as Koza does."""
+        """Ramped half-and-half, with duplicates redrawn (up to a limit) as Koza does; then
+        ``gp.start_share`` of it replaced by copies of the ``gp.start_from`` controllers."""
         lo, hi = self.cfg.init_depth
         population, seen = [], set()
         for _ in range(self.cfg.population):
@@ -245,6 +247,14 @@ class Evolution:
                     break
             seen.add(ind.key())
             population.append(ind)
+        if self.starts:  # spread over the population, so that every island gets its share
+            n = len(population)
+            k = min(n, max(len(self.starts), round(self.cfg.start_share * n)))
+            for j in range(k):
+                pos = j * n // k
+                source = self.starts[j % len(self.starts)]
+                population[pos] = Individual([tree if tokens is None else to_deap(tokens, self.pset)
+                                              for tokens, tree in zip(source, population[pos], strict=True)])
         return population
 
     def case_rows(self, individuals: Sequence[Individual], goals: tuple[float, ...]) -> list[tuple[np.ndarray, int]]:
