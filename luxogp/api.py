@@ -117,6 +117,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     from one (see :func:`resume_run`).  ``stop`` is asked after each checkpoint
     whether to end there, raising :class:`~luxogp.errors.Interrupted`.
     """
+    base_dir = base_dir if base_dir is not None else config.base_dir  # relative paths: from the config file
     spec_name, sidecar, character = character_of(config, base_dir)
     if resume is not None:
         resume.check(config, character.digest)

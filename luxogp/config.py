@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import AfterValidator, BaseModel, Field, ValidationError, model_validator
+from pydantic import AfterValidator, BaseModel, Field, PrivateAttr, ValidationError, model_validator
 
 from luxogp import registry
 from luxogp.errors import ConfigError
@@ -222,6 +222,17 @@ class RunConfig(Section):
     parallel: ParallelConfig = ParallelConfig()
     output: OutputConfig = OutputConfig()
     export: ExportConfig = ExportConfig()
+    _base_dir: Path | None = PrivateAttr(default=None)  # the folder of the file it was loaded from
+
+    @property
+    def base_dir(self) -> Path | None:
+        """The folder of the YAML file this config was loaded from: relative paths in it are read from there."""
+        return self._base_dir
+
+    def __eq__(self, other: object) -> bool:  # where a config was read from is not part of it
+        return isinstance(other, RunConfig) and self.__dict__ == other.__dict__
+
+    __hash__ = None  # type: ignore[assignment]  # mutable model, as pydantic's
 
     @model_validator(mode="after")
     def _task_terms(self) -> RunConfig:
@@ -272,7 +283,10 @@ def load_config(
         raw = _merge(raw, data)
     for key, value in parse_overrides(overrides, source):
         _set_path(raw, key, value, source)
-    return validate(raw, source)
+    config = validate(raw, source)
+    if path is not None:
+        config._base_dir = Path(path).parent
+    return config
 
 
 def read_yaml(path: str | Path) -> dict[str, Any]:

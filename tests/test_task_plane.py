@@ -67,10 +67,10 @@ def test_the_cases_of_a_run_come_from_the_sector_and_validation_from_a_stream_of
 
 def test_bad_params_are_one_line_config_errors(tmp_path):
     bad = tmp_path / "bad.yaml"
-    bad.write_text(CONFIG.read_text().replace("bearing_range: [-30, 30]", "bearing_range: [60, -60]"))
+    bad.write_text(CONFIG.read_text().replace("bearing_range: [-60, 60]", "bearing_range: [60, -60]"))
     with pytest.raises(ConfigError, match="bearing_range must be"):
         load_config(bad)
-    bad.write_text(CONFIG.read_text().replace("bearing_range: [-30, 30]", "bearing: 3"))
+    bad.write_text(CONFIG.read_text().replace("bearing_range: [-60, 60]", "bearing: 3"))
     with pytest.raises(ConfigError, match="task.params.bearing: unknown key"):
         load_config(bad)
 
