@@ -12,7 +12,7 @@ from PIL import Image
 from luxogp.api import load_controller
 from luxogp.export.formats import ExportOptions, export_bytes
 from luxogp.export.motion import record_motions
-from luxogp.export.preview import CLIP_PAUSE, _delays, pose_frames, pose_interval
+from luxogp.export.preview import CLIP_PAUSE, _delays, goal_heading, pose_frames, pose_interval, side_camera
 from luxogp.gp import controller_from_text
 
 SMALL = ExportOptions(width=120, height=80)
@@ -61,6 +61,22 @@ def test_filmstrip_poses_are_at_whole_frame_round_intervals(motions):
     m = motions[0]  # 0.5 s at 24 fps: 13 frames
     assert pose_interval(m) == 3  # 0.125 s
     assert pose_frames(m) == [0, 3, 6, 9, 12]
+
+
+def test_a_filmstrip_looks_across_the_way_to_each_clips_goal(motions):
+    import dataclasses
+    import math
+
+    ahead = motions[0]
+    assert goal_heading(ahead).tolist() == [1.0, 0.0, 0.0]  # straight ahead: the start heading itself
+    b = math.radians(-60)
+    turned = dataclasses.replace(ahead, goal_point=(0.4 * math.cos(b), 0.4 * math.sin(b), 0.0))
+    np.testing.assert_allclose(goal_heading(turned), [math.cos(b), math.sin(b), 0.0])
+    views, _, _, extent = side_camera([ahead, turned], 200)
+    assert len(views) == 2 and views[0] != views[1]  # each clip its own camera, on one shared extent
+    assert extent[1] >= 0.4  # the turned goal, 0.4 m along its own way, is in view
+    png = Image.open(io.BytesIO(export_bytes([ahead, turned], ".png", SMALL)))
+    assert png.format == "PNG"
 
 
 def test_cli_writes_previews_at_the_asked_size(tmp_path):

@@ -141,17 +141,35 @@ class _Scene:
 # --------------------------------------------------------------------------- cameras
 
 
-def _frame_of(motions: Sequence[Motion]):
-    """Heading, side and the bounds of everything shown, in heading/side/up coordinates."""
+def _frame_of(motions: Sequence[Motion], headings: Sequence[np.ndarray] | None = None):
+    """Heading, side and the bounds of everything shown, in heading/side/up coordinates
+    (with ``headings``, one per motion: each motion's along its own)."""
     ch = motions[0].character
     heading = np.array([math.cos(ch.start_yaw), math.sin(ch.start_yaw), 0.0])
     side = np.array([-heading[1], heading[0], 0.0])
     origin = np.array([ch.start_position[0], ch.start_position[1], 0.0])
-    pts = np.vstack([m.world_pos.reshape(-1, 3) for m in motions] + [np.array([m.goal_point for m in motions])])
-    along = (pts - origin) @ heading
+    headings = headings if headings is not None else [heading] * len(motions)
+    pts = [np.vstack([m.world_pos.reshape(-1, 3), np.array([m.goal_point])]) for m in motions]
+    along = np.concatenate([(p - origin) @ h for p, h in zip(pts, headings, strict=True)])
+    up = max(float(p[:, 2].max()) for p in pts)
     lo = np.array([along.min() - 0.12, 0.0])
-    hi = np.array([along.max() + 0.12, max(0.3, float(pts[:, 2].max()) + 0.08)])
+    hi = np.array([along.max() + 0.12, max(0.3, up + 0.08)])
     return origin, heading, side, lo, hi
+
+
+def _start_heading(motion: Motion) -> np.ndarray:
+    return np.array([math.cos(motion.character.start_yaw), math.sin(motion.character.start_yaw), 0.0])
+
+
+def goal_heading(motion: Motion) -> np.ndarray:
+    """The direction from the start to the clip's goal, or the start heading for a goal straight ahead."""
+    ch = motion.character
+    heading = _start_heading(motion)
+    to_goal = np.array([*motion.goal_point[:2], 0.0]) - np.array([*ch.start_position[:2], 0.0])
+    norm = float(np.linalg.norm(to_goal))
+    if norm == 0.0 or abs(heading[0] * to_goal[1] - heading[1] * to_goal[0]) <= 1e-9 * norm:
+        return heading  # on the heading's line: the same camera as ever
+    return to_goal / norm
 
 
 def perspective_camera(motions: Sequence[Motion], width: int, height: int):
@@ -171,19 +189,24 @@ def perspective_camera(motions: Sequence[Motion], width: int, height: int):
 
 
 def side_camera(motions: Sequence[Motion], width: int):
-    """A near-side view (a telephoto lens far away: TinyRenderer draws nothing
-    through a true orthographic matrix); returns (view, projection, height, extent in metres)."""
+    """Near-side views, one per clip across the way to its goal (a telephoto lens far away:
+    TinyRenderer draws nothing through a true orthographic matrix); returns (views, projection,
+    height, extent in metres along the way and up), the extent the same for every clip."""
     from luxogp.sim.bullet import pb
 
-    origin, heading, side, lo, hi = _frame_of(motions)
+    headings = [goal_heading(m) for m in motions]
+    origin, _, _, lo, hi = _frame_of(motions, headings)
     height = max(48, round(width * (hi[1] - lo[1]) / (hi[0] - lo[0])))
     centre = (lo + hi) / 2
-    target = origin + heading * centre[0] + np.array([0.0, 0.0, centre[1]])
-    eye = target - TELEPHOTO * side
-    view = pb.computeViewMatrix(eye.tolist(), target.tolist(), [0, 0, 1])
+    views = []
+    for heading in headings:
+        side = np.array([-heading[1], heading[0], 0.0])
+        target = origin + heading * centre[0] + np.array([0.0, 0.0, centre[1]])
+        eye = target - TELEPHOTO * side
+        views.append(pb.computeViewMatrix(eye.tolist(), target.tolist(), [0, 0, 1]))
     fov = math.degrees(2 * math.atan((hi[1] - lo[1]) / 2 / TELEPHOTO))
     projection = pb.computeProjectionMatrixFOV(fov, width / height, TELEPHOTO - 2.0, TELEPHOTO + 2.0)
-    return view, projection, height, (lo[0], hi[0], lo[1], hi[1])
+    return views, projection, height, (lo[0], hi[0], lo[1], hi[1])
 
 
 # --------------------------------------------------------------------------- GIF
@@ -298,10 +321,11 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     import matplotlib.pyplot as plt
 
     width = max(round(1.6 * options.width), 480)
-    view, projection, height, extent = side_camera(motions, width)
+    views, projection, height, extent = side_camera(motions, width)
     scene = _Scene(motions, options.ground, options.goal_marker)
     try:
-        strips = [filmstrip_image(scene, m, view, projection, width, height) for m in motions]
+        strips = [filmstrip_image(scene, m, view, projection, width, height)
+                  for m, view in zip(motions, views, strict=True)]
     finally:
         scene.close()
     aspect = height / width
@@ -310,9 +334,9 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     origin = np.array(motions[0].character.start_position[:2])
     for ax, motion, strip in zip(axes[:, 0], motions, strips, strict=True):
         ax.imshow(strip, extent=extent, origin="upper", interpolation="lanczos")
-        goal = float(np.hypot(*(np.array(motion.goal_point[:2]) - origin)))
+        heading = goal_heading(motion)[:2]
+        goal = float((np.array(motion.goal_point[:2]) - origin) @ heading)
         ax.axvline(goal, color="tab:red", lw=0.8, ls="--")
-        heading = np.array([math.cos(motion.character.start_yaw), math.sin(motion.character.start_yaw)])
         for ghost in motion.ghosts:  # label each key pose above its highest point
             top = int(np.argmax(ghost.world_pos[:, 2]))
             along = float((ghost.world_pos[top, :2] - origin) @ heading)
@@ -325,7 +349,8 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
         keys = ", key poses in blue" if motion.ghosts else ""
         ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{keys}{result}",
                      fontsize=10)
-    axes[-1, 0].set_xlabel("distance along the start heading (m)")
+    turned = any(not np.array_equal(goal_heading(m), _start_heading(m)) for m in motions)
+    axes[-1, 0].set_xlabel("distance toward the goal (m)" if turned else "distance along the start heading (m)")
     out = io.BytesIO()
     fig.savefig(out, format="png", dpi=100)
     plt.close(fig)
