@@ -138,6 +138,7 @@ class CheckpointWriter:
             "rows": [{k: _number(v) for k, v in row.items()} for row in rows],
             "rng": _rng_data(state.rng),
             "population": [_trees(ind) for ind in state.population],
+            **({"ages": [ind.age for ind in state.population]} if any(ind.age for ind in state.population) else {}),
             "best": None if state.best is None else {
                 "trees": _trees(state.best), "cases": _array(state.best.cases),
                 "fitness": _number(state.best.fitness.values[0]) if state.best.fitness.valid else None},
@@ -253,6 +254,11 @@ class Checkpoint:
         terminals = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}
         try:
             population = [_individual(trees, pset, terminals, n_trees) for trees in _list(doc["population"])]
+            ages = _list(doc.get("ages", [0] * len(population)))  # an age-layered population's (gp.layers)
+            if len(ages) != len(population):
+                raise ValueError(f"{len(ages)} ages for {len(population)} individuals")
+            for ind, age in zip(population, ages, strict=True):
+                ind.age = _int(age)
             best = doc["best"]
             best_ind = None
             if best is not None:

@@ -142,6 +142,13 @@ class GPConfig(Section):
     # a race between the islands: after this generation only the island whose best does best on the
     # validation goals (else on the training goals) goes on; the others end there
     cull_after: Annotated[int, Field(ge=0)] | None = None
+    # an age-layered population (ALPS, Hornby 2006): this many layers of equal size, each breeding from
+    # itself and the layer below; an individual's age is the generations since its oldest ancestor was
+    # made at random, layer i holds ages up to age_gap * (1, 2, 4, 9, 16, ...)[i] (the top one any age),
+    # the too old move up if better than the worst there, and every age_gap generations the bottom
+    # layer starts again from random individuals
+    layers: Annotated[int, Field(ge=1, le=100)] = 1
+    age_gap: Annotated[int, Field(ge=1)] = 5
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -166,6 +173,14 @@ class GPConfig(Section):
                              f"({self.generations - 1})")
         if self.constant_range[1] < self.constant_range[0]:
             raise ValueError("constant_range must be [low, high] with low <= high")
+        if self.layers > 1 and (self.islands > 1 or self.cull_after is not None):
+            raise ValueError("layers (an age-layered population) and islands are two ways of splitting the "
+                             "population: use one")
+        if self.layers > 1 and self.population // self.layers < 2:
+            raise ValueError(f"population {self.population} is too small for {self.layers} layers "
+                             "(each needs at least 2 individuals)")
+        if self.layers > 1 and self.elitism >= self.population // self.layers:
+            raise ValueError("elitism must be smaller than a layer's population")
         if len(self.start_from) > self.population:
             raise ValueError(f"start_from lists {len(self.start_from)} controllers for a population of "
                              f"{self.population}")

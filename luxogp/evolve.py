@@ -19,6 +19,10 @@ Choices the paper leaves open, made here:
   only the island of the best of them goes on (several full-size starts, the
   budget then spent on the one that found the most).
   Optional subtree mutation applies to each offspring with ``gp.mutation_rate``.
+* With ``gp.layers`` L > 1 the population is an age-layered one (ALPS, Hornby 2006):
+  L consecutive blocks holding ever older individuals, each bred from itself and the
+  block below, and the bottom one started again at random every ``gp.age_gap``
+  generations, so that new starts keep coming without having to beat the old ones.
 * Fitness-proportionate selection uses Koza's adjusted fitness 1 / (1 + f).
 * Best-of-run is judged on the fully phased fitness (phi = 1), the measure the
   run converges to, since the phased fitness of different generations is not
@@ -74,6 +78,7 @@ class Individual(list):
         super().__init__(trees)
         self.fitness = Fitness()
         self.cases: np.ndarray | None = None
+        self.age = 0  # generations since its oldest ancestor was made at random (gp.layers)
 
     def key(self) -> str:
         return "\n".join(str(t) for t in self)
@@ -88,6 +93,7 @@ class Individual(list):
     def clone(self) -> Individual:
         other = Individual([gp.PrimitiveTree(t) for t in self])
         other.cases = self.cases
+        other.age = self.age
         if self.fitness.valid:
             other.fitness.values = self.fitness.values
         return other
@@ -237,16 +243,7 @@ class Evolution:
     def initial_population(self) -> list[Individual]:
         """Ramped half-and-half, with duplicates redrawn (up to a limit) as Koza does; then
         ``gp.start_share`` of it replaced by copies of the ``gp.start_from`` controllers."""
-        lo, hi = self.cfg.init_depth
-        population, seen = [], set()
-        for _ in range(self.cfg.population):
-            for _attempt in range(20):
-                ind = Individual([gp.PrimitiveTree(gp.genHalfAndHalf(self.pset, lo, hi))
-                                  for _ in range(self.n_trees)])
-                if ind.key() not in seen:
-                    break
-            seen.add(ind.key())
-            population.append(ind)
+        population = self.random_individuals(self.cfg.population)
         if self.starts:  # spread over the population, so that every island gets its share
             n = len(population)
             k = min(n, max(len(self.starts), round(self.cfg.start_share * n)))
@@ -255,6 +252,20 @@ class Evolution:
                 source = self.starts[j % len(self.starts)]
                 population[pos] = Individual([tree if tokens is None else to_deap(tokens, self.pset)
                                               for tokens, tree in zip(source, population[pos], strict=True)])
+        return population
+
+    def random_individuals(self, n: int) -> list[Individual]:
+        """n new individuals by ramped half-and-half, a duplicate redrawn up to 20 times."""
+        lo, hi = self.cfg.init_depth
+        population, seen = [], set()
+        for _ in range(n):
+            for _attempt in range(20):
+                ind = Individual([gp.PrimitiveTree(gp.genHalfAndHalf(self.pset, lo, hi))
+                                  for _ in range(self.n_trees)])
+                if ind.key() not in seen:
+                    break
+            seen.add(ind.key())
+            population.append(ind)
         return population
 
     def case_rows(self, individuals: Sequence[Individual], goals: tuple[float, ...]) -> list[tuple[np.ndarray, int]]:
@@ -424,6 +435,8 @@ class Evolution:
     def breed(self, population: list[Individual], g: int = 0) -> list[Individual]:
         """The next generation: each island bred apart from its own members, after any migration."""
         self._lexicase = None  # self._phi: the phase the population was assessed at
+        if self.cfg.layers > 1:
+            return self.breed_layers(population, g)
         demes = self.migrate(islands(population, self.demes(g)), g)
         return [child for deme in demes for child in self.breed_deme(deme)]
 
@@ -447,11 +460,50 @@ class Evolution:
             moved.append(deme)
         return moved
 
-    def breed_deme(self, population: list[Individual]) -> list[Individual]:
-        """As many offspring as ``population`` has members, bred from it alone."""
+    def age_limits(self) -> list[float]:
+        """The age at which a member leaves each layer for the next: age_gap * (1, 2, 4, 9, 16, ...), the top none."""
+        scheme = [1, 2, *(i * i for i in range(2, self.cfg.layers))]
+        return [self.cfg.age_gap * f for f in scheme[: self.cfg.layers - 1]] + [math.inf]
+
+    def breed_layers(self, population: list[Individual], g: int) -> list[Individual]:
+        """The next generation of an age-layered population (ALPS, Hornby 2006).
+
+        Top layer first, each layer's members as old as its limit or older move up to the next
+        one, where the best of its members and the newcomers keep its places; then each layer is
+        bred from itself and the layer below (its elites from itself), every offspring one
+        generation older than its oldest parent.  Every ``age_gap`` generations the bottom
+        layer's members all move up and it starts again from random individuals of age 0.
+        """
+        layers = [list(layer) for layer in islands(population, self.cfg.layers)]
+        sizes = [len(layer) for layer in layers]
+        limits = self.age_limits()
+        refresh = (g + 1) % self.cfg.age_gap == 0
+        for i in reversed(range(len(layers) - 1)):
+            old = [ind.age >= limits[i] or (i == 0 and refresh) for ind in layers[i]]
+            movers = [ind for ind, o in zip(layers[i], old, strict=True) if o]
+            if movers:
+                layers[i] = [ind for ind, o in zip(layers[i], old, strict=True) if not o]
+                merged = sorted(layers[i + 1] + movers, key=lambda ind: ind.fitness.values[0])  # stable
+                layers[i + 1] = merged[: sizes[i + 1]]
+        children: list[Individual] = []
+        for i, size in enumerate(sizes):
+            pool = layers[i] + (layers[i - 1] if i > 0 else [])
+            if (i == 0 and refresh) or not pool:
+                children += self.random_individuals(size)
+                continue
+            offspring = self.breed_deme(pool, size, elite=layers[i])
+            for child in offspring:
+                child.age += 1
+            children += offspring
+        return children
+
+    def breed_deme(self, population: list[Individual], size: int | None = None,
+                   elite: list[Individual] | None = None) -> list[Individual]:
+        """``size`` offspring (default: as many as ``population`` has members), bred from it alone,
+        the ``gp.elitism`` best of ``elite`` (default: of ``population``) copied first."""
         cfg = self.cfg
-        M = len(population)
-        ranked = sorted(population, key=lambda ind: ind.fitness.values[0])
+        M = len(population) if size is None else size
+        ranked = sorted(population if elite is None else elite, key=lambda ind: ind.fitness.values[0])
         offspring = [ind.clone() for ind in ranked[: cfg.elitism]]
         n_cross = round(cfg.crossover_rate * (M - cfg.elitism))
         made = 0
@@ -490,6 +542,7 @@ class Evolution:
         t1, t2 = gp.cxOnePointLeafBiased(c1[j], c2[j], termpb=0.1)
         for child, tree, parent in ((c1, t1, a), (c2, t2, b)):
             child[j] = tree if tree.height <= self.cfg.max_depth else gp.PrimitiveTree(parent[j])
+            child.age = max(a.age, b.age)
             child.cases = None
             del child.fitness.values
         return [c1, c2]
