@@ -29,4 +29,4 @@ values:
         - {t: 0.4, joints: {j0: 20, j1: -25, j2: 25}, weight: 2.0}
         - {t: 0.7, min_height: 0.03, weight: 1.0}
         - {t: 1.5, position: goal, weight: 1.0}
-seeds: [1, 2]
+seeds: [1]
