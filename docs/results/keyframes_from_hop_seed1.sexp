@@ -62,6 +62,7 @@
     (population 250)
     (generations 30)
     (luxogp "0.1.0")
+    (config "configs/lamp_keyframes.yaml")
     (start_from "../docs/results/fall3_seed1.sexp"))
   (joint j0 (+ goal_met goal_met))
   (joint j1 (+ (% vz 0.5290420715794578) a1))
