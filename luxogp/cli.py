@@ -314,10 +314,10 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis.sweep import CLAIMS, load_sweep, run_config, run_folder, run_sweep
-    from luxogp.results import BEST
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
     from luxogp.progress import SweepProgress
+    from luxogp.results import BEST
     from luxogp.signals import GracefulStop
 
     sweep, base = load_sweep(args.sweep)

@@ -1,4 +1,4 @@
-"""An age-layered population (ALPS): layers by age, each bred from itself and the one below, new starts at the bottom."""
+"""An age-layered population (ALPS): layers by age, each bred from itself and the one below."""
 
 from __future__ import annotations
 
@@ -10,7 +10,6 @@ from deap import gp
 from helpers import assert_same_with_two_workers_and_after_a_resume, tiny_config
 from test_evolve import make_evolution
 
-import luxogp
 from luxogp.errors import ConfigError
 from luxogp.evolve import Individual
 from luxogp.gp.rng import stream
