@@ -145,7 +145,7 @@ def _frame_of(motions: Sequence[Motion], headings: Sequence[np.ndarray] | None =
     """Heading, side and the bounds of everything shown, in heading/side/up coordinates
     (with ``headings``, one per motion: each motion's along its own)."""
     ch = motions[0].character
-    heading = np.array([math.cos(ch.start_yaw), math.sin(ch.start_yaw), 0.0])
+    heading = _start_heading(motions[0])
     side = np.array([-heading[1], heading[0], 0.0])
     origin = np.array([ch.start_position[0], ch.start_position[1], 0.0])
     headings = headings if headings is not None else [heading] * len(motions)
@@ -158,6 +158,7 @@ def _frame_of(motions: Sequence[Motion], headings: Sequence[np.ndarray] | None =
 
 
 def _start_heading(motion: Motion) -> np.ndarray:
+    """The unit vector the character faces at the start, on the floor."""
     return np.array([math.cos(motion.character.start_yaw), math.sin(motion.character.start_yaw), 0.0])
 
 
@@ -188,13 +189,13 @@ def perspective_camera(motions: Sequence[Motion], width: int, height: int):
     return view, projection
 
 
-def side_camera(motions: Sequence[Motion], width: int):
+def side_camera(motions: Sequence[Motion], width: int, headings: Sequence[np.ndarray] | None = None):
     """Near-side views, one per clip across the way to its goal (a telephoto lens far away:
     TinyRenderer draws nothing through a true orthographic matrix); returns (views, projection,
     height, extent in metres along the way and up), the extent the same for every clip."""
     from luxogp.sim.bullet import pb
 
-    headings = [goal_heading(m) for m in motions]
+    headings = headings if headings is not None else [goal_heading(m) for m in motions]
     origin, _, _, lo, hi = _frame_of(motions, headings)
     height = max(48, round(width * (hi[1] - lo[1]) / (hi[0] - lo[0])))
     centre = (lo + hi) / 2
@@ -321,7 +322,8 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     import matplotlib.pyplot as plt
 
     width = max(round(1.6 * options.width), 480)
-    views, projection, height, extent = side_camera(motions, width)
+    headings = [goal_heading(m) for m in motions]
+    views, projection, height, extent = side_camera(motions, width, headings)
     scene = _Scene(motions, options.ground, options.goal_marker)
     try:
         strips = [filmstrip_image(scene, m, view, projection, width, height)
@@ -332,9 +334,9 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     fig, axes = plt.subplots(len(motions), 1, figsize=(10, 10 * aspect * len(motions) + 0.9 * len(motions)),
                              squeeze=False, constrained_layout=True)
     origin = np.array(motions[0].character.start_position[:2])
-    for ax, motion, strip in zip(axes[:, 0], motions, strips, strict=True):
+    for ax, motion, strip, heading in zip(axes[:, 0], motions, strips, headings, strict=True):
         ax.imshow(strip, extent=extent, origin="upper", interpolation="lanczos")
-        heading = goal_heading(motion)[:2]
+        heading = heading[:2]
         goal = float((np.array(motion.goal_point[:2]) - origin) @ heading)
         ax.axvline(goal, color="tab:red", lw=0.8, ls="--")
         for ghost in motion.ghosts:  # label each key pose above its highest point
@@ -349,7 +351,7 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
         keys = ", key poses in blue" if motion.ghosts else ""
         ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{keys}{result}",
                      fontsize=10)
-    turned = any(not np.array_equal(goal_heading(m), _start_heading(m)) for m in motions)
+    turned = any(not np.array_equal(h, _start_heading(m)) for m, h in zip(motions, headings, strict=True))
     axes[-1, 0].set_xlabel("distance toward the goal (m)" if turned else "distance along the start heading (m)")
     out = io.BytesIO()
     fig.savefig(out, format="png", dpi=100)

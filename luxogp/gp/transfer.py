@@ -28,27 +28,25 @@ def adapt_trees(source: Controller, joints: Sequence[str], terminals: Sequence[s
     Raises ValueError, saying why, when no joint is shared, or a tree reads a sensor the
     new run does not give its trees.
     """
-    shared = [j for j in joints if j in source.joints]
-    if not shared:
+    if not set(joints) & set(source.joints):
         raise ValueError(f"shares no joint with this character (its joints: {' '.join(source.joints)}; "
                          f"this one's: {' '.join(joints)})")
-    rename: dict[str, str] = {}
-    for i, joint in enumerate(source.joints):
-        rename[f"a{i}"] = f"a{joints.index(joint)}" if joint in joints else ""
+    rename = {f"a{i}": f"a{joints.index(j)}" for i, j in enumerate(source.joints) if j in joints}
     allowed = set(terminals)
     out: list[tuple[Token, ...] | None] = []
     for joint in joints:
         if joint not in source.joints:
             out.append(None)
             continue
-        tree = source.trees[source.joints.index(joint)]
         adapted = []
-        for tok in tree:
+        for tok in source.trees[source.joints.index(joint)]:
             if isinstance(tok, Var):
-                name = rename.get(tok.name, tok.name) if _ANGLE.fullmatch(tok.name) else tok.name
-                if not name:
-                    raise ValueError(f"joint {joint}'s tree reads {tok.name}, the angle of "
-                                     f"{source.joints[int(tok.name[1:])]}, which this character does not have")
+                name = tok.name
+                if _ANGLE.fullmatch(name):
+                    if name not in rename:
+                        raise ValueError(f"joint {joint}'s tree reads {name}, the angle of "
+                                         f"{source.joints[int(name[1:])]}, which this character does not have")
+                    name = rename[name]
                 if name not in allowed:
                     raise ValueError(f"joint {joint}'s tree reads '{tok.name}', which this run's trees may not "
                                      f"read (they read: {' '.join(terminals)})")
