@@ -114,6 +114,10 @@ class GPConfig(Section):
     tournament_size: Annotated[int, Field(ge=1, le=1000)] = 6
     crossover_rate: Probability = 0.9
     mutation_rate: Probability = 0.0
+    # Gaussian constant mutation: the share of offspring whose constants (those of one tree that has any)
+    # each move by N(0, constant_sigma * max(1, |c|)), so a structure can refine its constants as it spreads
+    constant_mutation_rate: Probability = 0.0
+    constant_sigma: PositiveFloat = 0.1
     elitism: Annotated[int, Field(ge=0)] = 0
     init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
     max_depth: Annotated[int, Field(ge=1, le=60)] = 17

@@ -18,7 +18,8 @@ Choices the paper leaves open, made here:
   after generation c each island's best is scored on the validation goals, and
   only the island of the best of them goes on (several full-size starts, the
   budget then spent on the one that found the most).
-  Optional subtree mutation applies to each offspring with ``gp.mutation_rate``.
+  Optional subtree mutation applies to each offspring with ``gp.mutation_rate``, then
+  Gaussian constant mutation with ``gp.constant_mutation_rate``.
 * With ``gp.layers`` L > 1 the population is an age-layered one (ALPS, Hornby 2006):
   L consecutive blocks holding ever older individuals, each bred from itself and the
   block below, and the bottom one started again at random every ``gp.age_gap``
@@ -516,6 +517,10 @@ class Evolution:
         if cfg.mutation_rate > 0:
             offspring = [self.mutate(ind) if i >= cfg.elitism and self.rng.random() < cfg.mutation_rate else ind
                          for i, ind in enumerate(offspring)]
+        if cfg.constant_mutation_rate > 0:
+            offspring = [self.mutate_constants(ind)
+                         if i >= cfg.elitism and self.rng.random() < cfg.constant_mutation_rate else ind
+                         for i, ind in enumerate(offspring)]
         return offspring
 
     def select(self, population: list[Individual], k: int) -> list[Individual]:
@@ -556,6 +561,30 @@ class Evolution:
         child.cases = None
         del child.fitness.values
         return child
+
+    def mutate_constants(self, ind: Individual) -> Individual:
+        """A copy whose constants in one tree (drawn among those that have any) each move by
+        N(0, sigma * max(1, |c|)); ``ind`` itself when no tree has a constant."""
+        with_constants = [j for j, tree in enumerate(ind) if any(is_constant(node) for node in tree)]
+        if not with_constants:
+            return ind
+        child = ind.clone()
+        j = with_constants[self.rng.randrange(len(with_constants))]
+        sigma, nodes = self.cfg.constant_sigma, list(child[j])
+        for k, node in enumerate(nodes):
+            if is_constant(node):
+                moved = type(node).__new__(type(node))  # an ephemeral's __init__ would draw a new value
+                moved.value = node.value + self.rng.gauss(0.0, sigma * max(1.0, abs(node.value)))
+                nodes[k] = moved
+        child[j] = gp.PrimitiveTree(nodes)
+        child.cases = None
+        del child.fitness.values
+        return child
+
+
+def is_constant(node) -> bool:
+    """Whether a DEAP tree node is an ephemeral constant (not a function, not a sensor)."""
+    return not isinstance(node, gp.Primitive) and not isinstance(node.value, str)
 
 
 def islands(population: list[Individual], k: int) -> list[list[Individual]]:

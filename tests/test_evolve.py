@@ -10,7 +10,7 @@ from deap import gp
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.evolve import Evolution, Individual, select_proportionate
 from luxogp.gp import make_pset
-from luxogp.gp.rng import RNG
+from luxogp.gp.rng import RNG, stream
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.hop import CASE_COLUMNS, COL
 
@@ -97,6 +97,47 @@ def test_mutation_optional():
     evo.assess(pop, 0)
     children = evo.breed(pop)
     assert sum(c.cases is None for c in children) >= 30  # nearly all changed
+
+
+def test_constant_mutation_moves_the_constants_of_one_tree_and_nothing_else():
+    from luxogp.gp.tree import Const, from_deap
+
+    evo = make_evolution(constant_mutation_rate=1.0, constant_sigma=0.1)
+    RNG.current = random.Random(6)
+    pop = evo.initial_population()
+    with_constants = [ind for ind in pop if sum(any(isinstance(t, Const) for t in from_deap(tr)) for tr in ind) >= 2]
+    assert len(with_constants) >= 5
+    for ind in with_constants:
+        before = [from_deap(tree) for tree in ind]
+        child = evo.mutate_constants(ind)
+        after = [from_deap(tree) for tree in child]
+        assert [from_deap(tree) for tree in ind] == before  # the parent is untouched
+        assert child.cases is None and not child.fitness.valid
+        changed = [j for j in range(3) if after[j] != before[j]]
+        assert len(changed) == 1  # one tree of those with constants
+        for b, a in zip(before[changed[0]], after[changed[0]], strict=True):
+            if isinstance(b, Const):
+                assert a != b and abs(a.value - b.value) < 8 * 0.1 * max(1.0, abs(b.value))
+            else:
+                assert a == b  # the structure and the sensors stay
+    no_constants = Individual([gp.PrimitiveTree([evo.pset.mapping["px"]]) for _ in range(3)])
+    assert evo.mutate_constants(no_constants) is no_constants
+
+
+def test_constant_mutation_off_draws_nothing_from_the_stream():
+    """The default breeds exactly as before the option existed: the same offspring from the same stream."""
+
+    def offspring(**gp_kw) -> list[str]:
+        evo = make_evolution(**gp_kw)
+        RNG.current, evo.rng = random.Random(7), random.Random(8)
+        pop = evo.initial_population()
+        evo.assess(pop, 0)
+        with stream(evo.rng):
+            return [str(tree) for ind in evo.breed(pop) for tree in ind]
+
+    default = offspring()
+    assert offspring(constant_mutation_rate=0.0, constant_sigma=5.0) == default
+    assert offspring(constant_mutation_rate=0.5) != default
 
 
 def test_best_of_run_is_tracked_on_full_phase():

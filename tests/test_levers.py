@@ -338,3 +338,26 @@ def test_an_unknown_excluded_terminal_is_a_config_error_before_the_run_folder_is
     with pytest.raises(ConfigError, match="leaves the trees no terminal"):
         luxogp.run(tiny_config(**{"gp.exclude_terminals": terminals}), out=out)
     assert not out.exists()
+
+
+def test_constant_mutation_is_the_same_with_two_workers_and_after_a_resume(tmp_path):
+    from helpers import assert_same_with_two_workers_and_after_a_resume
+
+    settings = {"gp.constant_mutation_rate": 0.5, "gp.constant_sigma": 0.2}
+    one = assert_same_with_two_workers_and_after_a_resume(settings, tmp_path)
+    plain = tmp_path / "plain"
+    luxogp.run(tiny_config(), out=plain)
+    assert pd.read_csv(one / "log.csv")["mean_fitness"].iloc[1:].tolist() != \
+        pd.read_csv(plain / "log.csv")["mean_fitness"].iloc[1:].tolist()  # it does breed other offspring
+    ctl = luxogp.read_controller(one / "best_controller.sexp")
+    cases = pd.read_csv(one / "best_cases.csv")
+    replay = luxogp.replay(one / "best_controller.sexp", goals=[float(g) for g in cases["goal"]])
+    np.testing.assert_array_equal(replay["final_distance"].to_numpy(), cases["final_distance"].to_numpy())
+    assert ctl.trees  # moved constants print and read back exactly
+
+
+def test_constant_mutation_settings_are_checked():
+    with pytest.raises(ConfigError, match="constant_sigma"):
+        tiny_config(**{"gp.constant_mutation_rate": 0.2, "gp.constant_sigma": 0.0})
+    with pytest.raises(ConfigError, match="constant_mutation_rate"):
+        tiny_config(**{"gp.constant_mutation_rate": 1.5})
