@@ -102,7 +102,7 @@ def start_trees(config: RunConfig, character: Character, terminals: Sequence[str
                               + (f" (relative to {base_dir})" if base_dir is not None else ""))
         source = read_controller(path)  # a ControllerFormatError names the file
         try:
-            starts.append(adapt_trees(source, character.actuated, terminals))
+            starts.append(adapt_trees(source, character.actuated, terminals, config.gp.functions))
         except ValueError as exc:
             raise ConfigError(f"gp.start_from: {exc}", path) from None
     return starts
@@ -151,7 +151,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         workers = config.workers or default_workers()
         evaluator = make_evaluator(spec, workers, config.parallel)
         try:
-            pset = make_pset(terminals, config.gp.constant_range)
+            pset = make_pset(terminals, config.gp.constant_range, functions=config.gp.functions)
             start = (resume.state(pset, character.n_joints, len(task.layout.columns), len(task.layout.params))
                      if resume is not None else None)  # checked before writing
             save = None

@@ -122,6 +122,10 @@ class GPConfig(Section):
     init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
     max_depth: Annotated[int, Field(ge=1, le=60)] = 17
     constant_range: tuple[Float, Float] = (-30.0, 30.0)
+    # the function set (luxogp.gp.primitives.FUNCTIONS): GP-97's Table 1 by default; "sin" (of radians)
+    # adds a rhythm a tree can scale and shift, sin(k * t) a clock of any frequency
+    functions: list[Literal["+", "-", "*", "%", "ifltz", "sin"]] = Field(
+        default_factory=lambda: ["+", "-", "*", "%", "ifltz"], min_length=1)
     # sensors the trees may not read, e.g. [t]: without the clock a controller is a feedback law on the
     # figure's state and the goal (checked against the task's terminals when the run starts)
     exclude_terminals: list[str] = Field(default_factory=list)
@@ -156,6 +160,8 @@ class GPConfig(Section):
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
+        if len(set(self.functions)) < len(self.functions):
+            raise ValueError(f"functions lists a function twice: {' '.join(self.functions)}")
         lo, hi = self.init_depth
         if hi < lo:
             raise ValueError("init_depth must be [min, max] with min <= max")

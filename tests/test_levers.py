@@ -361,3 +361,47 @@ def test_constant_mutation_settings_are_checked():
         tiny_config(**{"gp.constant_mutation_rate": 0.2, "gp.constant_sigma": 0.0})
     with pytest.raises(ConfigError, match="constant_mutation_rate"):
         tiny_config(**{"gp.constant_mutation_rate": 1.5})
+
+
+def test_sin_in_the_function_set_evolves_replays_and_is_the_same_with_two_workers_and_after_a_resume(tmp_path):
+    from helpers import assert_same_with_two_workers_and_after_a_resume
+
+    settings = {"gp.functions": ["+", "-", "*", "%", "ifltz", "sin"], "gp.population": 20}
+    one = assert_same_with_two_workers_and_after_a_resume(settings, tmp_path)
+    assert "(sin " in (one / "checkpoint.json").read_text().replace('"', " ")  # random trees use it
+    cases = pd.read_csv(one / "best_cases.csv")
+    replay = luxogp.replay(one / "best_controller.sexp", goals=[float(g) for g in cases["goal"]])
+    np.testing.assert_array_equal(replay["final_distance"].to_numpy(), cases["final_distance"].to_numpy())
+    plain = tmp_path / "plain"
+    luxogp.run(tiny_config(**{"gp.population": 20}), out=plain)
+    assert "(sin " not in (plain / "checkpoint.json").read_text().replace('"', " ")
+
+
+def test_a_sin_controller_cannot_seed_a_run_without_sin(tmp_path):
+    from helpers import ROOT
+
+    from luxogp.gp.controller import Controller
+    from luxogp.gp.io import controller_text, read_controller
+    from luxogp.gp.tree import Const, Op, Var
+
+    hop = read_controller(ROOT / "docs" / "results" / "fall3_seed1.sexp")
+    tree = (Op("*", 2), Const(20.0), Op("sin", 1), Op("*", 2), Const(12.0), Var("t"))  # 20 sin(12 t)
+    rhythm = Controller(hop.joints, hop.terminals, (tree, *hop.trees[1:]), meta=hop.meta)
+    (tmp_path / "rhythm.sexp").write_text(controller_text(rhythm))
+    assert read_controller(tmp_path / "rhythm.sexp").trees == rhythm.trees  # sin prints and reads back
+    out = tmp_path / "run"
+    with pytest.raises(ConfigError, match=r"rhythm.sexp.*uses the function 'sin', which is not in this run's "
+                                          r"gp.functions"):
+        luxogp.run(tiny_config(**{"gp.start_from": [str(tmp_path / "rhythm.sexp")]}), out=out)
+    assert not out.exists()
+    luxogp.run(tiny_config(**{"gp.start_from": [str(tmp_path / "rhythm.sexp")],
+                              "gp.functions": ["+", "-", "*", "%", "ifltz", "sin"]}), out=out)
+
+
+def test_an_unknown_or_repeated_function_is_a_config_error():
+    with pytest.raises(ConfigError, match="gp.functions"):
+        tiny_config(**{"gp.functions": ["+", "cos"]})
+    with pytest.raises(ConfigError, match="twice"):
+        tiny_config(**{"gp.functions": ["+", "+"]})
+    with pytest.raises(ConfigError, match="gp.functions"):
+        tiny_config(**{"gp.functions": []})

@@ -1,6 +1,8 @@
 """The Table 1 function and terminal sets, as a DEAP primitive set.
 
-Functions: ``+ - * %`` (protected division) and ``ifltz`` (a < 0 ? b : c).
+Functions: ``+ - * %`` (protected division) and ``ifltz`` (a < 0 ? b : c), GP-97's
+set; ``sin`` (of radians, the same bits on every CPU: :func:`luxogp.exact.sin`) may
+be added with ``gp.functions``.
 Terminals: the task's sensor names, plus the ephemeral random constant ``R``.
 """
 
@@ -11,10 +13,13 @@ from collections.abc import Sequence
 
 from deap import gp
 
+from luxogp.exact import sin
 from luxogp.gp.rng import RNG
 
-#: name -> arity, in the order they are added to the primitive set.
-FUNCTIONS: dict[str, int] = {"+": 2, "-": 2, "*": 2, "%": 2, "ifltz": 3}
+#: every function a tree may use: name -> arity, in the order they are added to a primitive set.
+FUNCTIONS: dict[str, int] = {"+": 2, "-": 2, "*": 2, "%": 2, "ifltz": 3, "sin": 1}
+#: GP-97's function set (Table 1), the default of ``gp.functions``
+TABLE1_FUNCTIONS: tuple[str, ...] = ("+", "-", "*", "%", "ifltz")
 CONSTANT = "R"
 
 
@@ -40,7 +45,7 @@ def mul(a: float, b: float) -> float:
     return a * b
 
 
-IMPLEMENTATIONS = {"+": add, "-": sub, "*": mul, "%": protected_div, "ifltz": ifltz}
+IMPLEMENTATIONS = {"+": add, "-": sub, "*": mul, "%": protected_div, "ifltz": ifltz, "sin": sin}
 
 
 def random_constant(low: float, high: float) -> float:
@@ -49,12 +54,17 @@ def random_constant(low: float, high: float) -> float:
 
 
 def make_pset(terminals: Sequence[str], constant_range: tuple[float, float] = (-30.0, 30.0),
-              name: str = "controller") -> gp.PrimitiveSet:
-    """A DEAP primitive set whose arguments are the named sensors."""
+              name: str = "controller", functions: Sequence[str] = TABLE1_FUNCTIONS) -> gp.PrimitiveSet:
+    """A DEAP primitive set whose arguments are the named sensors and whose functions are
+    ``functions`` (names of :data:`FUNCTIONS`), added in the order of :data:`FUNCTIONS`."""
+    unknown = [f for f in functions if f not in FUNCTIONS]
+    if unknown or not functions:
+        raise ValueError(f"functions must be some of {' '.join(FUNCTIONS)}, got {' '.join(functions) or 'none'}")
     pset = gp.PrimitiveSet(name, len(terminals))
     pset.renameArguments(**{f"ARG{i}": t for i, t in enumerate(terminals)})
     for fname, arity in FUNCTIONS.items():
-        pset.addPrimitive(IMPLEMENTATIONS[fname], arity, name=fname)
+        if fname in functions:
+            pset.addPrimitive(IMPLEMENTATIONS[fname], arity, name=fname)
     low, high = constant_range
     # A module-level function in a partial pickles; a lambda would not.
     pset.addEphemeralConstant(CONSTANT, functools.partial(random_constant, low, high))

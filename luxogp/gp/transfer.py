@@ -17,16 +17,18 @@ import re
 from collections.abc import Sequence
 
 from luxogp.gp.controller import Controller
-from luxogp.gp.tree import Token, Var
+from luxogp.gp.primitives import TABLE1_FUNCTIONS
+from luxogp.gp.tree import Op, Token, Var
 
 _ANGLE = re.compile(r"a(\d+)")
 
 
-def adapt_trees(source: Controller, joints: Sequence[str], terminals: Sequence[str]) -> list[tuple[Token, ...] | None]:
+def adapt_trees(source: Controller, joints: Sequence[str], terminals: Sequence[str],
+                functions: Sequence[str] = TABLE1_FUNCTIONS) -> list[tuple[Token, ...] | None]:
     """The source's trees for ``joints`` (None where it has none), over ``terminals``.
 
     Raises ValueError, saying why, when no joint is shared, or a tree reads a sensor the
-    new run does not give its trees.
+    new run does not give its trees, or uses a function outside the run's ``functions``.
     """
     if not set(joints) & set(source.joints):
         raise ValueError(f"shares no joint with this character (its joints: {' '.join(source.joints)}; "
@@ -40,6 +42,9 @@ def adapt_trees(source: Controller, joints: Sequence[str], terminals: Sequence[s
             continue
         adapted = []
         for tok in source.trees[source.joints.index(joint)]:
+            if isinstance(tok, Op) and tok.name not in functions:
+                raise ValueError(f"joint {joint}'s tree uses the function '{tok.name}', which is not in this "
+                                 f"run's gp.functions ({' '.join(functions)})")
             if isinstance(tok, Var):
                 name = tok.name
                 if _ANGLE.fullmatch(name):

@@ -39,6 +39,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from luxogp.exact import sin
 from luxogp.sim.spring import spring_lines
 
 #: How often (in steps) a case looks at the clock when it has a deadline.
@@ -151,7 +152,7 @@ _BUILTINS = {"abs": abs, "range": range, "min": min, "max": max}
 
 def compile_function(source: str, name: str, *namespaces: Mapping[str, Any], filename: str = "<luxogp case>"):
     namespace: dict[str, Any] = {"__builtins__": _BUILTINS, "inf": math.inf, "nan": math.nan,
-                                 "_clock": clock, "_OutOfTime": OutOfTime}
+                                 "_clock": clock, "_OutOfTime": OutOfTime, "_sin": sin}
     for names in namespaces:
         namespace.update(names)
     exec(compile(source, filename, "exec"), namespace)  # noqa: S102 - generated from our own parts
