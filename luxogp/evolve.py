@@ -63,7 +63,7 @@ from luxogp.gp.tree import Token, from_deap, to_deap
 from luxogp.registry import selections
 from luxogp.selection import mad_epsilons, select_proportionate
 from luxogp.tasks.cases import CaseSchedule
-from luxogp.tune import tune
+from luxogp.tune import constants, tune, with_constants
 
 
 class Fitness(base.Fitness):
@@ -565,26 +565,18 @@ class Evolution:
     def mutate_constants(self, ind: Individual) -> Individual:
         """A copy whose constants in one tree (drawn among those that have any) each move by
         N(0, sigma * max(1, |c|)); ``ind`` itself when no tree has a constant."""
-        with_constants = [j for j, tree in enumerate(ind) if any(is_constant(node) for node in tree)]
-        if not with_constants:
+        trees = ind.tokens()
+        candidates = [j for j, tree in enumerate(trees) if constants((tree,))]
+        if not candidates:
             return ind
+        j = candidates[self.rng.randrange(len(candidates))]
+        sigma = self.cfg.constant_sigma
+        moved = [c + self.rng.gauss(0.0, sigma * max(1.0, abs(c))) for c in constants((trees[j],))]
         child = ind.clone()
-        j = with_constants[self.rng.randrange(len(with_constants))]
-        sigma, nodes = self.cfg.constant_sigma, list(child[j])
-        for k, node in enumerate(nodes):
-            if is_constant(node):
-                moved = type(node).__new__(type(node))  # an ephemeral's __init__ would draw a new value
-                moved.value = node.value + self.rng.gauss(0.0, sigma * max(1.0, abs(node.value)))
-                nodes[k] = moved
-        child[j] = gp.PrimitiveTree(nodes)
+        child[j] = to_deap(with_constants((trees[j],), moved)[0], self.pset)
         child.cases = None
         del child.fitness.values
         return child
-
-
-def is_constant(node) -> bool:
-    """Whether a DEAP tree node is an ephemeral constant (not a function, not a sensor)."""
-    return not isinstance(node, gp.Primitive) and not isinstance(node.value, str)
 
 
 def islands(population: list[Individual], k: int) -> list[list[Individual]]:

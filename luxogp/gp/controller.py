@@ -7,15 +7,13 @@ from validated tokens - never from user text - so a step of control is one call.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from luxogp.exact import sin
 from luxogp.gp.primitives import IMPLEMENTATIONS
 from luxogp.gp.tree import Op, Token, Var, check
-from luxogp.sim.program import ControllerCode
+from luxogp.sim.program import ControllerCode, compile_function
 
 Compiled = Callable[..., tuple[float, ...]]
 
@@ -27,7 +25,7 @@ _TEMPLATES = {
     "%": "{0} / {1} if {1} != 0.0 else 1.0",
     "/": "{0} / {1}",  # division by a non-zero constant, after folding
     "ifltz": "{1} if {0} < 0.0 else {2}",
-    "sin": "_sin({0})",  # luxogp.exact.sin, in every namespace a controller is compiled in
+    "sin": "_sin({0})",  # luxogp.exact.sin, in the namespace of luxogp.sim.program.compile_function
 }
 
 
@@ -142,9 +140,7 @@ def controller_code(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) 
 
 
 def compile_trees(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> Compiled:
-    namespace: dict[str, Any] = {"__builtins__": {}, "inf": math.inf, "nan": math.nan, "_sin": sin}
-    exec(compile(generate_source(trees, terminals), "<luxogp controller>", "exec"), namespace)  # noqa: S102
-    return namespace["controller"]
+    return compile_function(generate_source(trees, terminals), "controller", filename="<luxogp controller>")
 
 
 @dataclass
