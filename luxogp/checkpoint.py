@@ -69,7 +69,8 @@ class CheckpointError(LuxoError):
 LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", "goal_sensor"): "allotment",
          ("task", "params"): {}, ("fitness", "phase_clock"): "generations",
          ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2,
-         ("task", "end_on_fall"): False, ("output", "report"): True, ("gp", "cull_after"): None}
+         ("task", "end_on_fall"): False, ("output", "report"): True, ("gp", "cull_after"): None,
+         ("task", "pace"): None}
 
 
 def config_hash(config: RunConfig) -> str:

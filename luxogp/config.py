@@ -38,11 +38,18 @@ class TaskConfig(Section):
     # a fall ends the case there and then: the final distance and pose are read at the fall (early
     # termination), so a crawl cannot slide onto the X while a hop that falls late keeps its distance
     end_on_fall: bool = False
+    # m/s: the allotment grows with the goal's distance, a case whose goal lies farther than
+    # duration * pace getting distance / pace s, so a far goal asks for no faster a gait than a near
+    # one (null: every case gets duration)
+    pace: PositiveFloat | None = None
     # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
     params: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _task_params(self) -> TaskConfig:
+        if self.pace is not None and not getattr(registry.tasks.get(self.name), "paced", False):
+            raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
+                             f"(task.duration); it cannot grow with the goal's distance")
         model = getattr(registry.tasks.get(self.name), "Params", None)
         if model is None:
             if self.params:
@@ -61,8 +68,12 @@ class TaskConfig(Section):
 
     @property
     def case_time(self) -> float:
-        """How long a fitness case is simulated: the allotment and the rest window."""
+        """How long a fitness case is simulated: the allotment and the rest window (the shortest, with ``pace``)."""
         return self.duration + self.rest_time
+
+    def allotment(self, distance: float) -> float:
+        """The allotment of a case whose goal lies ``distance`` m from the start (s)."""
+        return self.duration if self.pace is None else max(self.duration, distance / self.pace)
 
 
 class SimConfig(Section):

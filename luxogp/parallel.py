@@ -83,13 +83,16 @@ class CaseRunner:
 
     def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
             deadline: float = math.inf) -> np.ndarray:
-        from luxogp.sim import simulate
+        from luxogp.sim import case_time, simulate
         from luxogp.sim.program import build_program
 
         program = build_program(self.world, controller_code(trees, self.task.terminals), self.task)
         goals = self.spec.goals if goals is None else goals
-        return np.stack([simulate(self.world, program, self.task.episode(g), self.spec.task.case_time, on_step,
-                                  deadline) for g in goals])
+        rows = []
+        for g in goals:
+            episode = self.task.episode(g)
+            rows.append(simulate(self.world, program, episode, case_time(episode, self.spec.task), on_step, deadline))
+        return np.stack(rows)
 
     def evaluate(self, trees: Trees, time_limit: float | None = None, goals: Goals | None = None) -> np.ndarray:
         """:meth:`run` over ``goals`` (the spec's by default); past ``time_limit`` s of CPU time every case fails."""

@@ -405,3 +405,74 @@ def test_an_unknown_or_repeated_function_is_a_config_error():
         tiny_config(**{"gp.functions": ["+", "+"]})
     with pytest.raises(ConfigError, match="gp.functions"):
         tiny_config(**{"gp.functions": []})
+
+
+# --------------------------------------------------------------------------- an allotment that grows with the goal
+
+
+def test_a_paced_case_gets_distance_over_pace_and_a_near_one_keeps_the_duration():
+    import dataclasses
+    from pathlib import Path
+
+    from luxogp.api import load_controller, replay
+
+    hop = load_controller(Path(__file__).resolve().parent.parent / "docs" / "results" / "gen50_seed1.sexp")
+    assert hop.task.duration == 3.0 and hop.task.pace is None and hop.task.rest_time == 0.0
+
+    def with_task(**update):
+        return dataclasses.replace(hop, task=hop.task.model_copy(update=update))
+
+    goals = [0.03125, 0.125, 0.1875]  # at 1/16 m/s: 0.5 s (the duration), 2 s and 3 s, all exact in floats
+    published = replay(hop, goals)
+    short = replay(with_task(duration=0.5), goals)
+    paced = replay(with_task(duration=0.5, pace=0.0625), goals)
+    pd.testing.assert_series_equal(paced.iloc[0], short.iloc[0], check_exact=True)  # near: the duration
+    pd.testing.assert_series_equal(paced.iloc[2], published.iloc[2], check_exact=True)  # 3 s: as evolved
+    mid = paced.iloc[1]
+    assert not short.iloc[1]["hit"] and mid["hit"] and 0.5 < mid["time_to_goal"] < 2.0  # a hit after 0.5 s counts
+    assert mid["early"] == mid["time_to_goal"] / 2.0  # lateness over the case's own allotment
+    assert mid["final_distance"] != published.iloc[1]["final_distance"]  # read at 2 s, not 3 s
+
+
+def test_a_paced_case_runs_its_own_time_and_its_clip_is_as_long():
+    from luxogp.character import load_character
+    from luxogp.config import SimConfig, TaskConfig
+    from luxogp.sim import make_world, simulate
+    from luxogp.tasks.hop import HopTask
+
+    lamp = load_character("lamp")
+    task = HopTask(lamp, TaskConfig(duration=0.5, rest_time=0.25, pace=0.25), FitnessConfig())
+    assert [task.episode(g).case_time for g in (0.1, 0.25)] == [0.75, 1.25]
+    world = make_world(lamp, SimConfig())
+    steps = []
+    try:
+        for goal in (0.1, 0.25):
+            simulate(world, lambda *sensors: (0.0, 0.0, 0.0), task.episode(goal),
+                     on_step=lambda k, w, goal=goal: steps.append((goal, k)))
+    finally:
+        world.close()
+    assert [max(k for g, k in steps if g == goal) for goal in (0.1, 0.25)] == [180, 300]  # 0.75 s, 1.25 s at 240 Hz
+
+
+def test_paced_clips_are_as_long_as_their_cases(tmp_path):
+    import dataclasses
+    from pathlib import Path
+
+    from luxogp.api import load_controller
+    from luxogp.export.motion import record_motions
+
+    hop = load_controller(Path(__file__).resolve().parent.parent / "docs" / "results" / "gen50_seed1.sexp")
+    paced = dataclasses.replace(hop, task=hop.task.model_copy(update={"duration": 0.5, "pace": 0.125}))
+    near, far = record_motions(paced, [0.05, 0.125], fps=24.0)
+    assert (near.duration, far.duration) == (0.5, 1.0) and (near.n_frames, far.n_frames) == (13, 25)
+
+
+def test_pace_is_checked():
+    from luxogp.config import TaskConfig
+
+    assert TaskConfig(duration=3.0, pace=0.125).allotment(0.25) == 3.0
+    assert TaskConfig(duration=3.0, pace=0.125).allotment(0.5) == 4.0
+    assert TaskConfig(duration=3.0).allotment(5.0) == 3.0
+    with pytest.raises(ConfigError, match="task.pace"):
+        tiny_config(**{"task.pace": 0.0})
+    assert tiny_config(**{"task.name": "goal_in_plane", "task.pace": 0.1}).task.pace == 0.1  # hop's kin honour it

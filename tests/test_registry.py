@@ -220,6 +220,11 @@ def test_a_plain_python_task_with_its_own_term_runs_and_is_listed(test_plugin, t
     assert any(line.split()[:1] == ["tilt"] and "[luxogp-testplugin]" in line for line in out.stdout.splitlines())
 
 
+def test_a_task_whose_cases_all_take_the_same_time_refuses_a_pace(test_plugin):
+    with pytest.raises(ConfigError, match="task.pace: task 'reach' gives every case the same allotment"):
+        tiny_config(**{"task.name": "reach", "task.pace": 0.1})
+
+
 def test_a_task_whose_cases_have_two_parameters_runs_resumes_and_exports(test_plugin, tmp_path):
     settings = {"task.name": "reach_aside", "cases.validation": 2, "export.enabled": True, "export.preview": False}
     luxogp.run(tiny_config(**settings), out=tmp_path / "one")

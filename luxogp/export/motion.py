@@ -27,6 +27,7 @@ from luxogp.export.transforms import (
     relative,
 )
 from luxogp.sim.backend import Prop
+from luxogp.sim.episode import case_time
 
 DEFAULT_FPS = 24.0
 
@@ -190,11 +191,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
         elif not (math.isfinite(g) and g >= 0):
             raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
     goals = check_cases(goals, ctx.layout, ctx.task.name)
-    dt, duration = ctx.sim.dt, ctx.task.case_time
-    steps = frame_steps(duration, dt, fps)
-    frames_at: dict[int, list[int]] = {}
-    for f, k in enumerate(steps):
-        frames_at.setdefault(int(k), []).append(f)
+    dt = ctx.sim.dt
     task_cls = ctx.task_class
     named = getattr(task_cls, "case_name", None)
     names = list(names) if names is not None else unique_names(
@@ -206,12 +203,17 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
     try:
         n_links = len(ctx.character.link_order())
         for goal, name in zip(goals, names, strict=True):
+            episode = runner.task.episode(goal)
+            steps = frame_steps(case_time(episode, ctx.task), dt, fps)  # a clip as long as its case
+            frames_at: dict[int, list[int]] = {}
+            for f, k in enumerate(steps):
+                frames_at.setdefault(int(k), []).append(f)
             pos = np.full((len(steps), n_links, 3), np.nan)
             quat = np.full((len(steps), n_links, 4), np.nan)
             last = [-1]
             states: list = []
 
-            def on_step(k: int, world, pos=pos, quat=quat, last=last, states=states) -> None:
+            def on_step(k: int, world, pos=pos, quat=quat, last=last, states=states, frames_at=frames_at) -> None:
                 for f in frames_at.get(k, ()):
                     poses = world.link_poses()
                     pos[f] = [p for p, _ in poses]
@@ -232,7 +234,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             point = goal_point(ctx, goal)
             x0, y0, _ = ctx.character.start_position
             distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
-            placed = getattr(runner.task.episode(goal), "prop_poses", None)
+            placed = getattr(episode, "prop_poses", None)
             poses = placed() if placed is not None else {}
             props = tuple(PlacedProp(p, *(tuple(map(float, v)) for v in poses[p.name]))
                           for p in getattr(runner.task, "props", ()) if p.name in poses)

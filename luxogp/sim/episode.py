@@ -11,8 +11,15 @@ from luxogp.sim.backend import World
 from luxogp.sim.program import CaseProgram, ControllerCode, build_program, callable_code, run_case
 
 
+def case_time(episode, task) -> float:
+    """How long ``episode`` is simulated (s): its own ``case_time`` if it says (a case whose allotment grows
+    with its goal's distance, ``task.pace``), else the task config's allotment and rest window."""
+    own = getattr(episode, "case_time", None)
+    return task.case_time if own is None else own
+
+
 def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[..., Sequence[float]], episode,
-             duration: float, on_step: Callable[[int, World], None] | None = None,
+             duration: float | None = None, on_step: Callable[[int, World], None] | None = None,
              deadline: float = math.inf) -> np.ndarray:
     """Run one fitness case from the start state; return the episode's raw terms.
 
@@ -22,8 +29,11 @@ def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[.
     it reaches the engine.  ``on_step(k, world)`` is called with the world after
     step k (k = 0 is the start state).  ``controller`` is a compiled program, a
     controller's code (:func:`luxogp.gp.controller.controller_code`), or any
-    callable ``f(*sensors)``; the loop runs as one fused case program.
+    callable ``f(*sensors)``; the loop runs as one fused case program.  ``duration``
+    (s) defaults to the episode's own ``case_time`` (the built-in tasks' episodes have one).
     """
+    if duration is None:
+        duration = episode.case_time
     if not isinstance(controller, CaseProgram):
         if not isinstance(controller, ControllerCode):
             controller = callable_code(controller, episode.task.terminals, world.character.n_joints)

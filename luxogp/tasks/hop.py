@@ -57,6 +57,7 @@ class HopTask:
     name = "hop"
     layout = LAYOUT
     TERMS_HELP = TERMS_HELP
+    paced = True  # its episodes take their allotment from task.pace (and say how long they run: case_time)
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
         self.character = character
@@ -106,10 +107,8 @@ class HopTask:
         )
         qs = ", ".join(f"q{i}" for i in range(ch.n_joints))
         return StepCode(
-            args=("gx", "gy"),
-            # hits count within the allotment (the tolerance absorbs k * dt's rounding at its end)
-            consts={"tol": self.task.hit_tolerance, "hit_until": self.task.duration + 1e-9,
-                    "weight": ch.total_mass * 9.81,
+            args=("gx", "gy", "hit_until"),  # hits count within the case's allotment
+            consts={"tol": self.task.hit_tolerance, "weight": ch.total_mass * 9.81,
                     "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
             init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0",
                   *(("met = 0.0",) if always else ())),
@@ -137,7 +136,8 @@ class HopEpisode:
         ch = task.character
         self.task = task
         self.goal = goal
-        self.duration = task.task.duration
+        self.duration = task.task.allotment(goal)  # s: the allotment (task.pace: it grows with the goal)
+        self.case_time = self.duration + task.task.rest_time  # s the case is simulated
         self.unit = task.fitness.distance_unit
         self.penalty = task.fitness.failure_penalty
         x0, y0, _ = ch.start_position
@@ -153,9 +153,9 @@ class HopEpisode:
         self.sensors: tuple[float, ...] = ()
         self._kernel = None
 
-    def case_args(self) -> tuple[float, float]:
-        """The values of the step code's ``args``."""
-        return self.gx, self.gy
+    def case_args(self) -> tuple[float, float, float]:
+        """The values of the step code's ``args`` (the tolerance absorbs k * dt's rounding at the allotment's end)."""
+        return self.gx, self.gy, self.duration + 1e-9
 
     def finish_case(self, failed: bool, outputs: tuple) -> None:
         """Take the statistics a case program (or the kernel) ended with."""

@@ -273,7 +273,7 @@ def key_report(ctx, goals: Sequence[float]):
         program = build_program(runner.world, controller_code(ctx.controller.trees, task.terminals), task)
         for goal in goals:
             episode = task.episode(goal)
-            simulate(runner.world, program, episode, ctx.task.case_time)
+            simulate(runner.world, program, episode)
             for k, (key, dev) in enumerate(zip(task.keys, episode.deviations(runner.character), strict=True)):
                 rows.append({"goal": goal, "key": k, "t": key.t, "weight": key.weight, **dev})
     finally:
