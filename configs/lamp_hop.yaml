@@ -1,16 +1,17 @@
 # The candidate config for real work: the best arm measured so far (docs/results.md section 1,
-# "Reliable skills", third screening). GP-97's tuned parameters (M = 250, tournament 6, Pc = 0.8)
-# with the levers that moved every seed's held-out distance:
+# "Reliable skills", eleventh screening). GP-97's tuned parameters (M = 250, tournament 6, Pc = 0.8)
+# with the levers that moved the seeds' held-out distances:
 #   - down-sampling: a stratified pool of 16 goals, 4 of them (one per quarter of the pool)
 #     judged each generation, so every goal distance is trained;
 #   - the best of run chosen on 8 validation goals it never trained on;
-#   - a 1 s rest window after the 3 s allotment, the final distance read at its end;
-#   - after generation 60, the constants of the 2 best controllers tuned by sep-CMA-ES.
-# Budget: at most 60,000 simulated cases of 4 s, tuning and validation included; the runs end at
-# generation 60 after a median of 46,542 (0.87 of a median Table-1 run in simulated time).
-# Over seeds 1-5 it gave the smallest held-out errors of any arm (median 3.1 cm) and 1 robust
-# controller of 5 (seed 4): not yet the reliable recipe. Its failure mode is a crawl onto the X;
-# fitness.weights.fall: 3 removes it but leaves 4 seeds of 5 short of the X (also 1 of 5).
+#   - a 1 s rest window after the allotment, the final distance read at its end;
+#   - falls weighing 3 (30 cm of distance), so a lunge that lands on the X loses to a hop that stands;
+#   - an allotment that grows with the goal's distance (task.pace: 0.1 m/s, 6 s at 60 cm), so a far
+#     goal asks for no faster a gait than a near one;
+#   - after the last generation, the constants of the 2 best controllers tuned by sep-CMA-ES.
+# Budget: at most 50,000 simulated cases (6,700 of them tuning), 240,000 simulated seconds at the
+# cases' mean of 4.82 s; the runs spend about 195,000 s (0.91 of a median Table-1 run).
+# Not yet the reliable recipe: see docs/results.md for how many seeds of 5 it makes robust.
 name: lamp_hop
 seed: 1
 character: lamp
@@ -19,6 +20,7 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
+  pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
 sim:
   dt: 1/240
 cases:
@@ -31,13 +33,15 @@ cases:
 gp:
   population: 250
   generations: 60
-  max_simulations: 60000   # a cap, tuning and validation included
+  max_simulations: 50000   # a cap, tuning and validation included
   selection: tournament
   tournament_size: 6
   crossover_rate: 0.8
   tune_top: 2              # tune the constants of the best 2 after the last generation
-  tune_simulations: 8000
+  tune_simulations: 6700
 fitness:
   phase: sqrt
+  weights:
+    fall: 3.0              # a fall costs what 30 cm of distance does
 export:
   clips: [0.10, 0.30, 0.50]

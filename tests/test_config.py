@@ -111,3 +111,16 @@ def test_cli_misspelt_key_is_one_line_exit_2(tmp_path):
     assert str(path) in lines[0] and "gp.populaton" in lines[0] and "gp.population" in lines[0]
     assert "Traceback" not in proc.stderr
     assert not (tmp_path / "r").exists()
+
+
+def test_the_recommended_config_is_the_arm_it_was_measured_as():
+    """configs/lamp_hop.yaml runs what the recipe_pace sweep ran, so its results page holds for it."""
+    from luxogp.analysis.sweep import load_sweep, run_config
+
+    sweep, base = load_sweep(ROOT / "configs" / "sweeps" / "recipe_pace.yaml")
+    ((_, overrides),) = sweep.variants()
+    arm = run_config(sweep, base, overrides, seed=3).to_dict()
+    recipe = load_config(ROOT / "configs" / "lamp_hop.yaml", overrides={"seed": 3}).to_dict()
+    for key in ("name", "export"):  # the run's label and what it exports after evolving
+        arm.pop(key), recipe.pop(key)
+    assert recipe == arm
