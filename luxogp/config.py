@@ -47,10 +47,11 @@ class TaskConfig(Section):
 
     @model_validator(mode="after")
     def _task_params(self) -> TaskConfig:
-        if self.pace is not None and not getattr(registry.tasks.get(self.name), "paced", False):
+        task = registry.tasks.get(self.name)
+        if self.pace is not None and not getattr(task, "paced", False):
             raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
                              f"(task.duration); it cannot grow with the goal's distance")
-        model = getattr(registry.tasks.get(self.name), "Params", None)
+        model = getattr(task, "Params", None)
         if model is None:
             if self.params:
                 raise ValueError(f"task.params: task '{self.name}' takes no params "

@@ -7,7 +7,7 @@ import random
 import numpy as np
 import pandas as pd
 import pytest
-from helpers import tiny_config
+from helpers import ROOT, tiny_config
 
 import luxogp
 from luxogp.analysis.evaluate import is_robust
@@ -412,11 +412,10 @@ def test_an_unknown_or_repeated_function_is_a_config_error():
 
 def test_a_paced_case_gets_distance_over_pace_and_a_near_one_keeps_the_duration():
     import dataclasses
-    from pathlib import Path
 
     from luxogp.api import load_controller, replay
 
-    hop = load_controller(Path(__file__).resolve().parent.parent / "docs" / "results" / "gen50_seed1.sexp")
+    hop = load_controller(ROOT / "docs" / "results" / "gen50_seed1.sexp")
     assert hop.task.duration == 3.0 and hop.task.pace is None and hop.task.rest_time == 0.0
 
     def with_task(**update):
@@ -434,7 +433,7 @@ def test_a_paced_case_gets_distance_over_pace_and_a_near_one_keeps_the_duration(
     assert mid["final_distance"] != published.iloc[1]["final_distance"]  # read at 2 s, not 3 s
 
 
-def test_a_paced_case_runs_its_own_time_and_its_clip_is_as_long():
+def test_a_paced_case_runs_its_own_time():
     from luxogp.character import load_character
     from luxogp.config import SimConfig, TaskConfig
     from luxogp.sim import make_world, simulate
@@ -454,14 +453,13 @@ def test_a_paced_case_runs_its_own_time_and_its_clip_is_as_long():
     assert [max(k for g, k in steps if g == goal) for goal in (0.1, 0.25)] == [180, 300]  # 0.75 s, 1.25 s at 240 Hz
 
 
-def test_paced_clips_are_as_long_as_their_cases(tmp_path):
+def test_paced_clips_are_as_long_as_their_cases():
     import dataclasses
-    from pathlib import Path
 
     from luxogp.api import load_controller
     from luxogp.export.motion import record_motions
 
-    hop = load_controller(Path(__file__).resolve().parent.parent / "docs" / "results" / "gen50_seed1.sexp")
+    hop = load_controller(ROOT / "docs" / "results" / "gen50_seed1.sexp")
     paced = dataclasses.replace(hop, task=hop.task.model_copy(update={"duration": 0.5, "pace": 0.125}))
     near, far = record_motions(paced, [0.05, 0.125], fps=24.0)
     assert (near.duration, far.duration) == (0.5, 1.0) and (near.n_frames, far.n_frames) == (13, 25)

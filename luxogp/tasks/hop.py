@@ -136,8 +136,8 @@ class HopEpisode:
         ch = task.character
         self.task = task
         self.goal = goal
-        self.duration = task.task.allotment(goal)  # s: the allotment (task.pace: it grows with the goal)
-        self.case_time = self.duration + task.task.rest_time  # s the case is simulated
+        self.allotment = task.task.allotment(goal)  # s (task.pace: it grows with the goal)
+        self.case_time = self.allotment + task.task.rest_time  # s the case is simulated
         self.unit = task.fitness.distance_unit
         self.penalty = task.fitness.failure_penalty
         x0, y0, _ = ch.start_position
@@ -155,7 +155,7 @@ class HopEpisode:
 
     def case_args(self) -> tuple[float, float, float]:
         """The values of the step code's ``args`` (the tolerance absorbs k * dt's rounding at the allotment's end)."""
-        return self.gx, self.gy, self.duration + 1e-9
+        return self.gx, self.gy, self.allotment + 1e-9
 
     def finish_case(self, failed: bool, outputs: tuple) -> None:
         """Take the statistics a case program (or the kernel) ended with."""
@@ -209,7 +209,7 @@ class HopEpisode:
         row[COL["hit"]] = 1.0 if met else 0.0
         row[COL["time_to_goal"]] = self.time_to_goal if met else np.nan
         row[COL["main"]] = final / self.unit
-        row[COL["early"]] = self.time_to_goal / self.duration if met else 1.0
+        row[COL["early"]] = self.time_to_goal / self.allotment if met else 1.0
         row[COL["still"]] = self.after_goal_path / self.unit
         row[COL["fall"]] = 1.0 if self.fell else 0.0
         row[COL["end_speed"]] = self.end_speed
