@@ -67,7 +67,8 @@ def test_smoke_sweep_runs_resumes_and_plots(tmp_path):
     tidy, summary = run_sweep(SMOKE, out, on_run=lambda label, seed, state: seen.append((label, seed, state)))
     assert [s for *_, s in seen] == ["start"] * 4
     assert set(summary["value"]) == {"6", "12"} and set(summary["seed"]) == {1, 2}
-    assert {"best_of_run_fitness", "best_hits", "examined_to_good", "wall_s"} <= set(summary.columns)
+    assert {"best_of_run_fitness", "best_hits", "examined_to_good", "wall_s", "simulated_s"} <= set(summary.columns)
+    assert (summary["simulated_s"] > 0).all()
     assert (summary["simulated"] <= summary["individuals"]).all() and (summary["simulated"] > 0).all()
     assert set(tidy.columns) >= {"value", "seed", "generation", "individuals", "best_fitness"}
     assert len(tidy) == 4 * 3
@@ -277,3 +278,31 @@ def test_evaluate_sweep_names_finished_runs_its_summary_does_not_list(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "luxogp", "plot", str(out), "--best-of-run"],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0 and "then plot again" in proc.stderr, proc.stderr
+
+
+def test_simulated_seconds_count_every_case_the_run_simulated(tmp_path):
+    from luxogp.analysis.sweep import simulated_seconds
+
+    # validation and tuning cases are simulated too: the journal holds them all
+    cfg = tiny_config(**{"task.rest_time": 0.25, "cases.count": 4, "cases.validation": 2, "gp.tune_top": 1,
+                         "gp.tune_simulations": 24, "gp.max_simulations": 400})
+    result = luxogp.run(cfg, tmp_path / "run")
+    spent = int(result.log["simulations"].sum())
+    assert spent > 0
+    assert simulated_seconds(tmp_path / "run") == pytest.approx(spent * (0.6 + 0.25))
+
+
+def test_simulated_seconds_give_a_paced_case_its_own_allotment(tmp_path):
+    from luxogp.analysis.sweep import simulated_seconds
+    from luxogp.config import dump_config
+
+    folder = tmp_path / "run"
+    folder.mkdir()
+    assert simulated_seconds(folder) is None  # no journal: a table from before runs kept one
+    cfg = tiny_config(**{"task.duration": 3.0, "task.rest_time": 1.0, "task.pace": 0.1})
+    (folder / "config.yaml").write_text(dump_config(cfg))
+    nan = "nan"
+    lines = [["a", [[0.05, 1, 0, nan], [0.45, 1, 0, nan]]], ["b", [[0.6, 1, 0, nan]]], ""]
+    (folder / "cache.jsonl").write_text("\n".join(json.dumps(x) for x in lines[:-1]) + "\n")
+    # 3 s + 1 (near goal: the duration), 4.5 s + 1, 6 s + 1
+    assert simulated_seconds(folder) == pytest.approx(4.0 + 5.5 + 7.0)

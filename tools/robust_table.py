@@ -6,7 +6,8 @@
 Each SWEEP_DIR needs ``heldout.csv`` (``luxogp evaluate SWEEP_DIR``) and ``summary.csv``.
 Per arm (sweep value): seeds, robust controllers with the 95 % Wilson interval, Fisher's exact
 p against the baseline arm, the median held-out mean error, end-of-case count and falls, the
-median simulations spent, the generation of the last improvement, and the distinct fraction of
+median simulations spent (fitness cases, and simulated seconds where the runs kept their
+evaluation journal: ``simulated_s``), the generation of the last improvement, and the distinct fraction of
 the final population. The robustness rule is ``luxogp.analysis.evaluate.is_robust``,
 re-applied to every row, so tables written before the rule changed read the same way.
 """
@@ -33,8 +34,9 @@ def arms(sweep_dir: Path) -> pd.DataFrame:
     held["sweep"] = sweep_dir.name
     summary = sweep_dir / "summary.csv"
     if summary.is_file():
-        extra = pd.read_csv(summary)[["value", "seed", "simulated", *[c for c in ("simulations", "last_improvement")
-                                                                        if c in pd.read_csv(summary, nrows=0)]]]
+        known = pd.read_csv(summary, nrows=0).columns
+        extra = pd.read_csv(summary)[["value", "seed", "simulated", *[c for c in ("simulations", "simulated_s",
+                                                                                  "last_improvement") if c in known]]]
         held = held.merge(extra, on=["value", "seed"], how="left")
     runs = sweep_dir / "runs.csv"
     if runs.is_file():
@@ -55,8 +57,9 @@ def _median(frame: pd.DataFrame, column: str, fmt: str) -> str:
 def table(rows: pd.DataFrame, baseline: pd.DataFrame | None) -> str:
     lines = ["| arm | seeds | robust | 95 % Wilson | Fisher p vs baseline | held-out mean error (median) "
              "| ending within 1.5 cm (median of 20) | falls (median) | individuals simulated (median) "
-             "| fitness cases simulated (median) | last improvement (median generation) | distinct at the end |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| fitness cases simulated (median) | simulated time (median) | last improvement (median generation) "
+             "| distinct at the end |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     groups = [("baseline: " + baseline["value"].iloc[0], baseline)] if baseline is not None else []
     groups += [(f"{sweep}: {value}", group) for (sweep, value), group in rows.groupby(["sweep", "value"], sort=False)]
     for name, group in groups:
@@ -69,7 +72,7 @@ def table(rows: pd.DataFrame, baseline: pd.DataFrame | None) -> str:
                      f"| {_median(group.assign(cm=100 * group['mean_final_error_m']), 'cm', '{:.2f}')} cm "
                      f"| {_median(group, 'within_tolerance_at_end', '{:g}')} | {_median(group, 'falls', '{:g}')} "
                      f"| {_median(group, 'simulated', '{:,.0f}')} | {_median(group, 'simulations', '{:,.0f}')} "
-                     f"| {_median(group, 'last_improvement', '{:g}')} "
+                     f"| {_median(group, 'simulated_s', '{:,.0f} s')} | {_median(group, 'last_improvement', '{:g}')} "
                      f"| {_median(group, 'distinct', '{:.2f}')} |")
     return "\n".join(lines)
 

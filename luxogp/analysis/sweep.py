@@ -22,6 +22,7 @@ between every such pair of values).
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Callable
 from itertools import combinations
@@ -34,7 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError, LuxoError
-from luxogp.results import BEST, CHECKPOINT, CONFIG, LOG, claim, write_table
+from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, write_table
 
 GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
 
@@ -153,6 +154,32 @@ def _same_config(run_dir: Path, config: RunConfig) -> bool:
         return False
 
 
+def simulated_seconds(run_dir: Path) -> float | None:
+    """The simulated time a run spent (s): every case in its evaluation journal, at the case's own length.
+
+    Each distinct (individual, goal) case is simulated once and journalled, training, validation
+    and tuning alike, so the journal is the run's whole cost.  A case lasts its allotment and the
+    rest window; with ``task.pace`` the allotment grows with the goal (the case's first parameter),
+    so arms with different case lengths are compared in seconds, not in cases.  None without a
+    journal (tables written before runs kept one).
+    """
+    journal = run_dir / CACHE_JOURNAL
+    if not journal.is_file():
+        return None
+    task = load_config(run_dir / CONFIG).task
+    total = 0.0
+    with open(journal, encoding="utf-8") as f:
+        for line in f:
+            if not line.strip():
+                continue
+            _key, cases = json.loads(line)
+            if task.pace is None:
+                total += len(cases) * task.case_time
+            else:
+                total += sum(task.allotment(float(case[0])) + task.rest_time for case in cases)
+    return total
+
+
 def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Gather the finished runs into ``runs.csv`` and ``summary.csv``."""
     logs, rows = [], []
@@ -179,6 +206,7 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
                 "simulated": int(log["simulated"].sum()),  # examined less those known already
                 # fitness cases simulated, validation included: the budget arms are compared at
                 "simulations": int(log["simulations"].sum()) if "simulations" in log else None,
+                "simulated_s": simulated_seconds(run_dir),  # the same, in simulated seconds
                 "last_improvement": int(log["best_of_run_generation"].iloc[-1]) if "best_of_run" in log else None,
                 "examined_to_good": int(good.iloc[0]) if len(good) else None,
                 "examined_to_good_full_phase": int(good_final.iloc[0]) if len(good_final) else None,
