@@ -224,6 +224,10 @@ class FitnessConfig(Section):
     # no better than not having moved: a lunge that lands near the X cannot outrank a hop that stands on it
     must_stand: bool = False
     rest_speed: PositiveFloat = 0.05
+    # a step at the X: a case whose main goal does not end within miss_radius m of the goal pays miss_weight
+    # more (in distance units), so stopping on the X is worth more than stopping just short of it
+    miss_weight: NonNegFloat = 0.0
+    miss_radius: PositiveFloat = 0.015
 
 
 class ParallelConfig(Section):

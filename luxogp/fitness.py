@@ -150,13 +150,17 @@ def case_main(row: Sequence[float], cfg: FitnessConfig, layout: Layout | None = 
 
     With ``must_stand`` a case that fell, or is still moving when it is judged, scores no
     better than not having moved at all (the goal distance): whatever it lands near, it
-    cannot outrank a case that stands anywhere nearer the X than the start.
+    cannot outrank a case that stands anywhere nearer the X than the start.  With
+    ``miss_weight`` a case that does not end within ``miss_radius`` of the goal pays that
+    much more: the robust target counts the goals that end on the X, not how near the others come.
     """
     layout = layout_of(layout)
     col = layout.index
-    main = row[col["main"]]
+    main = reached = row[col["main"]]
     if cfg.must_stand and not row[col["failed"]] and not stood(row, cfg, layout):
-        return max(main, row[col[layout.unmoved]] / cfg.distance_unit)
+        main = max(main, row[col[layout.unmoved]] / cfg.distance_unit)
+    if cfg.miss_weight and not reached <= cfg.miss_radius / cfg.distance_unit:  # NaN (failed) misses too
+        main += cfg.miss_weight
     return main
 
 

@@ -106,6 +106,39 @@ def test_must_stand_a_lunge_near_the_x_cannot_outrank_a_hop_that_stands_short():
     assert case_fitness([short], standing, 1.0) == case_fitness([short], plain, 1.0)  # standing: unchanged
 
 
+def test_miss_weight_puts_a_step_at_the_x_and_leaves_the_default_fitness_as_it_was():
+    on, edge, short, far = case(final=0.014), case(final=0.015), case(final=0.016), case(final=0.2)
+    plain, stepped = FitnessConfig(), FitnessConfig(miss_weight=1.0)
+    for phi in (0.0, 1.0):
+        assert case_fitness([on, edge], stepped, phi) == case_fitness([on, edge], plain, phi)  # on the X: as before
+        assert case_fitness([short, far], stepped, phi) == [v + 1.0 for v in case_fitness([short, far], plain, phi)]
+    assert case_fitness([short], stepped, 1.0)[0] > case_fitness([on], stepped, 1.0)[0] + 1.0
+    # the radius is the config's, and a failed case (no final distance) misses
+    assert case_fitness([short], FitnessConfig(miss_weight=1.0, miss_radius=0.02), 1.0) == \
+        case_fitness([short], plain, 1.0)
+    failed = case(final=0.014)
+    failed[COL["failed"]], failed[COL["main"]] = 1.0, 100.0
+    assert case_fitness([failed], stepped, 0.0)[0] == 101.0
+    # with must_stand the step is judged on where the case ended, not on the score it is given
+    lunge = case(final=0.005, fall=1.0)
+    both = FitnessConfig(miss_weight=1.0, must_stand=True)
+    assert case_fitness([lunge], both, 0.0) == case_fitness([lunge], FitnessConfig(must_stand=True), 0.0)
+    with pytest.raises(ConfigError, match="fitness.miss_weight"):
+        tiny_config(**{"fitness.miss_weight": -1.0})
+
+
+def test_a_run_with_a_step_at_the_x_is_the_same_with_two_workers_and_after_a_resume(tmp_path):
+    from helpers import assert_same_with_two_workers_and_after_a_resume
+
+    settings = {"fitness.miss_weight": 1.0, "fitness.miss_radius": 0.05}
+    one = assert_same_with_two_workers_and_after_a_resume(settings, tmp_path)
+    cases = pd.read_csv(one / "best_cases.csv")
+    plain = case_fitness(cases[list(CASE_COLUMNS)].to_numpy(), FitnessConfig(), 1.0)
+    missed = (cases["final_distance"] > 0.05).to_numpy()
+    assert missed.any() and not missed.all()
+    assert cases["fitness"].tolist() == pytest.approx([v + m for v, m in zip(plain, missed, strict=True)], rel=1e-12)
+
+
 def test_lexicase_errors_are_fitness_then_falls_then_moving_on():
     cases = np.stack([case(fall=1.0), case(goal=0.5, final=0.1)])
     cases[1, COL["still"]] = 0.4
