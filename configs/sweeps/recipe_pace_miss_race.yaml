@@ -1,0 +1,17 @@
+# Reliable skills: the step at the X with a race of three starts. With fitness.miss_weight the paced
+# runs that follow the goal stop on the X (recipe_pace_miss seed 1: robust), but a run that
+# converges early on a goal-blind hop keeps it (seed 4: one hop 16-30 cm out whatever the goal,
+# converged by generation 19). The race gave seed 4 its best result before (recipe_race: 14.7 to
+# 4.2 cm). So each run here starts three islands of 250 (no migration), scores each island's best
+# on the 8 validation goals after generation 8, and spends the rest on the winner's island alone.
+# Everything else as recipe_pace_miss, within the same 50,000 cases (scouting, validation and
+# tuning included). The seeds that failed with the step alone come first.
+name: recipe_pace_miss_race
+base: ../lamp_hop_tuned.yaml
+set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16, task.pace: 0.1,
+      cases.sampling: stratified, cases.subset: 4, cases.validation: 8, cases.validate_top: 3,
+      gp.selection: tournament, gp.tune_top: 2, gp.tune_simulations: 6700, fitness.weights.fall: 3.0,
+      fitness.miss_weight: 1.0, gp.population: 750, gp.islands: 3, gp.migrants: 0}
+vary: gp.cull_after
+values: [8]
+seeds: [4, 2, 1, 3, 5]
