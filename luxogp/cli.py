@@ -272,9 +272,7 @@ def _print_keys(evaluation) -> None:
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate_sweep, parse_goals
-    from luxogp.analysis.evaluate import robust_rule
     from luxogp.analysis.plots import plot_heldout
-    from luxogp.analysis.stats import wilson_interval
     from luxogp.results import write_table
 
     if args.character:
@@ -286,6 +284,17 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps([{k: _jsonable(v) for k, v in row.items()} for row in table.to_dict("records")]))
         return 0
+    _print_heldout(table)
+    print("wrote " + ", ".join(str(p) for p in written))
+    _warn_uncollected(args.controller, "evaluate")
+    return 0
+
+
+def _print_heldout(table) -> None:
+    """A sweep's held-out table: a line per run, then how many meet the robustness target."""
+    from luxogp.analysis.evaluate import robust_rule
+    from luxogp.analysis.stats import wilson_interval
+
     shown = table.assign(value=table["value"].astype(str), mean_error_cm=100 * table["mean_final_error_m"])[
         ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "within_tolerance_at_end", "falls",
          "robust"]].rename(columns={"within_tolerance_at_end": "at_end"})
@@ -295,9 +304,6 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
     low, high = wilson_interval(robust, len(table))
     print(f"\n{robust} of {len(table)} runs meet the robustness target on {goals} goals ({robust_rule()}); "
           f"95 % Wilson interval {low:.0%}-{high:.0%}")
-    print("wrote " + ", ".join(str(p) for p in written))
-    _warn_uncollected(args.controller, "evaluate")
-    return 0
 
 
 def _warn_uncollected(sweep_dir: Path, command: str) -> None:
@@ -349,6 +355,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     finally:
         bar.close()
     print(summary.to_string(index=False) if len(summary) else "no finished runs yet")
+    if sweep.heldout is not None and (out / "heldout.csv").is_file():
+        import pandas as pd
+
+        print(f"\nheld out ({sweep.heldout}), each run's best:")
+        _print_heldout(pd.read_csv(out / "heldout.csv"))
     from luxogp.report import write_sweep_report
 
     print(f"sweep folder: {out} (report: {write_sweep_report(out)[0]})")

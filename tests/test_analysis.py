@@ -129,6 +129,9 @@ def test_sweep_seeds_reproduce_plain_runs(tmp_path):
     ("base: ../lamp_hop_quick.yaml\nvary: gp.populaton\nvalues: [5]\n", "gp.populaton"),
     ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: [-5]\n", "gp.population"),
     ("base: ../missing.yaml\nvary: gp.population\nvalues: [5]\n", "no such file"),
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: [5]\nheldout: '0.05:0.6'\n",
+     "heldout: expects LOW:HIGH:N"),
+    ("base: ../lamp_hop_quick.yaml\nvary: gp.population\nvalues: [5]\nheldout: '0.1,nan'\n", "heldout: must give"),
 ])
 def test_bad_sweep_files(tmp_path, text, message):
     folder = tmp_path / "sweeps"
@@ -306,3 +309,51 @@ def test_simulated_seconds_give_a_paced_case_its_own_allotment(tmp_path):
     (folder / "cache.jsonl").write_text("\n".join(json.dumps(x) for x in lines[:-1]) + "\n")
     # 3 s + 1 (near goal: the duration), 4.5 s + 1, 6 s + 1
     assert simulated_seconds(folder) == pytest.approx(4.0 + 5.5 + 7.0)
+
+
+def test_a_sweep_with_heldout_goals_scores_each_run_as_it_finishes(tmp_path):
+    from luxogp.analysis.sweep import HELDOUT
+
+    spec = "0.1:0.3:3"
+    sweep_file = tmp_path / "held.yaml"
+    smoke = SMOKE.read_text().replace("../lamp_hop_quick.yaml", str(ROOT / "configs" / "lamp_hop_quick.yaml"))
+    sweep_file.write_text(smoke + f"heldout: '{spec}'\n")
+    out = tmp_path / "held"
+    seen = []
+
+    def on_run(label, seed, state):  # what the sweep folder holds when each run starts
+        held = out / "heldout.csv"
+        seen.append((state, len(pd.read_csv(out / "summary.csv")) if (out / "summary.csv").is_file() else 0,
+                     len(pd.read_csv(held)) if held.is_file() else 0))
+
+    _, summary = run_sweep(sweep_file, out, on_run=on_run)
+    # the tables follow the runs: nothing finished is lost when a sweep stops early
+    assert seen == [("start", 0, 0), ("start", 1, 1), ("start", 2, 2), ("start", 3, 3)]
+    first = out / "6" / "seed1"
+    assert {f"{HELDOUT}.csv", f"{HELDOUT}.png", f"{HELDOUT}.json"} <= {p.name for p in first.iterdir()}
+    assert len(pd.read_csv(first / f"{HELDOUT}.csv")) == 3
+    held = pd.read_csv(out / "heldout.csv")
+    assert held[["value", "seed"]].values.tolist() == summary[["value", "seed"]].astype({"value": int}).values.tolist()
+    assert (out / "heldout.png").stat().st_size > 1000
+    # the same table luxogp evaluate writes for the sweep folder
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "evaluate", str(out), "--goals", spec,
+                           "--out", str(tmp_path / "again")], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    pd.testing.assert_frame_equal(held, pd.read_csv(tmp_path / "again.csv"))
+    # run again: nothing is run or scored again
+    stamp = (first / f"{HELDOUT}.json").stat().st_mtime_ns
+    seen.clear()
+    run_sweep(sweep_file, out, on_run=on_run)
+    assert [state for state, *_ in seen] == ["done"] * 4
+    assert (first / f"{HELDOUT}.json").stat().st_mtime_ns == stamp
+    # other goals for the finished sweep: its runs are scored on them, not run again
+    sweep_file.write_text(smoke + "heldout: '0.2,0.4'\n")
+    seen.clear()
+    run_sweep(sweep_file, out, on_run=on_run)
+    assert [state for state, *_ in seen] == ["done"] * 4
+    again = pd.read_csv(out / "heldout.csv")
+    assert len(again) == 4 and (again["goals"] == 2).all()
+    one = evaluate(first / "best_controller.sexp", [0.2, 0.4]).summary
+    row = again[(again["value"] == 6) & (again["seed"] == 1)].iloc[0]
+    assert row["mean_final_error_m"] == one["mean_final_error_m"] and row["within_tolerance_at_end"] == one[
+        "within_tolerance_at_end"]

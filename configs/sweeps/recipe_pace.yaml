@@ -14,3 +14,4 @@ set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.
 vary: task.pace
 values: [0.1]
 seeds: [2, 3, 4, 5, 1]
+heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

@@ -10,3 +10,4 @@ set: {task.rest_time: 1.0, gp.max_simulations: 50000, cases.count: 16, task.pace
 vary: gp.generations
 values: [80]
 seeds: [2, 4, 1, 3, 5]
+heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

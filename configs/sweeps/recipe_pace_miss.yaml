@@ -12,3 +12,4 @@ set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.
 vary: fitness.miss_weight
 values: [1.0]
 seeds: [1, 4, 2, 3, 5]
+heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

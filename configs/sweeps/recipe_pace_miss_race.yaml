@@ -15,3 +15,4 @@ set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.
 vary: gp.cull_after
 values: [8]
 seeds: [4, 2, 1, 3, 5]
+heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

@@ -12,3 +12,4 @@ set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.
 vary: gp.mutation_rate
 values: [0.1]
 seeds: [2, 4, 1, 3, 5]
+heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

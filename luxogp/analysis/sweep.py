@@ -8,6 +8,7 @@ A sweep file::
     vary: gp.population
     values: [10, 50, 100]              # or mappings: {label: t6, set: {gp.tournament_size: 6}}
     seeds: [1, 2, 3]
+    heldout: "0.05:0.60:20"            # optional: score each finished run's best on these goals
 
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
 started again skips the runs that finished.  Several ``luxogp sweep`` processes
@@ -17,7 +18,16 @@ may share one sweep folder (one per core or per machine): each claims a run in
 The sweep writes ``runs.csv`` (every run's per-generation log, tagged by value and
 seed), ``summary.csv`` (a row per run), ``by_value.csv`` (a row per value, over its
 seeds) and, once two values have several seeds each, ``compare.csv`` (exact tests
-between every such pair of values).
+between every such pair of values).  It rewrites them each time one of its runs
+finishes, so a sweep that stops (or a machine that goes away) keeps the tables of every
+run finished so far.
+
+With ``heldout`` (goals in ``luxogp evaluate --goals`` form) each run's best controller
+is scored on those goals as soon as the run finishes: ``heldout.csv``, ``.png`` and
+``.json`` in the run folder, and a row per run in the sweep folder's ``heldout.csv``
+(with ``heldout.png``), the table ``luxogp evaluate SWEEP_DIR`` writes.  Adding
+``heldout`` to a sweep whose runs have finished scores them when the sweep is run
+again, without running them.
 """
 
 from __future__ import annotations
@@ -54,6 +64,13 @@ class SweepConfig(BaseModel):
     vary: str
     values: list[Variant | float | int | str | bool] = Field(min_length=1)
     seeds: list[int] = Field(default_factory=lambda: [1], min_length=1)
+    heldout: str | None = None  # goals each finished run's best is scored on, as ``luxogp evaluate --goals``
+
+    def heldout_goals(self) -> list | None:
+        """The held-out goals, parsed; None without ``heldout``."""
+        from luxogp.analysis.evaluate import parse_goals
+
+        return None if self.heldout is None else parse_goals(self.heldout)
 
     def variants(self) -> list[tuple[str, dict[str, Any]]]:
         """(label, overrides) for each value."""
@@ -86,6 +103,10 @@ def load_sweep(path: str | Path) -> tuple[SweepConfig, Path]:
         else:
             message = str(exc)
         raise ConfigError(message, path) from None
+    try:
+        sweep.heldout_goals()
+    except LuxoError as exc:
+        raise ConfigError(f"heldout: {exc.message.replace('--goals ', '')}", path) from None
     base = (path.parent / sweep.base).resolve()
     for _label, overrides in sweep.variants():  # every run's config must validate before anything runs
         for seed in sweep.seeds:
@@ -119,6 +140,7 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
     from luxogp.api import resume_run, run
 
     sweep, base = load_sweep(path)
+    goals = sweep.heldout_goals()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     for label, overrides in sweep.variants():
@@ -139,7 +161,40 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                     resume_run(run_dir, hooks=hooks, stop=stop)
                 elif state == "start":
                     run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
+                if goals is not None and state in ("resume", "start"):
+                    score_heldout(run_dir, sweep.heldout, goals)
+            if state == "done" and goals is not None and heldout_of(run_dir, sweep.heldout) is None:
+                score_heldout(run_dir, sweep.heldout, goals)  # finished before the sweep asked for it
+                state = "scored"
+            if state in ("resume", "start", "scored"):
+                collect(sweep, out)  # the tables stay current: nothing finished is lost if the sweep stops
     return collect(sweep, out)
+
+
+HELDOUT = "heldout"  # a run folder's held-out evaluation: heldout.csv, heldout.png, heldout.json
+
+
+def score_heldout(run_dir: Path, spec: str, goals: list) -> dict[str, Any]:
+    """Score a finished run's best controller on ``goals``; write it into the run folder."""
+    from luxogp.analysis.evaluate import evaluate
+    from luxogp.results import atomic_write
+
+    evaluation = evaluate(run_dir / BEST, goals)
+    evaluation.write(run_dir / HELDOUT)
+    record = {"goals": spec, "summary": evaluation.summary}
+    atomic_write(run_dir / f"{HELDOUT}.json", json.dumps(record, indent=1) + "\n")
+    return evaluation.summary
+
+
+def heldout_of(run_dir: Path, spec: str) -> dict[str, Any] | None:
+    """The summary of a run's held-out evaluation on the goals ``spec``; None if it has none for them."""
+    try:
+        record = json.loads((run_dir / f"{HELDOUT}.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(record, dict) or record.get("goals") != spec or not isinstance(record.get("summary"), dict):
+        return None
+    return record["summary"]
 
 
 CLAIMS = ".claims"
@@ -221,7 +276,25 @@ def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
         pairs = compare(summary)
         if len(pairs):
             write_table(pairs, out / "compare.csv")
+    if sweep.heldout is not None:
+        _collect_heldout(sweep, out, summary)
     return tidy, summary
+
+
+def _collect_heldout(sweep: SweepConfig, out: Path, summary: pd.DataFrame) -> None:
+    """The sweep folder's ``heldout.csv`` and plot, from the runs scored on the sweep's goals so far."""
+    from luxogp.analysis.plots import plot_heldout
+
+    rows = []
+    for run in summary.itertuples():
+        scored = heldout_of(run_folder(out, run.value, run.seed), sweep.heldout)
+        if scored is not None:
+            rows.append({"order": run.order, "value": run.value, "seed": run.seed,
+                         "best_of_run_fitness": run.best_of_run_fitness, **scored})
+    if rows:
+        table = pd.DataFrame(rows)
+        write_table(table, out / f"{HELDOUT}.csv")
+        plot_heldout(table, out / f"{HELDOUT}.csv", title=out.name)
 
 
 def uncollected_runs(sweep_dir: str | Path) -> list[Path]:
