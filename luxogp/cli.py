@@ -273,12 +273,13 @@ def _print_keys(evaluation) -> None:
 def _evaluate_sweep(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate_sweep, parse_goals
     from luxogp.analysis.plots import plot_heldout
+    from luxogp.analysis.sweep import HELDOUT
     from luxogp.results import write_table
 
     if args.character:
         raise LuxoError("--character applies to one controller, not to a sweep folder", args.controller)
     table = evaluate_sweep(args.controller, parse_goals(args.goals), duration=args.duration)
-    path = (args.out or args.controller / "heldout").with_suffix(".csv")
+    path = (args.out or args.controller / HELDOUT).with_suffix(".csv")
     path.parent.mkdir(parents=True, exist_ok=True)
     written = [write_table(table, path), *plot_heldout(table, path, title=args.controller.name)]
     if args.json:
@@ -319,7 +320,7 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import CLAIMS, load_sweep, run_config, run_folder, run_sweep
+    from luxogp.analysis.sweep import CLAIMS, HELDOUT, load_sweep, run_config, run_folder, run_sweep
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
     from luxogp.progress import SweepProgress
@@ -355,11 +356,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     finally:
         bar.close()
     print(summary.to_string(index=False) if len(summary) else "no finished runs yet")
-    if sweep.heldout is not None and (out / "heldout.csv").is_file():
+    held = out / f"{HELDOUT}.csv"
+    if sweep.heldout is not None and held.is_file():
         import pandas as pd
 
         print(f"\nheld out ({sweep.heldout}), each run's best:")
-        _print_heldout(pd.read_csv(out / "heldout.csv"))
+        _print_heldout(pd.read_csv(held))
     from luxogp.report import write_sweep_report
 
     print(f"sweep folder: {out} (report: {write_sweep_report(out)[0]})")

@@ -158,7 +158,7 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     sweep summary's keys (order, value, seed, best-of-run fitness) and the
     evaluation summary, with ``robust`` marking the runs that meet the target.
     """
-    from luxogp.analysis.sweep import finished_runs, run_folder
+    from luxogp.analysis.sweep import finished_runs, heldout_row, run_folder
     from luxogp.results import BEST
 
     sweep_dir = Path(sweep_dir)
@@ -166,9 +166,7 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     rows = []
     for run in runs.itertuples():
         controller = run_folder(sweep_dir, run.value, run.seed) / BEST
-        summary = evaluate(controller, goals, duration=duration).summary
-        rows.append({"order": run.order, "value": run.value, "seed": run.seed,
-                     "best_of_run_fitness": run.best_of_run_fitness, **summary})
+        rows.append(heldout_row(run, evaluate(controller, goals, duration=duration).summary))
     return pd.DataFrame(rows)
 
 

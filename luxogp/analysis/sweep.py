@@ -163,10 +163,11 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
                     run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
                 if goals is not None and state in ("resume", "start"):
                     score_heldout(run_dir, sweep.heldout, goals)
-            if state == "done" and goals is not None and heldout_of(run_dir, sweep.heldout) is None:
-                score_heldout(run_dir, sweep.heldout, goals)  # finished before the sweep asked for it
-                state = "scored"
-            if state in ("resume", "start", "scored"):
+            # a run that finished before the sweep asked for these goals is scored, not run again
+            rescored = state == "done" and goals is not None and heldout_of(run_dir, sweep.heldout) is None
+            if rescored:
+                score_heldout(run_dir, sweep.heldout, goals)
+            if state in ("resume", "start") or rescored:
                 collect(sweep, out)  # the tables stay current: nothing finished is lost if the sweep stops
     return collect(sweep, out)
 
@@ -174,8 +175,8 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
 HELDOUT = "heldout"  # a run folder's held-out evaluation: heldout.csv, heldout.png, heldout.json
 
 
-def score_heldout(run_dir: Path, spec: str, goals: list) -> dict[str, Any]:
-    """Score a finished run's best controller on ``goals``; write it into the run folder."""
+def score_heldout(run_dir: Path, spec: str, goals: list) -> None:
+    """Score a finished run's best controller on ``goals`` (parsed from ``spec``); write it into the run folder."""
     from luxogp.analysis.evaluate import evaluate
     from luxogp.results import atomic_write
 
@@ -183,7 +184,12 @@ def score_heldout(run_dir: Path, spec: str, goals: list) -> dict[str, Any]:
     evaluation.write(run_dir / HELDOUT)
     record = {"goals": spec, "summary": evaluation.summary}
     atomic_write(run_dir / f"{HELDOUT}.json", json.dumps(record, indent=1) + "\n")
-    return evaluation.summary
+
+
+def heldout_row(run, summary: dict[str, Any]) -> dict[str, Any]:
+    """A row of a sweep folder's ``heldout.csv``: the run's keys in ``summary.csv`` and its evaluation summary."""
+    return {"order": run.order, "value": run.value, "seed": run.seed,
+            "best_of_run_fitness": run.best_of_run_fitness, **summary}
 
 
 def heldout_of(run_dir: Path, spec: str) -> dict[str, Any] | None:
@@ -289,8 +295,7 @@ def _collect_heldout(sweep: SweepConfig, out: Path, summary: pd.DataFrame) -> No
     for run in summary.itertuples():
         scored = heldout_of(run_folder(out, run.value, run.seed), sweep.heldout)
         if scored is not None:
-            rows.append({"order": run.order, "value": run.value, "seed": run.seed,
-                         "best_of_run_fitness": run.best_of_run_fitness, **scored})
+            rows.append(heldout_row(run, scored))
     if rows:
         table = pd.DataFrame(rows)
         write_table(table, out / f"{HELDOUT}.csv")
