@@ -154,6 +154,10 @@ class GPConfig(Section):
     tune_top: Annotated[int, Field(ge=0, le=100)] = 0
     tune_simulations: Annotated[int, Field(ge=1)] = 3000
     tune_sigma: PositiveFloat = 0.1  # first step, as a fraction of each constant's size (at least 1)
+    # the step at the X (fitness.miss_weight) that tuning and the final choice among the tuned use
+    # instead of the run's own: the search keeps the run's fitness, the last word counts the goals
+    # that end on the X (null: the run's fitness.miss_weight)
+    tune_miss_weight: NonNegFloat | None = None
     # islands: the population split into this many demes that breed apart; every migration_interval
     # generations each sends copies of its migrants best to the next one in a ring, replacing its worst
     islands: Annotated[int, Field(ge=1, le=1000)] = 1
@@ -208,6 +212,8 @@ class GPConfig(Section):
                              f"{self.population}")
         if self.tune_top and self.max_simulations is not None and self.tune_simulations >= self.max_simulations:
             raise ValueError("tune_simulations must be smaller than max_simulations, which includes it")
+        if self.tune_miss_weight is not None and not self.tune_top:
+            raise ValueError("tune_miss_weight is the step tuning uses: it needs tune_top (1 or more)")
         return self
 
 

@@ -57,7 +57,7 @@ from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
 from luxogp.errors import Interrupted
 from luxogp.exact import mean, median
-from luxogp.fitness import Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, phase_at, style
+from luxogp.fitness import Cases, Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, phase_at, style
 from luxogp.gp.rng import stream
 from luxogp.gp.tree import Token, from_deap, to_deap
 from luxogp.registry import selections
@@ -381,7 +381,9 @@ class Evolution:
 
         Each is tuned on every training goal at phi = 1; the best of run is then chosen among
         them and the untuned best, on the validation goals if there are any, else on the
-        training goals.  Returns the cases simulated.
+        training goals.  With ``gp.tune_miss_weight`` both the tuning and that choice pay its
+        step at the X instead of the run's own; the best of run's value (the log's
+        ``best_of_run``) stays in the run's fitness.  Returns the cases simulated.
         """
         assert self.best is not None
         pool, spent = self.schedule.pool, 0
@@ -395,11 +397,17 @@ class Evolution:
         rng = random.Random(f"luxogp-tune:{self.seed}")
         per_pick = self.cfg.tune_simulations // (len(picks) * len(pool))
 
-        def scores(individuals: list[Individual], goals: tuple[float, ...]) -> list[float]:
+        step = self.cfg.tune_miss_weight
+        objective = self.fitness_cfg if step is None else self.fitness_cfg.model_copy(update={"miss_weight": step})
+
+        def rows_of(individuals: list[Individual], goals: tuple[float, ...]) -> list[Cases]:
             nonlocal spent
             rows = self.case_rows(individuals, goals)
             spent += sum(cost for _, cost in rows)
-            return [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in rows]
+            return [cases for cases, _ in rows]
+
+        def scores(individuals: list[Individual], goals: tuple[float, ...]) -> list[float]:
+            return [fitness(cases, objective, 1.0, self.layout) for cases in rows_of(individuals, goals)]
 
         contenders = [self.best]
         for ind in picks:
@@ -407,10 +415,11 @@ class Evolution:
                             rng, self.cfg.tune_sigma)
             contenders.append(self.individual(trees))
         judge = self.schedule.validation or pool
-        values = scores(contenders, judge)
+        judged = rows_of(contenders, judge)
+        values = [fitness(cases, objective, 1.0, self.layout) for cases in judged]
         i = values.index(min(values))
-        self.best, self.best_final = contenders[i].clone(), values[i]
-        self.best.cases = self.case_rows([self.best], judge)[0][0]
+        self.best, self.best_final = contenders[i].clone(), fitness(judged[i], self.fitness_cfg, 1.0, self.layout)
+        self.best.cases = judged[i]
         return spent
 
     def record(self, population: list[Individual], final: list[float], g: int, simulated: int, reused: float,

@@ -76,3 +76,34 @@ def test_tune_simulations_must_fit_in_the_budget():
 
     with pytest.raises(ConfigError, match="tune_simulations"):
         tiny_config(**{"gp.tune_top": 1, "gp.tune_simulations": 500, "gp.max_simulations": 400})
+
+
+def stepped(result, radius, weight):
+    """A run's best under a step at the X: its fitness over the training goals plus weight per miss."""
+    cases = result.best_cases
+    return cases["fitness"].mean() + weight * (cases["final_distance"] > radius).mean()
+
+
+def test_tuning_with_its_own_step_at_the_x_leaves_the_search_alone():
+    # tiny cases end 5-10 cm from the goal, so a 5 cm radius sets some candidates apart (no validation
+    # goals here: the choice among the tuned is made on the training goals the best's cases report)
+    radius = {"fitness.miss_radius": 0.05}
+    plain = luxogp.run(tiny_config(**{**TUNED, **radius, "gp.tune_top": 0}), write=False)
+    tuned = luxogp.run(tiny_config(**{**TUNED, **radius}), write=False)
+    step = luxogp.run(tiny_config(**{**TUNED, **radius, "gp.tune_miss_weight": 5.0}), write=False)
+    evolution = step.log.iloc[:-1].drop(columns="wall_s")
+    assert evolution.equals(tuned.log.iloc[:-1].drop(columns="wall_s"))
+    assert evolution.equals(plain.log.iloc[:-1].drop(columns="wall_s"))
+    assert step.controller.trees != tuned.controller.trees  # the step changed what tuning kept
+    # the choice is made with the step: never worse by it than the untuned best, which is a contender
+    assert stepped(step, 0.05, 5.0) <= stepped(plain, 0.05, 5.0)
+    assert stepped(step, 0.05, 5.0) < stepped(tuned, 0.05, 5.0)
+    # the log keeps the run's own fitness (no step), comparable with the generations before
+    assert step.log["best_of_run"].iloc[-1] == pytest.approx(step.best_cases["fitness"].mean())
+
+
+def test_tune_miss_weight_needs_tuning():
+    from luxogp.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="tune_miss_weight"):
+        tiny_config(**{"gp.tune_top": 0, "gp.tune_miss_weight": 1.0})
