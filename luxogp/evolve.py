@@ -406,17 +406,17 @@ class Evolution:
             spent += sum(cost for _, cost in rows)
             return [cases for cases, _ in rows]
 
-        def scores(individuals: list[Individual], goals: tuple[float, ...]) -> list[float]:
-            return [fitness(cases, objective, 1.0, self.layout) for cases in rows_of(individuals, goals)]
+        def scores(rows: list[Cases]) -> list[float]:
+            return [fitness(cases, objective, 1.0, self.layout) for cases in rows]
 
         contenders = [self.best]
         for ind in picks:
-            trees, _ = tune(ind.tokens(), lambda batch: scores([self.individual(t) for t in batch], pool), per_pick,
-                            rng, self.cfg.tune_sigma)
+            trees, _ = tune(ind.tokens(), lambda batch: scores(rows_of([self.individual(t) for t in batch], pool)),
+                            per_pick, rng, self.cfg.tune_sigma)
             contenders.append(self.individual(trees))
         judge = self.schedule.validation or pool
         judged = rows_of(contenders, judge)
-        values = [fitness(cases, objective, 1.0, self.layout) for cases in judged]
+        values = scores(judged)
         i = values.index(min(values))
         self.best, self.best_final = contenders[i].clone(), fitness(judged[i], self.fitness_cfg, 1.0, self.layout)
         self.best.cases = judged[i]
