@@ -379,7 +379,8 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     else:
         got = _lookup(raw, loc)
         msg = first["msg"].removeprefix("Value error, ")
-        shown = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and f"'{got}'" not in msg else ""
+        quoted = f"'{got}'" in msg or (isinstance(got, str) and repr(got) in msg)  # the message shows it already
+        shown = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and not quoted else ""
         message = msg if not key or msg.startswith(f"{key}.") else f"{key}: {msg}{shown}"
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"

@@ -115,7 +115,7 @@ class Registry:
     def unknown(self, name: str) -> str:
         _builtins()
         known = sorted(self._entries)
-        return f"unknown {self.singular} '{name}' (known: {', '.join(known) or 'none'}){did_you_mean(name, known)}"
+        return f"unknown {self.singular} {name!r} (known: {', '.join(known) or 'none'}){did_you_mean(name, known)}"
 
     def names(self) -> list[str]:
         _builtins()
@@ -218,7 +218,7 @@ def load_plugins(force: bool = False) -> None:
 def registry(kind: str) -> Registry:
     """The registry of ``kind`` ('tasks', 'terms', ...); unknown kinds with a did-you-mean."""
     if kind not in REGISTRIES:
-        raise RegistryError(f"unknown kind of plugin '{kind}' (known: {', '.join(REGISTRIES)})"
+        raise RegistryError(f"unknown kind of plugin {kind!r} (known: {', '.join(REGISTRIES)})"
                             f"{did_you_mean(kind, REGISTRIES)}")
     return REGISTRIES[kind]
 

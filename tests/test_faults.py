@@ -21,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from luxogp.checkpoint import DELAY_ENV, UNHASHED, read_checkpoint
@@ -434,6 +434,7 @@ def test_hostile_controllers_through_the_cli(tmp_path, fault_counts):
 @given(overrides=st.lists(st.tuples(st.sampled_from([".".join(p) for p in PATHS] + ["", ".", "gp..x", "a.b.c"]),
                                     st.sampled_from(["=", ""]),
                                     st.text(CHARS + "abc019.e-", max_size=8)).map("".join), min_size=1, max_size=3))
+@example(overrides=["cases.sampling=0\n\t"])  # a plugin name with a line break, found by a run of this test
 def test_random_overrides_give_one_clear_line(overrides, fault_counts):
     args = [f"--set={o}" for o in overrides]  # "--set -x" would be an argparse usage error, not ours
     code, err = cli("check", CONFIG, *args)
