@@ -1,13 +1,25 @@
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 from helpers import tiny_config
+from hypothesis import settings
 
 from luxogp.character import load_character, resolve_character
 
 ROOT = Path(__file__).resolve().parent.parent
+
+# --------------------------------------------------------------------------- property tests: a gate, and a search
+#
+# By default every run of the suite tries the same examples (derandomized, no example database),
+# so the suite passes or fails alike on every machine and in every fresh clone.  To look for new
+# counterexamples, run it with LUXOGP_HYPOTHESIS=explore (fresh examples each run, failures kept in
+# .hypothesis/), and pin each one found as an @example of its test.
+settings.register_profile("gate", derandomize=True, database=None, print_blob=True)
+settings.register_profile("explore", derandomize=False, print_blob=True)
+settings.load_profile(os.environ.get("LUXOGP_HYPOTHESIS", "gate"))
 
 
 @pytest.fixture(scope="session")
