@@ -71,7 +71,7 @@ LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", 
          ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2,
          ("task", "end_on_fall"): False, ("output", "report"): True, ("gp", "cull_after"): None,
          ("task", "pace"): None, ("fitness", "miss_weight"): 0.0, ("fitness", "miss_radius"): 0.015,
-         ("gp", "tune_miss_weight"): None}
+         ("gp", "tune_miss_weight"): None, ("gp", "cull_by"): "champion"}
 
 
 def config_hash(config: RunConfig) -> str:
@@ -147,6 +147,7 @@ class CheckpointWriter:
             "best_final": _number(state.best_final),
             "best_generation": state.best_generation,
             "simulations": state.spent,
+            **({"island_best": [_number(v) for v in state.island_best]} if state.island_best else {}),
             "cache": {"journal": CACHE_JOURNAL, "entries": self.entries, "bytes": self.size},
         }
         text = json.dumps(doc, allow_nan=False, separators=(",", ":"))
@@ -272,7 +273,8 @@ class Checkpoint:
             return EvolutionState(
                 next_generation=self.next_generation, population=population, rng=_rng(doc["rng"]), cache=cache,
                 best=best_ind, best_final=_float(doc["best_final"]), best_generation=_int(doc["best_generation"]),
-                spent=_int(doc["simulations"]))
+                spent=_int(doc["simulations"]),
+                island_best=tuple(_float(v) for v in _list(doc.get("island_best", []))))
         except (KeyError, TypeError, ValueError, IndexError, ControllerFormatError, SexprError, RecursionError,
                 UnicodeDecodeError) as exc:
             raise CheckpointError(f"is corrupt ({_reason(exc)})", self.path) from None

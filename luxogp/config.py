@@ -166,6 +166,10 @@ class GPConfig(Section):
     # a race between the islands: after this generation only the island whose best does best on the
     # validation goals (else on the training goals) goes on; the others end there
     cull_after: Annotated[int, Field(ge=0)] | None = None
+    # what decides the race: "champion", each island's best of the cull generation (on its training
+    # goals) scored on the validation goals then; "best_so_far", each island's best on the validation
+    # goals over the whole race, its validate_top best validated every generation until the cull
+    cull_by: Literal["champion", "best_so_far"] = "champion"
     # an age-layered population (ALPS, Hornby 2006): this many layers of equal size, each breeding from
     # itself and the layer below; an individual's age is the generations since its oldest ancestor was
     # made at random, layer i holds ages up to age_gap * (1, 2, 4, 9, 16, ...)[i] (the top one any age),
@@ -197,6 +201,8 @@ class GPConfig(Section):
         if self.cull_after is not None and self.cull_after >= self.generations - 1:
             raise ValueError(f"cull_after ({self.cull_after}) must come before the last generation "
                              f"({self.generations - 1})")
+        if self.cull_by != "champion" and self.cull_after is None:
+            raise ValueError(f"cull_by: '{self.cull_by}' decides a race: it needs cull_after")
         if self.constant_range[1] < self.constant_range[0]:
             raise ValueError("constant_range must be [low, high] with low <= high")
         if self.layers > 1 and (self.islands > 1 or self.cull_after is not None):
@@ -289,6 +295,9 @@ class RunConfig(Section):
             if term not in layout.terms:
                 raise ValueError(f"fitness.weights.{term}: task '{self.task.name}' has no style term '{term}' "
                                  f"(its terms: {', '.join(layout.terms)}){registry.did_you_mean(term, layout.terms)}")
+        if self.gp.cull_by == "best_so_far" and not self.cases.validation:
+            raise ValueError("gp.cull_by: 'best_so_far' judges the islands on validation goals: it needs "
+                             "cases.validation")
         if self.fitness.phase_clock == "simulations" and self.gp.max_simulations is None:
             raise ValueError("fitness.phase_clock: 'simulations' needs gp.max_simulations (a budget to measure by)")
         full = {t: float(self.fitness.weights.get(t, default)) for t, default in layout.terms.items()}

@@ -17,7 +17,10 @@ Choices the paper leaves open, made here:
   those of the whole population.  With ``gp.cull_after`` c the islands race:
   after generation c each island's best is scored on the validation goals, and
   only the island of the best of them goes on (several full-size starts, the
-  budget then spent on the one that found the most).
+  budget then spent on the one that found the most).  With ``gp.cull_by``
+  best_so_far each island's ``validate_top`` best are validated in every
+  generation of the race, and the island with the best of them over the race wins:
+  one generation's champion on a few resampled goals is a noisy judge.
   Optional subtree mutation applies to each offspring with ``gp.mutation_rate``, then
   Gaussian constant mutation with ``gp.constant_mutation_rate``.
 * With ``gp.layers`` L > 1 the population is an age-layered one (ALPS, Hornby 2006):
@@ -143,6 +146,7 @@ class EvolutionState:
     best_final: float
     best_generation: int
     spent: int = 0  # fitness cases simulated so far (gp.max_simulations stops the run once it is reached)
+    island_best: tuple[float, ...] = ()  # gp.cull_by best_so_far: each island's best validation fitness so far
 
 
 #: ``evaluate(batch, goals)``: per individual (token trees), its per-case rows for its goals
@@ -177,6 +181,7 @@ class Evolution:
         self.best_generation = -1
         self.last_validation = math.nan
         self.spent = 0
+        self.island_best: list[float] = []  # gp.cull_by best_so_far, during the race
         self._phi, self._lexicase = 0.0, None  # the generation being bred: its phase, its lexicase errors
         self._select = None  # the selection method, loaded on first use
         self.population: list[Individual] = []
@@ -228,7 +233,7 @@ class Evolution:
 
     def state(self, next_generation: int) -> EvolutionState:
         return EvolutionState(next_generation, self.population, self.rng.getstate(), self.cache, self.best,
-                              self.best_final, self.best_generation, self.spent)
+                              self.best_final, self.best_generation, self.spent, tuple(self.island_best))
 
     def restore(self, state: EvolutionState) -> list[Individual]:
         """Take over a saved state; return the population to assess next."""
@@ -238,6 +243,7 @@ class Evolution:
         self.cache = state.cache
         self.best, self.best_final, self.best_generation = state.best, state.best_final, state.best_generation
         self.spent = state.spent
+        self.island_best = list(state.island_best)
         self.population = list(state.population)
         return self.population
 
@@ -317,29 +323,50 @@ class Evolution:
             if final[i] < self.best_final:
                 self.best_final, self.best, self.best_generation = final[i], population[i].clone(), g
             return 0
-        ranked, seen = [], set()
-        for i in sorted(range(len(population)), key=final.__getitem__):
-            if population[i].key() not in seen:
-                seen.add(population[i].key())
+        racing = self.cfg.cull_by == "best_so_far" and self.cfg.cull_after is not None and g <= self.cfg.cull_after
+        groups = islands(list(range(len(population))), self.cfg.islands) if racing else [range(len(population))]
+        ranked, island_of = [], []
+        for b, group in enumerate(groups):
+            for i in self.top_distinct(population, final, group):
                 ranked.append(population[i])
-            if len(ranked) == self.schedule.validate_top:
-                break
+                island_of.append(b)
         scored = self.case_rows(ranked, self.schedule.validation)
         values = [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in scored]
+        if racing:
+            self.island_best = self.island_best or [math.inf] * len(groups)
+            for b, value in zip(island_of, values, strict=True):
+                self.island_best[b] = min(self.island_best[b], value)
         i = values.index(min(values))
         self.last_validation = values[i]
         if values[i] < self.best_final:
             self.best_final, self.best, self.best_generation = values[i], ranked[i].clone(), g
         return sum(cost for _, cost in scored)
 
+    def top_distinct(self, population: list[Individual], final: list[float], group: Sequence[int]) -> list[int]:
+        """The ``validate_top`` best distinct members of ``group`` (indices) by ``final``, best first."""
+        top, seen = [], set()
+        for i in sorted(group, key=final.__getitem__):
+            if population[i].key() not in seen:
+                seen.add(population[i].key())
+                top.append(i)
+            if len(top) == self.schedule.validate_top:
+                break
+        return top
+
     def cull(self, population: list[Individual], final: list[float]) -> tuple[list[Individual], list[float], int]:
         """The end of the islands' race: the island whose best does best on the validation goals, alone.
 
-        Each island's best at phi = 1 on the training goals is scored on the validation goals (on
-        the training goals when there are none); ties go to the lower island.  Returns the
-        winner's members, their ``final`` fitness and the cases the scoring cost.
+        With ``gp.cull_by`` champion, each island's best at phi = 1 on the training goals is scored
+        on the validation goals (on the training goals when there are none); with best_so_far, the
+        island with the best validation fitness of any generation of the race wins (:meth:`choose_best`
+        kept each island's).  Ties go to the lower island.  Returns the winner's members, their
+        ``final`` fitness and the cases the scoring cost.
         """
         blocks = islands(list(range(len(population))), self.cfg.islands)
+        if self.cfg.cull_by == "best_so_far":  # every generation of the race has scored the islands already
+            winner = blocks[self.island_best.index(min(self.island_best))]
+            self.island_best = []
+            return [population[i] for i in winner], [final[i] for i in winner], 0
         champions = [min(block, key=final.__getitem__) for block in blocks]
         cost = 0
         if self.schedule.validation:

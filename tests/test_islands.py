@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import random
 
 import numpy as np
@@ -13,9 +14,13 @@ from helpers import assert_same_with_two_workers_and_after_a_resume, tiny_config
 from test_evolve import make_evolution
 
 import luxogp
-from luxogp.errors import ConfigError
+from luxogp.character import load_character
+from luxogp.checkpoint import read_checkpoint
+from luxogp.errors import ConfigError, Interrupted
 from luxogp.evolve import Individual, islands
+from luxogp.gp import make_pset
 from luxogp.gp.rng import RNG, stream
+from luxogp.tasks import make_task
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.hop import CASE_COLUMNS, COL
 
@@ -143,6 +148,78 @@ def test_cull_judges_the_champions_on_the_validation_goals_not_the_training_ones
     assert cost == 2  # the champions on the one validation goal; the two `t` champions are one individual
 
 
+VALIDATION = {"t": 0.5, "px": 0.1, "py": 0.3, "pz": 0.9, "vx": 0.8}  # main on the validation goal, by terminal
+
+
+def by_terminal(batch, goals):
+    rows = []
+    for trees, case_goals in zip(batch, goals, strict=True):
+        row = np.zeros((len(case_goals), len(CASE_COLUMNS)))
+        row[:, COL["goal"]] = case_goals
+        row[:, COL["main"]] = VALIDATION[trees[0][0].name]  # each tree one terminal (token Var)
+        rows.append(row)
+    return rows
+
+
+def islands_of(evo, *terminals):
+    """An island of 4 copies for each terminal, all with training fitness 1."""
+    return [tagged(evo, terminal, 1.0) for terminal in terminals for _ in range(4)]
+
+
+@pytest.mark.parametrize(("cull_by", "winner"), [("best_so_far", 1), ("champion", 0)])
+def test_best_so_far_decides_the_race_on_every_generation_of_it_not_the_last_alone(cull_by, winner):
+    schedule = dataclasses.replace(CaseSchedule.fixed((0.2, 0.3)), validation=(0.5,))
+    evo = make_evolution(by_terminal, schedule, population=12, islands=3, migrants=0, cull_after=1,
+                         generations=4, cull_by=cull_by)
+    first = islands_of(evo, "t", "px", "py")  # validation 0.5, 0.1, 0.3: island 1 leads
+    evo.choose_best(first, [1.0] * 12, 0)
+    then = islands_of(evo, "py", "pz", "vx")  # validation 0.3, 0.9, 0.8: island 0 leads in the cull generation
+    evo.choose_best(then, [1.0] * 12, 1)
+    if cull_by == "best_so_far":
+        assert evo.island_best == [0.3, 0.1, 0.3]  # island 2's best was 0.3 in generation 0 (py)
+    kept, _, cost = evo.cull(then, [1.0] * 12)
+    assert kept == then[4 * winner: 4 * winner + 4]
+    assert cost == 0  # this generation's validation scored them already
+    assert evo.best_final == 0.1 and str(evo.best[0]) == "px"  # the best of run: the whole population's
+    assert evo.island_best == []  # the race is over
+
+
+def test_best_so_far_carries_the_islands_records_across_a_resume():
+    schedule = dataclasses.replace(CaseSchedule.fixed((0.2, 0.3)), validation=(0.5,))
+    settings = {"population": 12, "islands": 3, "migrants": 0, "cull_after": 1, "generations": 4,
+                "cull_by": "best_so_far"}
+    evo = make_evolution(by_terminal, schedule, **settings)
+    first = islands_of(evo, "t", "px", "py")
+    evo.choose_best(first, [1.0] * 12, 0)
+    evo.population = first
+    again = make_evolution(by_terminal, schedule, **settings)
+    again.restore(evo.state(1))
+    assert again.island_best == [0.5, 0.1, 0.3]
+    then = islands_of(again, "py", "pz", "vx")
+    again.choose_best(then, [1.0] * 12, 1)
+    assert again.cull(then, [1.0] * 12)[0] == then[4:8]
+
+
+def test_best_so_far_scores_each_island_in_the_race_and_resumes_with_their_records(tmp_path):
+    settings = {**RACE, "gp.cull_by": "best_so_far"}
+    calls = iter(range(1000))
+    with pytest.raises(Interrupted):  # stopped after generation 0, in the race
+        luxogp.run(tiny_config(**settings), out=tmp_path / "stopped", stop=lambda: next(calls) == 1)
+    doc = json.loads((tmp_path / "stopped" / "checkpoint.json").read_text())
+    assert doc["next_generation"] == 1 and len(doc["island_best"]) == 3
+    assert all(isinstance(v, float) for v in doc["island_best"])
+    config = tiny_config(**settings)
+    task = make_task(load_character("lamp"), config.task, config.fitness)
+    state = read_checkpoint(tmp_path / "stopped").state(make_pset(task.terminals, config.gp.constant_range),
+                                                        3, len(task.layout.columns), len(task.layout.params))
+    assert list(state.island_best) == doc["island_best"]
+    assert_same_with_two_workers_and_after_a_resume(settings, tmp_path / "same", stop_after=1)
+    plain = luxogp.run(tiny_config(**RACE), write=False).log
+    best = luxogp.run(tiny_config(**settings), write=False).log
+    # each island's validate_top best validated in the race: more validation cases than the whole population's
+    assert (best["simulations"][:2] >= plain["simulations"][:2]).all()
+
+
 def test_a_race_is_the_same_with_two_workers_and_after_a_resume_past_the_cull(tmp_path):
     assert_same_with_two_workers_and_after_a_resume(RACE, tmp_path, stop_after=3)  # stopped after generation 2
 
@@ -150,6 +227,8 @@ def test_a_race_is_the_same_with_two_workers_and_after_a_resume_past_the_cull(tm
 @pytest.mark.parametrize(("settings", "message"), [
     ({"gp.cull_after": 2}, "needs islands"),
     ({"gp.population": 12, "gp.islands": 3, "gp.generations": 4, "gp.cull_after": 3}, "before the last generation"),
+    ({"gp.cull_by": "best_so_far"}, "needs cull_after"),
+    ({**RACE, "cases.validation": 0, "gp.cull_by": "best_so_far"}, "needs cases.validation"),
 ])
 def test_race_settings_that_cannot_work_are_config_errors(settings, message):
     with pytest.raises(ConfigError, match=message):
