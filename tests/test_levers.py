@@ -251,6 +251,41 @@ def test_robust_table_reapplies_todays_target_to_published_sweeps():
     assert "| 1/1 |" in g50  # the one run that meets the target, by today's rule too
 
 
+def test_goal_jitter_shows_a_published_controller_ending_centimetres_apart_for_goals_a_micrometre_apart():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from luxogp.analysis.evaluate import evaluate
+
+    root = Path(__file__).resolve().parent.parent
+    controller = root / "docs" / "results" / "pace_seed5.sexp"
+    proc = subprocess.run([sys.executable, str(root / "tools" / "goal_jitter.py"), str(controller),
+                           "--goals", "0.1,0.3", "--repeats", "2"], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    rows = [line for line in proc.stdout.splitlines() if line.startswith("| 1 + ")]
+    assert len(rows) == 2 and proc.stdout.rstrip().endswith("robust on 1 of 2 sets of goals")
+    unmoved = evaluate(controller, [0.1, 0.3]).summary  # the first row is luxogp evaluate's
+    assert f"| {100 * unmoved['mean_final_error_m']:.2f} / " in rows[0]
+    moved = evaluate(controller, [0.1 * (1 + 1e-6), 0.3 * (1 + 1e-6)]).summary
+    assert abs(moved["max_final_error_m"] - unmoved["max_final_error_m"]) > 0.05  # 8.4 cm against 0.6 cm at 0.3 m
+
+
+def test_goal_jitter_refuses_bad_input_in_one_line(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    bad = tmp_path / "bad.sexp"
+    bad.write_text("(luxogp-controller (format 1)")
+    for args in ([str(bad)], [str(root / "docs" / "results" / "pace_seed5.sexp"), "--eps", "0.5"]):
+        proc = subprocess.run([sys.executable, str(root / "tools" / "goal_jitter.py"), *args],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+        assert proc.stderr.startswith("goal_jitter: ")
+
+
 # --------------------------------------------------------------------------- the goal sensor
 
 
