@@ -268,7 +268,7 @@ def test_goal_jitter_shows_a_published_controller_ending_centimetres_apart_for_g
     unmoved = evaluate(controller, [0.1, 0.3]).summary  # the first row is luxogp evaluate's
     assert f"| {100 * unmoved['mean_final_error_m']:.2f} / " in rows[0]
     moved = evaluate(controller, [0.1 * (1 + 1e-6), 0.3 * (1 + 1e-6)]).summary
-    assert abs(moved["max_final_error_m"] - unmoved["max_final_error_m"]) > 0.05  # 8.4 cm against 0.6 cm at 0.3 m
+    assert abs(moved["max_final_error_m"] - unmoved["max_final_error_m"]) > 0.05  # 8.4 cm against 0.4 cm at 0.1 m
 
 
 def test_goal_jitter_refuses_bad_input_in_one_line(tmp_path):
