@@ -228,6 +228,9 @@ class DaskEvaluator:
                 self.client = Client(self.cluster)
         except OSError as exc:
             raise LuxoError(f"cannot reach the Dask scheduler: {exc}", address) from None
+        if self.cluster is not None:  # a local cluster's workers come up after it: give each a copy of the spec
+            self.client.wait_for_workers(workers or default_workers(), timeout=60)
+        self._spec = spec
         self.spec = self.client.scatter(spec, broadcast=True)
         self.batches_per_worker = batches_per_worker
         self.retries = retries
@@ -267,12 +270,16 @@ class DaskEvaluator:
                 break
             futures = self.client.map(_dask_run_batch, [self.spec] * len(todo), [chunks[i] for i in todo],
                                       [self.time_limit] * len(todo), pure=False, retries=self.retries)
+            cancelled = False
             for i, future in zip(todo, futures, strict=True):
                 try:
                     parts[i] = future.result()
                 except CancelledError:
                     if attempt == self.retries:
                         raise
+                    cancelled = True
+            if cancelled:  # the copies of the spec may have died with their workers ("lost dependencies")
+                self.spec = self.client.scatter(self._spec, broadcast=True)
         return parts
 
     def close(self) -> None:
