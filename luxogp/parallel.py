@@ -230,8 +230,8 @@ class DaskEvaluator:
             raise LuxoError(f"cannot reach the Dask scheduler: {exc}", address) from None
         if self.cluster is not None:  # a local cluster's workers come up after it: give each a copy of the spec
             self.client.wait_for_workers(workers or default_workers(), timeout=60)
-        self._spec = spec
-        self.spec = self.client.scatter(spec, broadcast=True)
+        self.spec = spec  # as CaseRunner's; the workers' copies are self.scattered
+        self.scattered = self.client.scatter(spec, broadcast=True)
         self.batches_per_worker = batches_per_worker
         self.retries = retries
         self.time_limit = time_limit
@@ -268,7 +268,7 @@ class DaskEvaluator:
             todo = [i for i, part in enumerate(parts) if part is None]
             if not todo:
                 break
-            futures = self.client.map(_dask_run_batch, [self.spec] * len(todo), [chunks[i] for i in todo],
+            futures = self.client.map(_dask_run_batch, [self.scattered] * len(todo), [chunks[i] for i in todo],
                                       [self.time_limit] * len(todo), pure=False, retries=self.retries)
             cancelled = False
             for i, future in zip(todo, futures, strict=True):
@@ -279,7 +279,7 @@ class DaskEvaluator:
                         raise
                     cancelled = True
             if cancelled:  # the copies of the spec may have died with their workers ("lost dependencies")
-                self.spec = self.client.scatter(self._spec, broadcast=True)
+                self.scattered = self.client.scatter(self.spec, broadcast=True)
         return parts
 
     def close(self) -> None:
