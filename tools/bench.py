@@ -19,7 +19,10 @@ Figures, on the lamp with a 3 s allotment at 240 Hz:
   * the same trees on the MuJoCo backend (sim.backend: mujoco), if it is installed: its own
     floor (qpos/qvel reads, torques into qfrc_applied, mj_step), its evaluation path and
     the ratio to that floor, its cost per simulation against pybullet's on the same
-    trees, its throughput and projected Table-1 wall time.
+    trees, its throughput and projected Table-1 wall time;
+  * the recipe (configs/lamp_hop.yaml) on each backend: the same trees on its own cases
+    (allotments growing with the goal, a rest window), the cost per case and its wall time
+    projected from its cap of simulated cases, which its runs spend.
 """
 
 from __future__ import annotations
@@ -268,6 +271,49 @@ def mujoco_figures(config, ramped, evolved, fig: dict[str, float], n_pop: int, r
     ]
 
 
+def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[str, str, str]]:
+    """The recipe's own cases on each installed backend: cost per case, and a run's projected wall time.
+
+    A recipe run simulates its cap of cases (``gp.max_simulations``, validation and tuning
+    included), whatever path its evolution takes, so its wall time is that cap at the cost of
+    its cases: measured here on the bench goals, scaled to the mean simulated time of a case
+    over the goal range, and spread over 2 workers at pybullet's measured scaling.
+    """
+    from luxogp.sim.episode import case_time
+
+    c = load_config(ROOT / "configs/lamp_hop.yaml")
+    backends = ["pybullet"]
+    try:
+        import mujoco  # noqa: F401
+
+        backends.append("mujoco")
+    except ImportError:
+        pass
+    grid = np.linspace(*c.cases.goal_range, 56).tolist()
+    rows = []
+    for backend in backends:
+        bc = c.model_copy(update={"sim": c.sim.model_copy(update={"backend": backend})})
+        runner = CaseRunner(spec_for(bc))
+        mean_case_s = float(np.mean([case_time(runner.task.episode(g), c.task) for g in grid]))
+        bench_s = sum(case_time(runner.task.episode(g), c.task) for g in GOALS)
+        ms = per_sim(lambda r=runner: [r.run(t) for t in evolved], len(evolved) * len(GOALS), repeat)
+        runner.close()
+        per_case = ms * len(GOALS) / bench_s * mean_case_s  # ms for a case of the mean length
+        fig[f"recipe_{backend}_case_ms"] = per_case
+        fig[f"recipe_{backend}_projected_min"] = c.gp.max_simulations * per_case / 1000 / fig["scaling_2"] / 60
+        fig["recipe_mean_case_s"] = mean_case_s
+    rows.append((f"recipe case ({fig['recipe_mean_case_s']:.2f} s simulated), pybullet",
+                 f"{fig['recipe_pybullet_case_ms']:7.2f} ms/case", "1 process"))
+    if "mujoco" in backends:
+        rows.append((f"recipe case ({fig['recipe_mean_case_s']:.2f} s simulated), MuJoCo",
+                     f"{fig['recipe_mujoco_case_ms']:7.2f} ms/case",
+                     f"{fig['recipe_mujoco_case_ms'] / fig['recipe_pybullet_case_ms']:.2f} x pybullet's"))
+    for backend in backends:
+        rows.append((f"configs/lamp_hop.yaml ({c.gp.max_simulations:,} cases) on {backend}, projected",
+                     f"{fig[f'recipe_{backend}_projected_min']:7.1f} min", "2 workers"))
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer simulations, a short stand-in evolved run")
@@ -320,6 +366,7 @@ def main() -> None:
     fig["tuned_projected_min"] = projected("configs/lamp_hop_tuned.yaml") / 60
 
     mujoco_rows = mujoco_figures(config, ramped, evolved, fig, n_pop, repeat, reuse)
+    recipe_rows = recipe_figures(evolved, fig, repeat)
 
     floor = fig["floor_ms"]
     rows = [
@@ -342,7 +389,7 @@ def main() -> None:
         ("configs/lamp_hop_table1.yaml, projected", f"{fig['table1_projected_min']:7.1f} min", "2 workers"),
         ("configs/lamp_hop_tuned.yaml, projected", f"{fig['tuned_projected_min']:7.1f} min", "2 workers"),
     ]
-    rows += mujoco_rows
+    rows += mujoco_rows + recipe_rows
     width = max(len(r[0]) for r in rows)
     for name, value, ratio in rows:
         print(f"  {name:<{width}}  {value:>16}  {ratio}")
