@@ -1,6 +1,6 @@
-# The candidate config for real work: the best arm measured so far (docs/results.md section 1,
-# "Reliable skills", eleventh screening). GP-97's tuned parameters (M = 250, tournament 6, Pc = 0.8)
-# with the levers that moved the seeds' held-out distances:
+# The recipe for real work (docs/results.md section 1, "Reliable skills", and section 5): GP-97's
+# tuned parameters (M = 250, tournament 6, Pc = 0.8) with the levers that moved the seeds' held-out
+# distances, evolved on MuJoCo:
 #   - down-sampling: a stratified pool of 16 goals, 4 of them (one per quarter of the pool)
 #     judged each generation, so every goal distance is trained;
 #   - the best of run chosen on 8 validation goals it never trained on;
@@ -8,10 +8,12 @@
 #   - falls weighing 3 (30 cm of distance), so a lunge that lands on the X loses to a hop that stands;
 #   - an allotment that grows with the goal's distance (task.pace: 0.1 m/s, 6 s at 60 cm), so a far
 #     goal asks for no faster a gait than a near one;
-#   - after the last generation, the constants of the 2 best controllers tuned by sep-CMA-ES.
+#   - after the last generation, the constants of the 2 best controllers tuned by sep-CMA-ES;
+#   - the MuJoCo backend: the same settings gave 4 robust controllers of seeds 1-5 on MuJoCo against
+#     2 of 5 on pybullet (sim.backend: pybullet runs them there).
 # Budget: at most 50,000 simulated cases (6,700 of them tuning), 240,000 simulated seconds at the
-# cases' mean of 4.82 s; the runs spend about 195,000 s (0.91 of a median Table-1 run).
-# Not yet the reliable recipe: see docs/results.md for how many seeds of 5 it makes robust.
+# cases' mean of 4.82 s. The MuJoCo runs spend the cap (a median 238,090 s, 1.11 x a median Table-1
+# run's), at 0.40 x pybullet's cost a case (tools/bench.py): about 0.45 of a Table-1 run on pybullet.
 name: lamp_hop
 seed: 1
 character: lamp
@@ -22,6 +24,7 @@ task:
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
   pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
 sim:
+  backend: mujoco         # pip install luxogp brings it; pybullet stays the default
   dt: 1/240
 cases:
   count: 16                # the pool of training goals

@@ -33,7 +33,7 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
     ("backends", "pybullet", "luxogp.sim.pybullet_backend:PyBulletWorld",
      "Bullet through pybullet, one direct client per process"),
     ("backends", "mujoco", "luxogp.sim.mujoco_backend:MuJoCoWorld",
-     "MuJoCo, the URDF through its own compiler (pip install luxogp[mujoco])"),
+     "MuJoCo, the URDF through its own compiler"),
     ("exporters", "usda", "luxogp.export.formats:USDA", "USD, text"),
     ("exporters", "usdc", "luxogp.export.formats:USDC", "USD, binary crate"),
     ("exporters", "usdz", "luxogp.export.formats:USDZ", "USD, zip package"),

@@ -252,3 +252,67 @@ def test_a_base_whose_centre_of_mass_is_off_its_frame_reads_alike(tmp_path):
     assert rows[0].tobytes() == rows[1].tobytes()  # the fast path's centre of mass is read()'s
     for world in worlds.values():
         world.close()
+
+
+# --------------------------------------------------------------------------- tools/goal_sensitivity.py
+
+
+def _sensitivity_tool():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("goal_sensitivity", ROOT / "tools" / "goal_sensitivity.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("backend", ["pybullet", "mujoco"])
+def test_goal_sensitivity_moves_a_standing_lamps_distance_by_the_goals_own_move(backend):
+    """A lamp that stands still ends where it started, so moving the goal by g * eps moves its
+    final distance by exactly that: the tool scales the goals it says and reads the distance."""
+    from luxogp.character import resolve_character
+    from luxogp.gp.tree import Const
+    from luxogp.parallel import CaseRunner, EvalSpec
+
+    tool = _sensitivity_tool()
+    config = load_config(ROOT / "configs" / "lamp_hop.yaml", overrides={"sim.backend": backend})
+    goals = [0.2, 0.4]
+    runner = CaseRunner(EvalSpec(str(resolve_character(config.character)), config.sim, config.task, config.fitness,
+                                 tuple(goals)))
+    try:
+        moved = tool.moves(runner, [((Const(0.0),),) * 3], goals, 1e-6)
+    finally:
+        runner.close()
+    np.testing.assert_allclose(moved, [g * 1e-6 for g in goals], rtol=1e-3)
+
+
+def test_goal_sensitivity_reports_both_backends_and_refuses_bad_input_in_one_line(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    from helpers import tiny_config
+
+    import luxogp
+
+    run = tmp_path / "run"
+    luxogp.run(tiny_config(), out=run)
+    tool = [sys.executable, str(ROOT / "tools" / "goal_sensitivity.py")]
+    proc = subprocess.run([*tool, str(run), "--individuals", "3", "--goals", "0.2,0.4"],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    rows = [line.split("|")[1:-1] for line in proc.stdout.splitlines() if line.startswith(("| pybullet", "| mujoco"))]
+    assert [r[0].strip() for r in rows] == ["pybullet", "mujoco"]
+    assert all(r[1].strip() == "6" for r in rows)  # 3 individuals x 2 goals, none failed
+
+    doc = json.loads((run / "checkpoint.json").read_text())
+    doc["population"][0][0] = "(+ px"  # a tree cut short
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    (broken / "config.yaml").write_bytes((run / "config.yaml").read_bytes())
+    (broken / "checkpoint.json").write_text(json.dumps(doc))
+    for args in ([str(tmp_path / "nowhere")], [str(broken)], [str(run), "--backends", "bullet"],
+                 [str(run), "--goals", "0.2;0.4"]):
+        proc = subprocess.run([*tool, *args], capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, (args, proc.stderr)
+        assert proc.stderr.startswith("goal_sensitivity: ") and "Traceback" not in proc.stderr

@@ -114,13 +114,22 @@ def test_cli_misspelt_key_is_one_line_exit_2(tmp_path):
 
 
 def test_the_recommended_config_is_the_arm_it_was_measured_as():
-    """configs/lamp_hop.yaml runs what the recipe_pace sweep ran, so its results page holds for it."""
+    """configs/lamp_hop.yaml runs what the recipe_mujoco sweep ran, so its results page holds for it;
+    on pybullet it is the recipe_pace arm, the same settings screened there."""
     from luxogp.analysis.sweep import load_sweep, run_config
 
-    sweep, base = load_sweep(ROOT / "configs" / "sweeps" / "recipe_pace.yaml")
-    ((_, overrides),) = sweep.variants()
-    arm = run_config(sweep, base, overrides, seed=3).to_dict()
+    def arm(sweep_file: str) -> dict:
+        sweep, base = load_sweep(ROOT / "configs" / "sweeps" / sweep_file)
+        ((_, overrides),) = sweep.variants()
+        return run_config(sweep, base, overrides, seed=3).to_dict()
+
     recipe = load_config(ROOT / "configs" / "lamp_hop.yaml", overrides={"seed": 3}).to_dict()
-    for key in ("name", "export"):  # the run's label and what it exports after evolving
-        arm.pop(key), recipe.pop(key)
-    assert recipe == arm
+    arms = {"mujoco": arm("recipe_mujoco.yaml"), "pybullet": arm("recipe_pace.yaml"),
+            "recipe on pybullet": load_config(ROOT / "configs" / "lamp_hop.yaml",
+                                              overrides={"seed": 3, "sim.backend": "pybullet"}).to_dict()}
+    for config in (recipe, *arms.values()):
+        for key in ("name", "export"):  # the run's label and what it exports after evolving
+            config.pop(key)
+    assert recipe["sim"]["backend"] == "mujoco"
+    assert recipe == arms["mujoco"]
+    assert arms["recipe on pybullet"] == arms["pybullet"]

@@ -236,7 +236,7 @@ def mujoco_figures(config, ramped, evolved, fig: dict[str, float], n_pop: int, r
     try:
         import mujoco  # noqa: F401
     except ImportError:
-        return [("MuJoCo backend", "not installed", "pip install luxogp[mujoco]")]
+        return [("MuJoCo backend", "not installed", "pip install mujoco")]
     mj_config = config.model_copy(update={"sim": config.sim.model_copy(update={"backend": "mujoco"})})
     spec = spec_for(mj_config)
     runner = CaseRunner(spec)

@@ -37,7 +37,7 @@ os.environ.setdefault("MUJOCO_GL", "disable")  # physics only: never look for an
 try:
     import mujoco
 except ImportError as exc:
-    raise ImportError(f"MuJoCo is not installed ({exc}): pip install mujoco, or luxogp's extra [mujoco]") from None
+    raise ImportError(f"MuJoCo is not installed ({exc}), a dependency of luxogp: pip install mujoco") from None
 
 _step = mujoco.mj_step
 ROOT_JOINT = "luxogp_root"
