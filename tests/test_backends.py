@@ -316,3 +316,46 @@ def test_goal_sensitivity_reports_both_backends_and_refuses_bad_input_in_one_lin
         proc = subprocess.run([*tool, *args], capture_output=True, text=True, timeout=120)
         assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, (args, proc.stderr)
         assert proc.stderr.startswith("goal_sensitivity: ") and "Traceback" not in proc.stderr
+
+
+# --------------------------------------------------------------------------- tools/gait.py
+
+
+def _gait_tool():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("gait", ROOT / "tools" / "gait.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_gait_sees_a_hop_take_off_and_a_standing_lamp_stay_down():
+    import dataclasses
+
+    from luxogp.analysis.evaluate import evaluate
+    from luxogp.gp.tree import Const
+
+    tool = _gait_tool()
+    ctx = load_controller(HOP)
+    hop = tool.gait(ctx, 0.3)
+    assert hop["take_offs"] > 10 and hop["longest_air_s"] > 0.02 and hop["rise_m"] > 0.002
+    assert hop["approach_s"] < 3.0  # it arrives within the allotment
+    assert hop["final_m"] == evaluate(HOP, [0.3]).cases["final_distance"].iloc[0]  # the same case
+    still = dataclasses.replace(ctx, controller=dataclasses.replace(ctx.controller, trees=((Const(0.0),),) * 3))
+    stand = tool.gait(still, 0.3)
+    assert stand["take_offs"] == 0 and stand["longest_air_s"] == 0.0 and abs(stand["rise_m"]) < 0.001
+    assert abs(stand["final_m"] - 0.3) < 0.01  # it never left its start
+
+
+def test_gait_refuses_bad_input_in_one_line(tmp_path):
+    import subprocess
+    import sys
+
+    bad = tmp_path / "bad.sexp"
+    bad.write_text("(luxogp-controller (format 1)")
+    for args in ([str(bad)], [str(HOP), "--goals", "0.3;0.4"]):
+        proc = subprocess.run([sys.executable, str(ROOT / "tools" / "gait.py"), *args],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+        assert proc.stderr.startswith("gait: ")
