@@ -12,8 +12,8 @@
 #   - the MuJoCo backend: the same settings gave 4 robust controllers of seeds 1-5 on MuJoCo against
 #     2 of 5 on pybullet (sim.backend: pybullet runs them there).
 # Budget: at most 50,000 simulated cases (6,700 of them tuning), 240,000 simulated seconds at the
-# cases' mean of 4.82 s. The MuJoCo runs spend the cap (a median 238,090 s, 1.11 x a median Table-1
-# run's), at 0.40 x pybullet's cost a case (tools/bench.py): about 0.45 of a Table-1 run on pybullet.
+# cases' mean of 4.82 s. The MuJoCo runs of seeds 1-9 spent a median 225,817 s (1.06 x a median
+# Table-1 run's) at 0.40 x pybullet's cost a case (tools/bench.py): about 0.42 of a Table-1 run on pybullet.
 name: lamp_hop
 seed: 1
 character: lamp

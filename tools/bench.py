@@ -274,8 +274,8 @@ def mujoco_figures(config, ramped, evolved, fig: dict[str, float], n_pop: int, r
 def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[str, str, str]]:
     """The recipe's own cases on each installed backend: cost per case, and a run's projected wall time.
 
-    A recipe run simulates its cap of cases (``gp.max_simulations``, validation and tuning
-    included), whatever path its evolution takes, so its wall time is that cap at the cost of
+    A recipe run simulates at most its cap of cases (``gp.max_simulations``, validation and
+    tuning included; most runs reach it), so its wall time is at most that cap at the cost of
     its cases: measured here on the bench goals, scaled to the mean simulated time of a case
     over the goal range, and spread over 2 workers at pybullet's measured scaling.
     """
