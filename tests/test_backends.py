@@ -257,10 +257,11 @@ def test_a_base_whose_centre_of_mass_is_off_its_frame_reads_alike(tmp_path):
 # --------------------------------------------------------------------------- tools/goal_sensitivity.py
 
 
-def _sensitivity_tool():
+def _tool(name: str):
+    """A script of tools/ as a module (tools/ is not a package)."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location("goal_sensitivity", ROOT / "tools" / "goal_sensitivity.py")
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -274,7 +275,7 @@ def test_goal_sensitivity_moves_a_standing_lamps_distance_by_the_goals_own_move(
     from luxogp.gp.tree import Const
     from luxogp.parallel import CaseRunner, EvalSpec
 
-    tool = _sensitivity_tool()
+    tool = _tool("goal_sensitivity")
     config = load_config(ROOT / "configs" / "lamp_hop.yaml", overrides={"sim.backend": backend})
     goals = [0.2, 0.4]
     runner = CaseRunner(EvalSpec(str(resolve_character(config.character)), config.sim, config.task, config.fitness,
@@ -321,22 +322,13 @@ def test_goal_sensitivity_reports_both_backends_and_refuses_bad_input_in_one_lin
 # --------------------------------------------------------------------------- tools/gait.py
 
 
-def _gait_tool():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("gait", ROOT / "tools" / "gait.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_gait_sees_a_hop_take_off_and_a_standing_lamp_stay_down():
     import dataclasses
 
     from luxogp.analysis.evaluate import evaluate
     from luxogp.gp.tree import Const
 
-    tool = _gait_tool()
+    tool = _tool("gait")
     ctx = load_controller(HOP)
     hop = tool.gait(ctx, 0.3)
     assert hop["take_offs"] > 10 and hop["longest_air_s"] > 0.02 and hop["rise_m"] > 0.002

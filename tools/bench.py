@@ -16,13 +16,13 @@ Figures, on the lamp with a 3 s allotment at 240 Hz:
   * peak memory per worker;
   * the wall time of configs/lamp_hop_quick.yaml, and projected wall times of the
     Table-1 and tuned configs from the measured rates;
-  * the same trees on the MuJoCo backend (sim.backend: mujoco), if it is installed: its own
+  * the same trees on the MuJoCo backend (sim.backend: mujoco): its own
     floor (qpos/qvel reads, torques into qfrc_applied, mj_step), its evaluation path and
     the ratio to that floor, its cost per simulation against pybullet's on the same
     trees, its throughput and projected Table-1 wall time;
   * the recipe (configs/lamp_hop.yaml) on each backend: the same trees on its own cases
     (allotments growing with the goal, a rest window), the cost per case and its wall time
-    projected from its cap of simulated cases, which its runs spend.
+    projected from its cap of simulated cases, which most of its runs reach.
 """
 
 from __future__ import annotations
@@ -232,11 +232,7 @@ def evolved_population(config_path: Path, quick: bool) -> tuple[list, float, flo
 
 def mujoco_figures(config, ramped, evolved, fig: dict[str, float], n_pop: int, repeat: int,
                    reuse: float) -> list[tuple[str, str, str]]:
-    """The MuJoCo backend on the same trees (none if MuJoCo is not installed)."""
-    try:
-        import mujoco  # noqa: F401
-    except ImportError:
-        return [("MuJoCo backend", "not installed", "pip install mujoco")]
+    """The MuJoCo backend on the same trees."""
     mj_config = config.model_copy(update={"sim": config.sim.model_copy(update={"backend": "mujoco"})})
     spec = spec_for(mj_config)
     runner = CaseRunner(spec)
@@ -282,13 +278,7 @@ def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[st
     from luxogp.sim.episode import case_time
 
     c = load_config(ROOT / "configs/lamp_hop.yaml")
-    backends = ["pybullet"]
-    try:
-        import mujoco  # noqa: F401
-
-        backends.append("mujoco")
-    except ImportError:
-        pass
+    backends = ("pybullet", "mujoco")  # both dependencies of luxogp
     grid = np.linspace(*c.cases.goal_range, 56).tolist()
     rows = []
     for backend in backends:
@@ -304,10 +294,9 @@ def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[st
         fig["recipe_mean_case_s"] = mean_case_s
     rows.append((f"recipe case ({fig['recipe_mean_case_s']:.2f} s simulated), pybullet",
                  f"{fig['recipe_pybullet_case_ms']:7.2f} ms/case", "1 process"))
-    if "mujoco" in backends:
-        rows.append((f"recipe case ({fig['recipe_mean_case_s']:.2f} s simulated), MuJoCo",
-                     f"{fig['recipe_mujoco_case_ms']:7.2f} ms/case",
-                     f"{fig['recipe_mujoco_case_ms'] / fig['recipe_pybullet_case_ms']:.2f} x pybullet's"))
+    rows.append((f"recipe case ({fig['recipe_mean_case_s']:.2f} s simulated), MuJoCo",
+                 f"{fig['recipe_mujoco_case_ms']:7.2f} ms/case",
+                 f"{fig['recipe_mujoco_case_ms'] / fig['recipe_pybullet_case_ms']:.2f} x pybullet's"))
     for backend in backends:
         rows.append((f"configs/lamp_hop.yaml ({c.gp.max_simulations:,} cases) on {backend}, projected",
                      f"{fig[f'recipe_{backend}_projected_min']:7.1f} min", "2 workers"))

@@ -77,11 +77,12 @@ def main(argv: list[str] | None = None) -> int:
               f"goals {goals} and x (1 + {args.eps:g})")
         print("| backend | cases | moved > 1 mm | moved > 1 cm | median move |")
         print("|---|---|---|---|---|")
+        trees = None  # read once: the terminals are the task's, the same on every backend
         for backend, c in configs.items():
             runner = CaseRunner(EvalSpec(str(resolve_character(c.character)), c.sim, c.task, c.fitness, tuple(goals)))
             try:
-                d = moves(runner, population(args.run_dir, set(runner.task.terminals), args.individuals), goals,
-                          args.eps)
+                trees = trees or population(args.run_dir, set(runner.task.terminals), args.individuals)
+                d = moves(runner, trees, goals, args.eps)
             finally:
                 runner.close()
             n = len(d)
