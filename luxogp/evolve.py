@@ -76,16 +76,34 @@ class Fitness(base.Fitness):
 
 
 class Individual(list):
-    """A list of PrimitiveTrees, one per actuated joint, plus its per-case raw terms."""
+    """A list of PrimitiveTrees, one per actuated joint, plus its per-case raw terms.
+
+    Its trees are edited only on a fresh :meth:`clone`, followed by :meth:`changed`;
+    the key (the trees' text, which the evaluation cache and the diversity count
+    look up several times a generation) is kept until then.
+    """
 
     def __init__(self, trees: Sequence[gp.PrimitiveTree] = ()) -> None:
         super().__init__(trees)
         self.fitness = Fitness()
         self.cases: np.ndarray | None = None
         self.age = 0  # generations since its oldest ancestor was made at random (gp.layers)
+        self._key: str | None = None
+
+    def __setitem__(self, index, value) -> None:
+        super().__setitem__(index, value)
+        self._key = None
 
     def key(self) -> str:
-        return "\n".join(str(t) for t in self)
+        if self._key is None:
+            self._key = "\n".join(str(t) for t in self)
+        return self._key
+
+    def changed(self) -> None:
+        """Its trees were edited: forget the key, the per-case terms and the fitness."""
+        self._key = None
+        self.cases = None
+        del self.fitness.values
 
     def tokens(self):
         return tuple(tuple(from_deap(t)) for t in self)
@@ -98,6 +116,7 @@ class Individual(list):
         other = Individual([gp.PrimitiveTree(t) for t in self])
         other.cases = self.cases
         other.age = self.age
+        other._key = self._key
         if self.fitness.valid:
             other.fitness.values = self.fitness.values
         return other
@@ -584,18 +603,16 @@ class Evolution:
         for child, tree, parent in ((c1, t1, a), (c2, t2, b)):
             child[j] = tree if tree.height <= self.cfg.max_depth else gp.PrimitiveTree(parent[j])
             child.age = max(a.age, b.age)
-            child.cases = None
-            del child.fitness.values
+            child.changed()
         return [c1, c2]
 
     def mutate(self, ind: Individual) -> Individual:
         child = ind.clone()
         j = self.rng.randrange(self.n_trees)
         (tree,) = gp.mutUniform(child[j], expr=lambda pset, type_: gp.genGrow(pset, 0, 2, type_), pset=self.pset)
-        if tree.height <= self.cfg.max_depth:
-            child[j] = tree
-        child.cases = None
-        del child.fitness.values
+        # mutUniform edits the tree in place: one grown too deep is put back as the parent's
+        child[j] = tree if tree.height <= self.cfg.max_depth else gp.PrimitiveTree(ind[j])
+        child.changed()
         return child
 
     def mutate_constants(self, ind: Individual) -> Individual:
@@ -610,8 +627,7 @@ class Evolution:
         moved = [c + self.rng.gauss(0.0, sigma * max(1.0, abs(c))) for c in constants((trees[j],))]
         child = ind.clone()
         child[j] = to_deap(with_constants((trees[j],), moved)[0], self.pset)
-        child.cases = None
-        del child.fitness.values
+        child.changed()
         return child
 
 

@@ -99,6 +99,29 @@ def test_mutation_optional():
     assert sum(c.cases is None for c in children) >= 30  # nearly all changed
 
 
+def test_mutation_keeps_the_depth_limit():
+    evo = make_evolution(mutation_rate=1.0, crossover_rate=0.0, max_depth=6)
+    RNG.current = random.Random(6)
+    pop = evo.initial_population()  # heights 2-6: a subtree grown at a deep leaf passes 6
+    children = [evo.mutate(ind) for ind in pop * 10]
+    assert all(t.height <= 6 for ind in children for t in ind)
+    keys = {p.key() for p in pop}
+    assert sum(c.key() not in keys for c in children) >= 300  # most still changed
+
+
+def test_keys_follow_every_edit():
+    """An individual's key is kept between edits; every operator's child gets its own."""
+    evo = make_evolution(mutation_rate=0.3, constant_mutation_rate=0.3, crossover_rate=0.3)
+    RNG.current = random.Random(7)
+    pop = evo.initial_population()
+    for g in range(3):
+        evo.assess(pop, g)
+        before = [ind.key() for ind in pop]
+        pop = evo.breed(pop)
+        assert all(ind.key() == "\n".join(str(t) for t in ind) for ind in pop)
+    assert before  # the parents' keys were read before breeding, as the cache does
+
+
 def test_constant_mutation_moves_the_constants_of_one_tree_and_nothing_else():
     from luxogp.gp.tree import Const, from_deap
 
