@@ -33,15 +33,23 @@ class Const:
 Token = Op | Var | Const
 
 
+_OPS: dict[tuple[str, int], Op] = {}
+_VARS: dict[str, Var] = {}
+
+
 def from_deap(tree: gp.PrimitiveTree) -> list[Token]:
+    """The tree's tokens, one object per function and per sensor name: converting is a lookup
+    (a frozen dataclass is slow to build), and a batch of trees pickles each such token once."""
     tokens: list[Token] = []
     for node in tree:
         if isinstance(node, gp.Primitive):
-            tokens.append(Op(node.name, node.arity))
+            key = (node.name, node.arity)
+            tok = _OPS.get(key) or _OPS.setdefault(key, Op(*key))
         elif isinstance(node.value, str):
-            tokens.append(Var(node.value))
+            tok = _VARS.get(node.value) or _VARS.setdefault(node.value, Var(node.value))
         else:
-            tokens.append(Const(float(node.value)))
+            tok = Const(float(node.value))
+        tokens.append(tok)
     return tokens
 
 
