@@ -90,10 +90,6 @@ class Individual(list):
         self.age = 0  # generations since its oldest ancestor was made at random (gp.layers)
         self._key: str | None = None
 
-    def __setitem__(self, index, value) -> None:
-        super().__setitem__(index, value)
-        self._key = None
-
     def key(self) -> str:
         if self._key is None:
             self._key = "\n".join(str(t) for t in self)

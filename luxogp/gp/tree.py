@@ -6,6 +6,7 @@ tree can cross process boundaries as text and be compiled without DEAP.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -33,23 +34,19 @@ class Const:
 Token = Op | Var | Const
 
 
-_OPS: dict[tuple[str, int], Op] = {}
-_VARS: dict[str, Var] = {}
+_op = functools.cache(Op)  # one token per function and per sensor name: a frozen dataclass is slow to build,
+_var = functools.cache(Var)  # and a batch of trees then pickles each such token once
 
 
 def from_deap(tree: gp.PrimitiveTree) -> list[Token]:
-    """The tree's tokens, one object per function and per sensor name: converting is a lookup
-    (a frozen dataclass is slow to build), and a batch of trees pickles each such token once."""
     tokens: list[Token] = []
     for node in tree:
         if isinstance(node, gp.Primitive):
-            key = (node.name, node.arity)
-            tok = _OPS.get(key) or _OPS.setdefault(key, Op(*key))
+            tokens.append(_op(node.name, node.arity))
         elif isinstance(node.value, str):
-            tok = _VARS.get(node.value) or _VARS.setdefault(node.value, Var(node.value))
+            tokens.append(_var(node.value))
         else:
-            tok = Const(float(node.value))
-        tokens.append(tok)
+            tokens.append(Const(float(node.value)))
     return tokens
 
 
