@@ -8,10 +8,12 @@ failed write (disk full, folder gone) leaves the previous version in place.
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import os
 import shlex
 import shutil
 import socket
+import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -146,42 +148,146 @@ def plot_log(log: pd.DataFrame, path: Path, title: str = "") -> Path:
 
 
 # --------------------------------------------------------------------------- claims
+#
+# A claim is a file held with an exclusive flock(2) on a descriptor kept open for the claim's
+# life: the kernel drops the lock when its holder ends, however it ends, so taking over a dead
+# claim is one atomic step (whoever gets the lock), not read-check-delete-create.  The file
+# says ``host pid`` for display, and ``flock`` on a second line: a claim so marked whose lock
+# is free is dead.  Claims without the mark (written by earlier versions) are judged by their
+# pid as before.  On NFS, Linux emulates flock with POSIX locks kept by the server (NLM for
+# NFSv3, NFSv4's own), so a lock held on another machine is seen here; but since a mount with
+# ``local_lock=flock`` or ``nolock`` keeps locks to one machine, a free claim of another host is
+# still left to it (its process cannot be checked from here): delete it to take it over.
+
+CLAIMED = "flock"  # the claim file's second line: its holder keeps it locked
+PATIENCE = 2.0  # s a claim locked but naming no live holder is waited for (a winner about to write, a reader)
 
 
 @contextlib.contextmanager
 def claim(path: Path) -> Iterator[str | None]:
     """Hold the claim file ``path`` for the block; yield None, or the holder when another process has it.
 
-    The file says ``host pid``.  A claim left by a process of this host that is no
-    longer alive (killed, machine restarted) is stale and taken over; one from
-    another host is respected, since its process cannot be checked from here.
+    Among any number of processes that ask for one claim at once, dead or free, exactly one
+    gets it.  A claim of this host whose process is gone (killed, machine restarted) is taken
+    over; one of another host is respected, since its process cannot be checked from here.
     """
     path.parent.mkdir(parents=True, exist_ok=True)
-    me = f"{socket.gethostname()} {os.getpid()}"
-    for _attempt in range(2):
-        try:
-            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
-        except FileExistsError:
-            holder = _read_claim(path)
-            if holder is None or alive(holder):
-                yield holder or "another process"
-                return
-            path.unlink(missing_ok=True)  # stale: its process is gone
-            continue
-        with os.fdopen(fd, "w") as f:
-            f.write(me + "\n")
+    fd, holder = _take(path)
+    if fd is None:
+        yield holder
+        return
+    try:
+        if holder is not None:  # locked by nobody, but named by a process that did not lock it
+            yield holder
+            return
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{_me()}\n{CLAIMED}\n".encode(), 0)
         try:
             yield None
         finally:
-            if _read_claim(path) == me:
-                path.unlink(missing_ok=True)
-        return
-    yield "another process"  # lost the race for a stale claim twice
+            _release(path, fd)
+            fd = None
+    finally:
+        if fd is not None:
+            os.close(fd)
+
+
+@contextlib.contextmanager
+def exclusive(path: Path) -> Iterator[None]:
+    """Hold the lock file ``path`` for the block, waiting for it as long as another process has it."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        _lock(fd, path, fcntl.LOCK_EX)
+        if _is_file_at(fd, path):
+            break
+        os.close(fd)  # released and removed while we waited: lock the one there now
+    try:
+        yield
+    finally:
+        _release(path, fd)
+
+
+def _take(path: Path) -> tuple[int | None, str | None]:
+    """Lock the claim file at ``path``: (descriptor, None) when it is ours to write; else who holds it.
+
+    (descriptor, holder) when the lock is ours but the file names a live process that holds it
+    without locking (another host's, or an earlier version's): the caller leaves it alone.
+    """
+    deadline = time.monotonic() + PATIENCE
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            _lock(fd, path, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            holder = _read_claim(path)
+            if holder is not None and alive(holder):
+                return None, holder
+            if time.monotonic() > deadline:
+                return None, holder or "another process"
+            time.sleep(0.01)  # a winner that has not written its name yet, or a reader's brief lock
+            continue
+        if not _is_file_at(fd, path):
+            os.close(fd)  # its holder released it (removed the file) after we opened it: try again
+            continue
+        holder, locked = _parse_claim(os.pread(fd, 4096, 0))
+        if holder is None or (locked and _on_this_host(holder)) or not alive(holder):
+            return fd, None  # free, or dead: ours
+        return fd, holder
+
+
+def _release(path: Path, fd: int) -> None:
+    """Remove the claim file we hold locked (unless something replaced it), then unlock it."""
+    try:
+        if _is_file_at(fd, path):
+            path.unlink(missing_ok=True)
+    finally:
+        os.close(fd)
+
+
+def _is_file_at(fd: int, path: Path) -> bool:
+    """Whether the open file ``fd`` is the one at ``path`` now."""
+    try:
+        here = os.stat(path)
+    except FileNotFoundError:
+        return False
+    there = os.fstat(fd)
+    return (here.st_dev, here.st_ino) == (there.st_dev, there.st_ino)
+
+
+def _on_this_host(holder: str) -> bool:
+    return holder.rpartition(" ")[0] == socket.gethostname()
+
+
+def _lock(fd: int, path: Path, how: int) -> None:
+    """flock(2) ``fd``; a file system that cannot lock is a one-line error naming the file."""
+    try:
+        fcntl.flock(fd, how)
+    except BlockingIOError:
+        raise
+    except OSError as exc:
+        os.close(fd)
+        raise LuxoError(f"cannot lock: {exc.strerror} (claims need a file system with flock locks)", path) from None
+    except BaseException:
+        os.close(fd)
+        raise
+
+
+def _me() -> str:
+    return f"{socket.gethostname()} {os.getpid()}"
+
+
+def _parse_claim(data: bytes) -> tuple[str | None, bool]:
+    """(holder, whether it locks its claim) from a claim file's bytes."""
+    lines = data.decode("utf-8", "replace").splitlines()
+    holder = lines[0].strip() if lines else ""
+    return holder or None, len(lines) > 1 and lines[1].strip() == CLAIMED
 
 
 def _read_claim(path: Path) -> str | None:
     try:
-        return path.read_text().strip() or None
+        return _parse_claim(path.read_bytes())[0]
     except OSError:
         return None
 
@@ -201,6 +307,24 @@ def alive(holder: str) -> bool:
 
 
 def claim_holder(path: Path) -> str | None:
-    """The process (``host pid``) that holds the claim file ``path`` now, or None."""
-    holder = _read_claim(path)
-    return holder if holder is not None and alive(holder) else None
+    """The process (``host pid``) that holds the claim file ``path`` now, or None.
+
+    Reads only: the file is not created, and the lock is tried shared and let go at once.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return None
+    try:
+        holder, locked = _parse_claim(os.pread(fd, 4096, 0))
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:  # held: by the process it names, or by one about to write its name
+            return holder if holder is not None and alive(holder) else "another process"
+        except OSError:
+            pass  # a file system without locks: judge by the name alone
+        if holder is None or (locked and _on_this_host(holder)):
+            return None  # free, or its holder died
+        return holder if alive(holder) else None
+    finally:
+        os.close(fd)
