@@ -81,7 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, help="evaluation processes per run")
     p.add_argument("--scheduler", metavar="ADDR", help="evaluate on the Dask cluster at ADDR")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
-                   help="override a field of every run")
+                   help="override a field of every run (not one the sweep varies)")
+    p.add_argument("--force", action="store_true",
+                   help="run again the runs of the folder that ran with another config than the sweep asks for")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
     p = sub.add_parser("report", help="write report.html for a run folder, or for a sweep folder and its runs")
@@ -320,7 +322,7 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import CLAIMS, HELDOUT, load_sweep, run_config, run_folder, run_sweep
+    from luxogp.analysis.sweep import CLAIMS, HELDOUT, check_sweep, load_sweep, run_config, run_folder, run_sweep
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
     from luxogp.progress import SweepProgress
@@ -334,6 +336,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.scheduler:
         extra |= {"parallel.engine": "dask", "parallel.address": args.scheduler}
     out = args.out or Path("runs") / "sweeps" / sweep.name
+    check_sweep(sweep, base, args.sweep, out, extra, force=args.force)  # refusals come before the progress bar
     generations = {(label, seed): run_config(sweep, base, {**overrides, **extra}, seed).gp.generations
                    for label, overrides in sweep.variants() for seed in sweep.seeds}
     bar = SweepProgress(generations, enabled=not args.quiet, name=sweep.name)
@@ -347,7 +350,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
     try:
         with stop:
-            _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update], on_run=on_run)
+            _, summary = run_sweep(args.sweep, out, extra=extra, stop=stop, hooks=[bar.update], on_run=on_run,
+                                   force=args.force)
     except (Interrupted, KeyboardInterrupt):
         bar.close()
         print(f"luxogp: sweep interrupted; finished runs and the last checkpoint are kept. Go on with: "
@@ -362,9 +366,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
         print(f"\nheld out ({sweep.heldout}), each run's best:")
         _print_heldout(pd.read_csv(held))
+    from luxogp.analysis.sweep import tables_lock
     from luxogp.report import write_sweep_report
 
-    print(f"sweep folder: {out} (report: {write_sweep_report(out)[0]})")
+    with tables_lock(out):  # from the tables as they are, not as another process rewrites them
+        report = write_sweep_report(out)[0]
+    print(f"sweep folder: {out} (report: {report})")
     taken = [run for run in taken if not (run_folder(out, *run) / BEST).exists()]  # some finished meanwhile
     if taken:
         print(f"luxogp: {len(taken)} run(s) are under way in another process and are not in these tables yet; "

@@ -13,7 +13,19 @@ A sweep file::
 Each (value, seed) run gets its own run folder under the sweep folder; a sweep
 started again skips the runs that finished.  Several ``luxogp sweep`` processes
 may share one sweep folder (one per core or per machine): each claims a run in
-``.claims/`` before it starts it, and leaves the runs others have claimed.
+``.claims/`` before it starts it, and leaves the runs others have claimed.  Three
+rules keep a sweep folder honest:
+
+- a run is run by one process at a time: its claim is an OS lock
+  (:func:`luxogp.results.claim`), so of processes that find it free or dead at
+  once exactly one gets it;
+- the sweep's own values and seeds label the runs, so an override of a key it
+  varies (or of ``seed``) is refused, and a run folder that holds evolved work
+  (finished or checkpointed) under another config than the sweep now asks for
+  is refused before anything runs, unless ``force`` reruns it;
+- the tables are written from one read of the run folders, under the sweep
+  folder's lock, so the last process to write them has seen every run finished
+  before it.
 
 The sweep writes ``runs.csv`` (every run's per-generation log, tagged by value and
 seed), ``summary.csv`` (a row per run), ``by_value.csv`` (a row per value, over its
@@ -32,9 +44,10 @@ again, without running them.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from itertools import combinations
 from pathlib import Path
 from typing import Any
@@ -45,7 +58,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError, LuxoError
-from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, write_table
+from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
 
 GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
 
@@ -128,37 +141,103 @@ def run_folder(out: Path, label: str, seed: int) -> Path:
     return out / slug(str(label)) / f"seed{seed}"
 
 
+def varied_keys(sweep: SweepConfig) -> list[str]:
+    """The config keys the sweep sets itself for each run: what it varies, and ``seed``."""
+    keys = {"seed"}
+    for value in sweep.values:
+        keys |= set(value.set) if isinstance(value, Variant) else {sweep.vary}
+    return sorted(keys)
+
+
+def check_overrides(sweep: SweepConfig, extra: dict[str, Any] | None, path: str | Path) -> None:
+    """Refuse an override of a key the sweep varies: every run would be labelled with a value it did not run."""
+    for key in extra or {}:
+        for varied in varied_keys(sweep):
+            if key == varied or key.startswith(f"{varied}.") or varied.startswith(f"{key}."):
+                what = ("runs each of its seeds (seeds: in the sweep file)" if varied == "seed"
+                        else f"varies {varied} over its values (values: in the sweep file)")
+                raise ConfigError(f"--set {key}: the sweep {what}; change the sweep file, or run one config "
+                                  f"with luxogp run", path)
+        if key == "export.enabled":
+            raise ConfigError("--set export.enabled: a sweep's runs do not export; export a run's best "
+                              "afterwards with luxogp export", path)
+
+
+def changed_runs(sweep: SweepConfig, base: Path, out: Path,
+                 extra: dict[str, Any] | None = None) -> list[tuple[Path, str]]:
+    """Run folders holding evolved work (finished or checkpointed) under another config than the sweep asks for.
+
+    Each with what differs (``gp.population 6, now 30``).  Settings that change how fast a
+    run goes, not what it finds (``workers``, ``parallel``), do not count.
+    """
+    changed = []
+    for label, overrides in sweep.variants():
+        for seed in sweep.seeds:
+            run_dir = run_folder(out, label, seed)
+            if (run_dir / BEST).is_file() or (run_dir / CHECKPOINT).is_file():
+                difference = config_difference(run_dir, run_config(sweep, base, {**overrides, **(extra or {})}, seed))
+                if difference is not None:
+                    changed.append((run_dir, difference))
+    return changed
+
+
+def refuse_changed(out: Path, changed: list[tuple[Path, str]]) -> None:
+    """The one-line refusal of a sweep folder whose runs ran under other configs."""
+    (first, difference), more = changed[0], len(changed) - 1
+    raise LuxoError(f"{len(changed)} run(s) here ran with another config than the sweep now asks for "
+                    f"({first.relative_to(out)}: {difference}{f'; and {more} more' if more else ''}): they are "
+                    f"neither done nor rerun; rerun them with --force, or write this sweep to another --out", out)
+
+
+def check_sweep(sweep: SweepConfig, base: Path, path: str | Path, out: Path, extra: dict[str, Any] | None,
+                *, force: bool = False) -> None:
+    """Refuse, before anything runs, what would mislabel a run: overrides of varied keys, runs of other configs."""
+    check_overrides(sweep, extra, path)
+    changed = changed_runs(sweep, base, Path(out), extra)
+    if changed and not force:
+        refuse_changed(Path(out), changed)
+
+
 def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None = None,
               on_run: Callable[[str, int, str], None] | None = None, hooks=(),
-              stop: Callable[[], bool] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+              stop: Callable[[], bool] | None = None, force: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Run (or finish) every (value, seed) of the sweep; return the tidy log and the summary.
 
     ``stop`` is passed to each run (see :func:`luxogp.api.run`): when it turns true
     the run under way ends after its next checkpoint with :class:`~luxogp.errors.Interrupted`,
-    and running the sweep again goes on from there.
+    and running the sweep again goes on from there.  ``extra`` overrides every run's config
+    (not a key the sweep varies); run folders that ran under another config than the sweep
+    now asks for are refused before anything runs (:class:`~luxogp.errors.LuxoError`), or
+    with ``force`` run again with this one.
     """
     from luxogp.api import resume_run, run
 
     sweep, base = load_sweep(path)
-    goals = sweep.heldout_goals()
     out = Path(out)
+    check_sweep(sweep, base, path, out, extra, force=force)
+    goals = sweep.heldout_goals()
     out.mkdir(parents=True, exist_ok=True)
     for label, overrides in sweep.variants():
         for seed in sweep.seeds:
             run_dir = run_folder(out, label, seed)
+            config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
             with claim(out / CLAIMS / f"{run_dir.parent.name}__{run_dir.name}") as holder:
-                if (run_dir / BEST).is_file():  # finished, maybe just now by another process
+                finished = (run_dir / BEST).is_file()  # maybe just now by another process
+                difference = config_difference(run_dir, config) if finished else None
+                if finished and difference is None:
                     state = "done"
                 elif holder is not None:
                     state = "taken"
+                elif finished and not force:  # finished since we looked, by a sweep asking for another config
+                    refuse_changed(out, [(run_dir, difference)])
                 else:
-                    config = run_config(sweep, base, {**overrides, **(extra or {})}, seed)
-                    resumable = (run_dir / CHECKPOINT).is_file() and _same_config(run_dir, config)
+                    resumable = (run_dir / CHECKPOINT).is_file() and not finished \
+                        and config_difference(run_dir, config) is None
                     state = "resume" if resumable else "start"  # an interrupted run goes on where it stopped
                 if on_run:
                     on_run(label, seed, state)
-                if state == "resume":
-                    resume_run(run_dir, hooks=hooks, stop=stop)
+                if state == "resume":  # with this sweep's workers and engine: they do not change results
+                    resume_run(run_dir, overrides=speed_overrides(config), hooks=hooks, stop=stop)
                 elif state == "start":
                     run(config, out=run_dir, force=True, hooks=hooks, base_dir=base.parent, stop=stop)
                 if goals is not None and state in ("resume", "start"):
@@ -170,6 +249,14 @@ def run_sweep(path: str | Path, out: str | Path, *, extra: dict[str, Any] | None
             if state in ("resume", "start") or rescored:
                 collect(sweep, out)  # the tables stay current: nothing finished is lost if the sweep stops
     return collect(sweep, out)
+
+
+def speed_overrides(config: RunConfig) -> list[str]:
+    """``--set`` items giving a resumed run ``config``'s workers and parallel engine."""
+    data = config.to_dict()
+    items = [f"workers={json.dumps(data['workers'])}"]
+    items += [f"parallel.{key}={json.dumps(value)}" for key, value in data["parallel"].items()]
+    return items
 
 
 HELDOUT = "heldout"  # a run folder's held-out evaluation: heldout.csv, heldout.png, heldout.json
@@ -204,15 +291,41 @@ def heldout_of(run_dir: Path, spec: str) -> dict[str, Any] | None:
 
 
 CLAIMS = ".claims"
+TABLES = ".tables"  # in CLAIMS: the lock on the sweep folder's tables
 
 
 
 
-def _same_config(run_dir: Path, config: RunConfig) -> bool:
+def config_difference(run_dir: Path, config: RunConfig) -> str | None:
+    """What differs between the config a run folder ran with and ``config`` (``key old, now new``); None if nothing.
+
+    As a checkpoint is checked: ``workers`` and ``parallel`` change how fast a run goes, not what it finds.
+    """
+    from luxogp.checkpoint import UNHASHED, config_hash
+
     try:
-        return load_config(run_dir / CONFIG) == config
-    except ConfigError:
-        return False
+        ran = load_config(run_dir / CONFIG)
+    except ConfigError as exc:
+        return f"its {CONFIG} does not load ({exc.message})"
+    if config_hash(ran) == config_hash(config):
+        return None
+    old, new = _flat(ran.to_dict()), _flat(config.to_dict())
+    keys = [k for k in sorted(old.keys() | new.keys())
+            if k.split(".")[0] not in UNHASHED and old.get(k) != new.get(k)]
+    if not keys:
+        return "its config differs"
+    shown = ", ".join(f"{k} {old.get(k)!r}, now {new.get(k)!r}" for k in keys[:2])
+    return shown + (f" and {len(keys) - 2} more" if len(keys) > 2 else "")
+
+
+def _flat(data: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out = {}
+    for key, value in data.items():
+        if isinstance(value, dict) and value:
+            out |= _flat(value, f"{prefix}{key}.")
+        else:
+            out[f"{prefix}{key}"] = value
+    return out
 
 
 def simulated_seconds(run_dir: Path) -> float | None:
@@ -241,8 +354,24 @@ def simulated_seconds(run_dir: Path) -> float | None:
     return total
 
 
+@contextlib.contextmanager
+def tables_lock(out: Path) -> Iterator[None]:
+    """The sweep folder's lock on its tables (``.claims/.tables``): one process at a time reads and writes them."""
+    with exclusive(Path(out) / CLAIMS / TABLES):
+        yield
+
+
 def collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Gather the finished runs into ``runs.csv`` and ``summary.csv``."""
+    """Gather the finished runs into ``runs.csv``, ``summary.csv`` and the tables made from them.
+
+    All from one read of the run folders under :func:`tables_lock`, so that of processes that
+    finish runs at once, the one that writes last has read every run finished before it.
+    """
+    with tables_lock(out):
+        return _collect(sweep, Path(out))
+
+
+def _collect(sweep: SweepConfig, out: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     logs, rows = [], []
     for order, (label, _) in enumerate(sweep.variants()):
         for seed in sweep.seeds:
