@@ -130,11 +130,11 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     if resume is not None:
         run_dir: Path | None = resume.path.parent
     else:
-        run_dir = prepare_run_dir(Path(out) if out else default_run_dir(config), force) if write else None
-        if run_dir is not None:
-            atomic_write(run_dir / CONFIG, dump_config(config))
+        run_dir = (Path(out) if out else default_run_dir(config)) if write else None
 
-    with running(run_dir):
+    with running(run_dir, replace=None if resume is not None else force):
+        if resume is None and run_dir is not None:
+            atomic_write(run_dir / CONFIG, dump_config(config))
         rows: list[dict] = list(resume.rows) if resume is not None else []
         fingerprint = simulation_fingerprint(spec)
         if resume is not None and resume.identity.fingerprint not in (None, fingerprint):
@@ -188,18 +188,29 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
 
 
 @contextlib.contextmanager
-def running(run_dir: Path | None) -> Iterator[None]:
+def running(run_dir: Path | None, replace: bool | None = None) -> Iterator[None]:
     """Mark ``run_dir`` as being run by this process (``.running``) for the block.
 
     A second process that tries to run the same folder at the same time gets a one-line
     error; the mark of a process that died is taken over.  ``luxogp serve`` reads it.
+    With ``replace`` not None the folder is a new run's: created, and an existing one
+    refused unless ``replace`` is true, when it is emptied, both under the mark.
     """
     if run_dir is None:
         yield
         return
+    if replace is not None:
+        if run_dir.exists() and not run_dir.is_dir():
+            raise LuxoError("exists and is not a folder", run_dir)
+        try:
+            run_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise LuxoError(f"cannot create run folder: {exc.strerror}", run_dir) from None
     with claim(run_dir / RUNNING) as holder:
         if holder is not None:
             raise LuxoError(f"is being run by another process ({holder}); wait for it, or stop it first", run_dir)
+        if replace is not None:
+            prepare_run_dir(run_dir, replace, held=True)
         yield
 
 

@@ -90,18 +90,27 @@ def remove_temporaries(folder: Path) -> None:
             tmp.unlink(missing_ok=True)
 
 
-def prepare_run_dir(path: Path, force: bool = False) -> Path:
-    """Create the run folder; an existing non-empty one is refused unless ``force``."""
+def prepare_run_dir(path: Path, force: bool = False, *, held: bool = False) -> Path:
+    """Create the run folder; an existing non-empty one is refused unless ``force``.
+
+    ``held``: this process holds the folder's ``.running`` mark (see :func:`claim`), which
+    clearing the folder keeps, so that no other process can take the folder meanwhile.
+    """
     path = Path(path)
     if path.exists() and not path.is_dir():
         raise LuxoError("exists and is not a folder", path)
-    if path.is_dir() and any(path.iterdir()):
-        holder = claim_holder(path / RUNNING)
+    contents = [p for p in path.iterdir() if not (held and p.name == RUNNING)] if path.is_dir() else []
+    if contents:
+        holder = None if held else claim_holder(path / RUNNING)
         if holder is not None:
             raise LuxoError(f"is being run by another process ({holder}); stop it before replacing the folder", path)
         if not force:
             raise LuxoError("run folder already exists and is not empty (use --force to replace it)", path)
-        shutil.rmtree(path)
+        for entry in contents:
+            if entry.is_dir() and not entry.is_symlink():
+                shutil.rmtree(entry)
+            else:
+                entry.unlink()
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -171,7 +180,6 @@ def claim(path: Path) -> Iterator[str | None]:
     gets it.  A claim of this host whose process is gone (killed, machine restarted) is taken
     over; one of another host is respected, since its process cannot be checked from here.
     """
-    path.parent.mkdir(parents=True, exist_ok=True)
     fd, holder = _take(path)
     if fd is None:
         yield holder
@@ -195,9 +203,8 @@ def claim(path: Path) -> Iterator[str | None]:
 @contextlib.contextmanager
 def exclusive(path: Path) -> Iterator[None]:
     """Hold the lock file ``path`` for the block, waiting for it as long as another process has it."""
-    path.parent.mkdir(parents=True, exist_ok=True)
     while True:
-        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        fd = _open(path)
         _lock(fd, path, fcntl.LOCK_EX)
         if _is_file_at(fd, path):
             break
@@ -216,7 +223,7 @@ def _take(path: Path) -> tuple[int | None, str | None]:
     """
     deadline = time.monotonic() + PATIENCE
     while True:
-        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        fd = _open(path)
         try:
             _lock(fd, path, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
@@ -254,6 +261,15 @@ def _is_file_at(fd: int, path: Path) -> bool:
         return False
     there = os.fstat(fd)
     return (here.st_dev, here.st_ino) == (there.st_dev, there.st_ino)
+
+
+def _open(path: Path) -> int:
+    """Open (or create) the claim or lock file ``path``; a folder that cannot take it is an :class:`OutputError`."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise output_error(exc, path) from None
 
 
 def _on_this_host(holder: str) -> bool:

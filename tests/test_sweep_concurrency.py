@@ -228,6 +228,54 @@ def test_sweeps_restarted_together_on_a_run_with_no_checkpoint_yet_run_it_once(t
     assert len(pd.read_csv(out / "summary.csv")) == 1
 
 
+def _run_forced(out: Path, start, said) -> None:
+    from helpers import tiny_config
+
+    import luxogp.api
+
+    write = luxogp.api.atomic_write
+
+    def slow_write(path, data, *args, **kwargs):  # widen the window between clearing the folder and marking it
+        if Path(path).name == "config.yaml":
+            time.sleep(0.3)
+        return write(path, data, *args, **kwargs)
+
+    luxogp.api.atomic_write = slow_write
+    start.wait()
+    try:
+        luxogp.run(tiny_config(**{"output.report": False}), out=out, force=True)
+        said.put("ran")
+    except luxogp.LuxoError as exc:
+        said.put(exc.message)
+
+
+def test_runs_forced_onto_one_folder_at_once_one_runs_it_the_others_are_refused(tmp_path, fault_counts):
+    from helpers import tiny_config
+
+    import luxogp
+
+    out = tmp_path / "run"
+    luxogp.run(tiny_config(**{"output.report": False, "seed": 2}), out=out)  # an old run, to be replaced
+    alone = tmp_path / "alone"
+    luxogp.run(tiny_config(**{"output.report": False}), out=alone)
+    ctx = mp.get_context("forkserver")
+    start, said = ctx.Barrier(3), ctx.Queue()
+    procs = [ctx.Process(target=_run_forced, args=(out, start, said)) for _ in range(3)]
+    for proc in procs:
+        proc.start()
+    for proc in procs:
+        proc.join(timeout=300)
+    count(fault_counts, "trials")
+    assert [proc.exitcode for proc in procs] == [0] * 3
+    messages = sorted(said.get(timeout=5) for _ in procs)
+    assert messages[-1] == "ran" and all("is being run by another process" in m for m in messages[:-1]), messages
+    mine, theirs = (pd.read_csv(d / "log.csv").drop(columns="wall_s") for d in (out, alone))
+    pd.testing.assert_frame_equal(mine, theirs, check_exact=True)
+    for name in ("config.yaml", "best_controller.sexp", "cache.jsonl"):
+        assert (out / name).read_bytes() == (alone / name).read_bytes(), name
+    assert not (out / RUNNING).exists()
+
+
 COLLECT_PAUSED = """\
 import sys, time
 from pathlib import Path
