@@ -45,7 +45,8 @@ def snapshot(out: Path) -> dict[str, bytes]:
 @pytest.mark.parametrize("item, varied", [("gp.population=30", "varies gp.population"),
                                           ("gp={population: 30}", "varies gp.population"),
                                           ("seed=5", "runs each of its seeds"),
-                                          ("export.enabled=true", "do not export")])
+                                          ("export.enabled=true", "do not export"),
+                                          ("export.fps=30", "do not export")])
 def test_set_on_a_key_the_sweep_varies_is_refused_in_one_line(item, varied, tmp_path):
     out = tmp_path / "smoke"
     err = one_line_error(sweep_cli(SMOKE, "--out", out, "--set", item))

@@ -158,9 +158,9 @@ def check_overrides(sweep: SweepConfig, extra: dict[str, Any] | None, path: str 
                         else f"varies {varied} over its values (values: in the sweep file)")
                 raise ConfigError(f"--set {key}: the sweep {what}; change the sweep file, or run one config "
                                   f"with luxogp run", path)
-        if key == "export.enabled":
-            raise ConfigError("--set export.enabled: a sweep's runs do not export; export a run's best "
-                              "afterwards with luxogp export", path)
+        if key == "export" or key.startswith("export."):
+            raise ConfigError(f"--set {key}: a sweep's runs do not export; export a run's best "
+                              f"afterwards with luxogp export", path)
 
 
 def changed_runs(sweep: SweepConfig, base: Path, out: Path,
