@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import random
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -74,6 +75,37 @@ def test_a_character_simulates_a_random_controller_the_same_twice_with_finite_te
     for term in make_task(load_character(character), TASK, FitnessConfig()).layout.terms:  # hop's
         assert np.isfinite(frame[term]).all() and (frame[term] >= 0).all(), term
     assert np.isfinite(frame["fitness"]).all()
+
+
+#: the test plugin's characters, by folder: ``strider``'s links are of several collision shapes each
+PLUGIN_CHARACTERS = [str(Path(__file__).parent / "plugins" / "luxogp_testplugin" / name)
+                     for name in ("stick", "strider")]
+
+
+@pytest.mark.parametrize("character", [*CHARACTERS, *PLUGIN_CHARACTERS], ids=lambda c: Path(c).name)
+@pytest.mark.parametrize("backend", BUILTIN["backends"])
+def test_a_case_gives_the_same_bits_alone_in_order_and_reversed(character, backend):
+    """Each case starts from exactly the same state, whatever ran before it in the same world
+    (pybullet's restoreState alone does not promise it for a link of several shapes: bullet3 #4387)."""
+    goals, task = (0.1, 0.3, 0.5), TaskConfig(duration=2.0)
+    for seed in (2, 4):  # controllers whose cases told the orders apart on the strider before the fix
+        in_order = simulate(character, task, backend, goals, seed)
+        reversed_ = simulate(character, task, backend, goals[::-1], seed)[::-1]
+        alone = np.stack([simulate(character, task, backend, (g,), seed)[0] for g in goals])
+        for i, goal in enumerate(goals):
+            assert in_order[i].tobytes() == alone[i].tobytes(), (seed, goal, "after other cases")
+            assert reversed_[i].tobytes() == alone[i].tobytes(), (seed, goal, "in reverse order")
+
+
+def test_a_character_of_several_shapes_a_link_gets_the_complete_reset_and_the_others_the_cheap_one():
+    from luxogp.sim.pybullet_backend import PyBulletWorld
+
+    for character, complete in [("lamp", False), ("hopper", False), (PLUGIN_CHARACTERS[1], True)]:
+        world = PyBulletWorld(load_character(character), SIM)
+        try:
+            assert world.complete_reset is complete, character
+        finally:
+            world.close()
 
 
 @pytest.mark.parametrize("character", CHARACTERS)

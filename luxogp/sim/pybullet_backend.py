@@ -1,4 +1,15 @@
-"""pybullet backend: one DIRECT client per world, loaded once, restored per case."""
+"""pybullet backend: one DIRECT client per world, loaded once, restored per case.
+
+Every case starts from the same state, whatever ran before it in the world.  pybullet's
+``restoreState`` alone does not promise that for a link made of several collision shapes
+(bullet3 #4387): the saved contacts of its parts are put back in an order that depends on
+the world's history.  Such a character (or one with a mesh, which may be a compound of
+hulls) is reset the complete way: its contacts dropped, the state it was loaded in
+restored (it holds none) and the settling run again, step for step as in a fresh world.
+A character of one primitive shape a link keeps the cheap way, restoring the settled state,
+which gives the same bits (``tests/test_contracts.py`` runs cases alone, in order and
+reversed on every character; ``tools/bench.py --reset`` measures the cost of each way).
+"""
 
 from __future__ import annotations
 
@@ -18,6 +29,21 @@ _contacts = pb.getContactPoints
 _set_torques = pb.setJointMotorControlArray
 _step = pb.stepSimulation
 _TORQUE = pb.TORQUE_CONTROL
+
+
+_PARKED = 1.0e3  # m: a height no contact reaches
+_NO_FILE = b"unknown_file"  # the file name pybullet reports for a mesh it made itself (a cylinder's hull)
+
+
+def needs_complete_reset(body: int, cid: int) -> bool:
+    """Whether ``restoreState`` may not give a case its start state back: a link of several collision
+    shapes, or of a mesh file (which may hold several parts, each a convex hull of its own).  A cylinder,
+    which pybullet turns into one hull (a mesh of no file), is a single shape."""
+    for link in range(-1, pb.getNumJoints(body, physicsClientId=cid)):
+        shapes = pb.getCollisionShapeData(body, link, physicsClientId=cid)
+        if len(shapes) > 1 or any(s[2] == pb.GEOM_MESH and s[4] != _NO_FILE for s in shapes):
+            return True
+    return False
 
 
 class PyBulletWorld:
@@ -90,10 +116,14 @@ class PyBulletWorld:
                                      forces=[0.0] * len(self.joint_ids), physicsClientId=cid)
         for jid, q in zip(self.joint_ids, ch.neutral, strict=True):
             pb.resetJointState(self.body, jid, float(q), 0.0, physicsClientId=cid)
+        # Saved before any step, so it holds no contacts: the complete reset starts from it.
+        self._loaded = pb.saveState(physicsClientId=cid)
+        self._settle_steps = round(sim.settle_time / sim.dt)
+        self.complete_reset = needs_complete_reset(self.body, cid)
         info = pb.getDynamicsInfo(self.body, -1, physicsClientId=cid)
         identity = info[3] == (0.0, 0.0, 0.0) and info[4] == (0.0, 0.0, 0.0, 1.0)
         self._base_inertial = None if identity else pb.invertTransform(info[3], info[4])
-        self._settle(round(sim.settle_time / sim.dt))
+        self._settle(self._settle_steps)
         # Saved after at least one step, so the state carries its contact manifolds:
         # restoring it then replaces whatever contacts the previous case left behind
         # (a state saved before the first step lets them leak into the next case).
@@ -131,7 +161,16 @@ class PyBulletWorld:
     # ------------------------------------------------------------------ per case
 
     def reset(self) -> None:
-        pb.restoreState(self._start, physicsClientId=self.cid)
+        cid = self.cid
+        if not self.complete_reset:
+            pb.restoreState(self._start, physicsClientId=cid)
+            return
+        # Lifted out of reach, the character's contact points break on the next collision pass,
+        # so none of them survives into the restored state (which holds none of its own).
+        pb.resetBasePositionAndOrientation(self.body, (0.0, 0.0, _PARKED), (0.0, 0.0, 0.0, 1.0), physicsClientId=cid)
+        pb.performCollisionDetection(physicsClientId=cid)
+        pb.restoreState(self._loaded, physicsClientId=cid)
+        self._settle(self._settle_steps)
 
     def read(self) -> State:
         # The same queries as engine_code's read lines; this one is for callers outside a
