@@ -27,7 +27,7 @@ from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_ch
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
 from luxogp.errors import ConfigError, ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
-from luxogp.fitness import Layout, cases_frame, check_cases
+from luxogp.fitness import Layout, cases_frame, check_cases, table_cases
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_text, read_controller
 from luxogp.gp.primitives import make_pset
@@ -168,7 +168,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         log = pd.DataFrame(rows)
         meta = controller_meta(config, spec_name, character, evolution, source)
         controller = Controller(character.actuated, task.terminals, best.tokens(), meta)
-        cases = cases_frame(best.cases, config.fitness, task.layout)
+        cases = with_gait(cases_frame(best.cases, config.fitness, task.layout), controller, sidecar, task.layout)
         if run_dir is not None:
             atomic_write(run_dir / BEST, controller_text(controller))
             write_table(cases, run_dir / BEST_CASES)
@@ -185,6 +185,15 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
 
         write_run_report(run_dir)
     return result
+
+
+def with_gait(cases: pd.DataFrame, controller: Controller, sidecar: Path, layout: Layout) -> pd.DataFrame:
+    """The best's cases with their gait figures (:mod:`luxogp.analysis.gait`), from a replay of the same cases."""
+    from luxogp.analysis.gait import gait_cases
+
+    ctx = load_controller(controller, character=str(sidecar))
+    _, figures = gait_cases(ctx, table_cases(cases, layout))
+    return pd.concat([cases, figures], axis=1)
 
 
 @contextlib.contextmanager
@@ -329,17 +338,23 @@ def load_controller(path_or_controller: str | Path | Controller, character: str 
 
 
 def replay(controller: str | Path | Controller | ControllerContext, goals: float | Sequence,
-           character: str | None = None, backend: str | None = None) -> pd.DataFrame:
+           character: str | None = None, backend: str | None = None, gait: bool = False) -> pd.DataFrame:
     """Simulate a controller for each goal; one row per goal, columns as in ``best_cases.csv``.
 
     A goal is a distance, or for a task whose cases have several parameters a tuple of them;
-    a sequence is always a sequence of goals.
+    a sequence is always a sequence of goals.  ``gait``: the gait figures too
+    (:mod:`luxogp.analysis.gait`: take-offs, flights, hops, smoothness, work), from the same cases.
     """
     ctx = (controller if isinstance(controller, ControllerContext)
            else load_controller(controller, character, backend=backend))
     goals = [goals] if isinstance(goals, (int, float)) else list(goals)
     goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
                         ctx.layout, ctx.task.name)
+    if gait:
+        from luxogp.analysis.gait import gait_cases
+
+        cases, figures = gait_cases(ctx, goals)
+        return pd.concat([cases_frame(cases, ctx.fitness, ctx.layout), figures], axis=1)
     runner = ctx.runner(goals)
     try:
         cases = runner.run(ctx.controller.trees, goals)

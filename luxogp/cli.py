@@ -191,7 +191,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_replay(args: argparse.Namespace) -> int:
     from luxogp.api import replay
 
-    frame = replay(args.controller, [args.goal], character=args.character, backend=args.backend)
+    frame = replay(args.controller, [args.goal], character=args.character, backend=args.backend, gait=True)
     row = {k: _jsonable(v) for k, v in frame.iloc[0].to_dict().items()}
     if args.json:
         print(json.dumps(row))
@@ -226,6 +226,7 @@ def _controller_path(path: Path) -> Path:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from luxogp.analysis import evaluate, parse_goals
     from luxogp.analysis.evaluate import robust_rule
+    from luxogp.analysis.gait import hop_rule
 
     if args.controller.is_dir() and (args.controller / "summary.csv").is_file():
         return _evaluate_sweep(args)
@@ -239,8 +240,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         print(json.dumps({"summary": {k: _jsonable(v) for k, v in evaluation.summary.items()}, "goals": rows}))
         return 0
     layout = evaluation.layout
-    columns = [c for c in (*layout.params, "final_distance", "hit", "time_to_goal", *layout.terms, "fitness")
-               if c in evaluation.cases]
+    columns = [c for c in (*layout.params, "final_distance", "hit", "time_to_goal", *layout.terms, "fitness",
+                           "take_offs_per_s", "hops", "hop_share") if c in evaluation.cases]
     print(evaluation.cases[columns].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     s = evaluation.summary
     print(f"\n{s['goals']} goals: mean final error {100 * s['mean_final_error_m']:.2f} cm "
@@ -248,6 +249,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
           f"hits {s['hits']}/{s['goals']} within the allotment, {s['within_tolerance_at_end']}/{s['goals']} "
           f"within {100 * s['hit_tolerance_m']:g} cm at the end, falls {s['falls']}")
     print(f"robust: {'yes' if s['robust'] else 'no'} ({robust_rule()})")
+    print(f"hops: {'yes' if s['hops'] else 'no'} ({hop_rule()}): on {s['hopping_goals']} of {s['hop_goals']}; "
+          f"mean {s['mean_take_offs_per_s']:.1f} take-offs a second, {s['mean_hops']:.1f} hops, "
+          f"{s['mean_hop_share']:.0%} of the travel in hops, {s['mean_high_freq']:.0%} of the joints' motion "
+          f"above 8 Hz, {s['mean_work_j']:.1f} J of work")
     for column, what in getattr(evaluation.task_class, "counts", {}).items():
         print(f"{what} on {s[f'{column}_count']}/{s['goals']}")
     if evaluation.keys is not None:
@@ -294,17 +299,22 @@ def _evaluate_sweep(args: argparse.Namespace) -> int:
 def _print_heldout(table) -> None:
     """A sweep's held-out table: a line per run, then how many meet the robustness target."""
     from luxogp.analysis.evaluate import robust_rule
+    from luxogp.analysis.gait import hop_rule
     from luxogp.analysis.stats import wilson_interval
 
     shown = table.assign(value=table["value"].astype(str), mean_error_cm=100 * table["mean_final_error_m"])[
         ["value", "seed", "best_of_run_fitness", "mean_error_cm", "hits", "within_tolerance_at_end", "falls",
-         "robust"]].rename(columns={"within_tolerance_at_end": "at_end"})
+         "robust", *(["hops"] if "hops" in table else [])]].rename(columns={"within_tolerance_at_end": "at_end"})
     print(shown.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     goals = int(table["goals"].iloc[0])
     robust = int(table["robust"].sum())
     low, high = wilson_interval(robust, len(table))
     print(f"\n{robust} of {len(table)} runs meet the robustness target on {goals} goals ({robust_rule()}); "
           f"95 % Wilson interval {low:.0%}-{high:.0%}")
+    if "hops" in table:
+        both = int((table["robust"].astype(bool) & table["hops"].eq(True)).sum())  # NaN: scored before hops
+        low, high = wilson_interval(both, len(table))
+        print(f"{both} of {len(table)} are robust and hop ({hop_rule()}); 95 % Wilson interval {low:.0%}-{high:.0%}")
 
 
 def _warn_uncollected(sweep_dir: Path, command: str) -> None:

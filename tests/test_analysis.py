@@ -42,7 +42,7 @@ def test_evaluate_summarises_per_goal_rows(tiny_run):
     assert s["hits"] == int(cases["hit"].sum())
     assert s["robust"] == (s["mean_final_error_m"] <= 0.03 and s["hits"] >= 1.5)
     # The same goal evaluated here and replayed gives the same row.
-    again = luxogp.replay(tiny_run / "best_controller.sexp", [0.2])
+    again = luxogp.replay(tiny_run / "best_controller.sexp", [0.2], gait=True)
     pd.testing.assert_frame_equal(again.reset_index(drop=True), cases.iloc[[1]].reset_index(drop=True))
 
 

@@ -322,7 +322,7 @@ def test_goal_sensitivity_reports_both_backends_and_refuses_bad_input_in_one_lin
 # --------------------------------------------------------------------------- tools/gait.py
 
 
-def test_gait_sees_a_hop_take_off_and_a_standing_lamp_stay_down():
+def test_gait_sees_a_buzz_take_off_and_a_standing_lamp_stay_down():
     import dataclasses
 
     from luxogp.analysis.evaluate import evaluate
@@ -330,14 +330,14 @@ def test_gait_sees_a_hop_take_off_and_a_standing_lamp_stay_down():
 
     tool = _tool("gait")
     ctx = load_controller(HOP)
-    hop = tool.gait(ctx, 0.3)
-    assert hop["take_offs"] > 10 and hop["longest_air_s"] > 0.02 and hop["rise_m"] > 0.002
-    assert hop["approach_s"] < 3.0  # it arrives within the allotment
-    assert hop["final_m"] == evaluate(HOP, [0.3]).cases["final_distance"].iloc[0]  # the same case
+    buzz = tool.gait(ctx, 0.3)
+    assert buzz["take_offs_per_s"] > 5 and buzz["flights"] > 10 and buzz["hops"] == 0
+    assert 0.002 < buzz["highest_flight_m"] < 0.015 and buzz["high_freq"] > 0.5
+    assert buzz["final_distance"] == evaluate(HOP, [0.3]).cases["final_distance"].iloc[0]  # the same case
     still = dataclasses.replace(ctx, controller=dataclasses.replace(ctx.controller, trees=((Const(0.0),),) * 3))
     stand = tool.gait(still, 0.3)
-    assert stand["take_offs"] == 0 and stand["longest_air_s"] == 0.0 and abs(stand["rise_m"]) < 0.001
-    assert abs(stand["final_m"] - 0.3) < 0.01  # it never left its start
+    assert stand["flights"] == 0 and stand["longest_flight_s"] == 0.0 and stand["work_j"] < 0.05
+    assert abs(stand["final_distance"] - 0.3) < 0.01  # it never left its start
 
 
 def test_gait_refuses_bad_input_in_one_line(tmp_path):

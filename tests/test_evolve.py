@@ -209,7 +209,7 @@ def test_replay_reproduces_best_cases(tiny, tmp_path):
     import luxogp
 
     result = _run(tiny, tmp_path, "r")
-    frame = luxogp.replay(tmp_path / "r" / "best_controller.sexp", list(result.goals))
-    pd.testing.assert_frame_equal(frame, result.best_cases)
+    frame = luxogp.replay(tmp_path / "r" / "best_controller.sexp", list(result.goals), gait=True)
+    pd.testing.assert_frame_equal(frame, result.best_cases)  # the gait figures too
     on_disk = pd.read_csv(tmp_path / "r" / "best_cases.csv")
     assert np.allclose(on_disk["fitness"], result.best_cases["fitness"], rtol=0, atol=0)

@@ -1,13 +1,11 @@
-"""What a controller's gait looks like: how often the lamp leaves the floor, for how long, how high.
+"""What a controller's gait looks like: take-offs, flights, hops, smoothness and effort, goal by goal.
 
     python tools/gait.py CONTROLLER [--goals 0.15,0.3,0.5]
 
-Simulates CONTROLLER (on the backend its file records) to each goal and prints one Markdown row
-per goal: the take-offs of the base (the floor force on it going to zero) before it first comes
-within the hit tolerance of the goal, per second of that approach; the longest time in the air;
-how high the base rose above its start; and the final distance. Two controllers with the same
-held-out figures can move quite differently: a few hops of a centimetre, or a buzz of thirty
-tiny ones a second (docs/results.md, section 1, "The recipe").
+A thin shell over :mod:`luxogp.analysis.gait` (the figures ``luxogp evaluate`` reports and
+``best_cases.csv`` records): one Markdown row per goal, simulated on the backend the controller
+file records. Two controllers with the same held-out errors can move quite differently: two hops
+of 10 cm, or a buzz of thirty tiny ones a second (docs/results.md, section 1, "The recipe").
 """
 
 from __future__ import annotations
@@ -19,36 +17,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from luxogp.api import load_controller  # noqa: E402
+from luxogp.api import load_controller, replay  # noqa: E402
 from luxogp.errors import LuxoError  # noqa: E402
 
 
 def gait(ctx, goal: float) -> dict[str, float]:
-    """Take-offs before arrival (count and per second), longest airborne phase (s), rise (m), final distance (m)."""
-    runner = ctx.runner([goal])
-    force, x, z = [], [], []
-
-    def on_step(k, world) -> None:
-        s = world.read()
-        force.append(s.floor_force)
-        x.append(s.base_pos[0])
-        z.append(s.base_pos[2])
-
-    try:
-        row = runner.run(ctx.controller.trees, [goal], on_step=on_step)[0]
-    finally:
-        runner.close()
-    dt = ctx.sim.dt
-    air = [f <= 0.0 for f in force]
-    arrive = next((k for k, xk in enumerate(x) if abs(xk - x[0] - goal) < ctx.task.hit_tolerance), len(x))
-    take_offs = sum(1 for k in range(1, arrive) if air[k] and not air[k - 1])
-    longest = run = 0
-    for a in air:
-        run = run + 1 if a else 0
-        longest = max(longest, run)
-    final = float(row[ctx.layout.columns.index("final_distance")])
-    return {"take_offs": take_offs, "per_s": take_offs / max(arrive * dt, dt), "approach_s": arrive * dt,
-            "longest_air_s": longest * dt, "rise_m": max(z) - z[0], "final_m": final}
+    """The gait figures of the case to ``goal`` (:data:`luxogp.analysis.gait.GAIT_COLUMNS`) and its final distance."""
+    return replay(ctx, [goal], gait=True).iloc[0].to_dict()
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -62,13 +37,15 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError:
             raise LuxoError(f"--goals must be distances separated by commas, not {args.goals!r}") from None
         ctx = load_controller(args.controller)
-        print("| goal | take-offs before arriving | per second | longest in the air | base rose | final distance |")
-        print("|---|---|---|---|---|---|")
+        print("| goal | take-offs a second | flights | hops | longest flight | highest | travel in hops "
+              "| motion above 8 Hz | work | final distance |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         for goal in goals:
             g = gait(ctx, goal)
-            print(f"| {goal:g} m | {g['take_offs']} in {g['approach_s']:.2f} s | {g['per_s']:.0f} | "
-                  f"{1000 * g['longest_air_s']:.0f} ms | {1000 * g['rise_m']:.1f} mm | {100 * g['final_m']:.2f} cm |",
-                  flush=True)
+            print(f"| {goal:g} m | {g['take_offs_per_s']:.1f} | {g['flights']:.0f} | {g['hops']:.0f} | "
+                  f"{1000 * g['longest_flight_s']:.0f} ms | {100 * g['highest_flight_m']:.1f} cm | "
+                  f"{g['hop_share']:.0%} | {g['high_freq']:.0%} | {g['work_j']:.1f} J | "
+                  f"{100 * g['final_distance']:.2f} cm |", flush=True)
     except LuxoError as exc:
         print(f"gait: {exc}", file=sys.stderr)
         return 2

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from luxogp.analysis.gait import HOP_GOAL, hopping_goals, hops
 from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
@@ -119,7 +120,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         if not (math.isfinite(duration) and duration > 0):
             raise LuxoError(f"duration must be a positive number of seconds, got {duration!r}")
         ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
-    cases = replay(ctx, goals)  # which checks the cases' shape against the task's
+    cases = replay(ctx, goals, gait=True)  # which checks the cases' shape against the task's
     tol = ctx.task.hit_tolerance
     col = lambda name: cases[name].to_numpy(float).tolist()  # noqa: E731 - plain floats, exact sums below
     summary = {
@@ -141,6 +142,13 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     for column in getattr(ctx.task_class, "counts", {}):  # cases a task counts (limbo: those that touched the pole)
         summary[f"{column}_count"] = int((cases[column] > 0).sum())
     summary["robust"] = is_robust(summary)
+    distance = ctx.layout.params[0]
+    far = cases[cases[distance] >= HOP_GOAL]
+    summary["hop_goals"] = len(far)  # the goals on which a controller that hops must hop
+    summary["hopping_goals"] = int(hopping_goals(far).sum())
+    for column in ("take_offs_per_s", "hops", "hop_share", "high_freq", "work_j"):
+        summary[f"mean_{column}"] = nanmean(col(column))
+    summary["hops"] = hops(cases, distance)
     keys = None
     report = getattr(ctx.task_class, "key_report", None)
     if report is not None:

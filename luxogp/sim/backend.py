@@ -20,6 +20,10 @@ if TYPE_CHECKING:
     from luxogp.config import SimConfig
 
 
+#: m: how far above the floor a backend's ``ground()`` looks for the character's lowest point
+GROUND_RANGE = 1.0
+
+
 class State(NamedTuple):
     """What the world reports after a step (SI units, world frame); a tuple, cheap to make."""
 
@@ -69,6 +73,9 @@ class World(Protocol):
     def close(self) -> None:
         """Release the engine."""
 
+    # A backend may also say how high the character's lowest point is above the floor (m, at most
+    # GROUND_RANGE), for the gait figures (luxogp.analysis.gait); without it they are not measured:
+    # def ground(self) -> float: ...
     # A backend that takes props also has:
     # def place(self, name: str, position, quaternion) -> None: put prop ``name`` there (after a reset)
 

@@ -30,7 +30,7 @@ import numpy as np
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.errors import CharacterError
-from luxogp.sim.backend import Prop, State
+from luxogp.sim.backend import GROUND_RANGE, Prop, State
 from luxogp.sim.program import EngineCode
 
 os.environ.setdefault("MUJOCO_GL", "disable")  # physics only: never look for an OpenGL context
@@ -159,6 +159,7 @@ class MuJoCoWorld:
         self._qadr = [int(m.joint(n).qposadr[0]) for n in ch.actuated]
         self._dadr = [int(m.joint(n).dofadr[0]) for n in ch.actuated]
         self._bodies = [m.body(n).id for n in ch.link_order()]
+        self._floor_id, self._geoms = m.geom(FLOOR).id, None  # the character's geoms: found on first use
         # pybullet reports the base's inertial frame as the URDF gives it (MuJoCo's body_iquat are the
         # principal axes it found, which may be turned): the centre of mass, and the URDF's rpy
         link = ch.links[ch.root]
@@ -257,6 +258,17 @@ class MuJoCoWorld:
         for adr, tau in zip(self._dadr, torques, strict=True):
             self.data.qfrc_applied[adr] = float(tau)
         _step(self.model, self.data)
+
+    def ground(self) -> float:
+        """Height of the character's lowest point above the floor, m (at most :data:`GROUND_RANGE`;
+        negative while it presses into it)."""
+        m, d = self.model, self.data
+        mujoco.mj_kinematics(m, d)  # geom poses of this state (a step leaves them one step behind)
+        if self._geoms is None:
+            mine = set(self._bodies)
+            self._geoms = [g for g in range(m.ngeom) if g != self._floor_id and int(m.geom_bodyid[g]) in mine]
+        return min((mujoco.mj_geomDistance(m, d, g, self._floor_id, GROUND_RANGE, None) for g in self._geoms),
+                   default=GROUND_RANGE)
 
     def link_poses(self):
         mujoco.mj_kinematics(self.model, self.data)

@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 from luxogp.character import Character
 from luxogp.config import SimConfig
-from luxogp.sim.backend import Prop, State
+from luxogp.sim.backend import GROUND_RANGE, Prop, State
 from luxogp.sim.bullet import pb
 from luxogp.sim.program import EngineCode
 
@@ -26,6 +26,7 @@ _joint_states = pb.getJointStates
 _base_pose = pb.getBasePositionAndOrientation
 _base_velocity = pb.getBaseVelocity
 _contacts = pb.getContactPoints
+_closest = pb.getClosestPoints
 _set_torques = pb.setJointMotorControlArray
 _step = pb.stepSimulation
 _TORQUE = pb.TORQUE_CONTROL
@@ -223,6 +224,12 @@ class PyBulletWorld:
     def step(self, torques: Sequence[float]) -> None:
         _set_torques(self.body, self.joint_ids, _TORQUE, forces=torques, physicsClientId=self.cid)
         _step(self.cid)
+
+    def ground(self) -> float:
+        """Height of the character's lowest point above the floor, m (at most :data:`GROUND_RANGE`;
+        negative while it presses into it)."""
+        points = _closest(self.body, self.floor, GROUND_RANGE, physicsClientId=self.cid)
+        return min((p[8] for p in points), default=GROUND_RANGE)
 
     def link_poses(self):
         cid, body = self.cid, self.body
