@@ -71,7 +71,8 @@ LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", 
          ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2,
          ("task", "end_on_fall"): False, ("output", "report"): True, ("gp", "cull_after"): None,
          ("task", "pace"): None, ("fitness", "miss_weight"): 0.0, ("fitness", "miss_radius"): 0.015,
-         ("gp", "tune_miss_weight"): None, ("gp", "cull_by"): "champion"}
+         ("gp", "tune_miss_weight"): None, ("gp", "cull_by"): "champion", ("sim", "control_rate"): None,
+         ("sim", "target_smoothing"): 0.0}
 
 
 def config_hash(config: RunConfig) -> str:

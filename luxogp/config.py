@@ -85,11 +85,19 @@ class SimConfig(Section):
     floor_friction: NonNegFloat = 0.8
     self_collision: bool = False
     settle_time: NonNegFloat = 0.25  # s the character rests, holding its neutral pose, before t = 0
+    # The actuator: the trees evaluated this many times a second, their desired angles held in between
+    # (None: every physics step, as GP-97); and the time constant (s) of a first-order low-pass on the
+    # desired angles on their way to the springs (0: none).  Either keeps a controller from buzzing.
+    control_rate: Annotated[float, Field(gt=0, le=10_000)] | None = None
+    target_smoothing: Annotated[float, Field(ge=0, le=10)] = 0.0
 
     @model_validator(mode="after")
     def _dt_sane(self) -> SimConfig:
         if self.dt > 0.05:
             raise ValueError("sim.dt must be at most 0.05 s for a stable simulation")
+        if self.control_rate is not None and self.control_rate * self.dt > 1.0 + 1e-9:
+            raise ValueError(f"sim.control_rate ({self.control_rate:g} Hz) must not exceed the physics rate "
+                             f"(1 / sim.dt = {1 / self.dt:g} Hz)")
         return self
 
 

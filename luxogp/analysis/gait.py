@@ -3,9 +3,9 @@
 An animator sees at once whether a character hops or buzzes; these figures say it in numbers.
 A case is run once more with a recorder (:func:`gait_cases`): every step, the height of the
 character's lowest point above the floor (the backend's ``ground()``: its own collision
-queries) and the base's position, and the controller's desired angles, from which the PD
-springs' torques follow exactly.  Recording changes nothing of the motion: the case's row is
-bit for bit what a plain run gives (``tests/test_gait.py``).
+queries), the base's position, the joints' velocities and the torques the PD springs apply.
+Recording changes nothing of the motion: the case's row is bit for bit what a plain run gives
+(``tests/test_gait.py``).
 
 Per case (:data:`GAIT_COLUMNS`), over the approach (from the start until the base first comes
 within the hit tolerance of the goal, or the whole case if it never does):
@@ -43,7 +43,6 @@ import pandas as pd
 from luxogp.gp.controller import controller_code
 from luxogp.sim import case_time, simulate
 from luxogp.sim.program import build_program
-from luxogp.sim.spring import make_spring
 
 AIR = 0.001  # m: the lowest point higher than this above the floor is in the air
 HOP_TIME = 0.10  # s: a flight this long or longer ...
@@ -133,32 +132,25 @@ def record(ctx, runner, goal) -> tuple[np.ndarray, Trace | None]:
     (None when the backend cannot say where the floor is, or the case failed)."""
     world, task = runner.world, runner.task
     ground = getattr(world, "ground", None)
-    code = controller_code(ctx.controller.trees, task.terminals)
-    desired: list[tuple[float, ...]] = []
-    code = dataclasses.replace(code, lines=(*code.lines, f"_gait_desired(({', '.join(code.outputs)},))"),
-                               names={**code.names, "_gait_desired": desired.append})
-    xy, lowest, q, dq = [], [], [], []
+    torques: list[tuple[float, ...]] = []
+    xy, lowest, dq = [], [], []
 
     def on_step(k: int, w) -> None:
         s = w.read()
         xy.append(s.base_pos[:2])
         dq.append(s.dq)
         lowest.append(ground())
-        q.append(s.q)
 
     episode = task.episode(goal)
-    program = build_program(world, code, task)
+    program = build_program(world, controller_code(ctx.controller.trees, task.terminals), task,
+                            torque_probe=torques.append)
     row = simulate(world, program, episode, case_time(episode, ctx.task), on_step if ground else None)
     goal_xy = getattr(episode, "gx", None), getattr(episode, "gy", None)
-    if (ground is None or None in goal_xy or len(desired) != len(xy) - 1
+    if (ground is None or None in goal_xy or len(torques) != len(xy) - 1
             or not all(math.isfinite(v) for v in lowest)):
-        return row, None
-    spring = make_spring(ctx.character)
-    torques = [spring(d, qk, dqk) for d, qk, dqk in zip(desired, q, dq)]
-    if any(t is None for t in torques):
-        return row, None
+        return row, None  # no floor to ask, no goal point, or a case that failed
     return row, Trace(world.dt, goal_xy, ctx.task.hit_tolerance, np.array(xy), np.array(lowest), np.array(dq),
-                      np.array(torques, dtype=float).reshape(len(desired), ctx.character.n_joints))
+                      np.array(torques, dtype=float).reshape(len(torques), ctx.character.n_joints))
 
 
 def gait_cases(ctx, goals: Sequence[Any]) -> tuple[np.ndarray, pd.DataFrame]:

@@ -84,11 +84,12 @@ def make_world(character: Character, sim: SimConfig, props: Sequence[Prop] = ())
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
     from luxogp.errors import LuxoError
     from luxogp.registry import backends
+    from luxogp.sim.program import Actuator
 
     make = backends.get(sim.backend)
-    if not props:
-        return make(character, sim)
-    if not getattr(make, "takes_props", False):
+    if props and not getattr(make, "takes_props", False):
         raise LuxoError(f"sim.backend: backend '{sim.backend}' cannot hold props "
                         f"({', '.join(p.name for p in props)}), which this task needs")
-    return make(character, sim, props=tuple(props))
+    world = make(character, sim, props=tuple(props)) if props else make(character, sim)
+    world.actuator = Actuator.of(sim)  # how the case programs built for it hold and filter the desired angles
+    return world

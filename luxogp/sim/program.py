@@ -32,6 +32,7 @@ their hand-written fast path (``engine_code()``, ``step_code``).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 import weakref
@@ -92,6 +93,29 @@ class ControllerCode:
     names: Mapping[str, Any] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class Actuator:
+    """How the controller's desired angles reach the springs (``sim.control_rate``, ``sim.target_smoothing``).
+
+    ``period``: the trees are evaluated every ``period`` steps and their angles held in between
+    (1: every step, GP-97's way); ``alpha``: each step the springs' target moves this share of the
+    way to the desired angle, a first-order low-pass of time constant tau = dt (1 - alpha) / alpha
+    starting from the neutral pose (1: no filter).
+    """
+
+    period: int = 1
+    alpha: float = 1.0
+
+    @classmethod
+    def of(cls, sim) -> Actuator:
+        rate, tau = getattr(sim, "control_rate", None), getattr(sim, "target_smoothing", 0.0)
+        period = 1 if rate is None else max(1, round(1.0 / (rate * sim.dt)))
+        return cls(period, 1.0 if not tau else sim.dt / (tau + sim.dt))
+
+
+EVERY_STEP = Actuator()
+
+
 def callable_code(fn: Callable[..., Sequence[float]], terminals: Sequence[str], n_joints: int) -> ControllerCode:
     """Any Python callable ``fn(*sensors) -> desired angles`` as a controller (for tests and scripts)."""
     args = {name: f"s{i}" for i, name in enumerate(terminals)}
@@ -105,27 +129,35 @@ def _indent(lines: Sequence[str], depth: int) -> list[str]:
 
 
 def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str],
-                hooked: bool) -> str:
+                hooked: bool, actuator: Actuator = EVERY_STEP) -> str:
     """Source of ``case(<task args>, steps, dt, deadline, on_step) -> (failed, outputs)``.
 
     ``on_step(k)`` is called after the state of step k has been read (k = 0 is
     the start state) only in the ``hooked`` variant; a case still running at the
-    ``deadline`` (:data:`clock` seconds) raises :class:`OutOfTime`.
+    ``deadline`` (:data:`clock` seconds) raises :class:`OutOfTime`.  The ``actuator``
+    holds and filters the desired angles on their way to the springs.
     """
     missing = set(controller.args) - set(task.sensors)
     if missing:
         raise ValueError(f"the controller reads unknown terminals {sorted(missing)}")
     sensors = [f"{local} = {task.sensors[name]}" for name, local in controller.args.items()]
-    desired = [f"d{j} = {out}" for j, out in enumerate(controller.outputs)]
+    n = len(controller.outputs)
+    filtered = actuator.alpha != 1.0
+    aim = "r" if filtered else "d"  # the controller's own angles; d: what the springs aim at
+    control = [*sensors, *controller.lines, *(f"{aim}{j} = {out}" for j, out in enumerate(controller.outputs))]
+    if actuator.period > 1:  # evaluated every period steps, held in between
+        control = [f"if not k % {actuator.period}:", *_indent(control, 1)]
+    if filtered:
+        control += [f"d{j} = d{j} + {actuator.alpha!r} * (r{j} - d{j})" for j in range(n)]
+    init = [*task.init, "failed = False", *((f"d{j} = 0.0" for j in range(n)) if filtered else ())]
     lines = [f"def case({', '.join((*task.args, 'steps', 'dt', 'deadline', 'on_step'))}):",
-             *_indent(task.init, 1), "    failed = False", "    for k in range(steps + 1):",
+             *_indent(init, 1), "    for k in range(steps + 1):",
              "        t = k * dt", *_indent(engine.read, 2), *_indent(task.step, 2)]
     if hooked:
         lines.append("        on_step(k)")
     lines += ["        if k == steps:", "            break",
               f"        if not k % {CLOCK_EVERY} and _clock() > deadline:", "            raise _OutOfTime",
-              *_indent(sensors, 2), *_indent(controller.lines, 2), *_indent(desired, 2), *_indent(spring, 2),
-              *_indent(engine.apply, 2),
+              *_indent(control, 2), *_indent(spring, 2), *_indent(engine.apply, 2),
               f"    return failed, ({', '.join(task.outputs)},)"]
     return "\n".join(lines) + "\n"
 
@@ -172,14 +204,15 @@ class CaseProgram:
     """
 
     def __init__(self, engine: EngineCode, task: StepCode, controller: ControllerCode, spring: Sequence[str],
-                 plain: bool = False) -> None:
+                 plain: bool = False, actuator: Actuator = EVERY_STEP) -> None:
         self._parts = (engine, task, controller, spring)
         self._names = (engine.names, task.consts, controller.names)
         self._fns: dict[bool, Callable] = {}
         self.plain = plain
+        self.actuator = actuator
 
     def source(self, hooked: bool = False) -> str:
-        return case_source(*self._parts, hooked)
+        return case_source(*self._parts, hooked, self.actuator)
 
     def function(self, hooked: bool) -> Callable:
         if hooked not in self._fns:
@@ -223,18 +256,26 @@ def plain_step_code(task) -> StepCode:
                     sensors={name: f"_sv[{i}]" for i, name in enumerate(task.terminals)}, outputs=("None",))
 
 
-def build_program(world, controller: ControllerCode, task, plain: bool = False) -> CaseProgram:
+def build_program(world, controller: ControllerCode, task, plain: bool = False,
+                  torque_probe: Callable[[tuple[float, ...]], Any] | None = None) -> CaseProgram:
     """The controller fused with the world's engine calls, the task's step code and the character's springs.
 
     Each side uses its fast path when it has one (a backend's ``engine_code()``, a task's
     ``step_code``) unless ``plain`` asks for the plain-Python adapters (to test them, or to
-    measure what they cost).
+    measure what they cost).  The world's ``actuator`` (:func:`luxogp.sim.make_world` sets it from
+    the sim config) holds and filters the desired angles.  ``torque_probe`` is handed the springs'
+    torques every step (the gait figures' work), which changes nothing of the motion.
     """
     fast_engine, spring = _world_parts(world)
     engine = fast_engine if fast_engine is not None and not plain else plain_engine_code(world)
     fast_task = None if plain else getattr(task, "step_code", None)
     steps = fast_task if fast_task is not None else plain_step_code(task)
-    return CaseProgram(engine, steps, controller, spring, plain=fast_task is None)
+    if torque_probe is not None:
+        n = world.character.n_joints
+        spring = (*spring, f"_torque_probe(({', '.join(f'tau{i}' for i in range(n))},))")
+        controller = dataclasses.replace(controller, names={**controller.names, "_torque_probe": torque_probe})
+    return CaseProgram(engine, steps, controller, spring, plain=fast_task is None,
+                       actuator=getattr(world, "actuator", EVERY_STEP))
 
 
 #: per world, made once (a program is built per controller): its fast engine lines, if it has them, and its
