@@ -49,9 +49,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", help=BACKEND_HELP)
     p.add_argument("--json", action="store_true", help="print JSON with the columns of best_cases.csv")
 
-    p = sub.add_parser("check", help="validate a config and print it resolved")
+    p = sub.add_parser("check", help="validate a config, print it resolved, and check that its character stands")
     p.add_argument("config", type=Path)
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+
+    p = sub.add_parser("character", help="characters: draft a sidecar from a URDF")
+    csub = p.add_subparsers(dest="action", required=True, metavar="ACTION")
+    init = csub.add_parser("init", help="write character.yaml for a URDF, and check that it stands on both backends")
+    init.add_argument("urdf", type=Path)
+    init.add_argument("-o", "--out", type=Path, help="where to write the sidecar (default: character.yaml beside it)")
+    init.add_argument("--name", help="the character's name (default: the URDF's file name)")
+    init.add_argument("--force", action="store_true", help="replace an existing sidecar")
 
     add_export_command(sub)
 
@@ -203,9 +211,32 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from luxogp.api import character_of
     from luxogp.config import dump_config
+    from luxogp.sidecar import describe, stands
 
-    print(dump_config(_load(args)), end="")
+    config = _load(args)
+    print(dump_config(config), end="", flush=True)
+    _, sidecar, character = character_of(config, config.base_dir)
+    standing = stands(sidecar, config.sim.backend)
+    if not standing.stands:
+        raise LuxoError(describe(character, standing), sidecar)
+    print(f"# {describe(character, standing)}", file=sys.stderr)
+    return 0
+
+
+def cmd_character(args: argparse.Namespace) -> int:
+    from luxogp.sidecar import init_character
+
+    made = init_character(args.urdf, args.out, name=args.name, force=args.force)
+    print(f"wrote {made.path}; what it guessed:")
+    for line in made.notes:
+        print(f"  {line}")
+    for standing in made.standing:
+        print(f"  {'ok' if standing.stands else 'NO'}: it {standing.describe()}")
+    if not all(s.stands for s in made.standing):
+        raise LuxoError("the draft does not stand on every backend: edit it (see its notes), then luxogp check",
+                        made.path)
     return 0
 
 
@@ -431,7 +462,8 @@ def cmd_list(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"run": cmd_run, "list": cmd_list, "replay": cmd_replay, "check": cmd_check, "export": cmd_export,
+COMMANDS = {"run": cmd_run, "list": cmd_list, "replay": cmd_replay, "check": cmd_check, "character": cmd_character,
+            "export": cmd_export,
             "evaluate": cmd_evaluate, "sweep": cmd_sweep, "plot": cmd_plot, "report": cmd_report, "serve": cmd_serve}
 
 if __name__ == "__main__":

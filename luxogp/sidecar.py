@@ -1,0 +1,320 @@
+"""A character's sidecar drafted from its URDF, and the test that a character stands.
+
+``luxogp character init URDF`` writes ``character.yaml`` beside a URDF it has never seen:
+
+* actuated joints: every revolute and continuous joint (fixed and prismatic ones are left alone),
+  parent before child;
+* the neutral pose: every joint at 0 (clamped into its limits), or, if that does not stand, at the
+  middle of its limits;
+* the start height: the lowest collision point of the neutral pose 1 mm above the floor;
+* PD gains and torque limits from the masses: for each joint, the inertia it turns (the reduced
+  inertia of what it carries and of the rest, about its axis) and the torque gravity needs at full
+  stretch, or to hold up the body's share on a foot below it, whichever is more; ``kp`` lets gravity
+  bend it by at most 0.2 rad and gives at least a 4 Hz swing, ``kd`` damps it (damping ratio 0.7)
+  within what an explicit spring stands at ``sim.dt`` = 1/240 s (kd dt / I at most 0.5), the torque
+  limit is the URDF's ``effort`` (or 3 x gravity's need without one);
+* fall links: the root, unless it is a foot, and every link that is not on the way from it to a foot
+  (the feet are the links on the floor in the neutral pose): a lamp's arms and head, a quadruped's trunk.
+
+It then checks that the draft stands for 2 s on every backend (:func:`stands`: no fall, the base
+where it started, the pose kept) and, if not, doubles kp and the torque limits, twice at most, then
+tries the middle of the joint ranges; it says what it guessed and how the stand went.  ``luxogp check``
+runs the same stand for a config's character.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from luxogp.character import CHARACTER_FILE, Character, Joint, load_character, parse_urdf
+from luxogp.errors import CharacterError, LuxoError
+from luxogp.results import atomic_write
+
+GRAVITY = 9.81
+STAND_TIME = 2.0  # s
+MAX_SAG = 0.2  # rad gravity may bend a joint at full stretch
+MIN_SWING_HZ = 4.0
+DAMPING_RATIO = 0.7
+DT = 1 / 240  # the default sim.dt, for the explicit spring's limit kd dt / I < 0.5
+FOOT = 0.005  # m: a link whose lowest point is this close to the floor stands on it
+
+
+@dataclass(frozen=True)
+class Standing:
+    """How a character held its neutral pose for :data:`STAND_TIME` on one backend."""
+
+    backend: str
+    stands: bool
+    moved_m: float  # how far the base drifted
+    joint_deviation: float  # mean distance from neutral at the end, per joint range
+    fell: bool
+    end_speed: float  # m/s of the base at the end
+
+    def describe(self) -> str:
+        if self.stands:
+            return (f"stands for {STAND_TIME:g} s on {self.backend} (the base moved {1000 * self.moved_m:.1f} mm, "
+                    f"the pose within {100 * self.joint_deviation:.1f} % of the joints' ranges)")
+        why = ("falls (a fall link on the floor, or the base tipped over)" if self.fell
+               else f"does not hold still (the base moved {100 * self.moved_m:.1f} cm, the pose "
+                    f"{100 * self.joint_deviation:.0f} % off, {100 * self.end_speed:.1f} cm/s at the end)")
+        return f"{why} on {self.backend} in its neutral pose"
+
+
+def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAND_TIME) -> Standing:
+    """Hold the neutral pose for ``seconds``: no fall, the base within 1 cm of its start, the joints within
+    5 % of their ranges of neutral, the base at rest at the end."""
+    from luxogp.api import cases_frame
+    from luxogp.config import FitnessConfig, SimConfig, TaskConfig
+    from luxogp.gp.tree import Const
+    from luxogp.parallel import CaseRunner, EvalSpec
+
+    ch = load_character(sidecar)
+    goal = 0.1
+    spec = EvalSpec(str(Path(sidecar)), SimConfig(backend=backend), TaskConfig(duration=seconds), FitnessConfig(),
+                    (goal,))
+    runner = CaseRunner(spec)
+    try:
+        rows = runner.run(tuple((Const(0.0),) for _ in range(ch.n_joints)), (goal,))
+    finally:
+        runner.close()
+    case = cases_frame(rows, FitnessConfig()).iloc[0]
+    moved = abs(float(case["final_distance"]) - goal) if math.isfinite(case["final_distance"]) else math.inf
+    ok = (not case["failed"] and case["fall"] == 0 and moved < 0.01 and case["neutral"] < 0.05
+          and case["end_speed"] < 0.02)
+    return Standing(backend, bool(ok), moved, float(case["neutral"]), bool(case["fall"] or case["failed"]),
+                    float(case["end_speed"]))
+
+
+# --------------------------------------------------------------------------- the draft
+
+
+@dataclass
+class Pose:
+    """The figure in one pose, fixed at the origin: per link its lowest point (m), the frames and masses."""
+
+    lowest: dict[str, float]
+    low_point: dict[str, np.ndarray]  # where each link comes lowest, world
+    com: dict[str, np.ndarray]  # centre of mass, world
+    mass: dict[str, float]
+    inertia: dict[str, float]  # the largest principal moment, kg m^2
+    joint_origin: dict[str, np.ndarray]
+    joint_axis: dict[str, np.ndarray]
+
+
+def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float]) -> Pose:
+    """The figure at ``angles`` (rad), from pybullet's own reading of the URDF (meshes included)."""
+    from luxogp.sim.bullet import pb
+
+    cid = pb.connect(pb.DIRECT)
+    try:
+        body = pb.loadURDF(str(urdf), (0, 0, 0), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                           physicsClientId=cid)
+        if body < 0:
+            raise CharacterError("pybullet cannot load it", urdf)
+        floor = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid),
+                                   basePosition=(0, 0, -10.0), physicsClientId=cid)
+        index, links = {}, {}
+        root = pb.getBodyInfo(body, physicsClientId=cid)[0].decode()
+        links[-1] = root
+        for i in range(pb.getNumJoints(body, physicsClientId=cid)):
+            info = pb.getJointInfo(body, i, physicsClientId=cid)
+            index[info[1].decode()] = i
+            links[i] = info[12].decode()
+        for name, q in angles.items():
+            pb.resetJointState(body, index[name], q, 0.0, physicsClientId=cid)
+        pb.performCollisionDetection(physicsClientId=cid)
+        lowest, low_point, com, mass, inertia, origin, axis = {}, {}, {}, {}, {}, {}, {}
+        for i, link in links.items():
+            points = pb.getClosestPoints(body, floor, 20.0, linkIndexA=i, physicsClientId=cid)
+            nearest = min(points, key=lambda p: p[8], default=None)
+            lowest[link] = math.inf if nearest is None else nearest[8] - 10.0
+            low_point[link] = np.array(nearest[5] if nearest is not None else (0.0, 0.0, math.inf))
+            dyn = pb.getDynamicsInfo(body, i, physicsClientId=cid)
+            mass[link], inertia[link] = float(dyn[0]), float(max(dyn[2]))
+            if i < 0:
+                pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+                com[link] = np.array(pb.multiplyTransforms(pos, orn, dyn[3], dyn[4])[0])
+            else:
+                state = pb.getLinkState(body, i, computeForwardKinematics=1, physicsClientId=cid)
+                com[link] = np.array(state[0])
+        for name, i in index.items():
+            info = pb.getJointInfo(body, i, physicsClientId=cid)
+            state = pb.getLinkState(body, i, computeForwardKinematics=1, physicsClientId=cid)
+            origin[name] = np.array(state[4])  # the child link's frame: the joint
+            rot = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+            a = rot @ np.array(info[13])
+            axis[name] = a / max(np.linalg.norm(a), 1e-12)
+        return Pose(lowest, low_point, com, mass, inertia, origin, axis)
+    finally:
+        pb.disconnect(cid)
+
+
+def subtree(joints: dict[str, Joint], joint: str) -> list[str]:
+    """The links a joint carries: its child and everything below it."""
+    out, stack = [], [joints[joint].child]
+    while stack:
+        link = stack.pop()
+        out.append(link)
+        stack += [j.child for j in joints.values() if j.parent == link]
+    return out
+
+
+def gains(pose: Pose, joints: dict[str, Joint], actuated: Sequence[str],
+          feet: Sequence[str]) -> tuple[dict, dict, dict, list[str]]:
+    """kp, kd and torque limit per joint (see the module docstring), and what is worth saying about them."""
+    kp, kd, limit, notes = {}, {}, {}, []
+    share = sum(pose.mass.values()) * GRAVITY / max(len(feet), 1)  # N each foot bears, standing
+    for name in actuated:
+        carried = set(subtree(joints, name))
+        a, o = pose.joint_axis[name], pose.joint_origin[name]
+
+        def lever(point: np.ndarray, a=a, o=o) -> float:  # its distance from the joint's axis
+            r = point - o
+            return float(np.linalg.norm(r - (r @ a) * a))
+
+        need, inertia = 0.0, {True: 0.0, False: 0.0}  # about the axis: what the joint carries, and the rest
+        for link in pose.mass:
+            if link in carried:
+                need += pose.mass[link] * GRAVITY * lever(pose.com[link])
+            inertia[link in carried] += pose.mass[link] * lever(pose.com[link]) ** 2 + pose.inertia[link]
+        for foot in carried.intersection(feet):  # a leg's joint also holds up the body standing on that foot
+            need = max(need, share * lever(pose.low_point[foot]))
+        # A free-floating figure: the spring turns both sides against each other, so what it sees is the
+        # reduced inertia of the two, at most the lighter side's.
+        both = inertia[True] + inertia[False]
+        felt = max(inertia[True] * inertia[False] / both if both > 0 else 0.0, 1e-7)
+        k = max(need / MAX_SAG, felt * (2 * math.pi * MIN_SWING_HZ) ** 2)
+        d = min(2 * DAMPING_RATIO * math.sqrt(k * felt), 0.5 * felt / DT)
+        effort = joints[name].effort
+        tau = effort if effort > 0 else 3 * need
+        if effort > 0 and effort < 1.2 * need:
+            notes.append(f"joint {name}: the URDF's effort ({effort:g} N m) is below 1.2 x the {need:.3g} N m "
+                         "gravity needs at full stretch")
+        kp[name], kd[name], limit[name] = _round(k), _round(d), _round(max(tau, 1e-3))
+    return kp, kd, limit, notes
+
+
+def _round(x: float) -> float:
+    return float(f"{x:.3g}")
+
+
+def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[dict[str, Any], list[str]]:
+    """A sidecar (as a mapping) for ``urdf``, and the notes on what was guessed; ``neutral``: "zero" or "middle"."""
+    links, joints, root = parse_urdf(urdf)
+    order = [root]
+    for link in order:
+        order += [j.child for j in joints.values() if j.parent == link]
+    actuated = [j.name for link in order for j in joints.values() if j.parent == link
+                and j.type in ("revolute", "continuous")]
+    if not actuated:
+        raise CharacterError("has no revolute or continuous joint to drive", urdf)
+    angles = {}
+    for n in actuated:
+        j = joints[n]
+        bounded = j.type == "revolute" and math.isfinite(j.lower) and math.isfinite(j.upper)
+        if neutral == "middle" and bounded:
+            angles[n] = (j.lower + j.upper) / 2
+        else:
+            angles[n] = min(max(0.0, j.lower), j.upper) if bounded else 0.0
+    pose = measure_pose(urdf, joints, angles)
+    bottom = min(pose.lowest.values())
+    if not math.isfinite(bottom):
+        raise CharacterError("has no collision geometry: nothing could stand on the floor", urdf)
+    feet = sorted(link for link, z in pose.lowest.items() if z - bottom <= FOOT)
+    parent = {j.child: j.parent for j in joints.values()}
+    legs = set()  # the links on the way from the root to a foot, the root itself left out
+    for foot in feet:
+        link = foot
+        while link != root:
+            legs.add(link)
+            link = parent[link]
+    fall = [link for link in order if link not in feet and link not in legs]
+    kp, kd, limit, notes = gains(pose, joints, actuated, feet)
+    skipped = [f"{j.name} ({j.type})" for j in joints.values() if j.name not in actuated]
+    sidecar = {
+        "name": name or urdf.stem,
+        "description": f"drafted by luxogp character init from {urdf.name}: {len(actuated)} actuated joints",
+        "urdf": urdf.name,
+        "base_link": root,
+        "actuated_joints": actuated,
+        "neutral_deg": {n: _round(math.degrees(q)) if abs(q) > 1e-12 else 0.0 for n, q in angles.items()},
+        "pd": {"kp": kp, "kd": kd, "torque_limit": limit},
+        "fall_links": fall,
+        "max_tilt_deg": 60.0,
+        "start": {"base_position": [0.0, 0.0, _round(-bottom + 0.001)], "base_yaw_deg": 0.0},
+    }
+    notes = [f"actuated joints: {', '.join(actuated)} (every revolute and continuous joint)"
+             + (f"; left alone: {', '.join(skipped)}" if skipped else ""),
+             f"neutral pose: {'the middle of each joint range' if neutral == 'middle' else 'every joint at 0'}",
+             f"on the floor: {', '.join(feet)}; fall links (neither on the floor nor on the way to it): "
+             f"{', '.join(fall) or 'none'}",
+             f"start height: {100 * (-bottom + 0.001):.2f} cm (the lowest collision point 1 mm above the floor)",
+             "PD gains from the masses: gravity bends a joint at most 0.2 rad, a swing of at least 4 Hz, "
+             "damping ratio 0.7 (kd dt / I <= 0.5 at dt = 1/240 s), torque limits from the URDF's effort",
+             *notes]
+    return sidecar, notes
+
+
+@dataclass
+class Initialised:
+    path: Path
+    notes: list[str]
+    standing: list[Standing]
+
+
+def init_character(urdf: str | Path, out: str | Path | None = None, name: str | None = None,
+                   force: bool = False, backends: Sequence[str] = ("pybullet", "mujoco")) -> Initialised:
+    """Write a drafted sidecar for ``urdf`` (``character.yaml`` beside it unless ``out`` says where) and test
+    that it stands on ``backends``; stiffer springs (x2, x4) or the middle of the joint ranges if it does not."""
+    urdf = Path(urdf)
+    if not urdf.is_file():
+        raise LuxoError("no such file", urdf)
+    out = Path(out) if out is not None else urdf.parent / CHARACTER_FILE
+    if out.is_dir():
+        out = out / CHARACTER_FILE
+    if out.exists() and not force:
+        raise LuxoError("exists already (--force replaces it)", out)
+    try:
+        rel = os.path.relpath(urdf.resolve(), out.parent.resolve())
+    except ValueError:
+        rel = ".."
+    if rel.startswith(".."):
+        raise LuxoError(f"must be in {urdf.name}'s folder or above it (a sidecar's URDF path stays inside its folder)",
+                        out)
+    tried: list[Standing] = []
+    for neutral in ("zero", "middle"):
+        sidecar, notes = draft(urdf, name, neutral)
+        sidecar["urdf"] = Path(rel).as_posix()
+        for stiffer in (1, 2, 4):
+            if stiffer > 1:  # kd stays: more would break the explicit spring's limit
+                for key in ("kp", "torque_limit"):
+                    sidecar["pd"][key] = {j: _round(v * 2) for j, v in sidecar["pd"][key].items()}
+            write_sidecar(out, sidecar, notes)
+            tried = [stands(out, b) for b in backends]
+            if all(s.stands for s in tried):
+                if stiffer > 1:
+                    notes.append(f"springs stiffened x{stiffer} (kp and torque limits) to stand")
+                    write_sidecar(out, sidecar, notes)
+                return Initialised(out, notes, tried)
+    notes.append("it does not stand: edit neutral_deg, pd and start, then run luxogp check")
+    write_sidecar(out, sidecar, notes)
+    return Initialised(out, notes, tried)
+
+
+def write_sidecar(path: Path, sidecar: dict[str, Any], notes: Sequence[str]) -> Path:
+    head = ["# Drafted by `luxogp character init`: what it guessed (check each, then `luxogp check`):",
+            *(f"#   {line}" for line in notes)]
+    body = yaml.safe_dump(sidecar, sort_keys=False, default_flow_style=None, width=100)
+    return atomic_write(path, "\n".join(head) + "\n" + body)
+
+
+def describe(character: Character, standing: Standing) -> str:
+    return f"character '{character.name}' {standing.describe()}"
