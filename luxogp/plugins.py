@@ -17,6 +17,8 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
      "hop to the X through an animator's key poses (joint angles, base height or position at key times)"),
     ("tasks", "limbo", "luxogp.tasks.limbo:LimboTask",
      "GP-97's limbo: hop to the X under a pole across the path without touching it"),
+    ("tasks", "hop_flight", "luxogp.tasks.flight:FlightHopTask",
+     "hop, in hops: style terms that ask for flight (shuffle) and punish chatter"),
     ("selections", "tournament", "luxogp.selection:tournament",
      "the best of gp.tournament_size individuals drawn at random"),
     ("selections", "proportionate", "luxogp.selection:proportionate",

@@ -60,8 +60,8 @@ def cli(*args, env_extra=None, cwd=None):
 
 
 def test_every_kind_has_its_builtins_with_a_description():
-    expected = {"tasks": {"hop", "goal_in_plane", "keyframes", "limbo"},
-                "terms": {"early", "still", "fall", "neutral", "keys", "pole"},
+    expected = {"tasks": {"hop", "goal_in_plane", "keyframes", "limbo", "hop_flight"},
+                "terms": {"early", "still", "fall", "neutral", "keys", "pole", "chatter", "shuffle"},
                 "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet", "mujoco"},
                 "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
@@ -86,7 +86,7 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 
 @pytest.mark.parametrize(("key", "value", "message"), [
     ("task.name", "hopp",
-     "task.name: unknown task 'hopp' (known: goal_in_plane, hop, keyframes, limbo); did you mean 'hop'?"),
+     "task.name: unknown task 'hopp' (known: goal_in_plane, hop, hop_flight, keyframes, limbo); did you mean 'hop'?"),
     ("sim.backend", "bullet", "sim.backend: unknown physics backend 'bullet' (known: mujoco, pybullet)"),
     ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
     ("fitness.phase", "sqr", "did you mean 'sqrt'?"),
