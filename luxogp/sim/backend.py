@@ -20,6 +20,10 @@ if TYPE_CHECKING:
     from luxogp.config import SimConfig
 
 
+#: m: how far above the floor a backend's ``ground()`` looks for the character's lowest point
+GROUND_RANGE = 1.0
+
+
 class State(NamedTuple):
     """What the world reports after a step (SI units, world frame); a tuple, cheap to make."""
 
@@ -69,6 +73,9 @@ class World(Protocol):
     def close(self) -> None:
         """Release the engine."""
 
+    # A backend may also say how high the character's lowest point is above the floor (m, at most
+    # GROUND_RANGE), for the gait figures (luxogp.analysis.gait); without it they are not measured:
+    # def ground(self) -> float: ...
     # A backend that takes props also has:
     # def place(self, name: str, position, quaternion) -> None: put prop ``name`` there (after a reset)
 
@@ -77,11 +84,12 @@ def make_world(character: Character, sim: SimConfig, props: Sequence[Prop] = ())
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
     from luxogp.errors import LuxoError
     from luxogp.registry import backends
+    from luxogp.sim.program import Actuator
 
     make = backends.get(sim.backend)
-    if not props:
-        return make(character, sim)
-    if not getattr(make, "takes_props", False):
+    if props and not getattr(make, "takes_props", False):
         raise LuxoError(f"sim.backend: backend '{sim.backend}' cannot hold props "
                         f"({', '.join(p.name for p in props)}), which this task needs")
-    return make(character, sim, props=tuple(props))
+    world = make(character, sim, props=tuple(props)) if props else make(character, sim)
+    world.actuator = Actuator.of(sim)  # how the case programs built for it hold and filter the desired angles
+    return world
