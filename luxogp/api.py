@@ -148,6 +148,12 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             if run_dir is not None:
                 write_table(pd.DataFrame(rows), run_dir / LOG)
 
+        keep = []
+        if run_dir is not None and config.export.enabled:  # each generation's best, for the report's slider
+            from luxogp.export.generations import KeepGenerationBests
+
+            meta = controller_meta(config, spec_name, character, (None, None), source)
+            keep.append(KeepGenerationBests(run_dir, character.actuated, task.terminals, meta))
         workers = config.workers or default_workers()
         evaluator = make_evaluator(spec, workers, config.parallel)
         try:
@@ -159,14 +165,15 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
                 writer = resume.writer() if resume is not None else CheckpointWriter(run_dir, identity)
                 save = lambda state: writer(state, rows)  # noqa: E731
             evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
-                                  schedule, hooks=[log_generation, *hooks], checkpoint=save, stop=stop,
+                                  schedule, hooks=[log_generation, *keep, *hooks], checkpoint=save, stop=stop,
                                   layout=task.layout, starts=starts)
             best = evolution.run(start)
         finally:
             evaluator.close()
 
         log = pd.DataFrame(rows)
-        meta = controller_meta(config, spec_name, character, evolution, source)
+        meta = controller_meta(config, spec_name, character, (evolution.best_generation, evolution.best_final),
+                               source)
         controller = Controller(character.actuated, task.terminals, best.tokens(), meta)
         cases = cases_frame(best.cases, config.fitness, task.layout)
         if run_dir is not None:
@@ -175,9 +182,11 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             if config.output.plots:
                 plot_log(log, run_dir / PLOT, title=config.name)
             if config.export.enabled:
+                from luxogp.export.generations import export_generations
                 from luxogp.export.run import export_run
 
                 export_run(load_controller(controller, character=str(sidecar)), run_dir, goals, config.export)
+                export_generations(run_dir, str(sidecar), goals, config.export)
         result = RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation,
                            extras={"population": evolution.population})
     if run_dir is not None and config.output.report:  # once the folder is no longer marked as running
@@ -239,12 +248,13 @@ def run_config(run_dir: str | Path, overrides: Sequence[str] = ()) -> RunConfig:
     return load_config(run_dir / CONFIG, list(overrides))
 
 
-def controller_meta(config: RunConfig, spec_name: str, character: Character, evolution: Evolution,
+def controller_meta(config: RunConfig, spec_name: str, character: Character, best: tuple[int | None, float | None],
                     source: str | None) -> dict[str, Any]:
+    """A controller file's settings and origin; ``best`` is the (generation, fitness) it was found with."""
     dump = config.to_dict()
     origin = {
-        "run": config.name, "seed": config.seed, "generation": evolution.best_generation,
-        "fitness": evolution.best_final, "population": config.gp.population,
+        "run": config.name, "seed": config.seed, "generation": best[0],
+        "fitness": best[1], "population": config.gp.population,
         "generations": config.gp.generations, "luxogp": __version__,
     }
     if source:

@@ -30,6 +30,8 @@ RUNNING = ".running"  # held (``host pid``) while a process runs the folder
 PREVIEW = "preview.gif"
 FILMSTRIP = "filmstrip.png"
 REPORT = "report.html"
+GENERATIONS = "generations"  # each generation's best controller, when it changed (luxogp.export.generations)
+GENERATIONS_GLB = "generations.glb"  # their motions on one case, for the report's generation slider
 
 
 def atomic_write(path: Path, data: bytes | str, before_rename: Callable[[], None] | None = None) -> Path:

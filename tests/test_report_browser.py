@@ -132,9 +132,10 @@ def test_served_runs_list_and_a_finished_run(browser, served, demo_run):
         page.open(url)
         rows = page.page.locator("#runs-body tr")
         assert rows.count() == 2
-        states = {rows.nth(i).locator("a").inner_text(): rows.nth(i).get_attribute("data-state") for i in range(2)}
+        states = {rows.nth(i).locator("a.run-link").inner_text(): rows.nth(i).get_attribute("data-state")
+                  for i in range(2)}
         assert states == {"finished": "finished", "running": "running"}
-        page.page.click("text=finished")
+        page.page.click("a.run-link:text-is('finished')")
         page.page.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         check_viewer(page.page, len(pd.read_csv(demo_run / "best_cases.csv")))
         page.check_clean()

@@ -15,7 +15,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, LOG, RUNNING, claim_holder
+from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, GENERATIONS_GLB, LOG, RUNNING, claim_holder
 
 SUMMARY = "summary.csv"
 COMPARE = "compare.csv"
@@ -23,7 +23,9 @@ HELDOUT = "heldout.csv"
 MOTION_SUFFIXES = (".glb", ".gltf", ".usda", ".usdc", ".usdz")
 #: the log columns a report draws or prints
 LOG_COLUMNS = ("generation", "individuals", "best_fitness", "median_fitness", "best_final_fitness", "best_hits",
-               "best_of_run", "best_of_run_generation", "phase", "simulations", "distinct", "mean_size")
+               "best_of_run", "best_of_run_generation", "phase", "simulations", "distinct", "mean_size", "wall_s")
+#: how many of the last generations the pace of a running run is measured over
+PACE_WINDOW = 5
 
 
 @dataclass
@@ -79,9 +81,57 @@ class RunFolder:
         return read_text(self.path / BEST) if BEST in self.files else None
 
     def log_columns(self) -> dict[str, list]:
-        """The log as columns of plain numbers (None for a missing value), for the page's charts."""
-        return {c: [None if isinstance(v, float) and not math.isfinite(v) else v for v in self.log[c].tolist()]
-                for c in LOG_COLUMNS if c in self.log}
+        """The log as columns of plain numbers (None for a missing value), for the page's charts.
+
+        ``elapsed_s`` is added: the wall time since the run started, at the end of each generation
+        (the sum of ``wall_s``, which the log keeps per generation).
+        """
+        columns = {c: [finite(v) for v in self.log[c].tolist()] for c in LOG_COLUMNS if c in self.log}
+        if "wall_s" in columns:
+            total, elapsed = 0.0, []
+            for v in columns["wall_s"]:
+                total += v if isinstance(v, int | float) else 0.0
+                elapsed.append(round(total, 3))
+            columns["elapsed_s"] = elapsed
+        return columns
+
+    def settings(self) -> dict[str, Any]:
+        """The settings a list of runs shows to tell them apart."""
+        config = self.config
+        section = lambda name: config.get(name) if isinstance(config.get(name), dict) else {}  # noqa: E731
+        gp, task, sim, cases = section("gp"), section("task"), section("sim"), section("cases")
+        facts = {"task": task.get("name", "hop"), "character": config.get("character"), "seed": config.get("seed"),
+                 "backend": sim.get("backend", "pybullet"), "population": gp.get("population"),
+                 "generations": gp.get("generations"), "selection": gp.get("selection"), "cases": cases.get("count")}
+        return {k: v for k, v in facts.items() if isinstance(v, str | int | float) and not isinstance(v, bool)}
+
+    def pace(self) -> dict[str, float | None]:
+        """Wall time so far, simulations a second and (while it runs) the time left, from the log's last rows."""
+        out: dict[str, float | None] = {"elapsed_s": None, "sims_per_s": None, "eta_s": None}
+        if "wall_s" not in self.log or not len(self.log):
+            return out
+        wall = pd.to_numeric(self.log["wall_s"], errors="coerce")
+        out["elapsed_s"] = finite(float(wall.sum()))
+        recent = wall.tail(PACE_WINDOW)
+        spent = float(recent.sum())
+        if "simulations" in self.log and spent > 0:
+            sims = float(pd.to_numeric(self.log["simulations"], errors="coerce").tail(PACE_WINDOW).sum())
+            out["sims_per_s"] = finite(sims / spent)
+        last, now = self.last_generation, self.generation
+        if self.state == "running" and last is not None and now is not None and len(recent.dropna()):
+            out["eta_s"] = finite(max(last - now, 0) * float(recent.mean()))
+        return out
+
+    def facts(self) -> dict[str, Any]:
+        """What a list of runs shows beside a run's state: its settings, pace, motion and sweep."""
+        sweep = sweep_of(self.path)
+        return {"name": self.name, "settings": self.settings(), "pace": self.pace(),
+                "motion": self.motion() is not None,
+                "sweep_depth": len(self.path.relative_to(sweep).parts) if sweep is not None else None}
+
+    def generations_motion(self) -> str | None:
+        """``generations.glb``: the best of each kept generation on one case, if the run wrote it."""
+        return self.file(GENERATIONS_GLB)
 
 
 def is_run_folder(path: Path) -> bool:
@@ -141,6 +191,26 @@ def find_runs(root: Path, depth: int = 4) -> list[Path]:
 
     walk(root, 0)
     return found
+
+
+def sweep_of(run_dir: Path, root: Path | None = None, depth: int = 3) -> Path | None:
+    """The sweep folder a run folder belongs to: the nearest folder above it with a sweep's files.
+
+    Looks at most ``depth`` levels up, and never above ``root`` when one is given.
+    """
+    folder = run_dir
+    for _ in range(depth):
+        if root is not None and (folder == root or root not in folder.parents):
+            return None
+        folder = folder.parent
+        if is_sweep_folder(folder):
+            return folder
+    return None
+
+
+def finite(value: Any) -> Any:
+    """``value``, or None for a float that is not finite (JSON has no NaN or infinity)."""
+    return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
 def read_csv(path: Path) -> pd.DataFrame | None:

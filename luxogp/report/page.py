@@ -16,14 +16,22 @@ from html import escape
 from importlib import resources
 from pathlib import Path
 from typing import Any
+from urllib.parse import quote
 
 import numpy as np
 import pandas as pd
 
-from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, read_csv, when
-from luxogp.results import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW
+from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, read_csv, sweep_of, when
+from luxogp.results import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW, REPORT
 
 IMAGES = (PREVIEW, FILMSTRIP, PLOT)
+#: the x-axes a page's curves can be drawn against: log column, label
+X_AXES = (("individuals", "individuals examined"), ("generation", "generation"), ("elapsed_s", "wall time (s)"))
+#: the charts of a page (their ids); js/main.js says what each draws
+CHARTS = ("fitness", "hits", "diversity", "size")
+#: the sortable columns of a list of runs: the key the script sorts on, the heading
+RUN_COLUMNS = (("path", "run"), ("state", "state"), ("generation", "generation"), ("best_of_run", "best of run"),
+               ("settings", "settings"), ("pace", "pace"), ("updated", "updated"))
 TEXTS = (BEST, CONFIG, LOG, BEST_CASES)
 
 
@@ -55,12 +63,16 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     """
     motion = run.motion()
     data: dict[str, Any] = {"kind": "run", "state": run.state, "generation": run.generation,
-                            "log": run.log_columns(), "live": live, "interval": 2000, "motion": None}
+                            "last_generation": run.last_generation, "pace": run.pace(),
+                            "log": run.log_columns(), "live": live, "interval": 2000, "motion": None,
+                            "generations": None}
     if motion is not None:
-        data["motion"] = ({"url": prefix + motion} if live else
-                          {"base64": base64.b64encode((run.path / motion).read_bytes()).decode("ascii")})
+        data["motion"] = motion_source(run, motion, prefix, live)
+    kept = run.generations_motion()
+    if motion is not None and kept is not None:
+        data["generations"] = motion_source(run, kept, prefix, live)
     body = "\n".join([
-        run_header(run),
+        run_header(run, sweep_link(run, live)),
         "<main>",
         '<p id="page-error" hidden></p>',
         viewer_section(run, motion),
@@ -75,18 +87,38 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     return page(f"{run.name}: luxogp run report", body, data)
 
 
-def run_header(run: RunFolder) -> str:
-    config = run.config
-    task = (config.get("task") or {}).get("name", "hop")
+def motion_source(run: RunFolder, name: str, prefix: str, live: str | None) -> dict[str, str]:
+    """Where the page gets a motion file: its URL when served, its bytes inline in a file report."""
+    if live:
+        return {"url": prefix + quote(name)}
+    return {"base64": base64.b64encode((run.path / name).read_bytes()).decode("ascii")}
+
+
+def sweep_link(run: RunFolder, live: str | None) -> str | None:
+    """The relative link from a run's page to its sweep's, if the run is one of a sweep's."""
+    sweep = sweep_of(run.path)
+    if sweep is None:
+        return None
+    up = "../" * len(run.path.relative_to(sweep).parts)
+    return up if live else up + REPORT
+
+
+def run_header(run: RunFolder, sweep: str | None = None) -> str:
     generations = f" / {run.last_generation}" if run.last_generation is not None else ""
     best = "–" if run.best_of_run is None else f"{run.best_of_run:.3f}"
-    facts = [("character", config.get("character", "?")), ("task", task), ("seed", config.get("seed", "?")),
-             ("population", (config.get("gp") or {}).get("population", "?"))]
-    items = "".join(f"<span>{escape(k)} <b>{escape(str(v))}</b></span>" for k, v in facts)
+    items = "".join(f"<span>{escape(k)} <b>{escape(str(v))}</b></span>" for k, v in run.settings().items())
+    pace = run.pace()
+    back = (f'<span>one run of the sweep <a id="sweep-link" href="{escape(sweep)}">'
+            f"{escape(sweep_of(run.path).name)}</a></span>" if sweep else "")
     return (f"<header><h1>{escape(run.name)} "
             f'<span id="run-state" class="state state-{run.state}">{run.state}</span></h1>'
-            f'<div class="facts">{items}<span>generation <b id="generation">{run.generation}</b>{generations}</span>'
+            f'<div class="facts">{back}{items}'
+            f'<span>generation <b id="generation">{run.generation}</b>{generations}</span>'
             f'<span>best of run <b id="best-fitness">{best}</b></span>'
+            f'<span>wall time <b id="elapsed">{duration(pace["elapsed_s"])}</b></span>'
+            f'<span>simulations/s <b id="sims-per-s">{rate(pace["sims_per_s"])}</b></span>'
+            f'<span id="eta-box"{"" if pace["eta_s"] is not None else " hidden"}>left about '
+            f'<b id="eta">{duration(pace["eta_s"])}</b></span>'
             f"<span>updated <b>{when(run.updated)}</b></span></div></header>")
 
 
@@ -104,19 +136,37 @@ def viewer_section(run: RunFolder, motion: str | None) -> str:
     else:
         waiting = "This run exported no binary glTF (<code>export.formats</code>)."
     hidden = "" if motion is not None else " hidden"
+    speeds = "".join(f'<option value="{v}"{" selected" if v == "1" else ""}>{v}×</option>'
+                     for v in ("0.1", "0.25", "0.5", "1", "2"))
     return ('<section><h2>The best of run, every clip</h2><div id="viewer">'
             f'<div class="stage"><p class="waiting">{waiting}</p></div>'
             f'<div class="controls"{hidden}><label>clip <select id="clip"></select></label>'
-            '<button id="play" type="button">Pause</button>'
+            '<button id="play" type="button" title="play / pause (space)">Pause</button>'
+            '<button id="step-back" type="button" title="one frame back (←)">◀|</button>'
+            '<button id="step-forward" type="button" title="one frame on (→)">|▶</button>'
             '<input id="scrubber" type="range" min="0" max="1000" value="0" aria-label="time">'
-            '<span id="clock" class="clock">–</span></div></div>'
+            '<span id="clock" class="clock">–</span></div>'
+            f'<div class="controls"{hidden}><label>speed <select id="speed">{speeds}</select></label>'
+            '<label><input id="loop" type="checkbox" checked> loop</label>'
+            '<label><input id="follow" type="checkbox"> follow</label>'
+            '<button id="reset-camera" type="button" title="the first view again">Reset camera</button>'
+            '<span class="note">grid: 10 cm squares; drag to orbit, wheel to zoom</span></div>'
+            '<div id="evolution" class="controls" hidden><label for="generation-slider">generation</label>'
+            '<input id="generation-slider" type="range" min="0" max="0" value="0" aria-label="generation">'
+            '<span id="generation-label" class="clock">–</span></div></div>'
             '<p id="reload-note" class="note" hidden>The run has finished: reload the page for its cases and '
             'files.</p></section>')
 
 
-def charts_section() -> str:
-    return ('<section><h2>Fitness against individuals examined</h2><div class="charts">'
-            '<svg id="fitness-chart"></svg><svg id="hits-chart"></svg></div></section>')
+def charts_section(title: str = "The curves, generation by generation") -> str:
+    """The charts a page draws from run logs, with the choice of x-axis; the script fills them."""
+    axes = "".join(f'<option value="{v}">{escape(label)}</option>' for v, label in X_AXES)
+    charts = "".join(f'<figure class="chart"><svg id="{ident}-chart"></svg>'
+                     f'<figcaption id="{ident}-readout" class="readout">&nbsp;</figcaption></figure>'
+                     for ident in CHARTS)
+    return (f'<section id="curves"><h2>{escape(title)}</h2><div class="chart-controls"><label>x-axis '
+            f'<select id="x-axis">{axes}</select></label><span class="note">hover a chart for its values'
+            f'</span></div><div class="charts">{charts}</div></section>')
 
 
 def cases_section(run: RunFolder) -> str:
@@ -154,9 +204,11 @@ def text_section(title: str, text: str | None, ident: str) -> str:
 
 
 def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolder], str], prefix: str = "") -> str:
-    """The report of a sweep folder: its plots and tables, and a line per run linking to the run's report."""
+    """The report of a sweep folder: its plots and tables, its runs' curves side by side, and a line
+    per run linking to the run's report."""
     images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and p.is_file())
-    figures = "".join(f'<img class="figure" src="{escape(prefix + name)}" alt="{escape(name)}">' for name in images)
+    figures = "".join(f'<img class="figure" src="{escape(prefix + quote(name))}" alt="{escape(name)}">'
+                      for name in images)
     tables = []
     for name, title in ((COMPARE, "Values compared"), (SUMMARY, "Every run"), (HELDOUT, "Held-out evaluation")):
         frame = read_csv(folder / name)
@@ -164,32 +216,50 @@ def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolde
             tables.append(f'<section><h2>{title} (<a href="{escape(prefix + name)}">{name}</a>)</h2>'
                           f'<div class="table-wrap">{table(frame, name.removesuffix(".csv"))}</div></section>')
     rows = "".join(
-        f'<tr data-state="{run.state}"><td><a href="{escape(link(run))}">{escape(str(run.path.relative_to(folder)))}'
-        f'</a></td><td><span class="state state-{run.state}">{run.state}</span></td>'
+        f'<tr data-state="{run.state}"><td></td><td></td><td><a href="{escape(link(run))}">'
+        f'{escape(run.path.relative_to(folder).as_posix())}</a></td>'
+        f'<td><span class="state state-{run.state}">{run.state}</span></td>'
         f'<td class="num">{run.generation if run.generation is not None else "–"}</td>'
         f'<td class="num">{"–" if run.best_of_run is None else f"{run.best_of_run:.3f}"}</td></tr>'
         for run in runs)
+    listed = [{"path": run.path.relative_to(folder).as_posix(), "href": link(run), "state": run.state,
+               "generation": run.generation, "last_generation": run.last_generation, "best_of_run": run.best_of_run,
+               "updated": when(run.updated), "thumbnail": None, **run.facts(), "sweep_depth": None,
+               "log": run.log_columns()} for run in runs]
     body = (f"<header><h1>{escape(folder.name)} <span class=\"state\">sweep</span></h1>"
             f'<div class="facts"><span>runs <b>{len(runs)}</b></span>'
             f'<span>finished <b>{sum(r.state == "finished" for r in runs)}</b></span></div></header><main>'
             '<p id="page-error" hidden></p>'
-            '<section><h2>Runs: each one\'s best motion is a click away</h2><div class="table-wrap">'
-            '<table id="runs"><thead><tr><th>run</th><th>state</th><th>generation</th><th>best of run</th></tr>'
-            f'</thead><tbody>{rows}</tbody></table></div></section>'
+            '<section><h2>Runs: each one\'s best motion is a click away</h2>'
+            f'{runs_table(rows)}</section>'
+            + charts_section("The runs ticked above, side by side")
             + (f'<section><h2>Plots</h2><div class="charts">{figures}</div></section>' if figures else "")
             + "".join(tables) + "</main>")
-    return page(f"{folder.name}: luxogp sweep report", body, {"kind": "sweep"})
+    return page(f"{folder.name}: luxogp sweep report", body, {"kind": "sweep", "runs": listed})
+
+
+def runs_table(rows: str = "") -> str:
+    """A list of runs that the script sorts, filters and groups; ``rows`` is what it shows without the script."""
+    states = "".join(f'<option value="{s}">{s or "any state"}</option>'
+                     for s in ("", "running", "finished", "interrupted", "new", "unreadable"))
+    heads = "".join(f'<th data-sort="{key}" title="sort">{label}</th>' for key, label in RUN_COLUMNS)
+    return ('<div class="list-controls"><input id="filter" type="search" placeholder="filter: name, setting, '
+            f'state…" aria-label="filter the runs"><select id="state-filter" aria-label="state">{states}</select>'
+            '<button id="select-all" type="button">tick all shown</button>'
+            '<button id="select-none" type="button">untick all</button>'
+            '<span id="runs-count" class="note"></span></div>'
+            '<div class="table-wrap"><table id="runs"><thead><tr><th title="draw its curves">compare</th><th></th>'
+            f'{heads}</tr></thead><tbody id="runs-body">{rows}</tbody></table></div>')
 
 
 # --------------------------------------------------------------------------- the runs of `luxogp serve`
 
 
 def index_page(root: Path, runs: list[dict[str, Any]], live: str) -> str:
-    body = (f"<header><h1>luxogp runs</h1><div class=\"facts\"><span>in <b>{escape(str(root))}</b></span>"
+    body = (f"<header><h1>luxogp runs</h1><div class=\"facts\"><span>in <b>{escape(root.name or str(root))}</b></span>"
             "<span>read only; the list updates by itself</span></div></header><main>"
-            '<p id="page-error" hidden></p><div class="table-wrap"><table id="runs"><thead><tr><th></th><th>run</th>'
-            "<th>state</th><th>generation</th><th>best of run</th><th>updated</th></tr></thead>"
-            '<tbody id="runs-body"></tbody></table></div></main>')
+            f'<p id="page-error" hidden></p><section>{runs_table()}</section>'
+            + charts_section("The runs ticked above, side by side") + "</main>")
     return page("luxogp runs", body, {"kind": "index", "runs": runs, "live": live, "interval": 2000})
 
 
@@ -211,6 +281,22 @@ def cell(value: Any) -> str:
         text = "" if math.isnan(value) else f"{value:.4g}"
         return f'<td class="num">{text}</td>'
     return f"<td>{escape(str(value))}</td>"
+
+
+def duration(seconds: float | None) -> str:
+    """A wall time as people say it: 42 s, 3 min 05 s, 2 h 04 min."""
+    if seconds is None:
+        return "–"
+    seconds = round(seconds)
+    if seconds < 60:
+        return f"{seconds} s"
+    if seconds < 3600:
+        return f"{seconds // 60} min {seconds % 60:02d} s"
+    return f"{seconds // 3600} h {seconds % 3600 // 60:02d} min"
+
+
+def rate(value: float | None) -> str:
+    return "–" if value is None else f"{value:.3g}"
 
 
 def size(path: Path) -> str:

@@ -72,7 +72,8 @@ def summary(run: RunFolder, rel: str) -> dict[str, Any]:
     base = f"/{rel}/" if rel else "/"
     return {"path": rel or ".", "href": base, "state": run.state, "generation": run.generation,
             "last_generation": run.last_generation, "best_of_run": run.best_of_run, "updated": when(run.updated),
-            "thumbnail": base + PREVIEW if run.file(PREVIEW) else None}
+            "thumbnail": base + PREVIEW if run.file(PREVIEW) else None,
+            "state_url": API_STATE + quote(rel), **run.facts()}
 
 
 def state(run: RunFolder, rel: str) -> dict[str, Any]:
