@@ -1,0 +1,89 @@
+"""Each generation's best, kept by the run for the report's slider, and what a runs list reads of a run."""
+
+from __future__ import annotations
+
+import shutil
+
+import pandas as pd
+import pytest
+from export_helpers import gltf_reports, load_gltf
+from report_helpers import add_generation, running_copy
+
+from luxogp.export.generations import kept_generations, middle_case
+from luxogp.gp.io import read_controller
+from luxogp.report.folder import read_run, sweep_of
+from luxogp.results import GENERATIONS_GLB
+
+
+def test_the_run_keeps_each_generations_best_when_it_changed(demo_run):
+    kept = kept_generations(demo_run)
+    log = pd.read_csv(demo_run / "log.csv")
+    assert kept and kept[0][0] == 0, "generation 0's best is always kept"
+    assert {g for g, _ in kept} <= set(log["generation"])
+    trees = [read_controller(path).trees for _, path in kept]  # the strict parser reads every one
+    assert all(a != b for a, b in zip(trees, trees[1:], strict=False)), "a kept best repeats the one before"
+    last = read_controller(kept[-1][1])
+    assert last.meta["origin"]["generation"] == kept[-1][0]
+    assert last.meta["origin"]["fitness"] == pytest.approx(float(log.set_index("generation").loc[kept[-1][0],
+                                                                                                 "best_final_fitness"]))
+
+
+def test_generations_glb_has_a_clip_per_kept_generation_on_the_middle_case(demo_run):
+    doc, _ = load_gltf(demo_run / GENERATIONS_GLB)
+    kept = kept_generations(demo_run)
+    assert [a["name"] for a in doc["animations"]] == [f"generation {g}" for g, _ in kept]
+    goals = pd.read_csv(demo_run / "best_cases.csv")["goal"].tolist()
+    assert [a["extras"]["goal"] for a in doc["animations"]] == pytest.approx([middle_case(goals)] * len(kept))
+    best, _ = load_gltf(demo_run / "best_motion.glb")
+    assert [n["name"] for n in doc["nodes"]] == [n["name"] for n in best["nodes"]], \
+        "the viewer plays these clips on the best motion's nodes"
+    report = gltf_reports([demo_run / GENERATIONS_GLB])[0]
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
+
+
+def test_middle_case_of_distances_and_of_cases_with_several_parameters():
+    assert middle_case([0.4, 0.1, 0.25]) == 0.25
+    assert middle_case([0.3, 0.1, 0.2, 0.4]) == 0.3
+    assert tuple(middle_case([(0.3, 45.0), (0.1, 0.0), (0.2, -30.0)])) == (0.2, -30.0)
+
+
+def test_a_run_folder_without_kept_generations_shows_no_slider(demo_run, tmp_path):
+    from luxogp.report.page import run_page
+
+    run = tmp_path / "old"
+    shutil.copytree(demo_run, run)
+    (run / GENERATIONS_GLB).unlink()
+    html = run_page(read_run(run))
+    assert '"generations":null' in html and 'id="evolution" class="controls" hidden' in html
+
+
+def test_log_columns_add_the_wall_time_so_far(demo_run):
+    log = pd.read_csv(demo_run / "log.csv")
+    columns = read_run(demo_run).log_columns()
+    assert columns["elapsed_s"] == pytest.approx(log["wall_s"].cumsum().tolist(), abs=1e-3)
+    assert {"distinct", "mean_size", "generation", "individuals"} <= set(columns)
+
+
+def test_a_running_runs_pace_eta_and_simulations_a_second(demo_run, tmp_path):
+    run = running_copy(demo_run, tmp_path / "running")
+    log = pd.read_csv(run / "log.csv")
+    pace = read_run(run).pace()
+    assert pace["sims_per_s"] == pytest.approx(log["simulations"].sum() / log["wall_s"].sum())
+    last = int(pd.read_csv(demo_run / "log.csv")["generation"].iloc[-1])
+    assert pace["eta_s"] == pytest.approx((last - 0) * log["wall_s"].mean())
+    add_generation(run)
+    assert read_run(run).pace()["eta_s"] == pytest.approx(0.0)  # the last generation is done
+    assert read_run(demo_run).pace()["eta_s"] is None  # a finished run has nothing left
+
+
+def test_a_runs_settings_and_its_sweep(demo_run, tmp_path):
+    sweep = tmp_path / "runs" / "sweep"
+    run = sweep / "gp.population=16" / "seed1"
+    shutil.copytree(demo_run, run)
+    (sweep / "summary.csv").write_text("order,value,seed\n")
+    facts = read_run(run).facts()
+    assert facts["sweep_depth"] == 2 and facts["motion"] is True
+    assert facts["settings"]["population"] == 16 and facts["settings"]["task"] == "hop"
+    assert sweep_of(run) == sweep
+    assert sweep_of(run, root=sweep / "gp.population=16") is None, "never above the folder served"
+    assert read_run(demo_run).facts()["sweep_depth"] is None
