@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 import shutil
 import threading
 import time
@@ -157,6 +158,295 @@ def test_a_running_run_shows_a_new_generation_without_a_reload(browser, served):
         assert page.page.evaluate("window.luxogp.polls") >= 1
         page.page.wait_for_function("document.querySelector('#fitness-chart path.series')"
                                     ".getAttribute('d').split('L').length === 2")  # two points now
+        page.check_clean()
+    finally:
+        page.close()
+
+
+# --------------------------------------------------------------------------- the viewer, as an animator uses it
+
+
+def viewer(page, expr: str):
+    return page.evaluate(f"window.luxogp.viewer.{expr}")
+
+
+def next_frames(page, count: int = 3) -> None:
+    """Let the page draw a few frames (the viewer places the shadow and the camera in each)."""
+    page.evaluate(f"new Promise(r => {{ let n = {count}; const f = () => (--n ? requestAnimationFrame(f) : r()); "
+                  "requestAnimationFrame(f); })")
+
+
+def test_the_viewer_steps_frames_at_the_clips_fps_with_speed_and_loop(browser, demo_run):
+    from export_helpers import load_gltf
+
+    extras = load_gltf(demo_run / "best_motion.glb")[0]["asset"]["extras"]
+    fps, frames = extras["fps"], extras["clips"][0]["frames"]
+    page = Page(browser, ("file:", "data:", "blob:"))
+    try:
+        page.open((demo_run / "report.html").as_uri())
+        p = page.page
+        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        assert viewer(p, "fps") == fps and viewer(p, "frames") == frames
+        p.click("#play")  # pause
+        p.evaluate("window.luxogp.viewer.seek(0)")
+        for _ in range(3):
+            p.click("#step-forward")
+        assert viewer(p, "frameNumber") == 3 and viewer(p, "time") == pytest.approx(3 / fps)
+        next_frames(p)
+        assert p.locator("#clock").inner_text().startswith(f"frame 3 / {frames - 1} at {fps:g} fps")
+        p.click("#step-back")
+        p.locator("#viewer .stage canvas").click()  # the keys work once the view has the focus
+        p.keyboard.press("ArrowRight")
+        p.keyboard.press("ArrowRight")
+        assert viewer(p, "frameNumber") == 4 and viewer(p, "playing") is False
+        p.evaluate(f"window.luxogp.viewer.seek({(frames - 1) / fps})")
+        p.click("#step-forward")  # no frame after the last
+        assert viewer(p, "frameNumber") == frames - 1
+
+        p.select_option("#speed", "0.25")
+        assert viewer(p, "mixer.timeScale") == 0.25
+        p.evaluate("window.luxogp.viewer.seek(0)")
+        p.click("#play")
+        t0 = viewer(p, "time")
+        time.sleep(1.0)
+        advanced = viewer(p, "time") - t0
+        assert 0.0 < advanced < 0.5, f"at a quarter speed a second of play went {advanced:.2f} s into the clip"
+        p.select_option("#speed", "1")
+
+        p.uncheck("#loop")  # once through, then it stops at the last frame
+        p.evaluate("window.luxogp.viewer.seek(window.luxogp.viewer.duration - 0.15)")
+        p.wait_for_function("window.luxogp.viewer.playing === false", timeout=20_000)
+        assert viewer(p, "time") == pytest.approx(viewer(p, "duration"))
+        assert p.locator("#play").inner_text() == "Play"
+        p.click("#play")  # from the start again
+        assert viewer(p, "playing") is True and viewer(p, "time") < 0.5
+        page.check_clean()
+    finally:
+        page.close()
+
+
+def test_the_viewer_follows_resets_and_draws_a_grid_and_a_contact_shadow(browser, demo_run):
+    page = Page(browser, ("file:", "data:", "blob:"))
+    try:
+        page.open((demo_run / "report.html").as_uri())
+        p = page.page
+        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        p.click("#play")
+        p.evaluate("window.luxogp.viewer.seek(0)")
+        next_frames(p)
+        home = viewer(p, "camera.position.toArray()")
+        center = "window.luxogp.viewer.characterBox().getCenter(window.luxogp.viewer.camera.position.clone()).x"
+        shadow = viewer(p, "shadow.position.toArray()")
+        assert shadow[0] == pytest.approx(p.evaluate(center), abs=1e-6), "the shadow lies under the character"
+        assert 0.0 <= viewer(p, "clearance") < 0.05, "the clip starts on the ground"
+        assert viewer(p, "shadow.material.opacity") > 0.4, "a dark shadow where it touches the ground"
+
+        p.check("#follow")
+        target0, x0 = viewer(p, "controls.target.x"), p.evaluate(center)
+        p.evaluate("window.luxogp.viewer.character.position.x += 0.3")  # as a hop away would
+        next_frames(p)
+        moved = p.evaluate(center) - x0
+        assert moved == pytest.approx(0.3, abs=1e-3)
+        assert viewer(p, "controls.target.x") - target0 == pytest.approx(moved, abs=1e-4)
+        assert viewer(p, "shadow.position.x") == pytest.approx(p.evaluate(center), abs=1e-6)
+        p.uncheck("#follow")
+        target1 = viewer(p, "controls.target.x")
+        p.evaluate("window.luxogp.viewer.character.position.x -= 0.3")
+        next_frames(p)
+        assert viewer(p, "controls.target.x") == pytest.approx(target1), "not followed once unticked"
+
+        p.evaluate("window.luxogp.viewer.camera.position.set(2, 2, 2)")
+        p.click("#reset-camera")
+        next_frames(p)
+        assert viewer(p, "camera.position.toArray()") == pytest.approx(home, abs=1e-3)
+
+        canvas = p.locator("#viewer .stage canvas")
+        for part in ("grid", "shadow"):
+            with_it = canvas.screenshot()
+            p.evaluate(f"window.luxogp.viewer.{part}.visible = false")
+            next_frames(p)
+            assert canvas.screenshot() != with_it, f"the {part} is not drawn"
+            p.evaluate(f"window.luxogp.viewer.{part}.visible = true")
+            next_frames(p)
+        page.check_clean()
+    finally:
+        page.close()
+
+
+def test_the_generation_slider_plays_each_kept_generations_best(browser, demo_run):
+    from luxogp.export.generations import kept_generations
+
+    kept = [g for g, _ in kept_generations(demo_run)]
+    page = Page(browser, ("file:", "data:", "blob:"))
+    try:
+        page.open((demo_run / "report.html").as_uri())
+        p = page.page
+        p.wait_for_function("window.luxogp.generations.length > 0", timeout=60_000)
+        assert p.locator("#evolution").is_visible()
+        assert p.locator("#generation-slider").get_attribute("max") == str(len(kept) - 1)
+        p.locator("#generation-slider").fill("0")
+        assert viewer(p, "action.getClip().name") == f"generation {kept[0]}"
+        assert p.locator("#generation-label").inner_text().startswith(f"generation {kept[0]} · best at φ = 1")
+        p.locator("#generation-slider").fill(str(len(kept) - 1))
+        assert viewer(p, "action.getClip().name") == f"generation {kept[-1]}"
+        p.select_option("#clip", "0")  # back to the cases
+        assert viewer(p, "generation") is None and viewer(p, "action.getClip().name") == p.evaluate(
+            "window.luxogp.clips[0]")
+        page.check_clean()
+    finally:
+        page.close()
+
+
+# --------------------------------------------------------------------------- the runs page, to compare runs
+
+
+@pytest.fixture
+def runs_root(demo_run, tmp_path):
+    """A runs folder: a run alone, and a sweep of a finished and a running run."""
+    root = tmp_path / "runs"
+    shutil.copytree(demo_run, root / "solo")
+    shutil.copytree(demo_run, root / "sweep" / "a" / "seed1")
+    running_copy(demo_run, root / "sweep" / "a" / "seed2")
+    (root / "sweep" / "summary.csv").write_text("order,value,seed\n")
+    server = make_server(root, "127.0.0.1", 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield root, server.url
+    server.shutdown()
+    server.server_close()
+
+
+def series(page, chart: str = "fitness") -> list[str]:
+    return page.eval_on_selector_all(f"#{chart}-chart path.series", "ps => ps.map(p => p.dataset.name)")
+
+
+def listed(page) -> list[str]:
+    return page.eval_on_selector_all("#runs-body tr[data-path]", "rs => rs.map(r => r.dataset.path)")
+
+
+def test_the_runs_page_overlays_the_ticked_runs_curves(browser, runs_root):
+    root, url = runs_root
+    page = Page(browser, (url, "data:", "blob:"))
+    try:
+        page.open(url)
+        p = page.page
+        assert sorted(listed(p)) == ["solo", "sweep/a/seed1", "sweep/a/seed2"]
+        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 3")
+        for chart in ("fitness", "hits", "diversity", "size"):
+            assert sorted(series(p, chart)) == ["solo", "sweep/a/seed1", "sweep/a/seed2"]
+        p.uncheck("#runs-body tr[data-path='solo'] input")
+        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 2")
+        p.click("#select-none")
+        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 0")
+        p.click("#select-all")
+        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 3")
+
+        axis = "document.querySelector('#fitness-chart .axes').lastChild.previousSibling.textContent"
+        assert p.evaluate(axis) == "individuals examined"
+        for value, label in (("generation", "generation"), ("elapsed_s", "wall time (s)")):
+            p.select_option("#x-axis", value)
+            assert p.evaluate(axis) == label
+
+        p.select_option("#x-axis", "generation")
+        box = p.locator("#fitness-chart").bounding_box()
+        p.mouse.move(box["x"] + box["width"] * 0.95, box["y"] + box["height"] * 0.5)
+        readout = p.locator("#fitness-readout").inner_text()
+        # nearest the right: the demo's last generation, and the running run's only one so far
+        assert re.fullmatch(r"solo [\d.]+ \(at 1\) · sweep/a/seed1 [\d.]+ \(at 1\) · sweep/a/seed2 [\d.]+ \(at 0\)",
+                            readout), readout
+        p.mouse.move(box["x"] + box["width"] * 0.2, box["y"] + box["height"] * 0.5)
+        readout = p.locator("#fitness-readout").inner_text()
+        assert re.fullmatch(r"generation 0: solo [\d.]+ · sweep/a/seed1 [\d.]+ · sweep/a/seed2 [\d.]+",
+                            readout), readout
+        assert p.locator("#fitness-chart .hover").get_attribute("visibility") == "visible"
+        page.check_clean()
+    finally:
+        page.close()
+
+
+def test_the_runs_list_sorts_filters_and_groups_a_sweep(browser, runs_root):
+    root, url = runs_root
+    page = Page(browser, (url, "data:", "blob:"))
+    try:
+        page.open(url)
+        p = page.page
+        group = p.locator("#runs-body tr.group")
+        assert group.count() == 1 and group.get_attribute("data-sweep") == "sweep"
+        assert group.locator("a").get_attribute("href") == "/sweep/"
+        assert "2 runs, 1 finished, 1 running" in group.inner_text()
+        p.click("#runs th[data-sort='path']")
+        assert listed(p) == ["solo", "sweep/a/seed1", "sweep/a/seed2"]
+        assert p.get_attribute("#runs th[data-sort='path']", "aria-sort") == "ascending"
+        p.click("#runs th[data-sort='path']")
+        assert listed(p) == ["solo", "sweep/a/seed2", "sweep/a/seed1"], "sorted within the sweep"
+        assert p.get_attribute("#runs th[data-sort='path']", "aria-sort") == "descending"
+
+        p.fill("#filter", "seed2")
+        assert listed(p) == ["sweep/a/seed2"]
+        p.fill("#filter", "hop seed 1")  # every word, in the name, the state or the settings
+        assert len(listed(p)) == 3
+        p.fill("#filter", "nothing-like-this")
+        assert listed(p) == [] and p.locator("#runs-body tr.group").count() == 0
+        p.fill("#filter", "")
+        p.select_option("#state-filter", "running")
+        assert listed(p) == ["sweep/a/seed2"]
+        p.select_option("#state-filter", "")
+
+        running = p.locator("#runs-body tr[data-path='sweep/a/seed2']")
+        solo = p.locator("#runs-body tr[data-path='solo']")
+        assert "hop · pybullet · 16 × 2" in solo.locator("td.settings").inner_text()
+        assert "seed 1" in solo.locator("td.settings").inner_text()
+        pace = running.locator("td.pace").inner_text()
+        assert "left" in pace and "sims/s" in pace, pace
+        assert solo.locator("a.motion-link").count() == 1
+        assert running.locator("a.motion-link").count() == 0, "no motion, no dead link"
+
+        p.click("#runs-body tr.group a")  # to the sweep ...
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        assert p.url == url + "sweep/"
+        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 2")
+        p.click("#runs-body a.run-link:text-is('a/seed1')")  # ... to one of its runs ...
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        assert p.url == url + "sweep/a/seed1/"
+        p.click("#sweep-link")  # ... and back
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        assert p.url == url + "sweep/"
+        page.check_clean()
+    finally:
+        page.close()
+
+
+def test_a_running_runs_page_shows_its_eta_and_no_dead_viewer(browser, runs_root):
+    root, url = runs_root
+    page = Page(browser, (url, "data:", "blob:"))
+    try:
+        page.open(url + "sweep/a/seed2/")
+        p = page.page
+        assert p.locator("#eta-box").is_visible() and p.locator("#eta").inner_text().endswith("s")
+        assert float(p.locator("#sims-per-s").inner_text()) > 0
+        assert not p.locator("#viewer .controls").first.is_visible() and not p.locator("#evolution").is_visible()
+        add_generation(root / "sweep" / "a" / "seed2")  # the last generation: nothing left
+        p.wait_for_function("document.getElementById('eta').textContent === '0 s'", timeout=20_000)
+        page.check_clean()
+    finally:
+        page.close()
+
+
+def test_a_sweep_report_from_disk_compares_its_runs_and_links_both_ways(browser, demo_run, tmp_path):
+    from luxogp.report import write_report
+
+    sweep = tmp_path / "sweep"
+    for label in ("a", "b"):
+        shutil.copytree(demo_run, sweep / label / "seed1")
+    (sweep / "summary.csv").write_text("order,value,seed\n")
+    write_report(sweep)
+    page = Page(browser, ("file:", "data:", "blob:"))
+    try:
+        page.open((sweep / "report.html").as_uri())
+        p = page.page
+        assert sorted(series(p)) == ["a/seed1", "b/seed1"]
+        p.click("#runs-body a.run-link:text-is('b/seed1')")
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        assert p.evaluate("document.getElementById('sweep-link').href") == (sweep / "report.html").as_uri()
         page.check_clean()
     finally:
         page.close()

@@ -156,7 +156,7 @@ async function startViewer(motion) {
   scrubber.addEventListener('pointerup', () => { dragging = false; });
   scrubber.addEventListener('input', () => viewer.seek((Number(scrubber.value) / 1000) * viewer.duration));
   document.addEventListener('keydown', (event) => {  // an animator's keys, unless typing in a field
-    if (event.target.closest && event.target.closest('input, select, textarea')) return;
+    if (event.target.closest && event.target.closest('input, select, textarea, button')) return;
     if (event.key === ' ') { event.preventDefault(); setPlaying(!viewer.playing); }
     else if (event.key === 'ArrowLeft') { event.preventDefault(); step(-1); }
     else if (event.key === 'ArrowRight') { event.preventDefault(); step(1); }
@@ -251,7 +251,7 @@ function paceText(run) {
   const parts = [];
   if (run.state === 'running' && Number.isFinite(p.eta_s)) parts.push(`${duration(p.eta_s)} left`);
   if (Number.isFinite(p.sims_per_s)) parts.push(`${+p.sims_per_s.toPrecision(3)} sims/s`);
-  if (Number.isFinite(p.elapsed_s)) parts.push(`${duration(p.elapsed_s)} so far`);
+  if (Number.isFinite(p.elapsed_s)) parts.push(`${duration(p.elapsed_s)} ${run.state === 'running' ? 'so far' : 'in all'}`);
   return parts.join(' · ') || '–';
 }
 
