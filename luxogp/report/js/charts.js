@@ -74,6 +74,10 @@ export function lineChart(svg, series, labels = {}, readout = null) {
   el('text', { x: 14, y: (m.top + HEIGHT - m.bottom) / 2, 'text-anchor': 'middle',
     transform: `rotate(-90 14 ${(m.top + HEIGHT - m.bottom) / 2})` }, axes).textContent = labels.y || '';
   const legend = el('g', { class: 'legend' }, svg);
+  if (drawn.length) {  // a pale card behind the names, so that curves under it do not hide them
+    el('rect', { x: WIDTH - m.right - 156, y: m.top - 6, width: 152, height: drawn.length * 15 + 6, rx: 3,
+      class: 'legend-card' }, legend);
+  }
   drawn.forEach((s, i) => {
     const d = s.points.map(([px, py], j) => `${j ? 'L' : 'M'}${sx(px).toFixed(1)},${sy(py).toFixed(1)}`).join('');
     el('path', { d, fill: 'none', stroke: s.color, 'stroke-width': 2, 'stroke-dasharray': s.dash || '',
@@ -88,6 +92,7 @@ export function lineChart(svg, series, labels = {}, readout = null) {
       'stroke-dasharray': s.dash || '' }, legend);
     el('text', { x: lx + 24, y: ly + 4 }, legend).textContent = s.name;
   });
+  svg.appendChild(legend);  // over the curves
   const guide = el('g', { class: 'hover', visibility: 'hidden' }, svg);
   const line = el('line', { y1: m.top, y2: HEIGHT - m.bottom, class: 'guide' }, guide);
   const dots = drawn.map((s) => el('circle', { r: 3.5, fill: s.color, stroke: '#fff', 'stroke-width': 1 }, guide));
