@@ -87,3 +87,30 @@ def test_a_runs_settings_and_its_sweep(demo_run, tmp_path):
     assert sweep_of(run) == sweep
     assert sweep_of(run, root=sweep / "gp.population=16") is None, "never above the folder served"
     assert read_run(demo_run).facts()["sweep_depth"] is None
+
+
+def test_a_runs_settings_leave_out_what_json_or_a_list_cannot_show(demo_run, tmp_path):
+    from luxogp.report.page import run_page
+
+    run = tmp_path / "odd"
+    shutil.copytree(demo_run, run)
+    text = (run / "config.yaml").read_text()
+    (run / "config.yaml").write_text(text.replace("seed: 1\n", "seed: .inf\n").replace("\nsim:\n", "\nsim_old:\n")
+                                     + "sim: [1, 2]\n")
+    folder = read_run(run)
+    settings = folder.settings()
+    assert "seed" not in settings and settings["backend"] == "pybullet" and settings["population"] == 16
+    html = run_page(folder)  # json.dumps(allow_nan=False) would raise on an infinite seed
+    assert "seed <b>" not in html
+
+
+def test_a_runs_page_links_to_its_sweep_from_disk_and_served(demo_run, tmp_path):
+    from luxogp.report.page import run_page
+
+    sweep = tmp_path / "sweep"
+    run = sweep / "a" / "seed1"
+    shutil.copytree(demo_run, run)
+    (sweep / "summary.csv").write_text("order,value,seed\n")
+    assert 'id="sweep-link" href="../../report.html"' in run_page(read_run(run))
+    assert 'id="sweep-link" href="../../"' in run_page(read_run(run), live="/api/state/sweep/a/seed1")
+    assert 'id="sweep-link"' not in run_page(read_run(demo_run))

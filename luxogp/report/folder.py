@@ -103,7 +103,8 @@ class RunFolder:
         facts = {"task": task.get("name", "hop"), "character": config.get("character"), "seed": config.get("seed"),
                  "backend": sim.get("backend", "pybullet"), "population": gp.get("population"),
                  "generations": gp.get("generations"), "selection": gp.get("selection"), "cases": cases.get("count")}
-        return {k: v for k, v in facts.items() if isinstance(v, str | int | float) and not isinstance(v, bool)}
+        return {k: v for k, v in facts.items()
+                if isinstance(v, str | int | float) and not isinstance(v, bool) and finite(v) is not None}
 
     def pace(self) -> dict[str, float | None]:
         """Wall time so far, simulations a second and (while it runs) the time left, from the log's last rows."""

@@ -186,8 +186,10 @@ function showGeneration(index) {
   const label = $('generation-label');
   if (!label || !state.generations.length) return;
   if (index === null) {
-    label.textContent = `move to watch each generation's best on ${state.generations.length ? 'one case' : ''} `
-      + `(${state.generations.length} kept)`;
+    const goal = state.viewer.generationCase;
+    const where = Number.isFinite(goal) ? ` at the ${goal.toFixed(3)} m goal`
+      : Array.isArray(goal) ? ` on the case (${goal.map((v) => +v.toPrecision(4)).join(', ')})` : '';
+    label.textContent = `move to watch the best of each generation${where} (${state.generations.length} kept)`;
     return;
   }
   const name = state.generations[index];

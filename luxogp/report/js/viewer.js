@@ -88,6 +88,7 @@ export class MotionViewer {
   async loadGenerations(buffer) {
     const gltf = await new GLTFLoader().parseAsync(buffer, '');
     this.generationClips = gltf.animations;
+    this.generationCase = gltf.asset?.extras?.clips?.[0]?.goal;  // the one case they all play
     return this.generationClips.map((clip) => clip.name);
   }
 
