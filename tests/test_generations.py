@@ -114,3 +114,35 @@ def test_a_runs_page_links_to_its_sweep_from_disk_and_served(demo_run, tmp_path)
     assert 'id="sweep-link" href="../../report.html"' in run_page(read_run(run))
     assert 'id="sweep-link" href="../../"' in run_page(read_run(run), live="/api/state/sweep/a/seed1")
     assert 'id="sweep-link"' not in run_page(read_run(demo_run))
+
+
+class _Best:
+    """A stand-in for a generation's best individual: its key and its trees."""
+
+    def __init__(self, trees, key: str):
+        self.trees, self._key = trees, key
+
+    def key(self) -> str:
+        return self._key
+
+    def tokens(self):
+        return self.trees
+
+
+def test_a_resumed_run_does_not_keep_its_last_kept_best_twice(demo_run, tmp_path):
+    from types import SimpleNamespace
+
+    from luxogp.export.generations import KeepGenerationBests
+
+    run = tmp_path / "resumed"
+    shutil.copytree(demo_run, run)
+    (last_generation, path), = kept_generations(run)[-1:]
+    kept = read_controller(path)
+    hook = KeepGenerationBests(run, kept.joints, kept.terminals, kept.meta)  # as after --resume
+    same = SimpleNamespace(generation=last_generation + 1, best=_Best(kept.trees, "same"), best_final_fitness=1.0)
+    hook(same, [])
+    assert [g for g, _ in kept_generations(run)][-1] == last_generation, "the same best kept again"
+    other = tuple(reversed(kept.trees)) if len(kept.trees) > 1 else (kept.trees[0][:1],)
+    hook(SimpleNamespace(generation=last_generation + 2, best=_Best(other, "other"), best_final_fitness=0.5), [])
+    assert [g for g, _ in kept_generations(run)][-1] == last_generation + 2
+    assert read_controller(run / "generations" / f"gen{last_generation + 2:04d}.sexp").meta["origin"]["fitness"] == 0.5

@@ -39,11 +39,28 @@ class KeepGenerationBests:
         best = gen.best
         if best is None or best.key() == self.last:
             return
+        if self.last is None and self.kept_before(gen.generation) == best.tokens():
+            self.last = best.key()  # a resumed run: its last kept generation's best again
+            return
         self.last = best.key()
         origin = {**self.meta.get("origin", {}), "generation": gen.generation, "fitness": gen.best_final_fitness}
         controller = Controller(self.joints, self.terminals, best.tokens(), {**self.meta, "origin": origin})
         self.folder.mkdir(exist_ok=True)
         atomic_write(self.folder / f"gen{gen.generation:04d}.sexp", controller_text(controller))
+
+
+    def kept_before(self, generation: int) -> tuple | None:
+        """The trees of the last generation kept before ``generation`` (by a run resumed here), if any."""
+        from luxogp.errors import LuxoError
+        from luxogp.gp.io import read_controller
+
+        earlier = [path for g, path in kept_generations(self.folder.parent) if g < generation]
+        if not earlier:
+            return None
+        try:
+            return read_controller(earlier[-1]).trees
+        except (OSError, LuxoError):
+            return None
 
 
 def kept_generations(run_dir: Path) -> list[tuple[int, Path]]:
