@@ -450,3 +450,34 @@ def test_a_sweep_report_from_disk_compares_its_runs_and_links_both_ways(browser,
         page.check_clean()
     finally:
         page.close()
+
+
+def test_links_to_runs_with_url_characters_in_their_names_work(browser, demo_run, tmp_path):
+    name = "odd #1 ?50% ü"
+    root = tmp_path / "runs"
+    shutil.copytree(demo_run, root / "sweep #2" / name)
+    (root / "sweep #2" / "summary.csv").write_text("order,value,seed\n")
+    server = make_server(root, "127.0.0.1", 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    page = Page(browser, (server.url, "data:", "blob:"))
+    try:
+        page.open(server.url)
+        p = page.page
+        assert p.get_attribute("#runs-body tr.group a", "href") == "/sweep%20%232/"
+        assert p.get_attribute("#runs-body a.run-link", "href") == "/sweep%20%232/odd%20%231%20%3F50%25%20%C3%BC/"
+        assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
+        p.click("#runs-body a.run-link")
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        p.click("#sweep-link")
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        assert p.evaluate("decodeURIComponent(location.pathname)") == "/sweep #2/"
+        assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
+        p.click("#runs-body a.run-link")  # the sweep's link to its run
+        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        assert p.evaluate("decodeURIComponent(location.pathname)") == f"/sweep #2/{name}/"
+        page.check_clean()
+    finally:
+        page.close()
+        server.shutdown()
+        server.server_close()

@@ -181,7 +181,8 @@ def filmstrip_section(run: RunFolder, prefix: str) -> str:
     if run.file(FILMSTRIP) is None:
         return ""
     return ('<section><h2>Filmstrip</h2>'
-            f'<img class="figure" src="{escape(prefix + FILMSTRIP)}" alt="poses of the best motion at intervals">'
+            f'<img class="figure" src="{escape(prefix + quote(FILMSTRIP))}" '
+            'alt="poses of the best motion at intervals">'
             '</section>')
 
 
@@ -189,7 +190,7 @@ def files_section(run: RunFolder, prefix: str) -> str:
     names = [f for f in run.files if f.endswith(MOTION_SUFFIXES)] + [f for f in (*IMAGES, *TEXTS) if run.file(f)]
     if not names:
         return ""
-    items = "".join(f'<li><a href="{escape(prefix + name)}">{escape(name)}</a> '
+    items = "".join(f'<li><a href="{escape(prefix + quote(name))}">{escape(name)}</a> '
                     f'<span class="note">{size(run.path / name)}</span></li>' for name in names)
     return f'<section><h2>Files</h2><ul class="files">{items}</ul></section>'
 
@@ -205,7 +206,7 @@ def text_section(title: str, text: str | None, ident: str) -> str:
 
 def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolder], str], prefix: str = "") -> str:
     """The report of a sweep folder: its plots and tables, its runs' curves side by side, and a line
-    per run linking to the run's report."""
+    per run linking to the run's report (``link``: the run's relative link, not yet percent-encoded)."""
     images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and p.is_file())
     figures = "".join(f'<img class="figure" src="{escape(prefix + quote(name))}" alt="{escape(name)}">'
                       for name in images)
@@ -213,18 +214,20 @@ def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolde
     for name, title in ((COMPARE, "Values compared"), (SUMMARY, "Every run"), (HELDOUT, "Held-out evaluation")):
         frame = read_csv(folder / name)
         if frame is not None and len(frame):
-            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + name)}">{name}</a>)</h2>'
+            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + quote(name))}">{name}</a>)</h2>'
                           f'<div class="table-wrap">{table(frame, name.removesuffix(".csv"))}</div></section>')
     rows = "".join(
-        f'<tr data-state="{run.state}"><td></td><td></td><td><a href="{escape(link(run))}">'
+        f'<tr data-state="{run.state}"><td></td><td></td><td><a href="{escape(quote(link(run)))}">'
         f'{escape(run.path.relative_to(folder).as_posix())}</a></td>'
         f'<td><span class="state state-{run.state}">{run.state}</span></td>'
         f'<td class="num">{run.generation if run.generation is not None else "–"}</td>'
         f'<td class="num">{"–" if run.best_of_run is None else f"{run.best_of_run:.3f}"}</td></tr>'
         for run in runs)
-    listed = [{"path": run.path.relative_to(folder).as_posix(), "href": link(run), "state": run.state,
+    listed = [{"path": run.path.relative_to(folder).as_posix(), "href": quote(link(run)), "state": run.state,
                "generation": run.generation, "last_generation": run.last_generation, "best_of_run": run.best_of_run,
-               "updated": when(run.updated), "thumbnail": None, **run.facts(), "sweep_depth": None,
+               "updated": when(run.updated), **run.facts(), "sweep_depth": None,
+               "thumbnail": quote(f"{run.path.relative_to(folder).as_posix()}/{PREVIEW}") if run.file(PREVIEW)
+               else None,
                "log": run.log_columns()} for run in runs]
     body = (f"<header><h1>{escape(folder.name)} <span class=\"state\">sweep</span></h1>"
             f'<div class="facts"><span>runs <b>{len(runs)}</b></span>'

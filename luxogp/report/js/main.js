@@ -223,6 +223,17 @@ async function poll() {
 
 // --------------------------------------------------------------------------- a list of runs
 
+/** A path of the runs folder as a URL path: each segment percent-encoded. */
+export function encodePath(path) {
+  return path.split('/').map(encodeURIComponent).join('/');
+}
+
+/** A listed run's link: built from its path on the runs page (the server's root), as given on a sweep's. */
+function hrefOf(run) {
+  if (data.kind !== 'index') return run.href;
+  return run.path === '.' ? '/' : `/${encodePath(run.path)}/`;
+}
+
 function colorOf(path) {
   const i = state.runs.findIndex((r) => r.path === path);
   return PALETTE[(i < 0 ? 0 : i) % PALETTE.length];
@@ -235,10 +246,9 @@ function sweepOf(run) {
   return Number.isInteger(depth) && depth > 0 && depth < parts.length ? parts.slice(0, -depth).join('/') : '';
 }
 
-/** The link to a sweep's page, from a run's own link (segments as the server encoded them). */
+/** The link to a listed run's sweep's page. */
 function sweepHref(run) {
-  const parts = run.href.replace(/\/$/, '').split('/');
-  return `${parts.slice(0, parts.length - run.sweep_depth).join('/')}/`;
+  return `/${encodePath(sweepOf(run))}/`;
 }
 
 function settingsText(run) {
@@ -314,12 +324,15 @@ function runRow(body, run) {
   cell(row, box);
   const thumb = document.createElement(run.thumbnail ? 'img' : 'span');
   thumb.className = 'thumb';
-  if (run.thumbnail) { thumb.src = run.thumbnail; thumb.alt = ''; }
+  if (run.thumbnail) {  // on the runs page, the preview's URL from the run's path; on a sweep's, as given
+    thumb.src = data.kind === 'index' ? `${hrefOf(run)}preview.gif` : run.thumbnail;
+    thumb.alt = '';
+  }
   cell(row, thumb);
-  const name = cell(row, link(run.href, run.path, 'run-link'));
+  const name = cell(row, link(hrefOf(run), run.path, 'run-link'));
   if (run.motion) {
     name.append(' ');
-    name.appendChild(link(`${run.href}#viewer`, '▶ motion', 'motion-link'));
+    name.appendChild(link(`${hrefOf(run)}#viewer`, '▶ motion', 'motion-link'));
   }
   const badge = document.createElement('span');
   badge.className = `state state-${run.state}`;
