@@ -481,3 +481,49 @@ def test_links_to_runs_with_url_characters_in_their_names_work(browser, demo_run
         page.close()
         server.shutdown()
         server.server_close()
+
+
+#: a strict policy of the kind `luxogp serve` sends: no eval, no other origin, no inline handlers
+STRICT_CSP = ("default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; img-src 'self' data: blob:; "
+              "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+
+
+def until(page, expr: str, timeout: float = 60.0) -> None:
+    """Wait for ``expr`` to hold in the page, asking from outside (Playwright's own waiting evaluates
+    strings with eval, which the policy forbids)."""
+    deadline = time.monotonic() + timeout
+    while not page.evaluate(expr):
+        assert time.monotonic() < deadline, f"timed out waiting for {expr}"
+        time.sleep(0.1)
+
+
+def test_the_pages_work_under_a_strict_content_security_policy(browser, runs_root):
+    root, url = runs_root
+    page = Page(browser, (url, "data:", "blob:"))
+
+    policed = []
+
+    def with_policy(route):
+        response = route.fetch()
+        route.fulfill(response=response, headers={**response.headers, "content-security-policy": STRICT_CSP})
+        policed.append(route.request.url)
+
+    violations = []
+    page.page.on("console", lambda m: "Content Security Policy" in m.text and violations.append(m.text))
+    page.page.route("**/*", with_policy)
+    try:
+        p = page.page
+        p.goto(url)
+        until(p, "window.luxogp && window.luxogp.ready && document.querySelectorAll('#fitness-chart path.series')"
+              ".length === 3")
+        p.click("#runs th[data-sort='best_of_run']")
+        p.click("#runs-body a.run-link:text-is('solo')")
+        until(p, "window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        until(p, "window.luxogp.viewer && window.luxogp.generations.length > 0")
+        p.click("#step-forward")
+        assert canvas_variance(p) > 20.0, "the 3-D view is blank"
+        assert violations == []
+        page.check_clean()
+        assert {url, url + "solo/"} <= set(policed), "the pages came without the policy"
+    finally:
+        page.close()
