@@ -83,7 +83,7 @@ def canvas_variance(page) -> float:
 def check_viewer(page, cases: int) -> None:
     """A non-blank, animating view with one clip per case, a working pause and scrubber."""
     page.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
-    assert page.locator("#clip option").count() == cases
+    assert page.locator("#clip option:not([value=generations])").count() == cases
     assert canvas_variance(page) > 20.0, "the 3-D view is blank"
     t0 = page.evaluate("window.luxogp.viewer.time")
     page.wait_for_function(f"Math.abs(window.luxogp.viewer.time - {t0}) > 0.2", timeout=20_000)
@@ -286,12 +286,15 @@ def test_the_generation_slider_plays_each_kept_generations_best(browser, demo_ru
         assert p.locator("#generation-slider").get_attribute("max") == str(len(kept) - 1)
         p.locator("#generation-slider").fill("0")
         assert viewer(p, "action.getClip().name") == f"generation {kept[0]}"
+        assert p.locator("#clip").input_value() == "generations"
         assert p.locator("#generation-label").inner_text().startswith(f"generation {kept[0]} · best at φ = 1")
         p.locator("#generation-slider").fill(str(len(kept) - 1))
         assert viewer(p, "action.getClip().name") == f"generation {kept[-1]}"
         p.select_option("#clip", "0")  # back to the cases
         assert viewer(p, "generation") is None and viewer(p, "action.getClip().name") == p.evaluate(
             "window.luxogp.clips[0]")
+        p.select_option("#clip", "generations")  # and to the slider's generation
+        assert viewer(p, "action.getClip().name") == f"generation {kept[-1]}"
         page.check_clean()
     finally:
         page.close()

@@ -137,6 +137,11 @@ async function startViewer(motion) {
   const picker = $('clip');
   picker.replaceChildren(...state.clips.map((name, i) => new Option(name, String(i))));
   picker.addEventListener('change', () => {
+    if (picker.value === 'generations') {  // the slider's generation again
+      viewer.selectGeneration(Number($('generation-slider').value));
+      showGeneration(Number($('generation-slider').value));
+      return;
+    }
     viewer.select(Number(picker.value));
     showGeneration(null);
   });
@@ -174,8 +179,12 @@ async function startGenerations(source) {
   const slider = $('generation-slider');
   slider.max = String(state.generations.length - 1);
   slider.value = String(state.generations.length - 1);
+  const goal = viewer.generationCase;
+  const where = Number.isFinite(goal) ? ` at ${goal.toFixed(3)} m` : '';
+  $('clip').appendChild(new Option(`each generation's best${where}`, 'generations'));
   slider.addEventListener('input', () => {
     viewer.selectGeneration(Number(slider.value));
+    $('clip').value = 'generations';
     showGeneration(Number(slider.value));
   });
   $('evolution').hidden = false;
