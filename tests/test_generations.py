@@ -146,3 +146,15 @@ def test_a_resumed_run_does_not_keep_its_last_kept_best_twice(demo_run, tmp_path
     hook(SimpleNamespace(generation=last_generation + 2, best=_Best(other, "other"), best_final_fitness=0.5), [])
     assert [g for g, _ in kept_generations(run)][-1] == last_generation + 2
     assert read_controller(run / "generations" / f"gen{last_generation + 2:04d}.sexp").meta["origin"]["fitness"] == 0.5
+
+
+def test_a_served_page_of_an_interrupted_run_does_not_tell_where_the_runs_folder_is(demo_run, tmp_path):
+    from luxogp.report.page import run_page
+
+    run = tmp_path / "stopped"
+    shutil.copytree(demo_run, run)
+    for name in ("best_controller.sexp", "best_motion.glb"):
+        (run / name).unlink()
+    assert read_run(run).state == "interrupted"
+    assert str(tmp_path) not in run_page(read_run(run), live="/api/state/stopped")
+    assert f"--resume {run}</code>" in run_page(read_run(run))  # from disk: the path to paste

@@ -69,7 +69,7 @@ class RunFolder:
 
     def motion(self) -> str | None:
         """The file name of the run's binary glTF, if it was exported."""
-        return next((f for f in self.files if f.endswith(".glb")), None)
+        return next((f for f in self.files if f.endswith(".glb") and f != GENERATIONS_GLB), None)
 
     def file(self, name: str) -> str | None:
         return name if name in self.files else None

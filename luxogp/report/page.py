@@ -75,7 +75,7 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
         run_header(run, sweep_link(run, live)),
         "<main>",
         '<p id="page-error" hidden></p>',
-        viewer_section(run, motion),
+        viewer_section(run, motion, served=live is not None),
         charts_section(),
         cases_section(run),
         filmstrip_section(run, prefix),
@@ -122,14 +122,17 @@ def run_header(run: RunFolder, sweep: str | None = None) -> str:
             f"<span>updated <b>{when(run.updated)}</b></span></div></header>")
 
 
-def viewer_section(run: RunFolder, motion: str | None) -> str:
+def viewer_section(run: RunFolder, motion: str | None, served: bool = False) -> str:
+    """The viewer and its controls; ``served``: the page goes to a browser, which is not told where the
+    runs folder lies on this machine."""
     if motion is not None:
         waiting = "Loading the motion…"
     elif run.state == "running":
         waiting = "The best motion is exported when the run finishes; this page shows it then."
     elif run.state == "interrupted":
         waiting = (f"The run stopped after generation {run.generation}: <code>luxogp run --resume "
-                   f"{escape(str(run.path))}</code> goes on from its checkpoint, and its motion is exported when "
+                   f"{escape(run.path.name if served else str(run.path))}</code> goes on from its checkpoint, "
+                   "and its motion is exported when "
                    "it finishes.")
     elif run.state == "new":
         waiting = "Nothing has been evolved in this run folder yet."
