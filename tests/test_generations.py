@@ -114,6 +114,8 @@ def test_a_runs_page_links_to_its_sweep_from_disk_and_served(demo_run, tmp_path)
     assert 'id="sweep-link" href="../../report.html"' in run_page(read_run(run))
     assert 'id="sweep-link" href="../../"' in run_page(read_run(run), live="/api/state/sweep/a/seed1")
     assert 'id="sweep-link"' not in run_page(read_run(demo_run))
+    served_below = run_page(read_run(run), live="/api/state/seed1")  # `luxogp serve sweep/a`: the sweep is above
+    assert 'id="sweep-link"' not in served_below and "sweep" not in served_below.split("<main>")[0].split("<h1>")[1]
 
 
 class _Best:

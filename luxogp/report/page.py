@@ -16,7 +16,7 @@ from html import escape
 from importlib import resources
 from pathlib import Path
 from typing import Any
-from urllib.parse import quote
+from urllib.parse import quote, unquote
 
 import numpy as np
 import pandas as pd
@@ -95,8 +95,17 @@ def motion_source(run: RunFolder, name: str, prefix: str, live: str | None) -> d
 
 
 def sweep_link(run: RunFolder, live: str | None) -> str | None:
-    """The relative link from a run's page to its sweep's, if the run is one of a sweep's."""
-    sweep = sweep_of(run.path)
+    """The relative link from a run's page to its sweep's, if the run is one of a sweep's.
+
+    Served, the sweep must lie inside the folder served: the run's state URL (``…/api/state/REL``)
+    says how deep the run lies in it.
+    """
+    root = None
+    if live:
+        root = run.path
+        for _ in [p for p in unquote(live.rpartition("/api/state/")[2]).split("/") if p]:
+            root = root.parent
+    sweep = sweep_of(run.path, root)
     if sweep is None:
         return None
     up = "../" * len(run.path.relative_to(sweep).parts)
@@ -109,7 +118,7 @@ def run_header(run: RunFolder, sweep: str | None = None) -> str:
     items = "".join(f"<span>{escape(k)} <b>{escape(str(v))}</b></span>" for k, v in run.settings().items())
     pace = run.pace()
     back = (f'<span>one run of the sweep <a id="sweep-link" href="{escape(sweep)}">'
-            f"{escape(sweep_of(run.path).name)}</a></span>" if sweep else "")
+            f"{escape(sweep_of(run.path).name)}</a></span>" if sweep else "")  # a sweep found above: its name
     return (f"<header><h1>{escape(run.name)} "
             f'<span id="run-state" class="state state-{run.state}">{run.state}</span></h1>'
             f'<div class="facts">{back}{items}'
