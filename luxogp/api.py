@@ -29,7 +29,7 @@ from luxogp.errors import ConfigError, ControllerFormatError, LuxoError
 from luxogp.evolve import Evolution, Generation, Individual
 from luxogp.fitness import Layout, cases_frame, check_cases
 from luxogp.gp.controller import Controller
-from luxogp.gp.io import controller_text, read_controller
+from luxogp.gp.io import controller_from_text, controller_text, read_controller
 from luxogp.gp.primitives import make_pset
 from luxogp.gp.transfer import adapt_trees
 from luxogp.parallel import EvalSpec, default_workers, make_evaluator
@@ -47,7 +47,7 @@ from luxogp.results import (
     remove_temporaries,
     write_table,
 )
-from luxogp.tasks import case_schedule, make_task
+from luxogp.tasks import case_schedule, check_cases_by_rules, make_task
 
 Hook = Callable[[Generation, list[Individual]], None]
 logger = logging.getLogger("luxogp.api")
@@ -125,6 +125,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     terminals = allowed_terminals(config, task, source)
     starts = start_trees(config, character, terminals, base_dir) if resume is None else []  # else: checkpointed
     schedule = case_schedule(config.cases, config.seed, task)
+    check_outputs(config, spec_name, sidecar, character, task, source)  # before anything is spent
     goals = np.array(schedule.pool)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
     if resume is not None:
@@ -165,19 +166,25 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         finally:
             evaluator.close()
 
-        log = pd.DataFrame(rows)
         meta = controller_meta(config, spec_name, character, evolution, source)
         controller = Controller(character.actuated, task.terminals, best.tokens(), meta)
-        cases = cases_frame(best.cases, config.fitness, task.layout)
-        if run_dir is not None:
+        if run_dir is not None:  # what the run found, first: nothing after it can lose it
             atomic_write(run_dir / BEST, controller_text(controller))
-            write_table(cases, run_dir / BEST_CASES)
-            if config.output.plots:
-                plot_log(log, run_dir / PLOT, title=config.name)
-            if config.export.enabled:
-                from luxogp.export.run import export_run
+        try:
+            log = pd.DataFrame(rows)
+            cases = cases_frame(best.cases, config.fitness, task.layout)
+            if run_dir is not None:
+                write_table(cases, run_dir / BEST_CASES)
+                if config.output.plots:
+                    plot_log(log, run_dir / PLOT, title=config.name)
+                if config.export.enabled:
+                    from luxogp.export.run import export_run
 
-                export_run(load_controller(controller, character=str(sidecar)), run_dir, goals, config.export)
+                    export_run(load_controller(controller, character=str(sidecar)), run_dir, goals, config.export)
+        except LuxoError as exc:
+            if run_dir is None:
+                raise
+            raise type(exc)(f"{exc.message} (the best controller is saved: {run_dir / BEST})", exc.source) from None
         result = RunResult(config, run_dir, log, controller, cases, goals, evolution.best_generation,
                            extras={"population": evolution.population})
     if run_dir is not None and config.output.report:  # once the folder is no longer marked as running
@@ -185,6 +192,39 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
 
         write_run_report(run_dir)
     return result
+
+
+def check_config(config: RunConfig, base_dir: Path | None = None, source: str | None = None) -> None:
+    """Everything :func:`run` checks before it evolves, without running anything (``luxogp check``): the
+    character, the task and its parameters against it, the cases by the task's rules, the export clips,
+    ``gp.start_from`` and ``gp.exclude_terminals``, and that the controller file can record the settings."""
+    base_dir = base_dir if base_dir is not None else config.base_dir
+    spec_name, sidecar, character = character_of(config, base_dir)
+    task = make_task(character, config.task, config.fitness)
+    terminals = allowed_terminals(config, task, source)
+    start_trees(config, character, terminals, base_dir)
+    case_schedule(config.cases, config.seed, task)
+    check_outputs(config, spec_name, sidecar, character, task, source)
+
+
+def check_outputs(config: RunConfig, spec_name: str, sidecar: Path, character: Character, task: Any,
+                  source: str | None) -> None:
+    """Before a run spends anything: its export clips obey the task's rules, and a controller file with its
+    settings can be written and read back (else a finished run could not save what it found)."""
+    from types import SimpleNamespace
+
+    from luxogp.gp.tree import Const
+
+    clips = config.export.clips
+    if config.export.enabled and clips != "cases":
+        check_cases_by_rules(task, [tuple(c) if isinstance(c, (list, tuple)) else c for c in clips], "export.clips")
+    placeholder = SimpleNamespace(best_generation=0, best_final=0.0)
+    meta = controller_meta(config, spec_name, character, placeholder, source)
+    trial = Controller(character.actuated, task.terminals, tuple((Const(0.0),) for _ in character.actuated), meta)
+    try:
+        load_controller(controller_from_text(controller_text(trial)), character=str(sidecar))
+    except (LuxoError, ValueError) as exc:
+        raise ConfigError(f"a controller file cannot record these settings: {exc}", source) from None
 
 
 @contextlib.contextmanager
@@ -244,7 +284,8 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
     dump = config.to_dict()
     origin = {
         "run": config.name, "seed": config.seed, "generation": evolution.best_generation,
-        "fitness": evolution.best_final, "population": config.gp.population,
+        "fitness": _finite(evolution.best_final),
+        "population": config.gp.population,
         "generations": config.gp.generations, "luxogp": __version__,
     }
     if source:
@@ -254,6 +295,11 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, evo
     task = {k: v for k, v in dump["task"].items() if not (k == "params" and not v)}  # hop has none
     return {"character": spec_name, "character_digest": character.digest, "task": task,
             "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}
+
+
+def _finite(value: Any) -> Any:
+    """A number a controller file can hold (nil for a non-finite one: a run is never lost to its record)."""
+    return value if not isinstance(value, float) or np.isfinite(value) else None
 
 
 # --------------------------------------------------------------------------- replay
@@ -340,6 +386,7 @@ def replay(controller: str | Path | Controller | ControllerContext, goals: float
     goals = [goals] if isinstance(goals, (int, float)) else list(goals)
     goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
                         ctx.layout, ctx.task.name)
+    check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness), goals)
     runner = ctx.runner(goals)
     try:
         cases = runner.run(ctx.controller.trees, goals)

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from luxogp import __version__
-from luxogp.argtypes import goal_case
+from luxogp.argtypes import allotment, goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.cli import BACKEND_HELP, add_export_command, cmd_export
 
@@ -71,7 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
     p.add_argument("--character", help="character to use instead of the one the file names")
     p.add_argument("--backend", help=BACKEND_HELP)
-    p.add_argument("--duration", type=float, metavar="S",
+    p.add_argument("--duration", type=allotment, metavar="S",
                    help="allotment in seconds (default: the one the controller was evolved with)")
     p.add_argument("--json", action="store_true", help="print the per-goal rows and the summary as JSON")
 
@@ -203,9 +203,12 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from luxogp.api import check_config
     from luxogp.config import dump_config
 
-    print(dump_config(_load(args)), end="")
+    config = _load(args)
+    check_config(config, args.config.parent, str(args.config))
+    print(dump_config(config), end="")
     return 0
 
 

@@ -8,6 +8,7 @@ validation.
 from __future__ import annotations
 
 import difflib
+import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -17,7 +18,8 @@ from pydantic import AfterValidator, BaseModel, Field, PrivateAttr, ValidationEr
 from luxogp import registry
 from luxogp.errors import ConfigError
 from luxogp.export.settings import ExportConfig
-from luxogp.schema import Float, NonNegFloat, PositiveFloat, Probability, Section
+from luxogp.files import AliasBomb, FileRefused, load_yaml, read_text_limited
+from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, Count, Probability, Quantity, Seconds, Section, Weight, shown, span
 
 
 def registered(reg: registry.Registry) -> AfterValidator:
@@ -27,11 +29,11 @@ def registered(reg: registry.Registry) -> AfterValidator:
 
 class TaskConfig(Section):
     name: Annotated[str, registered(registry.tasks)] = "hop"
-    duration: PositiveFloat = 3.0
-    hit_tolerance: PositiveFloat = 0.015
+    duration: Quantity(0.01, MAX_CASE_TIME, "s") = 3.0
+    hit_tolerance: Quantity(0.0001, 1.0, "m") = 0.015
     # s the case runs on after the allotment, the controller still acting: the final distance
     # and pose are read at its end (hits count only within the allotment)
-    rest_time: NonNegFloat = 0.0
+    rest_time: Seconds = 0.0
     # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
     # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
     goal_sensor: Literal["allotment", "always"] = "allotment"
@@ -41,12 +43,15 @@ class TaskConfig(Section):
     # m/s: the allotment grows with the goal's distance, a case whose goal lies farther than
     # duration * pace getting distance / pace s, so a far goal asks for no faster a gait than a near
     # one (null: every case gets duration)
-    pace: PositiveFloat | None = None
+    pace: Quantity(0.001, 10.0, "m/s") | None = None
     # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
     params: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _task_params(self) -> TaskConfig:
+        if self.case_time > MAX_CASE_TIME:
+            raise ValueError(f"task.duration + task.rest_time: {shown(self.case_time)} s is longer than the "
+                             f"{shown(MAX_CASE_TIME)} s a fitness case may last")
         task = registry.tasks.get(self.name)
         if self.pace is not None and not getattr(task, "paced", False):
             raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
@@ -76,37 +81,40 @@ class TaskConfig(Section):
         """The allotment of a case whose goal lies ``distance`` m from the start (s)."""
         return self.duration if self.pace is None else max(self.duration, distance / self.pace)
 
+    def check_goal(self, distance: float, what: str = "goal") -> None:
+        """Refuse a goal distance outside 0–MAX_GOAL m, or one whose allotment (``pace``) would be too long."""
+        if not (math.isfinite(distance) and 0.0 <= distance <= MAX_GOAL):
+            raise ValueError(f"{what}: {shown(distance)} m is outside {span(0.0, MAX_GOAL, 'm')}")
+        if self.allotment(distance) + self.rest_time > MAX_CASE_TIME:
+            raise ValueError(f"{what}: a goal {shown(distance)} m away at task.pace {shown(self.pace)} m/s is "
+                             f"allotted {shown(self.allotment(distance))} s; a case may last at most "
+                             f"{shown(MAX_CASE_TIME)} s (with task.rest_time)")
+
 
 class SimConfig(Section):
     backend: Annotated[str, registered(registry.backends)] = "pybullet"
-    dt: PositiveFloat = 1 / 240
-    gravity: NonNegFloat = 9.81
-    solver_iterations: Annotated[int, Field(ge=1, le=1000)] = 5
-    floor_friction: NonNegFloat = 0.8
+    dt: Quantity(0.0001, 0.05, "s") = 1 / 240  # at most 0.05 s for a stable simulation
+    gravity: Quantity(0.0, 100.0, "m/s²") = 9.81
+    solver_iterations: Count(1, 1000) = 5
+    floor_friction: Quantity(0.0, 10.0) = 0.8
     self_collision: bool = False
-    settle_time: NonNegFloat = 0.25  # s the character rests, holding its neutral pose, before t = 0
-
-    @model_validator(mode="after")
-    def _dt_sane(self) -> SimConfig:
-        if self.dt > 0.05:
-            raise ValueError("sim.dt must be at most 0.05 s for a stable simulation")
-        return self
+    settle_time: Quantity(0.0, 10.0, "s") = 0.25  # s the character rests, holding its neutral pose, before t = 0
 
 
 class CasesConfig(Section):
-    count: Annotated[int, Field(ge=1, le=1000)] = 6
-    goal_range: tuple[NonNegFloat, NonNegFloat] = (0.05, 0.60)
-    min_spacing: NonNegFloat | None = None
+    count: Count(1, 1000) = 6
+    goal_range: tuple[Quantity(0.0, MAX_GOAL, "m"), Quantity(0.0, MAX_GOAL, "m")] = (0.05, 0.60)
+    min_spacing: Quantity(0.0, MAX_GOAL, "m") | None = None
     # poisson: Poisson-disk over the range; stratified: one goal drawn in each of count equal bins
     sampling: Annotated[str, registered(registry.samplers)] = "poisson"
     # down-sampling: each generation is judged on this many of the count goals (none: on all of them),
     # a seeded subset drawn anew every resample_every generations, spread over the pool's strata
-    subset: Annotated[int, Field(ge=1, le=1000)] | None = None
-    resample_every: Annotated[int, Field(ge=1, le=100_000)] = 1
+    subset: Count(1, 1000) | None = None
+    resample_every: Count(1, 100_000) = 1
     # validation goals (stratified, a stream of their own): the best of run is chosen on them, never on
     # the training cases; 0 keeps the best at phi = 1 on the training cases
-    validation: Annotated[int, Field(ge=0, le=1000)] = 0
-    validate_top: Annotated[int, Field(ge=1, le=1000)] = 5  # best of each generation scored on them
+    validation: Count(0, 1000) = 0
+    validate_top: Count(1, 1000) = 5  # best of each generation scored on them
 
     @model_validator(mode="after")
     def _range_ordered(self) -> CasesConfig:
@@ -119,21 +127,21 @@ class CasesConfig(Section):
 
 
 class GPConfig(Section):
-    population: Annotated[int, Field(ge=2, le=1_000_000)] = 400
-    generations: Annotated[int, Field(ge=1, le=100_000)] = 50
+    population: Count(2, 1_000_000) = 400
+    generations: Count(1, 100_000) = 50
     # lexicase: semi-dynamic epsilon-lexicase over the per-case errors (luxogp.selection)
     selection: Annotated[str, registered(registry.selections)] = "tournament"
-    tournament_size: Annotated[int, Field(ge=1, le=1000)] = 6
+    tournament_size: Count(1, 1000) = 6
     crossover_rate: Probability = 0.9
     mutation_rate: Probability = 0.0
     # Gaussian constant mutation: the share of offspring whose constants (those of one tree that has any)
     # each move by N(0, constant_sigma * max(1, |c|)), so a structure can refine its constants as it spreads
     constant_mutation_rate: Probability = 0.0
-    constant_sigma: PositiveFloat = 0.1
-    elitism: Annotated[int, Field(ge=0)] = 0
-    init_depth: tuple[Annotated[int, Field(ge=1, le=17)], Annotated[int, Field(ge=1, le=17)]] = (2, 6)
-    max_depth: Annotated[int, Field(ge=1, le=60)] = 17
-    constant_range: tuple[Float, Float] = (-30.0, 30.0)
+    constant_sigma: Quantity(1e-6, 100.0) = 0.1
+    elitism: Count(0, 1_000_000) = 0
+    init_depth: tuple[Count(1, 17), Count(1, 17)] = (2, 6)
+    max_depth: Count(1, 60) = 17
+    constant_range: tuple[Quantity(-1e4, 1e4), Quantity(-1e4, 1e4)] = (-30.0, 30.0)
     # the function set (luxogp.gp.primitives.FUNCTIONS): GP-97's Table 1 by default; "sin" (of radians)
     # adds a rhythm a tree can scale and shift, sin(k * t) a clock of any frequency
     functions: list[Literal["+", "-", "*", "%", "ifltz", "sin"]] = Field(
@@ -148,24 +156,24 @@ class GPConfig(Section):
     start_share: Probability = 0.1
     # a budget: the run ends after the generation in which this many fitness cases have been simulated
     # (validation included); generations is then the most it may take
-    max_simulations: Annotated[int, Field(ge=1)] | None = None
+    max_simulations: Count(1, 10**12) | None = None
     # after the last generation, tune the constants of this many of the best controllers with sep-CMA-ES
     # (luxogp.tune) on every training goal, spending at most tune_simulations cases (within max_simulations)
-    tune_top: Annotated[int, Field(ge=0, le=100)] = 0
-    tune_simulations: Annotated[int, Field(ge=1)] = 3000
-    tune_sigma: PositiveFloat = 0.1  # first step, as a fraction of each constant's size (at least 1)
+    tune_top: Count(0, 100) = 0
+    tune_simulations: Count(1, 10**12) = 3000
+    tune_sigma: Quantity(1e-6, 100.0) = 0.1  # first step, as a fraction of each constant's size (at least 1)
     # the step at the X (fitness.miss_weight) that tuning and the final choice among the tuned use
     # instead of the run's own: the search keeps the run's fitness, the last word counts the goals
     # that end on the X (null: the run's fitness.miss_weight)
-    tune_miss_weight: NonNegFloat | None = None
+    tune_miss_weight: Weight | None = None
     # islands: the population split into this many demes that breed apart; every migration_interval
     # generations each sends copies of its migrants best to the next one in a ring, replacing its worst
-    islands: Annotated[int, Field(ge=1, le=1000)] = 1
-    migration_interval: Annotated[int, Field(ge=1)] = 5
-    migrants: Annotated[int, Field(ge=0)] = 2
+    islands: Count(1, 1000) = 1
+    migration_interval: Count(1, 100_000) = 5
+    migrants: Count(0, 1_000_000) = 2
     # a race between the islands: after this generation only the island whose best does best on the
     # validation goals (else on the training goals) goes on; the others end there
-    cull_after: Annotated[int, Field(ge=0)] | None = None
+    cull_after: Count(0, 100_000) | None = None
     # what decides the race: "champion", each island's best of the cull generation (on its training
     # goals) scored on the validation goals then; "best_so_far", each island's best on the validation
     # goals over the whole race, its validate_top best validated every generation until the cull
@@ -175,8 +183,8 @@ class GPConfig(Section):
     # made at random, layer i holds ages up to age_gap * (1, 2, 4, 9, 16, ...)[i] (the top one any age),
     # the too old move up if better than the worst there, and every age_gap generations the bottom
     # layer starts again from random individuals
-    layers: Annotated[int, Field(ge=1, le=100)] = 1
-    age_gap: Annotated[int, Field(ge=1)] = 5
+    layers: Count(1, 100) = 1
+    age_gap: Count(1, 100_000) = 5
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -228,26 +236,27 @@ class FitnessConfig(Section):
     # the phase's clock: "generations" (GP-97: g / (G - 1)) or "simulations" (the share of gp.max_simulations
     # spent before the generation, tuning's share left out), so that phi reaches 1 when a budget ends the run
     phase_clock: Literal["generations", "simulations"] = "generations"
-    distance_unit: PositiveFloat = 0.1
+    distance_unit: Quantity(0.0001, MAX_GOAL, "m") = 0.1
     # style term -> weight; the terms are the task's (luxogp list terms), each left out at its default
-    weights: dict[str, NonNegFloat] = Field(default_factory=dict)
-    failure_penalty: PositiveFloat = 100.0
+    weights: dict[str, Weight] = Field(default_factory=dict)
+    failure_penalty: Quantity(0.001, 1e6) = 100.0
     # a case that fell or is still moving faster than rest_speed (m/s) at its end scores its main goal
     # no better than not having moved: a lunge that lands near the X cannot outrank a hop that stands on it
     must_stand: bool = False
-    rest_speed: PositiveFloat = 0.05
+    rest_speed: Quantity(0.0001, 10.0, "m/s") = 0.05
     # a step at the X: a case whose main goal does not end within miss_radius m of the goal pays miss_weight
     # more (in distance units), so stopping on the X is worth more than stopping just short of it
-    miss_weight: NonNegFloat = 0.0
-    miss_radius: PositiveFloat = 0.015
+    miss_weight: Weight = 0.0
+    miss_radius: Quantity(0.0001, 1.0, "m") = 0.015
 
 
 class ParallelConfig(Section):
     engine: Literal["local", "dask"] = "local"
     address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
-    batches_per_worker: Annotated[int, Field(ge=1, le=1000)] = 4
-    time_limit: PositiveFloat | None = 60.0  # s of CPU per individual; one that uses more fails all its cases
-    retries: Annotated[int, Field(ge=0, le=100)] = 2  # re-runs of an individual whose worker died
+    batches_per_worker: Count(1, 1000) = 4
+    # s of CPU per individual; one that uses more fails all its cases
+    time_limit: Quantity(0.01, 86_400.0, "s") | None = 60.0
+    retries: Count(0, 100) = 2  # re-runs of an individual whose worker died
 
     @model_validator(mode="after")
     def _address_needs_dask(self) -> ParallelConfig:
@@ -264,8 +273,8 @@ class OutputConfig(Section):
 
 class RunConfig(Section):
     name: str = "run"
-    seed: Annotated[int, Field(ge=0, le=2**32 - 1)] = 1
-    workers: Annotated[int, Field(ge=1, le=1024)] | None = None
+    seed: Count(0, 2**32 - 1) = 1
+    workers: Count(1, 1024) | None = None
     character: str = "lamp"
     task: TaskConfig = TaskConfig()
     sim: SimConfig = SimConfig()
@@ -298,6 +307,10 @@ class RunConfig(Section):
         if self.gp.cull_by == "best_so_far" and not self.cases.validation:
             raise ValueError("gp.cull_by: 'best_so_far' judges the islands on validation goals: it needs "
                              "cases.validation")
+        try:
+            self.task.check_goal(self.cases.goal_range[1], "cases.goal_range")
+        except ValueError as exc:
+            raise ValueError(str(exc)) from None
         if self.fitness.phase_clock == "simulations" and self.gp.max_simulations is None:
             raise ValueError("fitness.phase_clock: 'simulations' needs gp.max_simulations (a budget to measure by)")
         full = {t: float(self.fitness.weights.get(t, default)) for t, default in layout.terms.items()}
@@ -345,16 +358,25 @@ def load_config(
     return config
 
 
+#: the largest config or sweep file read (the shipped ones are a few kB)
+MAX_CONFIG_BYTES = 1_000_000
+
+
 def read_yaml(path: str | Path) -> dict[str, Any]:
+    """A YAML mapping from a regular file of at most 1 MB, its aliases expanded within a limit."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_text_limited(path, MAX_CONFIG_BYTES)
     except FileNotFoundError:
         raise ConfigError("no such file", path) from None
+    except FileRefused as exc:
+        raise ConfigError(str(exc), path) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"cannot read: {exc}", path) from None
     try:
-        raw = yaml.safe_load(text)
+        raw = load_yaml(text)
+    except AliasBomb as exc:
+        raise ConfigError(f"invalid YAML ({exc})", path) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}: " if mark else ""
@@ -388,12 +410,23 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     else:
         got = _lookup(raw, loc)
         msg = first["msg"].removeprefix("Value error, ")
-        quoted = f"'{got}'" in msg or (isinstance(got, str) and repr(got) in msg)  # the message shows it already
-        shown = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and not quoted else ""
-        message = msg if not key or msg.startswith(f"{key}.") else f"{key}: {msg}{shown}"
+        quoted = f"'{got}'" in msg or (isinstance(got, str) and repr(got) in msg) or _echoed(got, msg)
+        given = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and not quoted else ""
+        message = msg if not key or msg.startswith(f"{key}.") else f"{key}: {msg}{given}"
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
     return message
+
+
+def _echoed(got: Any, msg: str) -> bool:
+    """Whether a range error (:mod:`luxogp.schema`) already shows the value it refuses."""
+    if isinstance(got, bool):
+        return f"got {str(got).lower()}" in msg
+    try:
+        value = float(got) if isinstance(got, str) else got
+    except ValueError:
+        return False
+    return isinstance(value, (int, float)) and msg.startswith(f"{shown(value)} ")
 
 
 _MISSING = object()
@@ -447,7 +480,9 @@ def parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):
         if not sep or not key.strip():
             raise ConfigError(f"--set expects key.path=value, got {item!r}", source)
         try:
-            value = yaml.safe_load(text) if text.strip() else None
+            value = load_yaml(text) if text.strip() else None
+        except AliasBomb as exc:
+            raise ConfigError(f"--set {key.strip()}: {exc}", source) from None
         except yaml.YAMLError:
             value = text
         pairs.append((key.strip(), value))

@@ -204,7 +204,7 @@ def test_evaluate_with_another_allotment():
     pd.testing.assert_frame_equal(same, evaluate(controller, goals).cases)
     longer = evaluate(controller, goals, duration=3.5).cases
     assert not longer["final_distance"].equals(same["final_distance"])
-    with pytest.raises(LuxoError, match="positive number of seconds"):
+    with pytest.raises(LuxoError, match="outside 0.01–60 s"):
         evaluate(controller, goals, duration=0.0)
 
 

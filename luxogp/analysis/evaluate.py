@@ -16,6 +16,7 @@ from luxogp.exact import median, nanmean
 from luxogp.fitness import Layout
 from luxogp.gp.controller import Controller
 from luxogp.results import atomic_write, write_table
+from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, shown, span
 
 DEFAULT_GOALS = "0.05:0.60:20"
 #: luxogp's reading of GP-97's "robust" claim: on held-out goals over [5, 60] cm, read at the
@@ -43,6 +44,9 @@ GOALS_FORMS = ("LOW:HIGH:N (N evenly spaced), a comma-separated list, or for a t
                "several parameters points such as 0.3@45 (each parameter a number or LOW:HIGH:N, joined by @)")
 
 
+MAX_CASES = 10_000  # held-out cases one --goals may give
+
+
 def parse_goals(text: str) -> list[float | tuple[float, ...]]:
     """Held-out cases: goal distances (m), or points of several parameters.
 
@@ -50,42 +54,63 @@ def parse_goals(text: str) -> list[float | tuple[float, ...]]:
     case of several parameters, in the task's order: ``0.3@45`` is 0.3 m at 45 degrees for
     ``goal_in_plane``).  A field is a number or ``LOW:HIGH:N`` (N evenly spaced values); an
     item stands for every combination of its fields, so ``0.05:0.60:5@-60:60:4`` is a grid
-    of 20 cases.
+    of 20 cases.  The number of cases is counted before any is made (at most 10,000); each
+    is checked against the controller's task when it is replayed.
     """
     import itertools
 
-    cases: list[float | tuple[float, ...]] = []
+    shown_text = text if len(text) <= 80 else text[:77] + "..."
+    items = []
+    total = 0
     try:
         for item in text.split(","):
             if not item.strip():
                 continue
             fields = [_field(f) for f in item.split("@")]
-            if len(fields) == 1:
-                cases += fields[0]
-            else:
-                cases += [tuple(c) for c in itertools.product(*fields)]
+            if len(fields) > 16:
+                raise ValueError
+            total += math.prod(n for _, _, n in fields)
+            if total > MAX_CASES:
+                raise LuxoError(f"--goals gives more than {MAX_CASES:,} cases (at most {MAX_CASES:,}): {shown_text!r}")
+            items.append(fields)
     except ValueError:
-        raise LuxoError(f"--goals expects {GOALS_FORMS}; got {text!r}") from None
-    values = [v for c in cases for v in (c if isinstance(c, tuple) else (c,))]
-    if not cases or not all(math.isfinite(v) for v in values):
-        raise LuxoError(f"--goals must give finite numbers, got {text!r}")
-    if not all(c >= 0 for c in cases if not isinstance(c, tuple)):
-        raise LuxoError(f"--goals must be distances >= 0 m, got {text!r}")
-    if len({len(c) if isinstance(c, tuple) else 1 for c in cases}) > 1:
-        raise LuxoError(f"--goals mixes cases of different numbers of parameters: {text!r}")
-    if len(cases) > 10_000:
-        raise LuxoError(f"--goals gives {len(cases)} cases; at most 10,000")
+        raise LuxoError(f"--goals expects {GOALS_FORMS}; got {shown_text!r}") from None
+    if not items:
+        raise LuxoError(f"--goals gives no goal: {shown_text!r}")
+    if len({len(fields) for fields in items}) > 1:
+        raise LuxoError(f"--goals mixes cases of different numbers of parameters: {shown_text!r}")
+    cases: list[float | tuple[float, ...]] = []
+    for fields in items:
+        values = [np.linspace(low, high, n).tolist() for low, high, n in fields]
+        cases += values[0] if len(values) == 1 else [tuple(c) for c in itertools.product(*values)]
+    if len(items[0]) == 1:
+        for goal in cases:
+            if not 0.0 <= goal <= MAX_GOAL:
+                raise LuxoError(f"--goals {shown(goal)}: a goal distance is {span(0.0, MAX_GOAL, 'm')}")
     return cases
 
 
-def _field(text: str) -> list[float]:
-    if ":" not in text:
-        return [float(text)]
-    low, high, count = text.split(":")
-    n = int(count)
-    if n < 1 or n > 10_000:
-        raise ValueError
-    return np.linspace(float(low), float(high), n).tolist()
+def _field(text: str) -> tuple[float, float, int]:
+    """``LOW:HIGH:N`` or a number (``X:X:1``), every number finite and within ±1e6."""
+    parts = text.split(":")
+    if len(parts) == 1:
+        low = high = _finite(parts[0])
+        n = 1
+    elif len(parts) == 3:
+        low, high = _finite(parts[0]), _finite(parts[1])
+        n = int(parts[2])
+    else:
+        raise ValueError(text)
+    if n < 1 or n > MAX_CASES:
+        raise ValueError(text)
+    return low, high, n
+
+
+def _finite(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and abs(value) <= 1e6):
+        raise LuxoError(f"--goals must give finite numbers within ±1e6, got {text.strip()[:40]!r}")
+    return value
 
 
 @dataclass
@@ -116,8 +141,8 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     ctx = (controller if isinstance(controller, ControllerContext)
            else load_controller(controller, character, backend=backend))
     if duration is not None:
-        if not (math.isfinite(duration) and duration > 0):
-            raise LuxoError(f"duration must be a positive number of seconds, got {duration!r}")
+        if not (math.isfinite(duration) and 0.01 <= duration <= MAX_CASE_TIME):
+            raise LuxoError(f"duration: {shown(duration)} s is outside {span(0.01, MAX_CASE_TIME, 's')}")
         ctx = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"duration": float(duration)}))
     cases = replay(ctx, goals)  # which checks the cases' shape against the task's
     tol = ctx.task.hit_tolerance

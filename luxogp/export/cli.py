@@ -13,10 +13,14 @@ import csv
 from collections.abc import Sequence
 from pathlib import Path
 
-from luxogp.argtypes import goal_case, positive_number
+from luxogp.argtypes import frame_rate, goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.formats import ExportOptions, check_writable, export, exporters, format_for
 from luxogp.export.motion import DEFAULT_FPS
+from luxogp.export.settings import MAX_FPS, MAX_PREVIEW_SIDE
+
+#: clips one export may hold (as ``export.clips``)
+MAX_CLIPS = 100
 
 # --------------------------------------------------------------------------- Python API
 
@@ -62,6 +66,8 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
 
     if not outputs:
         raise LuxoError("no output file given (-o FILE)")
+    if not 1.0 <= fps <= MAX_FPS:
+        raise LuxoError(f"fps must be 1–{MAX_FPS:g} frames/s, got {fps!r}")
     outputs = [Path(o) for o in outputs]
     seen = set()
     for out in outputs:
@@ -75,6 +81,13 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
     if not goals:
         raise LuxoError("give at least one --goal D (metres); this controller has no run's fitness cases beside it",
                         path)
+    if len(goals) > MAX_CLIPS:
+        raise LuxoError(f"{len(goals)} goals: an export holds at most {MAX_CLIPS} clips")
+    from luxogp.fitness import check_cases
+    from luxogp.tasks import check_cases_by_rules, make_task
+
+    check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness),
+                         check_cases(goals, ctx.layout, ctx.task.name), "--goal")
     for out in outputs:
         check_writable(out)  # before the simulation: refuse an output folder that cannot be written
     motions = record_motions(ctx, goals, fps)
@@ -92,8 +105,8 @@ def _size(text: str) -> tuple[int, int]:
         width, height = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT in pixels, e.g. 480x320, got {text!r}") from None
-    if not (64 <= width <= 4096 and 64 <= height <= 4096):
-        raise argparse.ArgumentTypeError(f"preview size must be 64..4096 pixels a side, got {text!r}")
+    if not (64 <= width <= MAX_PREVIEW_SIDE and 64 <= height <= MAX_PREVIEW_SIDE):
+        raise argparse.ArgumentTypeError(f"preview size must be 64–{MAX_PREVIEW_SIDE} pixels a side, got {text[:40]!r}")
     return width, height
 
 
@@ -112,14 +125,15 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                         "(repeatable; default: the run's fitness cases)")
     p.add_argument("-o", "--output", type=Path, action="append", required=True, metavar="FILE",
                    help="output file; its suffix picks the format (repeatable)")
-    p.add_argument("--fps", type=positive_number, default=DEFAULT_FPS,
-                   help=f"frames per second (default {DEFAULT_FPS:g})")
+    p.add_argument("--fps", type=frame_rate, default=DEFAULT_FPS,
+                   help=f"frames per second, 1-{MAX_FPS:g} (default {DEFAULT_FPS:g})")
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
     p.add_argument("--no-ground", dest="ground", action="store_false", help="leave out the ground plane")
     p.add_argument("--no-goal-marker", dest="goal_marker", action="store_false", help="leave out the goal marker")
     p.add_argument("--preview-size", type=_size, default=(480, 320), metavar="WxH",
-                   help="size of a .gif preview in pixels (default 480x320; a .png filmstrip is 1.6x as wide)")
+                   help=f"size of a .gif preview in pixels, 64-{MAX_PREVIEW_SIDE} a side (default 480x320; a .png "
+                        "filmstrip is 1.6x as wide)")
     p.add_argument("--character", help="character to use instead of the one the controller file names")
     p.add_argument("--backend", help=BACKEND_HELP)
     return p

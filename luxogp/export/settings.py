@@ -7,24 +7,33 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, Field, field_validator
 
 from luxogp import registry
-from luxogp.schema import Float, NonNegFloat, PositiveFloat, Section
+from luxogp.schema import MAX_GOAL, Count, Quantity, Section
 
 #: an exporter's name (:data:`luxogp.registry.exporters`), its file suffix without the dot
 Format = Annotated[str, AfterValidator(registry.exporters.check)]
+#: frames per second of an export (the physics runs at 240 Hz by default: more frames would repeat steps)
+MAX_FPS = 240.0
+#: pixels a side of a preview: a 4096 x 4096 GIF took minutes and 2 GB
+MAX_PREVIEW_SIDE = 1920
+Fps = Quantity(1.0, MAX_FPS, "frames/s")
+PreviewSide = Count(64, MAX_PREVIEW_SIDE, "pixels")
+#: a clip's parameter: checked against the task's own rules (its ranges, in its units) when the run is checked
+ClipParameter = Quantity(-1e6, 1e6)
 
 
 class ExportConfig(Section):
     enabled: bool = True
     formats: list[Format] = Field(default_factory=lambda: ["usda", "glb"])
-    fps: PositiveFloat = 24.0
+    fps: Fps = 24.0
     # "cases": one clip per fitness case of the run; or a list of goal distances (m), or for a task whose
     # cases have several parameters a list of them ([[0.3, 45], ...]: goal_in_plane's distance and bearing)
-    clips: Literal["cases"] | Annotated[list[NonNegFloat | tuple[Float, ...]], Field(min_length=1)] = "cases"
+    clips: Literal["cases"] | Annotated[list[Quantity(0.0, MAX_GOAL, "m") | tuple[ClipParameter, ...]],
+                                        Field(min_length=1, max_length=100)] = "cases"
     physics: bool = False  # USD: UsdPhysics rigid bodies, masses, joints, articulation root
     ground: bool = True
     goal_marker: bool = True
     preview: bool = True  # preview.gif and filmstrip.png
-    preview_size: tuple[Annotated[int, Field(ge=64, le=4096)], Annotated[int, Field(ge=64, le=4096)]] = (480, 320)
+    preview_size: tuple[PreviewSide, PreviewSide] = (480, 320)
     basename: Annotated[str, Field(pattern=r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$", max_length=100)] = "best_motion"
 
     @field_validator("formats")

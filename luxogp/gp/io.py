@@ -14,6 +14,7 @@ from typing import Any
 
 from luxogp import __version__
 from luxogp.errors import ControllerFormatError
+from luxogp.files import FileRefused, read_text_limited
 from luxogp.gp.controller import Controller
 from luxogp.gp.primitives import FUNCTIONS
 from luxogp.gp.sexpr import SexprError, Symbol, atom_text, data_form, form_data, parse
@@ -115,15 +116,19 @@ def parse_tree(form: Any, terminals: set[str]) -> list[Token]:
     return tokens
 
 
+#: the largest controller file read (an evolved one is a few kB; trees are depth-limited)
+MAX_CONTROLLER_BYTES = 4_000_000
+
+
 def read_controller(path: str | Path) -> Controller:
+    """A controller file: a regular file of at most 4 MB, whatever its size claims, parsed strictly."""
     path = Path(path)
     try:
-        size = path.stat().st_size
-        if size > 4_000_000:
-            raise ControllerFormatError(f"file is too large ({size} bytes)", path)
-        text = path.read_text(encoding="utf-8")
+        text = read_text_limited(path, MAX_CONTROLLER_BYTES)
     except FileNotFoundError:
         raise ControllerFormatError("no such file", path) from None
+    except FileRefused as exc:
+        raise ControllerFormatError(str(exc), path) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ControllerFormatError(f"cannot read: {exc}", path) from None
     try:

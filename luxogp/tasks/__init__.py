@@ -11,6 +11,28 @@ if TYPE_CHECKING:
     from luxogp.character import Character
     from luxogp.config import FitnessConfig, TaskConfig
 
+def case_text(case) -> str:
+    """A case as ``--goals`` writes it: ``0.3`` or ``0.3@45``."""
+    from luxogp.schema import shown
+
+    return "@".join(shown(float(v)) for v in case) if isinstance(case, (tuple, list)) else shown(float(case))
+
+
+def check_cases_by_rules(task: HopTask, cases, what: str = "--goals") -> None:
+    """Each held-out case against the task's own rules (``task.check_case``): a one-line error for the first
+    it refuses, naming ``what`` gave it (``--goals``, ``export.clips``)."""
+    from luxogp.errors import LuxoError
+
+    check = getattr(task, "check_case", None)
+    if check is None:
+        return
+    for case in cases:
+        try:
+            check(case)
+        except ValueError as exc:
+            raise LuxoError(f"{what} {case_text(case)}: {exc} (task '{task.name}')") from None
+
+
 def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) -> HopTask:
     """The configured task (:data:`luxogp.registry.tasks`) for a character."""
     from luxogp.registry import tasks
@@ -18,4 +40,5 @@ def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) ->
     return tasks.get(task.name)(character, task, fitness)
 
 
-__all__ = ["CaseSchedule", "HopTask", "case_schedule", "fitness_case_goals", "make_task", "poisson_disk_1d"]
+__all__ = ["CaseSchedule", "HopTask", "case_schedule", "case_text", "check_cases_by_rules", "fitness_case_goals",
+           "make_task", "poisson_disk_1d"]

@@ -71,6 +71,11 @@ class HopTask:
     def episode(self, goal: float) -> HopEpisode:
         return HopEpisode(self, goal)
 
+    def check_case(self, case) -> None:
+        """Refuse (ValueError, one line) a held-out case the task's cases could not be: a goal outside
+        0–10 m, or one whose allotment (``task.pace``) would exceed the longest a case may last."""
+        self.task.check_goal(float(case))
+
     def _step_code(self) -> StepCode:
         """The per-step statistics and the sensors, as lines a case program inlines."""
         ch = self.character

@@ -21,11 +21,12 @@ from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, NonNegativeFloat, PositiveFloat, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from luxogp.errors import LuxoError
 from luxogp.exact import fsum, mean
 from luxogp.fitness import Layout
+from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, Quantity, Weight, shown
 from luxogp.sim.program import StepCode
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
@@ -38,16 +39,21 @@ LAYOUT = Layout(
 )
 
 
+Angle = Quantity(-360.0, 360.0, "°")
+Offset = Quantity(-MAX_GOAL, MAX_GOAL, "m")
+
+
 class Key(BaseModel):
     """One key pose: what the character should be doing at time ``t``."""
 
     model_config = ConfigDict(extra="forbid")
-    t: PositiveFloat  # s from the start of the case
-    joints: dict[str, float] = Field(default_factory=dict)  # degrees from neutral, by joint name
-    height: NonNegativeFloat | None = None  # m, of the base centre
-    min_height: NonNegativeFloat | None = None  # m: the base centre at least this high ("in the air")
-    position: Literal["goal"] | tuple[float, float] | None = None  # on the floor: the X, or [ahead, left] m
-    weight: NonNegativeFloat = 1.0
+    t: Quantity(0.001, MAX_CASE_TIME, "s")  # s from the start of the case
+    joints: dict[str, Angle] = Field(default_factory=dict, max_length=1000)  # degrees from neutral, by joint name
+    height: Quantity(0.0, 5.0, "m") | None = None  # m, of the base centre
+    min_height: Quantity(0.0, 5.0, "m") | None = None  # m: the base centre at least this high ("in the air")
+    # on the floor: the X, or [ahead, left] m
+    position: Literal["goal"] | tuple[Offset, Offset] | None = None
+    weight: Weight = 1.0
 
     @model_validator(mode="after")
     def _says_something(self) -> Key:
@@ -62,9 +68,9 @@ class KeysParams(BaseModel):
     """``task.params`` of keyframes."""
 
     model_config = ConfigDict(extra="forbid")
-    keys: list[Key] = Field(min_length=1)
-    angle_scale: PositiveFloat = 30.0  # degrees: a joint this far from its key counts as missing it entirely
-    distance_scale: PositiveFloat = 0.1  # m: a base this far from its key counts as missing it entirely
+    keys: list[Key] = Field(min_length=1, max_length=1000)
+    angle_scale: Quantity(0.01, 360.0, "°") = 30.0  # degrees: a joint this far from its key counts as missing it
+    distance_scale: Quantity(0.0001, MAX_GOAL, "m") = 0.1  # m: a base this far from its key counts as missing it
 
     @model_validator(mode="after")
     def _ordered(self) -> KeysParams:
@@ -105,6 +111,10 @@ def resolve_keys(character, params: dict, case_time: float) -> tuple[KeyPose, ..
                 raise LuxoError(f"task.params.keys: {character.name} has no actuated joint {name!r} "
                                 f"(it has {', '.join(names)}){did_you_mean(name, names)}")
             i = names.index(name)
+            low, high = (math.degrees(v - character.neutral[i]) for v in (character.lower[i], character.upper[i]))
+            if not low - 1e-6 <= deg <= high + 1e-6:
+                raise LuxoError(f"task.params.keys: the key at t = {key.t:g} s asks {name} for {shown(deg)}°; "
+                                f"its limits are {low:.1f} to {high:.1f}° from neutral")
             joints.append((i, float(character.neutral[i]) + math.radians(deg)))
         out.append(KeyPose(key.t, tuple(joints), key.height, key.min_height, key.position, key.weight))
     return tuple(out)

@@ -4,9 +4,13 @@ A fitness case is ``(goal, pole_height)``: the X ``goal`` metres ahead, and a po
 static cylinder across the heading, ``pole_distance`` metres from the start) whose axis is
 ``pole_height`` metres above the floor.  The cases are Poisson-disk samples over the box
 ``cases.goal_range`` x ``task.params.height_range``.  One style term is added to hop's, as
-in the paper: ``pole``, 1 if any of ``contact_links`` (the head, by default) touched the
-pole during the case, with a large default weight.  The pole collides with the whole
-character, so squeezing through it is not free either.
+in the paper: ``pole``, 1 if any of ``contact_links`` (every link, by default: GP-97's head,
+but also the arms that hit a low pole) touched the pole during the case, with a large default
+weight.  The pole collides with the whole character, so squeezing through it is not free either.
+
+A case's pole lies above the floor (its axis higher than its radius) and within the
+character's :func:`reach`, and its goal beyond the pole: held-out cases are checked against
+the same rules (:meth:`LimboTask.check_case`).
 """
 
 from __future__ import annotations
@@ -15,16 +19,19 @@ import dataclasses
 import math
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from luxogp.errors import LuxoError
 from luxogp.fitness import Layout
+from luxogp.schema import Quantity, shown, span
 from luxogp.sim.backend import Prop
 from luxogp.tasks.cases import poisson_disk
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
 POLE = "limbo_pole"
+ALL_LINKS = "all"
+Height = Quantity(0.002, 5.0, "m")
 POLE_RGBA = (0.85, 0.55, 0.15, 1.0)
 
 LAYOUT = Layout(
@@ -39,11 +46,12 @@ class LimboParams(BaseModel):
     """``task.params`` of limbo."""
 
     model_config = ConfigDict(extra="forbid")
-    pole_distance: PositiveFloat = 0.18  # m from the start along the heading, to the pole's axis
-    height_range: tuple[PositiveFloat, PositiveFloat] = (0.24, 0.32)  # m, the pole's axis above the floor
-    pole_radius: PositiveFloat = 0.01  # m
-    pole_length: PositiveFloat = 0.8  # m, across the path
-    contact_links: list[str] = Field(default_factory=lambda: ["head"], min_length=1)  # whose touch counts
+    pole_distance: Quantity(0.01, 5.0, "m") = 0.18  # m from the start along the heading, to the pole's axis
+    height_range: tuple[Height, Height] = (0.24, 0.32)  # m, the pole's axis above the floor
+    pole_radius: Quantity(0.001, 0.5, "m") = 0.01  # m
+    pole_length: Quantity(0.05, 5.0, "m") = 0.8  # m, across the path
+    # whose touch counts: link names, or "all" (every link of the character)
+    contact_links: list[str] = Field(default_factory=lambda: [ALL_LINKS], min_length=1, max_length=1000)
 
     @field_validator("contact_links", mode="before")
     @classmethod
@@ -58,6 +66,33 @@ class LimboParams(BaseModel):
         if low <= self.pole_radius:
             raise ValueError("height_range must keep the pole above the floor (low > pole_radius)")
         return self
+
+
+def reach(character) -> float:
+    """How high (m) any point of ``character`` can be with its base at its start height: the base centre's
+    height plus its longest chain of joint offsets and the farthest visual of the last link (an upper bound:
+    every joint stretched upright).  A mesh visual counts by its origin only."""
+
+    def extent(link: str) -> float:
+        return max((math.dist(v.xyz, (0.0, 0.0, 0.0)) + _radius(v) for v in character.links[link].visuals),
+                   default=0.0)
+
+    def chain(link: str) -> float:
+        return max([extent(link), *(math.dist(j.xyz, (0.0, 0.0, 0.0)) + chain(j.child)
+                                    for j in character.children(link))])
+
+    return float(character.start_position[2]) + chain(character.root)
+
+
+def _radius(visual) -> float:
+    size = visual.size
+    if visual.kind == "box":
+        return 0.5 * math.hypot(*size)
+    if visual.kind == "cylinder":
+        return math.hypot(size[0], 0.5 * size[1])
+    if visual.kind == "sphere":
+        return size[0]
+    return 0.0
 
 
 def box_cases(count: int, goal_range: tuple[float, float], height_range: tuple[float, float],
@@ -88,19 +123,41 @@ class LimboTask(HopTask):
     Params = LimboParams
     probe_case = (0.4, 0.27)  # the case luxogp.sim.fingerprint simulates
     counts = {"pole": "touched the pole"}  # what luxogp evaluate counts over the held-out cases
-    TERMS_HELP = {**HopTask.TERMS_HELP, "pole": "1 if a contact link (the head by default) touched the limbo pole"}
+    TERMS_HELP = {**HopTask.TERMS_HELP, "pole": "1 if a contact link (every link by default) touched the limbo pole"}
 
     def __init__(self, character, task, fitness) -> None:
         from luxogp.registry import did_you_mean
 
         params = task.params
-        for name in params["contact_links"]:
-            if name not in character.links:
+        links = params["contact_links"]
+        for name in links:
+            if name not in character.links and not (name == ALL_LINKS and len(links) == 1):
                 raise LuxoError(f"task.params.contact_links: {character.name} has no link {name!r} "
-                                f"(it has {', '.join(character.links)}){did_you_mean(name, character.links)}")
+                                f"(it has {', '.join(character.links)}; or write {ALL_LINKS})"
+                                f"{did_you_mean(name, character.links)}")
+        self.contact_links = tuple(character.links) if links == [ALL_LINKS] else tuple(links)
+        self.reach = reach(character)
+        high = params["height_range"][1]
+        if high > self.reach:
+            raise LuxoError(f"task.params.height_range: a pole {shown(high)} m up is above {character.name}'s "
+                            f"reach ({shown(round(self.reach, 3))} m): it could never touch it")
         self.props = (Prop(POLE, "cylinder", (params["pole_radius"], params["pole_length"]), POLE_RGBA,
-                           tuple(params["contact_links"])),)
+                           self.contact_links),)
         super().__init__(character, task, fitness)
+
+    def check_case(self, case) -> None:
+        """A held-out case by the training cases' rules: the goal beyond the pole, the pole above the floor
+        (its axis higher than its radius) and within the character's reach."""
+        goal, height = (float(v) for v in case)
+        params = self.task.params
+        self.task.check_goal(goal)
+        if goal <= params["pole_distance"]:
+            raise ValueError(f"goal {shown(goal)} m is not beyond the pole (task.params.pole_distance "
+                             f"{shown(params['pole_distance'])} m)")
+        low = params["pole_radius"]
+        if not (math.isfinite(height) and low < height <= self.reach):
+            raise ValueError(f"pole_height {shown(height)} m is outside {span(low, round(self.reach, 3), 'm')} "
+                             f"(above the floor by its radius, within {self.character.name}'s reach)")
 
     def _step_code(self):
         base = super()._step_code()

@@ -15,15 +15,16 @@ import dataclasses
 import math
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, model_validator
 
 from luxogp.errors import LuxoError
 from luxogp.fitness import Layout
+from luxogp.schema import Quantity, shown, span
 from luxogp.tasks.cases import poisson_disk
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
-Bearing = Field(ge=-180.0, le=180.0)
+Bearing = Quantity(-180.0, 180.0, "°")  # degrees from the start heading, counter-clockwise
 
 LAYOUT = Layout(
     columns=("goal", "bearing", *HOP_LAYOUT.columns[1:]),
@@ -38,7 +39,7 @@ class PlaneParams(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
     # degrees from the start heading, counter-clockwise: the sector the goals are drawn in
-    bearing_range: tuple[float, float] = (-60.0, 60.0)
+    bearing_range: tuple[Bearing, Bearing] = (-60.0, 60.0)
 
     @model_validator(mode="after")
     def _ordered(self) -> PlaneParams:
@@ -120,6 +121,13 @@ class GoalInPlaneTask(HopTask):
             return sector_cases(cases.count, cases.goal_range, bearing_range, rng, cases.sampling, cases.min_spacing)
         rng = np.random.default_rng([seed, 0x7A11D])
         return sector_cases(cases.validation, cases.goal_range, bearing_range, rng, "stratified")
+
+    def check_case(self, case) -> None:
+        """A held-out goal: its distance as hop's, its bearing within -180 to 180 degrees."""
+        goal, bearing = (float(v) for v in case)
+        self.task.check_goal(goal)
+        if not (math.isfinite(bearing) and -180.0 <= bearing <= 180.0):
+            raise ValueError(f"bearing {shown(bearing)}° is outside {span(-180.0, 180.0, '°')}")
 
     @staticmethod
     def goal_point(character, case) -> tuple[float, float, float]:
