@@ -118,14 +118,15 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     whether to end there, raising :class:`~luxogp.errors.Interrupted`.
     """
     base_dir = base_dir if base_dir is not None else config.base_dir  # relative paths: from the config file
-    spec_name, sidecar, character = character_of(config, base_dir)
-    if resume is not None:
-        resume.check(config, character.digest)
-    task = make_task(character, config.task, config.fitness)
-    terminals = allowed_terminals(config, task, source)
-    starts = start_trees(config, character, terminals, base_dir) if resume is None else []  # else: checkpointed
-    schedule = case_schedule(config.cases, config.seed, task)
-    check_outputs(config, spec_name, sidecar, character, task, source)  # before anything is spent
+    with named(source):
+        spec_name, sidecar, character = character_of(config, base_dir)
+        if resume is not None:
+            resume.check(config, character.digest)
+        task = make_task(character, config.task, config.fitness)
+        terminals = allowed_terminals(config, task, source)
+        starts = start_trees(config, character, terminals, base_dir) if resume is None else []  # else: checkpointed
+        schedule = case_schedule(config.cases, config.seed, task)
+        check_outputs(config, spec_name, sidecar, character, task, source)  # before anything is spent
     goals = np.array(schedule.pool)
     spec = EvalSpec(str(sidecar), config.sim, config.task, config.fitness, schedule.pool)
     if resume is not None:
@@ -199,12 +200,24 @@ def check_config(config: RunConfig, base_dir: Path | None = None, source: str | 
     character, the task and its parameters against it, the cases by the task's rules, the export clips,
     ``gp.start_from`` and ``gp.exclude_terminals``, and that the controller file can record the settings."""
     base_dir = base_dir if base_dir is not None else config.base_dir
-    spec_name, sidecar, character = character_of(config, base_dir)
-    task = make_task(character, config.task, config.fitness)
-    terminals = allowed_terminals(config, task, source)
-    start_trees(config, character, terminals, base_dir)
-    case_schedule(config.cases, config.seed, task)
-    check_outputs(config, spec_name, sidecar, character, task, source)
+    with named(source):
+        spec_name, sidecar, character = character_of(config, base_dir)
+        task = make_task(character, config.task, config.fitness)
+        terminals = allowed_terminals(config, task, source)
+        start_trees(config, character, terminals, base_dir)
+        case_schedule(config.cases, config.seed, task)
+        check_outputs(config, spec_name, sidecar, character, task, source)
+
+
+@contextlib.contextmanager
+def named(source: str | None) -> Iterator[None]:
+    """A user's mistake found in the block names the config file it came from, if it names no file itself."""
+    try:
+        yield
+    except LuxoError as exc:
+        if exc.source is not None or source is None:
+            raise
+        raise type(exc)(exc.message, source) from None
 
 
 def check_outputs(config: RunConfig, spec_name: str, sidecar: Path, character: Character, task: Any,

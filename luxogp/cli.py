@@ -21,8 +21,16 @@ from luxogp.errors import LuxoError
 from luxogp.export.cli import BACKEND_HELP, add_export_command, cmd_export
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with its usage errors as one line, as every other mistake: ``luxogp: error: ...``, exit 2."""
+
+    def error(self, message: str):
+        command = self.prog.removeprefix("luxogp").strip()
+        raise LuxoError(f"{command + ': ' if command else ''}{message} (see {self.prog} --help)")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="luxogp", description="Evolve controllers for physically simulated characters with genetic programming.")
     parser.add_argument("--version", action="version", version=f"luxogp {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")

@@ -65,9 +65,9 @@ class TaskConfig(Section):
         try:
             checked = model.model_validate(self.params).model_dump(mode="python")
         except ValidationError as exc:
-            err = exc.errors()[0]
-            where = ".".join(str(p) for p in err["loc"])
-            what = "unknown key" if err["type"] == "extra_forbidden" else err["msg"]
+            err = _first(exc.errors())
+            where = ".".join(_where(err["loc"]))
+            what = "unknown key" if err["type"] == "extra_forbidden" else err["msg"].removeprefix("Value error, ")
             raise ValueError(f"task.params.{where}: {what} (task '{self.name}')") from None
         object.__setattr__(self, "params", checked)
         return self
@@ -81,12 +81,13 @@ class TaskConfig(Section):
         """The allotment of a case whose goal lies ``distance`` m from the start (s)."""
         return self.duration if self.pace is None else max(self.duration, distance / self.pace)
 
-    def check_goal(self, distance: float, what: str = "goal") -> None:
+    def check_goal(self, distance: float, what: str = "") -> None:
         """Refuse a goal distance outside 0–MAX_GOAL m, or one whose allotment (``pace``) would be too long."""
+        what = f"{what}: " if what else ""
         if not (math.isfinite(distance) and 0.0 <= distance <= MAX_GOAL):
-            raise ValueError(f"{what}: {shown(distance)} m is outside {span(0.0, MAX_GOAL, 'm')}")
+            raise ValueError(f"{what}goal {shown(distance)} m is outside {span(0.0, MAX_GOAL, 'm')}")
         if self.allotment(distance) + self.rest_time > MAX_CASE_TIME:
-            raise ValueError(f"{what}: a goal {shown(distance)} m away at task.pace {shown(self.pace)} m/s is "
+            raise ValueError(f"{what}a goal {shown(distance)} m away at task.pace {shown(self.pace)} m/s is "
                              f"allotted {shown(self.allotment(distance))} s; a case may last at most "
                              f"{shown(MAX_CASE_TIME)} s (with task.rest_time)")
 
@@ -401,8 +402,8 @@ def validate(raw: dict[str, Any], source: str = "<config>") -> RunConfig:
 def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     """One line for the first problem (and a count of the others)."""
     errors = exc.errors()
-    first = errors[0]
-    loc = [str(p) for p in first["loc"]]
+    first = _first(errors)
+    loc = _where(first["loc"])
     key = ".".join(loc) if loc else ""
     if first["type"] == "extra_forbidden":
         hint = _suggest(loc)
@@ -416,6 +417,16 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     if len(errors) > 1:
         message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
     return message
+
+
+def _first(errors: list[dict]) -> dict:
+    """The error to show: of a union's failed members, the one that says why (a range or a rule), if any."""
+    return next((e for e in errors if e["type"] == "value_error"), errors[0])
+
+
+def _where(loc) -> list[str]:
+    """A key path without pydantic's names of union members (``literal['cases']``, ``list[...]``)."""
+    return [str(p) for p in loc if not (isinstance(p, str) and ("[" in p or "(" in p))]
 
 
 def _echoed(got: Any, msg: str) -> bool:

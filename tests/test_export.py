@@ -545,11 +545,13 @@ def test_cli_mistakes_print_one_line(controller_file, tmp_path, capsys, args, me
 
 
 def test_cli_refuses_a_bad_goal_or_fps(controller_file, capsys):
-    for args in (["--goal", "-1"], ["--goal", "0.2", "--fps", "0"]):
-        with pytest.raises(SystemExit) as exc:
-            main(["export", str(controller_file), *args, "-o", "x.glb"])
-        assert exc.value.code == 2
-    assert "Traceback" not in capsys.readouterr().err
+    for args, message in ((["--goal=-1"], "-1 is outside 0–10 m"),
+                          (["--goal", "0.2", "--fps", "0"], "0 is outside 1–240"),
+                          (["--goal", "0.2", "--fps", "1e6"], "1e6 is outside 1–240 frames/s"),
+                          (["--goal", "0.2", "--preview-size", "4096x4096"], "64–1920 pixels a side")):
+        assert main(["export", str(controller_file), *args, "-o", "x.glb"]) == 2
+        err = capsys.readouterr().err
+        assert message in err and err.count("\n") == 1 and err.startswith("luxogp: error: export: argument")
 
 
 # --------------------------------------------------------------------------- end of a run

@@ -180,3 +180,33 @@ def test_a_short_limbo_run_lists_the_pole_per_case_and_replays(tmp_path):
     evaluation = evaluate(result.run_dir / "best_controller.sexp", [(0.4, 0.25), (0.45, 0.3)])
     assert evaluation.summary["pole_count"] == int(evaluation.cases["pole"].sum())
     assert math.isfinite(float(best["fitness"].mean()))
+
+
+def test_the_pole_term_counts_every_link_by_default_at_the_cliff():
+    """Just below the poles it trained on (24-32 cm), limbo_from_hop_seed1's arms hit the pole and the lamp stops
+    short of the X: the pole term saw it only if the head touched (touched 0 of the cases before)."""
+    import dataclasses
+
+    from luxogp.tasks.limbo import ALL_LINKS, LimboParams
+
+    assert LimboParams().contact_links == [ALL_LINKS]
+    recorded = load_controller_ctx("limbo_from_hop_seed1.sexp")
+    assert recorded.task.params["contact_links"] == ["head"]  # what it was evolved with: kept when it is replayed
+    params = {k: v for k, v in recorded.task.params.items() if k != "contact_links"}  # the default
+    every = dataclasses.replace(recorded, task=recorded.task.model_copy(
+        update={"params": LimboParams(**params).model_dump()}))
+    assert every.task.params["contact_links"] == [ALL_LINKS]
+    cases = [(0.45, 0.215), (0.45, 0.22), (0.45, 0.24)]
+    head, all_links = replay(recorded, cases), replay(every, cases)
+    below, above = slice(0, 2), 2
+    assert (all_links["final_distance"][below] > 0.13).all()  # the arms hit the pole: far short of the X
+    assert (head["pole"][below] == 0).all()  # the head alone never touched it
+    assert (all_links["pole"][below] == 1).all()  # every link: the touch is counted
+    assert all_links["pole"][above] == 0 and all_links["final_distance"][above] < 0.015  # a trained pole: clear
+    assert head["final_distance"].tolist() == all_links["final_distance"].tolist()  # the same motion, counted right
+
+
+def load_controller_ctx(name: str) -> ControllerContext:
+    from luxogp.api import load_controller
+
+    return load_controller(ROOT / "docs" / "results" / name)

@@ -213,11 +213,23 @@ def side_camera(motions: Sequence[Motion], width: int, headings: Sequence[np.nda
 # --------------------------------------------------------------------------- GIF
 
 
+#: pixels a GIF preview may hold over all its frames (1,000 frames of 480 x 320): past it, every k-th frame
+#: is kept, each shown for k frames' time, so that a large or long preview stays within memory and minutes
+MAX_GIF_PIXELS = 1000 * 480 * 320
+
+
+def frame_stride(motions: Sequence[Motion], width: int, height: int) -> int:
+    """Every how many frames the GIF keeps one: 1 unless the frames would exceed :data:`MAX_GIF_PIXELS`."""
+    pixels = sum(m.n_frames for m in motions) * width * height
+    return max(1, math.ceil(pixels / MAX_GIF_PIXELS))
+
+
 def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
-    """An animated GIF of every clip in turn, captioned, looping."""
+    """An animated GIF of every clip in turn, captioned, looping (every k-th frame past :data:`MAX_GIF_PIXELS`)."""
     from PIL import Image, ImageDraw
 
     width, height = options.width, options.height
+    stride = frame_stride(motions, width, height)
     view, projection = perspective_camera(motions, width, height)
     scene = _Scene(motions, options.ground, options.goal_marker)
     font = _font(max(11, height // 22))
@@ -225,13 +237,14 @@ def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     delays: list[int] = []
     try:
         for motion in motions:
-            for f in range(motion.n_frames):
+            kept = range(0, motion.n_frames, stride)
+            for f in kept:
                 scene.pose(motion, f)
                 image = Image.fromarray(scene.render(view, projection, width, height)[0])
                 ImageDraw.Draw(image).text((8, 6), f"{motion.name}   t = {motion.times[f]:.2f} s",
                                            fill=(30, 30, 30), font=font)
                 frames.append(image)
-            delays += _delays(motion.n_frames, motion.fps)
+            delays += _delays(motion.n_frames, motion.fps, stride)
             delays[-1] += round(CLIP_PAUSE * 100) * 10
     finally:
         scene.close()
@@ -249,9 +262,10 @@ def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     return out.getvalue()
 
 
-def _delays(n_frames: int, fps: float) -> list[int]:
-    """Per-frame delays in ms (GIF counts in centiseconds) that add up to the clip's real time."""
-    ticks = [round(100 * f / fps) for f in range(n_frames + 1)]
+def _delays(n_frames: int, fps: float, stride: int = 1) -> list[int]:
+    """Per-frame delays in ms (GIF counts in centiseconds) that add up to the clip's real time: each kept frame
+    (every ``stride``-th) is shown until the next one, the last until the clip's end."""
+    ticks = [round(100 * f / fps) for f in (*range(0, n_frames, stride), n_frames)]
     return [10 * max(1, b - a) for a, b in zip(ticks, ticks[1:])]
 
 
@@ -321,7 +335,7 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    width = max(round(1.6 * options.width), 480)
+    width = min(max(round(1.6 * options.width), 480), 2000)  # the figure is 1,000 px wide: more would be lost
     headings = [goal_heading(m) for m in motions]
     views, projection, height, extent = side_camera(motions, width, headings)
     scene = _Scene(motions, options.ground, options.goal_marker)

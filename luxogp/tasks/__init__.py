@@ -18,7 +18,7 @@ def case_text(case) -> str:
     return "@".join(shown(float(v)) for v in case) if isinstance(case, (tuple, list)) else shown(float(case))
 
 
-def check_cases_by_rules(task: HopTask, cases, what: str = "--goals") -> None:
+def check_cases_by_rules(task: HopTask, cases, what: str = "case") -> None:
     """Each held-out case against the task's own rules (``task.check_case``): a one-line error for the first
     it refuses, naming ``what`` gave it (``--goals``, ``export.clips``)."""
     from luxogp.errors import LuxoError
