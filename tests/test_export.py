@@ -548,7 +548,7 @@ def test_cli_refuses_a_bad_goal_or_fps(controller_file, capsys):
     for args, message in ((["--goal=-1"], "-1 is outside 0–10 m"),
                           (["--goal", "0.2", "--fps", "0"], "0 is outside 1–240"),
                           (["--goal", "0.2", "--fps", "1e6"], "1e6 is outside 1–240 frames/s"),
-                          (["--goal", "0.2", "--preview-size", "4096x4096"], "64–1920 pixels a side")):
+                          (["--goal", "0.2", "--preview-size", "4096x4096"], "64–1280 pixels a side")):
         assert main(["export", str(controller_file), *args, "-o", "x.glb"]) == 2
         err = capsys.readouterr().err
         assert message in err and err.count("\n") == 1 and err.startswith("luxogp: error: export: argument")

@@ -213,9 +213,10 @@ def side_camera(motions: Sequence[Motion], width: int, headings: Sequence[np.nda
 # --------------------------------------------------------------------------- GIF
 
 
-#: pixels a GIF preview may hold over all its frames (1,000 frames of 480 x 320): past it, every k-th frame
-#: is kept, each shown for k frames' time, so that a large or long preview stays within memory and minutes
-MAX_GIF_PIXELS = 1000 * 480 * 320
+#: pixels a GIF preview may hold over all its frames (500 frames of 480 x 320: six 3 s clips at 24 fps fit): past
+#: it, every k-th frame is kept, each shown for k frames' time, so that a large or long preview stays within
+#: memory and time (pybullet's CPU renderer takes about 0.3-0.7 us a pixel: under a minute)
+MAX_GIF_PIXELS = 500 * 480 * 320
 
 
 def frame_stride(motions: Sequence[Motion], width: int, height: int) -> int:

@@ -13,8 +13,8 @@ from luxogp.schema import MAX_GOAL, Count, Quantity, Section
 Format = Annotated[str, AfterValidator(registry.exporters.check)]
 #: frames per second of an export (the physics runs at 240 Hz by default: more frames would repeat steps)
 MAX_FPS = 240.0
-#: pixels a side of a preview: a 4096 x 4096 GIF took minutes and 2 GB
-MAX_PREVIEW_SIDE = 1920
+#: pixels a side of a preview: a 4096 x 4096 GIF took minutes and 2 GB (a 1280 x 720 frame renders in ~0.6 s)
+MAX_PREVIEW_SIDE = 1280
 Fps = Quantity(1.0, MAX_FPS, "frames/s")
 PreviewSide = Count(64, MAX_PREVIEW_SIDE, "pixels")
 #: a clip's parameter: checked against the task's own rules (its ranges, in its units) when the run is checked
