@@ -66,7 +66,7 @@ class TaskConfig(Section):
             checked = model.model_validate(self.params).model_dump(mode="python")
         except ValidationError as exc:
             err = _first(exc.errors())
-            where = ".".join(_where(err["loc"]))
+            where = ".".join(_where(err["loc"], self.params))
             what = "unknown key" if err["type"] == "extra_forbidden" else err["msg"].removeprefix("Value error, ")
             raise ValueError(f"task.params.{where}: {what} (task '{self.name}')") from None
         object.__setattr__(self, "params", checked)
@@ -403,7 +403,7 @@ def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
     """One line for the first problem (and a count of the others)."""
     errors = exc.errors()
     first = _first(errors)
-    loc = _where(first["loc"])
+    loc = _where(first["loc"], raw)
     key = ".".join(loc) if loc else ""
     if first["type"] == "extra_forbidden":
         hint = _suggest(loc)
@@ -424,9 +424,20 @@ def _first(errors: list[dict]) -> dict:
     return next((e for e in errors if e["type"] == "value_error"), errors[0])
 
 
-def _where(loc) -> list[str]:
-    """A key path without pydantic's names of union members (``literal['cases']``, ``list[...]``)."""
-    return [str(p) for p in loc if not (isinstance(p, str) and ("[" in p or "(" in p))]
+def _where(loc, raw: Any) -> list[str]:
+    """A key path without pydantic's names of union members (``literal['cases']``, ``list[...]``): a part
+    that is not a key (or an index) of the data there and reads as such a name is left out."""
+    path, node = [], raw
+    for part in loc:
+        is_key = isinstance(node, dict) and part in node
+        if is_key or (isinstance(node, (list, tuple)) and isinstance(part, int) and 0 <= part < len(node)):
+            node = node[part]
+        elif isinstance(part, str) and part.endswith("]") and "[" in part:
+            continue
+        else:
+            node = None
+        path.append(str(part))
+    return path
 
 
 def _echoed(got: Any, msg: str) -> bool:

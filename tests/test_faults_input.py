@@ -194,30 +194,37 @@ def test_held_out_points_inside_the_rules_are_simulated(tmp_path, fault_counts):
 
 # --------------------------------------------------------------------------- 2. bounds before work
 
-BOMB = "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + "".join(
-    f"{b}: &{b} [{', '.join([f'*{a}'] * 9)}]\n" for a, b in zip("abcdefgh", "bcdefghi", strict=True))
+#: a billion laughs: nine lists of nine aliases of the list before, 9**9 strings once expanded, as a value that
+#: is walked (the error for `name`, which must be a string, used to print it)
+BOMB = "[&a [" + ", ".join(["lol"] * 9) + "], " + ", ".join(
+    f"&{b} [{', '.join([f'*{a}'] * 9)}]" for a, b in zip("abcdefgh", "bcdefghi", strict=True)) + "]"
 
 
 def test_the_alias_bomb_is_small_and_a_billion_values():
-    assert len(BOMB) < 900 and 9**9 > 10**8
+    import yaml
+
+    assert len(BOMB) < 900
+    assert len(yaml.safe_load(BOMB)[-1]) == 9  # what PyYAML hands over: shared lists, 9**9 strings deep
 
 
 @pytest.mark.parametrize("where", ["config", "--set", "recursive", "sweep"])
 def test_a_yaml_alias_bomb_is_refused_at_once(where, tmp_path, fault_counts):
     path = tmp_path / "bomb.yaml"
+    message = "its aliases expand to more than 100,000 values"
     if where == "config":
-        path.write_text(BOMB)
+        path.write_text(f"name: {BOMB}\n")
         code, err = capped("check", path)
     elif where == "--set":
-        code, err = capped("check", HOP, "--set", "fitness.weights={" + BOMB.strip().replace("\n", ", ") + "}")
+        code, err = capped("check", HOP, "--set", f"name={BOMB}")
     elif where == "recursive":
-        path.write_text("gp: &a {population: 10, more: *a}\n")
+        path.write_text("name: &a [lol, *a]\n")
         code, err = capped("check", path)
+        message = "an alias refers to the collection that contains it"
     else:
-        path.write_text(f"base: {HOP}\nvary: gp.population\nvalues: [10]\n" + BOMB)
+        path.write_text(f"name: {BOMB}\nbase: {HOP}\nvary: gp.population\nvalues: [10]\n")
         code, err = capped("sweep", path, "--out", tmp_path / "sweep", "--quiet")
         assert not (tmp_path / "sweep").exists()
-    refused(code, err, "alias")
+    refused(code, err, message)
     count(fault_counts)
 
 
