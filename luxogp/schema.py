@@ -63,8 +63,18 @@ def Quantity(low: float, high: float, unit: str = "") -> Any:  # noqa: N802 - a 
 
 
 def Count(low: int, high: int, unit: str = "") -> Any:  # noqa: N802
-    """An int in [low, high], not a boolean."""
-    return Annotated[int, BeforeValidator(_number), AfterValidator(_within(low, high, unit))]
+    """An int in [low, high], not a boolean (nor a float with a fraction)."""
+    within = _within(low, high, unit)
+
+    def whole(value: Any) -> Any:
+        value = _number(value)
+        if isinstance(value, float):
+            within(value)  # inf, nan and 1e300 are out of range before they are not integers
+            if not value.is_integer():
+                raise ValueError(f"expected a whole number, got {shown(value)}")
+        return value
+
+    return Annotated[int, BeforeValidator(whole), AfterValidator(within)]
 
 
 Probability = Quantity(0.0, 1.0)

@@ -133,3 +133,45 @@ def test_the_recommended_config_is_the_arm_it_was_measured_as():
     assert recipe["sim"]["backend"] == "mujoco"
     assert recipe == arms["mujoco"]
     assert arms["recipe on pybullet"] == arms["pybullet"]
+
+
+def _numbers(data, prefix=()):
+    """Every number in a resolved config: (key path, value)."""
+    for key, value in data.items():
+        if isinstance(value, dict):
+            yield from _numbers(value, (*prefix, key))
+        elif isinstance(value, (int, float)) and not isinstance(value, bool):
+            yield (*prefix, key), value
+        elif isinstance(value, list) and value and all(isinstance(v, (int, float)) for v in value):
+            yield (*prefix, key, 0), value[0]
+
+
+def _with(data, path, value):
+    import copy
+
+    out = copy.deepcopy(data)
+    node = out
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    return out
+
+
+@pytest.mark.parametrize("name", ["lamp_hop.yaml", "lamp_limbo.yaml", "lamp_keyframes.yaml",
+                                  "swivel_lamp_goal_in_plane.yaml"])
+def test_every_number_refuses_a_boolean_and_a_non_finite_value_naming_its_range(name):
+    import yaml
+
+    from luxogp.config import validate
+
+    data = yaml.safe_load(dump_config(load_config(ROOT / "configs" / name)))
+    numbers = list(_numbers(data))
+    assert len(numbers) > 40
+    for path, _value in numbers:
+        key = ".".join(map(str, path))
+        for bad, said in ((True, "expected a number, got true"), (float("inf"), "inf is outside"),
+                          (float("nan"), "nan is outside"), (-1e300, "-1e300 is outside")):
+            with pytest.raises(ConfigError) as info:
+                validate(_with(data, path, bad))
+            message = str(info.value)
+            assert key in message and said in message and message.count("\n") == 0, (key, bad, message)
