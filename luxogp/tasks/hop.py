@@ -73,8 +73,9 @@ class HopTask:
 
     def check_case(self, case) -> None:
         """Refuse (ValueError, one line) a held-out case the task's cases could not be: a goal outside
-        0–10 m, or one whose allotment (``task.pace``) would exceed the longest a case may last."""
-        self.task.check_goal(float(case))
+        0–10 m, or one whose allotment (``task.pace``) would exceed the longest a case may last.  A case of
+        several parameters is checked by its first, the goal distance (a task of its own checks the rest)."""
+        self.task.check_goal(float(case[0] if isinstance(case, (tuple, list)) else case))
 
     def _step_code(self) -> StepCode:
         """The per-step statistics and the sensors, as lines a case program inlines."""
