@@ -261,6 +261,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print(f"robust: {'yes' if s['robust'] else 'no'} ({robust_rule()})")
     for column, what in getattr(evaluation.task_class, "counts", {}).items():
         print(f"{what} on {s[f'{column}_count']}/{s['goals']}")
+    audit = getattr(evaluation.task_class, "audit", None) or {"counts": {}}
+    for column, what in audit["counts"].items():
+        if f"{column}_audit_count" in s:
+            shown = ", ".join(f"{k}: {v}" for k, v in audit["params"].items())
+            print(f"{what} on {s[f'{column}_audit_count']}/{s['goals']} (replayed with {shown}; the controller's "
+                  f"own settings count fewer)")
     if evaluation.keys is not None:
         _print_keys(evaluation)
     print("wrote " + ", ".join(str(p) for p in written))

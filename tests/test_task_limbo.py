@@ -210,3 +210,23 @@ def load_controller_ctx(name: str) -> ControllerContext:
     from luxogp.api import load_controller
 
     return load_controller(ROOT / "docs" / "results" / name)
+
+
+def test_evaluate_also_counts_any_link_for_a_controller_evolved_with_the_head_alone(tmp_path, capsys):
+    import dataclasses
+
+    from luxogp.analysis import evaluate
+    from luxogp.cli import main
+
+    ctx = load_controller_ctx("limbo_from_hop_seed1.sexp")
+    cases = [(0.45, 0.215), (0.45, 0.22), (0.45, 0.24)]
+    summary = evaluate(ctx, cases).summary
+    assert summary["pole_count"] == 0 and summary["pole_audit_count"] == 2  # the arms, under the lowest two
+    every = dataclasses.replace(ctx, task=ctx.task.model_copy(
+        update={"params": {**ctx.task.params, "contact_links": ["all"]}}))
+    counted = evaluate(every, cases).summary
+    assert counted["pole_count"] == 2 and "pole_audit_count" not in counted  # its own term counts them already
+    path = ROOT / "docs" / "results" / "limbo_from_hop_seed1.sexp"
+    assert main(["evaluate", str(path), "--goals", "0.45@0.215:0.22:2", "--out", str(tmp_path / "ev")]) == 0
+    out = capsys.readouterr().out
+    assert "touched the pole on 0/2" in out and "touched the pole with any link on 2/2" in out

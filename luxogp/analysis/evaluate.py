@@ -165,6 +165,13 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
         summary[f"mean_{term}"] = nanmean(col(term))
     for column in getattr(ctx.task_class, "counts", {}):  # cases a task counts (limbo: those that touched the pole)
         summary[f"{column}_count"] = int((cases[column] > 0).sum())
+    audit = getattr(ctx.task_class, "audit", None)  # limbo: the pole touched by any link, not only the head
+    if audit and any(ctx.task.params.get(k) != v for k, v in audit["params"].items()):
+        wider = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"params": {**ctx.task.params,
+                                                                                     **audit["params"]}}))
+        seen = replay(wider, goals)
+        for column in audit["counts"]:
+            summary[f"{column}_audit_count"] = int((seen[column] > 0).sum())
     summary["robust"] = is_robust(summary)
     keys = None
     report = getattr(ctx.task_class, "key_report", None)

@@ -123,6 +123,9 @@ class LimboTask(HopTask):
     Params = LimboParams
     probe_case = (0.4, 0.27)  # the case luxogp.sim.fingerprint simulates
     counts = {"pole": "touched the pole"}  # what luxogp evaluate counts over the held-out cases
+    #: what luxogp evaluate counts again, replayed with these params, when a controller's differ: one evolved
+    #: with the head as its only contact link also says how often any link touched the pole
+    audit = {"params": {"contact_links": [ALL_LINKS]}, "counts": {"pole": "touched the pole with any link"}}
     TERMS_HELP = {**HopTask.TERMS_HELP, "pole": "1 if a contact link (every link by default) touched the limbo pole"}
 
     def __init__(self, character, task, fitness) -> None:
