@@ -16,13 +16,21 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from luxogp import __version__
-from luxogp.argtypes import goal_case
+from luxogp.argtypes import allotment, goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.cli import BACKEND_HELP, add_export_command, cmd_export
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with its usage errors as one line, as every other mistake: ``luxogp: error: ...``, exit 2."""
+
+    def error(self, message: str):
+        command = self.prog.removeprefix("luxogp").strip()
+        raise LuxoError(f"{command + ': ' if command else ''}{message} (see {self.prog} --help)")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="luxogp", description="Evolve controllers for physically simulated characters with genetic programming.")
     parser.add_argument("--version", action="version", version=f"luxogp {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -79,7 +87,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="CSV and PNG path stem (default: beside the controller)")
     p.add_argument("--character", help="character to use instead of the one the file names")
     p.add_argument("--backend", help=BACKEND_HELP)
-    p.add_argument("--duration", type=float, metavar="S",
+    p.add_argument("--duration", type=allotment, metavar="S",
                    help="allotment in seconds (default: the one the controller was evolved with)")
     p.add_argument("--json", action="store_true", help="print the per-goal rows and the summary as JSON")
 
@@ -213,13 +221,14 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from luxogp.api import character_of
+    from luxogp.api import character_of, check_config
     from luxogp.config import dump_config
     from luxogp.sidecar import describe, stands
 
     config = _load(args)
+    check_config(config, args.config.parent, str(args.config))
     print(dump_config(config), end="", flush=True)
-    _, sidecar, character = character_of(config, config.base_dir)
+    _, sidecar, character = character_of(config, args.config.parent)
     standing = stands(sidecar, config.sim.backend)
     if not standing.stands:
         raise LuxoError(describe(character, standing), sidecar)
@@ -288,6 +297,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
           f"above 8 Hz, {s['mean_work_j']:.1f} J of work")
     for column, what in getattr(evaluation.task_class, "counts", {}).items():
         print(f"{what} on {s[f'{column}_count']}/{s['goals']}")
+    audit = getattr(evaluation.task_class, "audit", None) or {"counts": {}}
+    for column, what in audit["counts"].items():
+        if f"{column}_audit_count" in s:
+            shown = ", ".join(f"{k}: {v}" for k, v in audit["params"].items())
+            print(f"{what} on {s[f'{column}_audit_count']}/{s['goals']} (replayed with {shown}; the controller's "
+                  f"own settings count fewer)")
     if evaluation.keys is not None:
         _print_keys(evaluation)
     print("wrote " + ", ".join(str(p) for p in written))

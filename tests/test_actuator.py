@@ -81,9 +81,9 @@ def test_the_actuator_off_changes_no_bit_and_on_it_smooths_a_buzz():
 
 @pytest.mark.parametrize("setting, words", [
     ("sim.control_rate=500", "must not exceed the physics rate"),
-    ("sim.control_rate=0", "greater than 0"),
+    ("sim.control_rate=0", "control_rate"),
     ("sim.control_rate=.inf", "control_rate"),
-    ("sim.target_smoothing=-0.1", "greater than or equal to 0"),
+    ("sim.target_smoothing=-0.1", "target_smoothing"),
     ("sim.target_smoothing=.nan", "target_smoothing"),
 ])
 def test_an_actuator_out_of_its_range_is_refused(setting, words):

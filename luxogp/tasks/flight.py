@@ -21,9 +21,10 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict
 
 from luxogp.fitness import Layout
+from luxogp.schema import Quantity
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
@@ -38,9 +39,9 @@ class FlightParams(BaseModel):
     """``task.params`` of hop_flight."""
 
     model_config = ConfigDict(extra="forbid")
-    min_flight: float = Field(default=0.10, gt=0, le=5)  # s: a flight this long is a hop
-    max_take_offs: float = Field(default=10.0, gt=0, le=240)  # a second: chatter is 1 at this rate
-    lift: float = Field(default=0.001, gt=0, le=0.5)  # m above its start the base must rise to be off the floor
+    min_flight: Quantity(0.005, 5.0, "s") = 0.10  # a flight this long is a hop
+    max_take_offs: Quantity(0.1, 240.0, "a second") = 10.0  # chatter is 1 at this rate
+    lift: Quantity(0.0001, 0.5, "m") = 0.001  # above its start the base must rise to be off the floor
 
 
 class FlightHopTask(HopTask):
