@@ -23,9 +23,12 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp import registry
 from luxogp.errors import CharacterError
+from luxogp.files import FileRefused, load_yaml, read_limited, read_text_limited
 from luxogp.registry import Entry
 
 CHARACTER_FILE = "character.yaml"
+MAX_SIDECAR_BYTES = 1 << 20  # a sidecar is a few hundred bytes
+MAX_URDF_BYTES = 64 << 20  # a URDF of a robot with hundreds of links is well under a megabyte
 
 
 @dataclass(frozen=True)
@@ -236,7 +239,9 @@ def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
 def load_character(spec: str | Path, relative_to: Path | None = None) -> Character:
     sidecar_path = resolve_character(str(spec), relative_to)
     try:
-        raw = yaml.safe_load(sidecar_path.read_text(encoding="utf-8")) or {}
+        raw = load_yaml(read_text_limited(sidecar_path, MAX_SIDECAR_BYTES)) or {}
+    except FileRefused as exc:
+        raise CharacterError(f"cannot read character file: it {exc}", sidecar_path) from None
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         raise CharacterError(f"cannot read character file: {str(exc).splitlines()[0]}", sidecar_path) from None
     try:
@@ -318,7 +323,8 @@ def _confined(folder: Path, relative: str, source: Path) -> Path:
     if not target.is_relative_to(folder):
         raise CharacterError(f"path '{relative}' leaves the character's folder", source)
     if not target.is_file():
-        raise CharacterError(f"file '{relative}' does not exist", source)
+        what = "is not a regular file" if target.exists() else "does not exist"
+        raise CharacterError(f"file '{relative}' {what}", source)
     return target
 
 
@@ -328,10 +334,11 @@ def _confined(folder: Path, relative: str, source: Path) -> Path:
 def parse_urdf(path: Path) -> tuple[dict[str, Link], dict[str, Joint], str]:
     """Read and check a URDF; return its links, joints and root link."""
     try:
-        tree = ElementTree.parse(str(path))
+        robot = ElementTree.fromstring(read_limited(path, MAX_URDF_BYTES))
+    except FileRefused as exc:
+        raise CharacterError(f"cannot read it: it {exc}", path) from None
     except Exception as exc:  # defusedxml raises several types for hostile XML
         raise CharacterError(f"not a valid URDF (XML): {str(exc).splitlines()[0]}", path) from None
-    robot = tree.getroot()
     if robot.tag != "robot":
         raise CharacterError(f"root element is <{robot.tag}>, expected <robot>", path)
     materials = {m.get("name"): _rgba(m, path) for m in robot.findall("material")}

@@ -161,3 +161,30 @@ def test_more_broken_urdfs_are_refused_in_one_line(tmp_path, damage, message):
     with pytest.raises(CharacterError) as info:
         load_character(folder)
     assert message in str(info.value) and "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize("what", ["fifo", "device", "alias_bomb", "huge"])
+def test_a_hostile_sidecar_or_urdf_is_refused_in_one_line(tmp_path, what):
+    import os
+    import shutil
+
+    from luxogp.character import load_character
+
+    folder = tmp_path / "bot"
+    shutil.copytree(Path(__file__).resolve().parent.parent / "characters" / "lamp", folder)
+    sidecar = folder / "character.yaml"
+    if what == "fifo":
+        (folder / "lamp.urdf").unlink()
+        os.mkfifo(folder / "lamp.urdf")  # would block a plain read for ever
+    elif what == "device":
+        sidecar.unlink()
+        os.symlink("/dev/zero", sidecar)  # st_size 0, endless
+    elif what == "alias_bomb":
+        bomb = ['a: &a ["x","x","x","x","x","x","x","x","x"]']
+        bomb += [f'{c}: &{c} [*{p},*{p},*{p},*{p},*{p},*{p},*{p},*{p},*{p}]' for p, c in zip("abcdefgh", "bcdefghi")]
+        sidecar.write_text(sidecar.read_text() + "\n".join(f"x_{line}" for line in bomb) + "\n")
+    else:
+        sidecar.write_text(sidecar.read_text() + "# " + "x" * (2 << 20) + "\n")
+    with pytest.raises(CharacterError) as err:
+        load_character(folder)
+    assert str(folder) in str(err.value) and "\n" not in str(err.value), str(err.value)
