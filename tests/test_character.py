@@ -151,7 +151,7 @@ def _first_limits(folder: Path, make) -> None:
     (lambda f: (f / "lamp.urdf").write_text(""), "not a valid URDF"),
     (lambda f: (f / "lamp.urdf").write_bytes(bytes(range(256)) * 3), "not a valid URDF"),
     (lambda f: (f / "lamp.urdf").unlink(), "does not exist"),
-    (lambda f: ((f / "lamp.urdf").unlink(), (f / "lamp.urdf").mkdir()), "does not exist"),
+    (lambda f: ((f / "lamp.urdf").unlink(), (f / "lamp.urdf").mkdir()), "is not a regular file"),  # a folder
     (lambda f: _first_limits(f, lambda lo, hi: f'lower="{lo}" upper="{lo}"'), "reversed or empty"),
     (lambda f: _first_limits(f, lambda lo, hi: f'lower="{lo}" upper="nan"'), "finite"),
 ])
