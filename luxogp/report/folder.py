@@ -2,11 +2,21 @@
 
 A folder that is being written while it is read (a running run) is read as it is:
 every luxogp file is replaced atomically, so a file is either its last version or absent.
+
+Only what lies inside the folder is read: a file is read if, after its symbolic links are
+resolved, it is a regular file of the folder (or of one below it) whose path there has no
+hidden part, and it is not larger than its kind's limit.  A link out of the folder, to a
+hidden file, a FIFO or a device reads as no file.  A folder whose files cannot be made
+sense of reads as an ``unreadable`` run with a one-line reason, never as an exception.
 """
 
 from __future__ import annotations
 
+import functools
+import io
 import math
+import os
+import stat
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -15,7 +25,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, LOG, RUNNING, claim_holder
+from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, LOG, RUNNING, alive
 
 SUMMARY = "summary.csv"
 COMPARE = "compare.csv"
@@ -24,19 +34,77 @@ MOTION_SUFFIXES = (".glb", ".gltf", ".usda", ".usdc", ".usdz")
 #: the log columns a report draws or prints
 LOG_COLUMNS = ("generation", "individuals", "best_fitness", "median_fitness", "best_final_fitness", "best_hits",
                "best_of_run", "best_of_run_generation", "phase", "simulations", "distinct", "mean_size")
+#: the largest file of each kind that a report reads (a larger one reads as unreadable)
+TEXT_LIMIT = 4 << 20  # config, controller
+TABLE_LIMIT = 64 << 20  # log, cases, a sweep's tables
+MOTION_LIMIT = 256 << 20  # the .glb that report.html embeds
+#: the top-level keys of a run config whose values are single values
+CONFIG_SCALARS = ("name", "seed", "workers", "character")
+
+
+class Unreadable(Exception):
+    """A file of a folder that a report cannot use; the message is one line that names the file, not its path."""
+
+
+def inside(folder: Path, name: str) -> Path | None:
+    """The real path of the file ``folder/name`` if it is a regular file inside ``folder`` once links are resolved.
+
+    None for a link that leads out of ``folder``, to a hidden file (unless ``name`` is that file
+    itself), to anything that is not a regular file, or to nothing.
+    """
+    base = os.path.realpath(folder)
+    real = os.path.realpath(os.path.join(folder, name))
+    if os.path.commonpath([base, real]) != base or real == base:
+        return None
+    rel = Path(os.path.relpath(real, base))
+    if any(part.startswith(".") for part in rel.parts) and rel.as_posix() != name:
+        return None
+    try:
+        return Path(real) if stat.S_ISREG(os.stat(real).st_mode) else None
+    except (OSError, ValueError):
+        return None
+
+
+def read_bytes(folder: Path, name: str, limit: int) -> bytes | None:
+    """The bytes of ``folder/name`` if :func:`inside` the folder, else None; raises :class:`Unreadable` past ``limit``.
+
+    Opened without blocking and checked again once open, so a FIFO or device put in its place
+    between the check and the read is not read.
+    """
+    real = inside(folder, name)
+    if real is None:
+        return None
+    try:
+        fd = os.open(real, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as fh:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            return None
+        if info.st_size > limit:
+            raise Unreadable(f"{name}: larger than {limit >> 20} MiB")
+        try:
+            data = fh.read(limit + 1)
+        except OSError:
+            return None
+    if len(data) > limit:
+        raise Unreadable(f"{name}: larger than {limit >> 20} MiB")
+    return data
 
 
 @dataclass
 class RunFolder:
-    """A run folder as a report shows it."""
+    """A run folder as a report shows it: ``config`` a mapping whose sections are mappings, ``log`` numbers only."""
 
     path: Path
-    state: str  # running, finished, interrupted, or new (nothing evolved yet)
+    state: str  # running, finished, interrupted, new (nothing evolved yet), or unreadable (see ``problem``)
     config: dict[str, Any]
     config_text: str
     log: pd.DataFrame
     holder: str | None = None
     files: list[str] = field(default_factory=list)
+    problem: str | None = None  # why the folder is unreadable: one line naming the file
 
     @property
     def name(self) -> str:
@@ -44,13 +112,14 @@ class RunFolder:
 
     @property
     def generation(self) -> int | None:
-        return int(self.log["generation"].iloc[-1]) if len(self.log) and "generation" in self.log else None
+        values = self.log["generation"].dropna() if "generation" in self.log else ()
+        return int(values.iloc[-1]) if len(values) else None
 
     @property
     def last_generation(self) -> int | None:
         """The number of the run's last generation (they count from 0)."""
-        value = (self.config.get("gp") or {}).get("generations")
-        return int(value) - 1 if isinstance(value, int) else None
+        value = self.config.get("gp", {}).get("generations")
+        return value - 1 if isinstance(value, int) and not isinstance(value, bool) else None
 
     @property
     def best_of_run(self) -> float | None:
@@ -58,12 +127,14 @@ class RunFolder:
             if column in self.log and len(self.log):
                 values = self.log[column].dropna()
                 if len(values):
-                    return float(values.iloc[-1] if column == "best_of_run" else values.min())
+                    value = float(values.iloc[-1] if column == "best_of_run" else values.min())
+                    return value if math.isfinite(value) else None
         return None
 
     @property
     def updated(self) -> float:
-        return max((self.path / f).stat().st_mtime for f in (LOG, CONFIG) if (self.path / f).is_file())
+        stamps = [os.stat(real).st_mtime for f in (LOG, CONFIG) if (real := inside(self.path, f)) is not None]
+        return max(stamps, default=0.0)
 
     def motion(self) -> str | None:
         """The file name of the run's binary glTF, if it was exported."""
@@ -72,11 +143,21 @@ class RunFolder:
     def file(self, name: str) -> str | None:
         return name if name in self.files else None
 
+    def read(self, name: str, limit: int = MOTION_LIMIT) -> bytes | None:
+        """The bytes of one of the folder's :attr:`files` (None if it is gone or never was one)."""
+        return read_bytes(self.path, name, limit) if name in self.files else None
+
     def cases(self) -> pd.DataFrame | None:
-        return read_csv(self.path / BEST_CASES) if BEST_CASES in self.files else None
+        try:
+            return read_csv(self.path / BEST_CASES) if BEST_CASES in self.files else None
+        except Unreadable:
+            return None
 
     def controller_text(self) -> str | None:
-        return read_text(self.path / BEST) if BEST in self.files else None
+        try:
+            return read_text(self.path / BEST) if BEST in self.files else None
+        except Unreadable:
+            return None
 
     def log_columns(self) -> dict[str, list]:
         """The log as columns of plain numbers (None for a missing value), for the page's charts."""
@@ -85,29 +166,41 @@ class RunFolder:
 
 
 def is_run_folder(path: Path) -> bool:
-    return (path / CONFIG).is_file() and ((path / LOG).is_file() or (path / CHECKPOINT).is_file()
-                                          or (path / RUNNING).is_file() or (path / BEST).is_file())
+    return inside(path, CONFIG) is not None and any(inside(path, f) is not None
+                                                     for f in (LOG, CHECKPOINT, RUNNING, BEST))
 
 
 def is_sweep_folder(path: Path) -> bool:
-    return (path / SUMMARY).is_file() or (path / ".claims").is_dir()
+    return inside(path, SUMMARY) is not None or (path / ".claims").is_dir()
 
 
 def read_run(path: str | Path) -> RunFolder:
-    """Read a run folder for a report (:class:`RunFolder`); raises ``OSError`` if it is not one."""
+    """Read a run folder for a report (:class:`RunFolder`); what cannot be read makes it ``unreadable``."""
     path = Path(path)
-    config_text = read_text(path / CONFIG) or ""
+    problems: list[str] = []
     try:
-        config = yaml.safe_load(config_text) or {}
-    except yaml.YAMLError:
-        config = {}
-    if not isinstance(config, dict):
-        config = {}
-    log = read_csv(path / LOG)
-    log = log if log is not None else pd.DataFrame()
-    holder = claim_holder(path / RUNNING)
-    files = sorted(p.name for p in path.iterdir() if p.is_file() and not p.name.startswith("."))
-    if holder is not None:
+        files = sorted(p.name for p in path.iterdir() if not p.name.startswith(".") and inside(path, p.name))
+    except OSError as exc:
+        files, problems = [], [f"the folder cannot be listed ({exc.strerror or type(exc).__name__})"]
+    config_text, config = "", {}
+    try:
+        config_text = read_text(path / CONFIG) or ""
+        config = run_config(config_text)
+    except Unreadable as exc:
+        problems.append(str(exc))
+    log = pd.DataFrame()
+    try:
+        log = run_log(read_table(path / LOG))
+    except Unreadable as exc:
+        problems.append(str(exc))
+    try:
+        claim = (read_bytes(path, RUNNING, 4096) or b"").decode("utf-8", "replace").strip()
+    except Unreadable:
+        claim = ""
+    holder = claim if claim and alive(claim) else None
+    if problems:
+        state = "unreadable"
+    elif holder is not None:
         state = "running"
     elif BEST in files:
         state = "finished"
@@ -115,7 +208,60 @@ def read_run(path: str | Path) -> RunFolder:
         state = "interrupted"
     else:
         state = "new"
-    return RunFolder(path, state, config, config_text, log, holder, files)
+    return RunFolder(path, state, config, config_text, log, holder, files, problems[0] if problems else None)
+
+
+@functools.cache
+def config_sections() -> tuple[str, ...]:
+    """The top-level keys of a run config whose values are mappings (its sections)."""
+    from luxogp.config import RunConfig, Section
+
+    return tuple(name for name, f in RunConfig.model_fields.items() if isinstance(f.default, Section))
+
+
+class _NoAliases(yaml.SafeLoader):
+    """YAML without anchors and aliases: a resolved config has none, and a few aliases can stand for a huge tree."""
+
+    def compose_node(self, parent, index):  # type: ignore[no-untyped-def]  # PyYAML's signature
+        if self.check_event(yaml.AliasEvent):
+            raise yaml.YAMLError("aliases are not read")
+        return super().compose_node(parent, index)
+
+
+def run_config(text: str) -> dict[str, Any]:
+    """A run folder's ``config.yaml`` read as a report needs it; raises :class:`Unreadable` with the reason."""
+    try:
+        config = yaml.load(text, Loader=_NoAliases) or {}  # noqa: S506 (a SafeLoader)
+    except (yaml.YAMLError, ValueError, TypeError, RecursionError) as exc:
+        reason = "aliases are not read" if "aliases" in str(exc) else "not valid YAML"
+        raise Unreadable(f"{CONFIG}: {reason}") from None
+    if not isinstance(config, dict):
+        raise Unreadable(f"{CONFIG}: not a mapping of settings")
+    for key in config_sections():
+        if key in config and not isinstance(config[key], dict):
+            raise Unreadable(f"{CONFIG}: {key} is not a mapping")
+        config.setdefault(key, {})
+    for key in CONFIG_SCALARS:
+        if isinstance(config.get(key), dict | list):
+            raise Unreadable(f"{CONFIG}: {key} is not a single value")
+    return config
+
+
+def run_log(log: pd.DataFrame | None) -> pd.DataFrame:
+    """A run's log with its columns of numbers checked; raises :class:`Unreadable` naming the first bad cell."""
+    if log is None:
+        return pd.DataFrame()
+    for column in LOG_COLUMNS:
+        if column in log and log[column].dtype == object:
+            numbers = pd.to_numeric(log[column], errors="coerce")
+            bad = numbers.isna() & log[column].notna()
+            if bad.any():
+                row = int(bad.to_numpy().nonzero()[0][0]) + 2  # the file's line: 1 is the header
+                raise Unreadable(f"{LOG}: {column} is not a number on line {row}")
+            log[column] = numbers
+    if "generation" in log and not log["generation"].dropna().map(lambda v: math.isfinite(v)).all():
+        raise Unreadable(f"{LOG}: generation is not a finite number")
+    return log
 
 
 def find_runs(root: Path, depth: int = 4) -> list[Path]:
@@ -143,19 +289,35 @@ def find_runs(root: Path, depth: int = 4) -> list[Path]:
     return found
 
 
-def read_csv(path: Path) -> pd.DataFrame | None:
+def read_table(path: Path, limit: int = TABLE_LIMIT) -> pd.DataFrame | None:
+    """The table ``path`` if it lies inside its folder (:func:`read_bytes`) and parses, else None.
+
+    Raises :class:`Unreadable` for a file past ``limit``, or one that is there but not a table.
+    """
+    data = read_bytes(path.parent, path.name, limit)
+    if data is None:
+        return None
     try:
-        return pd.read_csv(path)
-    except (OSError, ValueError, pd.errors.ParserError):
+        return pd.read_csv(io.BytesIO(data))
+    except pd.errors.EmptyDataError:
+        return pd.DataFrame()
+    except (ValueError, pd.errors.ParserError, UnicodeDecodeError):
+        raise Unreadable(f"{path.name}: not a CSV table") from None
+
+
+def read_csv(path: Path, limit: int = TABLE_LIMIT) -> pd.DataFrame | None:
+    """The table ``path`` as :func:`read_table` reads it, or None whatever is wrong with it."""
+    try:
+        return read_table(path, limit)
+    except Unreadable:
         return None
 
 
-def read_text(path: Path) -> str | None:
-    try:
-        return path.read_text(encoding="utf-8", errors="replace")
-    except OSError:
-        return None
+def read_text(path: Path, limit: int = TEXT_LIMIT) -> str | None:
+    """The text ``path`` if it lies inside its folder (:func:`read_bytes`), undecodable bytes replaced."""
+    data = read_bytes(path.parent, path.name, limit)
+    return None if data is None else data.decode("utf-8", errors="replace")
 
 
 def when(stamp: float) -> str:
-    return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(stamp))
+    return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(stamp)) if stamp else "–"

@@ -8,19 +8,23 @@ the files beside it, which work from disk and when ``luxogp serve`` serves the f
 from __future__ import annotations
 
 import base64
+import functools
+import hashlib
 import json
 import math
 import numbers
+import os
 from collections.abc import Callable, Sequence
 from html import escape
 from importlib import resources
 from pathlib import Path
 from typing import Any
+from urllib.parse import quote
 
 import numpy as np
 import pandas as pd
 
-from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, read_csv, when
+from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, inside, read_csv, when
 from luxogp.results import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW
 
 IMAGES = (PREVIEW, FILMSTRIP, PLOT)
@@ -32,16 +36,58 @@ def asset(name: str) -> str:
     return resources.files("luxogp.report").joinpath("static", name).read_text(encoding="utf-8")
 
 
+@functools.cache
+def inline_assets() -> tuple[str, str]:
+    """The page's script and styles as they go inline (the text between their tags)."""
+    return "\n" + asset("report.js").replace("</script", "<\\/script"), "\n" + asset("report.css")
+
+
+def policy(*, header: bool = False) -> str:
+    """The Content-Security-Policy of a report page: its own script and styles, images and reads of its own origin.
+
+    In the page (a ``<meta>``, so ``report.html`` keeps it opened from disk) and, ``header``,
+    as ``luxogp serve`` sends it, where it also forbids framing (a ``<meta>`` cannot).
+    """
+    script, style = (f"'sha256-{base64.b64encode(hashlib.sha256(t.encode()).digest()).decode()}'"
+                     for t in inline_assets())
+    rules = [f"default-src 'none'; script-src {script}; style-src {style}; img-src 'self' data: blob:",
+             "connect-src 'self' data: blob:; base-uri 'none'; form-action 'none'"]
+    return "; ".join(rules + (["frame-ancestors 'none'"] if header else []))
+
+
+def embed_json(data: dict[str, Any]) -> str:
+    """``data`` as JSON that can stand inside a ``<script>`` element whatever its strings hold.
+
+    ``<``, ``>`` and ``&`` are written as ``\\u`` escapes, so no ``</script>``, ``<!--`` or
+    ``<script`` can end the element early or send the HTML parser into a comment.
+    """
+    text = json.dumps(data, separators=(",", ":"), allow_nan=False)
+    return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
+
+
 def page(title: str, body: str, data: dict[str, Any]) -> str:
-    """A complete page: the body, with the styles, the data and the script inline."""
-    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
-    script = asset("report.js").replace("</script", "<\\/script")
-    return ("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    """A complete page: the body, with the styles, the data and the script inline, under :func:`policy`.
+
+    Text that came from undecodable file names (lone surrogates) is shown as U+FFFD.
+    """
+    script, style = inline_assets()
+    html = ("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            f'<meta http-equiv="Content-Security-Policy" content="{policy()}">\n'
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             f"<title>{escape(title)}</title>\n<link rel=\"icon\" href=\"data:,\">\n"
-            f"<style>\n{asset('report.css')}</style>\n</head>\n<body>\n{body}\n"
-            f"<script type=\"application/json\" id=\"luxogp-data\">{payload}</script>\n"
-            f"<script>\n{script}</script>\n</body>\n</html>\n")
+            f"<style>{style}</style>\n</head>\n<body>\n{body}\n"
+            f"<script type=\"application/json\" id=\"luxogp-data\">{embed_json(data)}</script>\n"
+            f"<script>{script}</script>\n</body>\n</html>\n")
+    return html.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+def url_path(rel: str) -> str:
+    """A relative path of the file system as a URL path: every byte but letters, digits, ``/`` and ``-._~`` encoded.
+
+    File names that are not UTF-8 (lone surrogates in Python) keep their bytes, so the link
+    names the file; ``:`` is encoded, so no name reads as a scheme (``javascript:``).
+    """
+    return quote(os.fsencode(rel), safe="/")
 
 
 # --------------------------------------------------------------------------- a run
@@ -57,12 +103,12 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     data: dict[str, Any] = {"kind": "run", "state": run.state, "generation": run.generation,
                             "log": run.log_columns(), "live": live, "interval": 2000, "motion": None}
     if motion is not None:
-        data["motion"] = ({"url": prefix + motion} if live else
-                          {"base64": base64.b64encode((run.path / motion).read_bytes()).decode("ascii")})
+        data["motion"] = ({"url": prefix + url_path(motion)} if live else
+                          {"base64": base64.b64encode(run.read(motion) or b"").decode("ascii")})
     body = "\n".join([
         run_header(run),
         "<main>",
-        '<p id="page-error" hidden></p>',
+        problem_note(run),
         viewer_section(run, motion),
         charts_section(),
         cases_section(run),
@@ -73,6 +119,13 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
         "</main>",
     ])
     return page(f"{run.name}: luxogp run report", body, data)
+
+
+def problem_note(run: RunFolder) -> str:
+    """The page's error box: shown with the reason when the run folder is unreadable."""
+    if run.problem is None:
+        return '<p id="page-error" hidden></p>'
+    return f'<p id="page-error">This run folder is unreadable: {escape(run.problem)}</p>'
 
 
 def run_header(run: RunFolder) -> str:
@@ -139,7 +192,7 @@ def files_section(run: RunFolder, prefix: str) -> str:
     names = [f for f in run.files if f.endswith(MOTION_SUFFIXES)] + [f for f in (*IMAGES, *TEXTS) if run.file(f)]
     if not names:
         return ""
-    items = "".join(f'<li><a href="{escape(prefix + name)}">{escape(name)}</a> '
+    items = "".join(f'<li><a href="{escape(prefix + url_path(name))}">{escape(name)}</a> '
                     f'<span class="note">{size(run.path / name)}</span></li>' for name in names)
     return f'<section><h2>Files</h2><ul class="files">{items}</ul></section>'
 
@@ -155,13 +208,14 @@ def text_section(title: str, text: str | None, ident: str) -> str:
 
 def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolder], str], prefix: str = "") -> str:
     """The report of a sweep folder: its plots and tables, and a line per run linking to the run's report."""
-    images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and p.is_file())
-    figures = "".join(f'<img class="figure" src="{escape(prefix + name)}" alt="{escape(name)}">' for name in images)
+    images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and inside(folder, p.name))
+    figures = "".join(f'<img class="figure" src="{escape(prefix + url_path(name))}" alt="{escape(name)}">'
+                      for name in images)
     tables = []
     for name, title in ((COMPARE, "Values compared"), (SUMMARY, "Every run"), (HELDOUT, "Held-out evaluation")):
         frame = read_csv(folder / name)
         if frame is not None and len(frame):
-            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + name)}">{name}</a>)</h2>'
+            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + url_path(name))}">{name}</a>)</h2>'
                           f'<div class="table-wrap">{table(frame, name.removesuffix(".csv"))}</div></section>')
     rows = "".join(
         f'<tr data-state="{run.state}"><td><a href="{escape(link(run))}">{escape(str(run.path.relative_to(folder)))}'
