@@ -63,7 +63,7 @@ class Page:
 
     def open(self, url: str) -> None:
         self.page.goto(url)
-        self.page.wait_for_function("window.luxogp && window.luxogp.ready", timeout=60_000)
+        self.page.wait_for_function("() => window.luxogp && window.luxogp.ready", timeout=60_000)
 
     def check_clean(self) -> None:
         assert self.problems == []
@@ -81,11 +81,11 @@ def canvas_variance(page) -> float:
 
 def check_viewer(page, cases: int) -> None:
     """A non-blank, animating view with one clip per case, a working pause and scrubber."""
-    page.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+    page.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
     assert page.locator("#clip option").count() == cases
     assert canvas_variance(page) > 20.0, "the 3-D view is blank"
     t0 = page.evaluate("window.luxogp.viewer.time")
-    page.wait_for_function(f"Math.abs(window.luxogp.viewer.time - {t0}) > 0.2", timeout=20_000)
+    page.wait_for_function(f"() => Math.abs(window.luxogp.viewer.time - {t0}) > 0.2", timeout=20_000)
     page.click("#play")  # pause
     paused = page.evaluate("window.luxogp.viewer.time")
     time.sleep(0.5)
@@ -135,7 +135,7 @@ def test_served_runs_list_and_a_finished_run(browser, served, demo_run):
         states = {rows.nth(i).locator("a").inner_text(): rows.nth(i).get_attribute("data-state") for i in range(2)}
         assert states == {"finished": "finished", "running": "running"}
         page.page.click("text=finished")
-        page.page.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        page.page.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         check_viewer(page.page, len(pd.read_csv(demo_run / "best_cases.csv")))
         page.check_clean()
     finally:
@@ -150,11 +150,11 @@ def test_a_running_run_shows_a_new_generation_without_a_reload(browser, served):
         assert page.page.locator("#generation").inner_text() == "0"
         page.page.evaluate("window.notReloaded = true")
         generation = add_generation(root / "running")
-        page.page.wait_for_function(f"document.getElementById('generation').textContent === '{generation}'",
+        page.page.wait_for_function(f"() => document.getElementById('generation').textContent === '{generation}'",
                                     timeout=20_000)
         assert page.page.evaluate("window.notReloaded === true")
         assert page.page.evaluate("window.luxogp.polls") >= 1
-        page.page.wait_for_function("document.querySelector('#fitness-chart path.series')"
+        page.page.wait_for_function("() => document.querySelector('#fitness-chart path.series')"
                                     ".getAttribute('d').split('L').length === 2")  # two points now
         page.check_clean()
     finally:
