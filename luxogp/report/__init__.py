@@ -11,9 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from luxogp.errors import LuxoError
-from luxogp.report.folder import find_runs, is_run_folder, is_sweep_folder, read_run
+from luxogp.report.folder import SUMMARY, find_runs, inside, is_run_folder, is_sweep_folder, read_run
 from luxogp.report.page import run_page, sweep_page, url_path
-from luxogp.results import REPORT, atomic_write
+from luxogp.results import CONFIG, LOG, REPORT, atomic_write
 
 __all__ = ["REPORT", "write_report", "write_run_report", "write_sweep_report"]
 
@@ -42,4 +42,8 @@ def write_report(folder: str | Path) -> list[Path]:
         return [write_run_report(folder)]
     if is_sweep_folder(folder):
         return write_sweep_report(folder)
+    linked = [name for name in (CONFIG, LOG, SUMMARY) if (folder / name).exists() and inside(folder, name) is None]
+    if linked:
+        raise LuxoError(f"{linked[0]} is a link out of the folder or not a file (a report reads only what lies "
+                        "inside the folder)", folder)
     raise LuxoError("is neither a run folder (config.yaml with log.csv) nor a sweep folder (summary.csv)", folder)

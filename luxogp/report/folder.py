@@ -144,8 +144,11 @@ class RunFolder:
         return name if name in self.files else None
 
     def read(self, name: str, limit: int = MOTION_LIMIT) -> bytes | None:
-        """The bytes of one of the folder's :attr:`files` (None if it is gone or never was one)."""
-        return read_bytes(self.path, name, limit) if name in self.files else None
+        """The bytes of one of the folder's :attr:`files`; None if it is gone, never was one, or is past ``limit``."""
+        try:
+            return read_bytes(self.path, name, limit) if name in self.files else None
+        except Unreadable:
+            return None
 
     def cases(self) -> pd.DataFrame | None:
         try:
@@ -252,7 +255,7 @@ def run_log(log: pd.DataFrame | None) -> pd.DataFrame:
     if log is None:
         return pd.DataFrame()
     for column in LOG_COLUMNS:
-        if column in log and log[column].dtype == object:
+        if column in log and not pd.api.types.is_numeric_dtype(log[column]):
             numbers = pd.to_numeric(log[column], errors="coerce")
             bad = numbers.isna() & log[column].notna()
             if bad.any():

@@ -102,9 +102,12 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     motion = run.motion()
     data: dict[str, Any] = {"kind": "run", "state": run.state, "generation": run.generation,
                             "log": run.log_columns(), "live": live, "interval": 2000, "motion": None}
-    if motion is not None:
-        data["motion"] = ({"url": prefix + url_path(motion)} if live else
-                          {"base64": base64.b64encode(run.read(motion) or b"").decode("ascii")})
+    if motion is not None and live:
+        data["motion"] = {"url": prefix + url_path(motion)}
+    elif motion is not None:  # embedded: only a file inside the folder, and not past MOTION_LIMIT
+        glb = run.read(motion)
+        data["motion"] = None if glb is None else {"base64": base64.b64encode(glb).decode("ascii")}
+        motion = None if glb is None else motion
     body = "\n".join([
         run_header(run),
         "<main>",

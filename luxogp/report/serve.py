@@ -66,7 +66,8 @@ class RunsServer(ThreadingHTTPServer):
             self.address_family = socket.AF_INET6
         super().__init__(address, Handler)
         self.allowed_hosts = allowed_hosts(host or address[0], self.server_address[0])
-        self.slots = threading.BoundedSemaphore(self.max_clients)
+        self.clients = 0  # connections being answered, each by a thread
+        self.clients_lock = threading.Lock()
         self.deadlines: dict[socket.socket, float] = {}
         self.deadlines_lock = threading.Lock()
         self.refused_hosts: set[str] = set()
@@ -82,11 +83,12 @@ class RunsServer(ThreadingHTTPServer):
     def locate(self, rel: str) -> Path | None:
         """The path under the root that the decoded URL path ``rel`` names, or None if it names nothing servable.
 
-        Refused: ``.`` and ``..``, hidden names, backslashes and NULs, over-long names, and any
+        Refused: ``.`` and ``..``, hidden names, NULs (and backslashes on Windows), over-long names, and any
         path that, its links resolved, leads out of the root or through a hidden name.
         """
         parts = [p for p in rel.split("/") if p]
-        if len(rel) > PATH_MAX or any(p in (".", "..") or p.startswith(".") or "\\" in p or "\x00" in p
+        windows = os.sep != "/" or os.altsep is not None
+        if len(rel) > PATH_MAX or any(p in (".", "..") or p.startswith(".") or "\x00" in p or windows and "\\" in p
                                       or len(os.fsencode(p)) > NAME_MAX for p in parts):
             return None
         real = Path(os.path.realpath(self.root.joinpath(*parts)))
@@ -108,12 +110,15 @@ class RunsServer(ThreadingHTTPServer):
     # ------------------------------------------------------------------ connections
 
     def process_request(self, request: socket.socket, client_address: Any) -> None:
-        if not self.slots.acquire(blocking=False):
+        with self.clients_lock:
+            busy = self.clients >= self.max_clients
+            self.clients += not busy
+        if busy:
             return self.refuse_busy(request)
         try:
             super().process_request(request, client_address)
         except BaseException:
-            self.slots.release()
+            self.leave()
             raise
 
     def process_request_thread(self, request: socket.socket, client_address: Any) -> None:
@@ -121,7 +126,11 @@ class RunsServer(ThreadingHTTPServer):
             super().process_request_thread(request, client_address)
         finally:
             self.set_deadline(request, None)
-            self.slots.release()
+            self.leave()
+
+    def leave(self) -> None:
+        with self.clients_lock:
+            self.clients -= 1
 
     def refuse_busy(self, request: socket.socket) -> None:
         """A reply to a connection beyond ``max_clients``, sent without a thread; then the connection is closed."""
@@ -181,8 +190,8 @@ def host_name(value: str) -> str | None:
     """
     value = value.strip().lower()
     if value.startswith("["):
-        name, _, rest = value[1:].partition("]")
-        if not rest.startswith(":") and rest or not name:
+        name, bracket, rest = value[1:].partition("]")
+        if not bracket or rest and not rest.startswith(":"):
             return None
         port = rest[1:]
     else:
@@ -228,6 +237,7 @@ class Handler(BaseHTTPRequestHandler):
     server: RunsServer
     server_version = "luxogp-serve"
     sys_version = ""
+    default_request_version = "HTTP/1.0"  # a reply to a request line that makes no sense still has a status line
     replied = False  # whether this request's reply has begun (an error then can only close the connection)
 
     def setup(self) -> None:
@@ -286,8 +296,10 @@ class Handler(BaseHTTPRequestHandler):
             return self.send_error(HTTPStatus.NOT_FOUND)
         path = os.fsdecode(decoded)  # a name that is not UTF-8 keeps its bytes, as the folder has them
         if path == API_RUNS:
-            under = parse_qs(query, errors="surrogateescape").get("under", [""])[0]
-            folder = self.server.locate(under)
+            under = parse_qs(query, errors="surrogateescape").get("under", [""])
+            if len(under) > 1:  # which one? neither
+                return self.send_error(HTTPStatus.BAD_REQUEST)
+            folder = self.server.locate(under[0])
             if folder is None or not folder.is_dir():
                 return self.send_error(HTTPStatus.NOT_FOUND)
             return self.send_json({"runs": self.server.runs(folder)}, head)
