@@ -17,7 +17,6 @@ import hashlib
 import json
 import os
 import re
-import resource
 import shutil
 import socket
 import threading
@@ -726,16 +725,24 @@ def test_every_page_has_its_policy(server):
         check_policy(policy.replace("; frame-ancestors 'none'", ""), reply.text)
 
 
+def resident_kib() -> int:
+    """This process's resident memory now (the server runs in it)."""
+    status = Path("/proc/self/status").read_text()
+    return int(re.search(r"VmRSS:\s+(\d+)", status).group(1))
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs /proc")
 def test_a_huge_file_is_sent_in_pieces(server, counts):
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    before = resident_kib()
     with socket.create_connection(server.server_address[:2], timeout=20) as sock:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1 << 16)
         sock.sendall(f"GET /files/huge.bin HTTP/1.1\r\nHost: {host_of(server)}\r\n\r\n".encode())
-        t0 = time.monotonic()
         head = sock.recv(4096)
-        first = time.monotonic() - t0
+        time.sleep(1.0)  # a client that reads slowly: the server waits with what it has read
+        held = resident_kib() - before
     tried(counts, False)
-    assert b"200 OK" in head and b"Content-Length: 536870912" in head and first < 5
-    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 200_000  # KiB: not read whole
+    assert b"200 OK" in head and b"Content-Length: 536870912" in head
+    assert held < 100_000, f"{held} KiB held for a slow client"
 
 
 # --------------------------------------------------------------------------- 7. slow, many, and vanishing clients
