@@ -172,6 +172,10 @@ def build(root: Path, demo: Path, outside: Path) -> dict[str, Path]:
     os.symlink(outside, root / "outside")
     os.symlink(outside / ".hidden_secret", root / "hidden-outside.txt")
     os.symlink("good", root / "alias-of-good")  # a link inside the folder: allowed
+    os.symlink("loop", root / "loop")
+    os.symlink("loop.txt", root / "good" / "loop.txt")
+    os.symlink("b-loop", root / "good" / "a-loop")
+    os.symlink("a-loop", root / "good" / "b-loop")
     # a sweep whose tables and plot are links out
     sweep = root / "sweep"
     make_run(demo, sweep / "seed1")
@@ -431,7 +435,8 @@ def test_report_html_embeds_nothing_from_outside(tree, counts):
 
 @pytest.mark.parametrize("path", [
     "/good/visible.txt", "/good/claim.txt", "/good/other.sexp", "/alias-of-hidden/", "/alias-of-hidden/config.yaml",
-    "/api/state/alias-of-hidden", "/api/runs?under=alias-of-hidden", "/hidden-outside.txt", "/outside/secret.txt",
+    "/api/state/alias-of-hidden", "/api/runs?under=alias-of-hidden", "/loop/", "/loop", "/good/loop.txt",
+    "/good/a-loop", "/api/state/loop", "/api/runs?under=loop", "/hidden-outside.txt", "/outside/secret.txt",
     "/link-dev/best_controller.sexp", "/link-dev/noise.csv", "/fifo/best_controller.sexp", "/fifo/best_cases.txt",
     "/fifo-config/config.yaml", "/fifo-running/.running", "/link-config.yaml/config.yaml", "/sweep/heldout.csv",
     "/sweep/compare.csv", "/sweep-linked/summary.csv",
@@ -568,6 +573,28 @@ def test_one_bad_run_folder_leaves_the_others_as_usual(server, counts):
     assert runs["bad/log-best-inf"]["best_of_run"] is None and runs["bad/log-best-inf"]["state"] == "finished"
     assert "larger than" in runs["bad/log-huge"]["problem"]
     assert get(server, "/").status == 200 and get(server, "/bad/").status == 200
+
+
+def test_a_run_that_cannot_be_read_at_all_stays_on_its_line(server, counts, monkeypatch, capfd):
+    import luxogp.report.serve as serve
+
+    real = serve.read_run
+
+    def flaky(path):
+        if Path(path).name == "log-best-nan":
+            raise FileNotFoundError(2, "No such file or directory", str(path))
+        return real(path)
+
+    monkeypatch.setattr(serve, "read_run", flaky)
+    reply = get(server, "/api/runs")
+    runs = {r["path"]: r for r in strict_json(reply.text)["runs"]}
+    tried(counts, runs["bad/log-best-nan"]["state"] == "unreadable")
+    assert reply.status == 200 and runs["good"]["state"] == "finished"
+    assert runs["bad/log-best-nan"] == {**runs["bad/log-best-nan"], "state": "unreadable",
+                                        "problem": "FileNotFoundError"}
+    no_leak(counts, reply.body, str(server.root))
+    assert get(server, "/").status == 200
+    assert capfd.readouterr().err.count("\n") == 2  # a line in the terminal each time
 
 
 def test_a_sweep_of_bad_runs_is_reported_without_a_traceback(tree, counts):

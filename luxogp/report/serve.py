@@ -105,7 +105,19 @@ class RunsServer(ThreadingHTTPServer):
         return path.relative_to(self.root).as_posix() if path != self.root else ""
 
     def runs(self, under: Path | None = None) -> list[dict[str, Any]]:
-        return [summary(read_run(p), self.rel(p)) for p in find_runs(under or self.root)]
+        return [self.summary(p) for p in find_runs(under or self.root)]
+
+    def summary(self, folder: Path) -> dict[str, Any]:
+        """A line of the list for one run folder; whatever goes wrong with one run stays on its line."""
+        rel = self.rel(folder)
+        try:
+            return summary(read_run(folder), rel)
+        except Exception as exc:  # read_run raises nothing it knows of: a folder changing under us, or a bug
+            print(f"luxogp serve: cannot read the run {rel or '.'}: {type(exc).__name__}: {exc}", file=sys.stderr)
+            base = f"/{url_path(rel)}/" if rel else "/"
+            return {"path": rel or ".", "href": base, "state": "unreadable", "problem": f"{type(exc).__name__}",
+                    "generation": None, "last_generation": None, "best_of_run": None, "updated": "–",
+                    "thumbnail": None}
 
     # ------------------------------------------------------------------ connections
 
