@@ -623,17 +623,18 @@ def test_an_error_while_answering_says_nothing_of_the_folder(server, tree, count
     root, _ = tree
 
     def broken(*args, **kwargs):
-        raise OSError(13, "Permission denied", str(root / "good" / "log.csv"))
+        raise OSError(13, "Permission denied", str(root / "good" / "\x1b[2J\r\nforged"))
 
     monkeypatch.setattr(serve, "run_page", broken)
     reply = get(server, "/good/")
     tried(counts, reply.status >= 500)
-    no_leak(counts, reply.body, str(root), "Permission", "log.csv")
+    no_leak(counts, reply.body, str(root), "Permission", "forged")
     assert reply.status == 500 and reply.text == "500 Internal Server Error\n"
     assert get(server, "/api/runs").status == 200  # and it keeps serving
     err = capfd.readouterr().err
     no_leak(counts, err)
     assert err.count("\n") == 1 and "Permission denied" in err  # the terminal is told, in one line
+    assert "\x1b" not in err and "\\x1b[2J\\r\\nforged" in err  # a name cannot clear the terminal or forge a line
 
 
 @pytest.mark.parametrize("raw", [

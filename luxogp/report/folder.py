@@ -46,18 +46,19 @@ class Unreadable(Exception):
     """A file of a folder that a report cannot use; the message is one line that names the file, not its path."""
 
 
-def inside(folder: Path, name: str) -> Path | None:
+def inside(folder: Path, name: str, *, hidden: bool = False) -> Path | None:
     """The real path of the file ``folder/name`` if it is a regular file inside ``folder`` once links are resolved.
 
-    None for a link that leads out of ``folder``, to a hidden file (unless ``name`` is that file
-    itself), to anything that is not a regular file, or to nothing.
+    None for a link that leads out of ``folder``, for a hidden file or a link to one (unless
+    ``hidden`` and ``name`` is that file itself, unlinked), anything that is not a regular file,
+    or nothing.
     """
     base = os.path.realpath(folder)
     real = os.path.realpath(os.path.join(folder, name))
     if os.path.commonpath([base, real]) != base or real == base:
         return None
     rel = Path(os.path.relpath(real, base))
-    if any(part.startswith(".") for part in rel.parts) and rel.as_posix() != name:
+    if any(part.startswith(".") for part in rel.parts) and not (hidden and rel.as_posix() == name):
         return None
     try:
         return Path(real) if stat.S_ISREG(os.stat(real).st_mode) else None
@@ -65,13 +66,13 @@ def inside(folder: Path, name: str) -> Path | None:
         return None
 
 
-def read_bytes(folder: Path, name: str, limit: int) -> bytes | None:
+def read_bytes(folder: Path, name: str, limit: int, *, hidden: bool = False) -> bytes | None:
     """The bytes of ``folder/name`` if :func:`inside` the folder, else None; raises :class:`Unreadable` past ``limit``.
 
     Opened without blocking and checked again once open, so a FIFO or device put in its place
     between the check and the read is not read.
     """
-    real = inside(folder, name)
+    real = inside(folder, name, hidden=hidden)
     if real is None:
         return None
     try:
@@ -169,7 +170,7 @@ class RunFolder:
 
 
 def is_run_folder(path: Path) -> bool:
-    return inside(path, CONFIG) is not None and any(inside(path, f) is not None
+    return inside(path, CONFIG) is not None and any(inside(path, f, hidden=True) is not None
                                                      for f in (LOG, CHECKPOINT, RUNNING, BEST))
 
 
@@ -197,7 +198,7 @@ def read_run(path: str | Path) -> RunFolder:
     except Unreadable as exc:
         problems.append(str(exc))
     try:
-        claim = (read_bytes(path, RUNNING, 4096) or b"").decode("utf-8", "replace").strip()
+        claim = (read_bytes(path, RUNNING, 4096, hidden=True) or b"").decode("utf-8", "replace").strip()
     except Unreadable:
         claim = ""
     holder = claim if claim and alive(claim) else None

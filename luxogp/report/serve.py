@@ -113,7 +113,7 @@ class RunsServer(ThreadingHTTPServer):
         try:
             return summary(read_run(folder), rel)
         except Exception as exc:  # read_run raises nothing it knows of: a folder changing under us, or a bug
-            print(f"luxogp serve: cannot read the run {rel or '.'}: {type(exc).__name__}: {exc}", file=sys.stderr)
+            say(f"cannot read the run {rel or '.'}: {type(exc).__name__}: {exc}")
             base = f"/{url_path(rel)}/" if rel else "/"
             return {"path": rel or ".", "href": base, "state": "unreadable", "problem": f"{type(exc).__name__}",
                     "generation": None, "last_generation": None, "best_of_run": None, "updated": "–",
@@ -177,7 +177,13 @@ class RunsServer(ThreadingHTTPServer):
         exc = sys.exc_info()[1]
         if isinstance(exc, ConnectionError | TimeoutError):
             return
-        print(f"luxogp serve: error answering a request: {type(exc).__name__}: {exc}", file=sys.stderr)
+        say(f"error answering a request: {type(exc).__name__}: {exc}")
+
+
+def say(line: str) -> None:
+    """One line in the terminal; its control characters (a name's or a request's) written as escapes."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in line)
+    print(f"luxogp serve: {text}", file=sys.stderr, flush=True)
 
 
 def allowed_hosts(host: str, bound: str) -> frozenset[str]:
@@ -281,8 +287,8 @@ class Handler(BaseHTTPRequestHandler):
     def refuse_host(self, value: str) -> None:
         if value not in self.server.refused_hosts and len(self.server.refused_hosts) < 100:
             self.server.refused_hosts.add(value)
-            print(f"luxogp serve: refused a request for the host {value[:100]!r} (another site's page, or a name "
-                  "this server was not started with: `--host NAME` adds one)", file=sys.stderr)
+            say(f"refused a request for the host {value[:100]!r} (another site's page, or a name this server "
+                "was not started with: `--host NAME` adds one)")
         self.send_error(HTTPStatus.FORBIDDEN, "this server answers requests for localhost and its own address "
                                               "only (luxogp serve --host NAME adds a name)")
 
@@ -295,7 +301,7 @@ class Handler(BaseHTTPRequestHandler):
         except (ConnectionError, TimeoutError):
             self.close_connection = True
         except Exception as exc:  # a folder changing under us, or a bug: one line, a generic reply, keep serving
-            print(f"luxogp serve: cannot answer GET {self.path[:200]}: {type(exc).__name__}: {exc}", file=sys.stderr)
+            say(f"cannot answer GET {self.path[:200]}: {type(exc).__name__}: {exc}")
             if self.replied:
                 self.close_connection = True
             else:
