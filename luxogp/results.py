@@ -13,6 +13,7 @@ import os
 import shlex
 import shutil
 import socket
+import stat
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -330,10 +331,12 @@ def claim_holder(path: Path) -> str | None:
     Reads only: the file is not created, and the lock is tried shared and let go at once.
     """
     try:
-        fd = os.open(path, os.O_RDONLY)
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)  # a FIFO in its place must not block the reader
     except OSError:
         return None
     try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
         holder, locked = _parse_claim(os.pread(fd, 4096, 0))
         try:
             fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)

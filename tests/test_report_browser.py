@@ -64,7 +64,7 @@ class Page:
 
     def open(self, url: str) -> None:
         self.page.goto(url)
-        self.page.wait_for_function("window.luxogp && window.luxogp.ready", timeout=60_000)
+        self.page.wait_for_function("() => window.luxogp && window.luxogp.ready", timeout=60_000)
 
     def check_clean(self) -> None:
         assert self.problems == []
@@ -82,11 +82,11 @@ def canvas_variance(page) -> float:
 
 def check_viewer(page, cases: int) -> None:
     """A non-blank, animating view with one clip per case, a working pause and scrubber."""
-    page.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+    page.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
     assert page.locator("#clip option:not([value=generations])").count() == cases
     assert canvas_variance(page) > 20.0, "the 3-D view is blank"
     t0 = page.evaluate("window.luxogp.viewer.time")
-    page.wait_for_function(f"Math.abs(window.luxogp.viewer.time - {t0}) > 0.2", timeout=20_000)
+    page.wait_for_function(f"() => Math.abs(window.luxogp.viewer.time - {t0}) > 0.2", timeout=20_000)
     page.click("#play")  # pause
     paused = page.evaluate("window.luxogp.viewer.time")
     time.sleep(0.5)
@@ -137,7 +137,7 @@ def test_served_runs_list_and_a_finished_run(browser, served, demo_run):
                   for i in range(2)}
         assert states == {"finished": "finished", "running": "running"}
         page.page.click("a.run-link:text-is('finished')")
-        page.page.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        page.page.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         check_viewer(page.page, len(pd.read_csv(demo_run / "best_cases.csv")))
         page.check_clean()
     finally:
@@ -152,11 +152,11 @@ def test_a_running_run_shows_a_new_generation_without_a_reload(browser, served):
         assert page.page.locator("#generation").inner_text() == "0"
         page.page.evaluate("window.notReloaded = true")
         generation = add_generation(root / "running")
-        page.page.wait_for_function(f"document.getElementById('generation').textContent === '{generation}'",
+        page.page.wait_for_function(f"() => document.getElementById('generation').textContent === '{generation}'",
                                     timeout=20_000)
         assert page.page.evaluate("window.notReloaded === true")
         assert page.page.evaluate("window.luxogp.polls") >= 1
-        page.page.wait_for_function("document.querySelector('#fitness-chart path.series')"
+        page.page.wait_for_function("() => document.querySelector('#fitness-chart path.series')"
                                     ".getAttribute('d').split('L').length === 2")  # two points now
         page.check_clean()
     finally:
@@ -185,7 +185,7 @@ def test_the_viewer_steps_frames_at_the_clips_fps_with_speed_and_loop(browser, d
     try:
         page.open((demo_run / "report.html").as_uri())
         p = page.page
-        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        p.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
         assert viewer(p, "fps") == fps and viewer(p, "frames") == frames
         p.click("#play")  # pause
         p.evaluate("window.luxogp.viewer.seek(0)")
@@ -215,7 +215,7 @@ def test_the_viewer_steps_frames_at_the_clips_fps_with_speed_and_loop(browser, d
 
         p.uncheck("#loop")  # once through, then it stops at the last frame
         p.evaluate("window.luxogp.viewer.seek(window.luxogp.viewer.duration - 0.15)")
-        p.wait_for_function("window.luxogp.viewer.playing === false", timeout=20_000)
+        p.wait_for_function("() => window.luxogp.viewer.playing === false", timeout=20_000)
         assert viewer(p, "time") == pytest.approx(viewer(p, "duration"))
         assert p.locator("#play").inner_text() == "Play"
         p.click("#play")  # from the start again
@@ -230,7 +230,7 @@ def test_the_viewer_follows_resets_and_draws_a_grid_and_a_contact_shadow(browser
     try:
         page.open((demo_run / "report.html").as_uri())
         p = page.page
-        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        p.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
         p.click("#play")
         p.evaluate("window.luxogp.viewer.seek(0)")
         next_frames(p)
@@ -281,7 +281,7 @@ def test_the_generation_slider_plays_each_kept_generations_best(browser, demo_ru
     try:
         page.open((demo_run / "report.html").as_uri())
         p = page.page
-        p.wait_for_function("window.luxogp.generations.length > 0", timeout=60_000)
+        p.wait_for_function("() => window.luxogp.generations.length > 0", timeout=60_000)
         assert p.locator("#evolution").is_visible()
         assert p.locator("#generation-slider").get_attribute("max") == str(len(kept) - 1)
         p.locator("#generation-slider").fill("0")
@@ -333,15 +333,15 @@ def test_the_runs_page_overlays_the_ticked_runs_curves(browser, runs_root):
         page.open(url)
         p = page.page
         assert sorted(listed(p)) == ["solo", "sweep/a/seed1", "sweep/a/seed2"]
-        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 3")
+        p.wait_for_function("() => document.querySelectorAll('#fitness-chart path.series').length === 3")
         for chart in ("fitness", "hits", "diversity", "size"):
             assert sorted(series(p, chart)) == ["solo", "sweep/a/seed1", "sweep/a/seed2"]
         p.uncheck("#runs-body tr[data-path='solo'] input")
-        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 2")
+        p.wait_for_function("() => document.querySelectorAll('#fitness-chart path.series').length === 2")
         p.click("#select-none")
-        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 0")
+        p.wait_for_function("() => document.querySelectorAll('#fitness-chart path.series').length === 0")
         p.click("#select-all")
-        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 3")
+        p.wait_for_function("() => document.querySelectorAll('#fitness-chart path.series').length === 3")
 
         axis = "document.querySelector('#fitness-chart .axes').lastChild.previousSibling.textContent"
         assert p.evaluate(axis) == "individuals examined"
@@ -404,14 +404,14 @@ def test_the_runs_list_sorts_filters_and_groups_a_sweep(browser, runs_root):
         assert running.locator("a.motion-link").count() == 0, "no motion, no dead link"
 
         p.click("#runs-body tr.group a")  # to the sweep ...
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
         assert p.url == url + "sweep/"
-        p.wait_for_function("document.querySelectorAll('#fitness-chart path.series').length === 2")
+        p.wait_for_function("() => document.querySelectorAll('#fitness-chart path.series').length === 2")
         p.click("#runs-body a.run-link:text-is('a/seed1')")  # ... to one of its runs ...
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         assert p.url == url + "sweep/a/seed1/"
         p.click("#sweep-link")  # ... and back
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
         assert p.url == url + "sweep/"
         page.check_clean()
     finally:
@@ -428,7 +428,7 @@ def test_a_running_runs_page_shows_its_eta_and_no_dead_viewer(browser, runs_root
         assert float(p.locator("#sims-per-s").inner_text()) > 0
         assert not p.locator("#viewer .controls").first.is_visible() and not p.locator("#evolution").is_visible()
         add_generation(root / "sweep" / "a" / "seed2")  # the last generation: nothing left
-        p.wait_for_function("document.getElementById('eta').textContent === '0 s'", timeout=20_000)
+        p.wait_for_function("() => document.getElementById('eta').textContent === '0 s'", timeout=20_000)
         page.check_clean()
     finally:
         page.close()
@@ -448,7 +448,7 @@ def test_a_sweep_report_from_disk_compares_its_runs_and_links_both_ways(browser,
         p = page.page
         assert sorted(series(p)) == ["a/seed1", "b/seed1"]
         p.click("#runs-body a.run-link:text-is('b/seed1')")
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         assert p.evaluate("document.getElementById('sweep-link').href") == (sweep / "report.html").as_uri()
         page.check_clean()
     finally:
@@ -470,14 +470,14 @@ def test_links_to_runs_with_url_characters_in_their_names_work(browser, demo_run
         assert p.get_attribute("#runs-body a.run-link", "href") == "/sweep%20%232/odd%20%231%20%3F50%25%20%C3%BC/"
         assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
         p.click("#runs-body a.run-link")
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
-        p.wait_for_function("window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        p.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
         p.click("#sweep-link")
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
         assert p.evaluate("decodeURIComponent(location.pathname)") == "/sweep #2/"
         assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
         p.click("#runs-body a.run-link")  # the sweep's link to its run
-        p.wait_for_function("window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
         assert p.evaluate("decodeURIComponent(location.pathname)") == f"/sweep #2/{name}/"
         page.check_clean()
     finally:

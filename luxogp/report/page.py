@@ -8,9 +8,12 @@ the files beside it, which work from disk and when ``luxogp serve`` serves the f
 from __future__ import annotations
 
 import base64
+import functools
+import hashlib
 import json
 import math
 import numbers
+import os
 from collections.abc import Callable, Sequence
 from html import escape
 from importlib import resources
@@ -21,7 +24,7 @@ from urllib.parse import quote, unquote
 import numpy as np
 import pandas as pd
 
-from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, read_csv, sweep_of, when
+from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, inside, read_csv, sweep_of, when
 from luxogp.results import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW, REPORT
 
 IMAGES = (PREVIEW, FILMSTRIP, PLOT)
@@ -40,16 +43,58 @@ def asset(name: str) -> str:
     return resources.files("luxogp.report").joinpath("static", name).read_text(encoding="utf-8")
 
 
+@functools.cache
+def inline_assets() -> tuple[str, str]:
+    """The page's script and styles as they go inline (the text between their tags)."""
+    return "\n" + asset("report.js").replace("</script", "<\\/script"), "\n" + asset("report.css")
+
+
+def policy(*, header: bool = False) -> str:
+    """The Content-Security-Policy of a report page: its own script and styles, images and reads of its own origin.
+
+    In the page (a ``<meta>``, so ``report.html`` keeps it opened from disk) and, ``header``,
+    as ``luxogp serve`` sends it, where it also forbids framing (a ``<meta>`` cannot).
+    """
+    script, style = (f"'sha256-{base64.b64encode(hashlib.sha256(t.encode()).digest()).decode()}'"
+                     for t in inline_assets())
+    rules = [f"default-src 'none'; script-src {script}; style-src {style}; img-src 'self' data: blob:",
+             "connect-src 'self' data: blob:; base-uri 'none'; form-action 'none'"]
+    return "; ".join(rules + (["frame-ancestors 'none'"] if header else []))
+
+
+def embed_json(data: dict[str, Any]) -> str:
+    """``data`` as JSON that can stand inside a ``<script>`` element whatever its strings hold.
+
+    ``<``, ``>`` and ``&`` are written as ``\\u`` escapes, so no ``</script>``, ``<!--`` or
+    ``<script`` can end the element early or send the HTML parser into a comment.
+    """
+    text = json.dumps(data, separators=(",", ":"), allow_nan=False)
+    return text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
+
+
 def page(title: str, body: str, data: dict[str, Any]) -> str:
-    """A complete page: the body, with the styles, the data and the script inline."""
-    payload = json.dumps(data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
-    script = asset("report.js").replace("</script", "<\\/script")
-    return ("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    """A complete page: the body, with the styles, the data and the script inline, under :func:`policy`.
+
+    Text that came from undecodable file names (lone surrogates) is shown as U+FFFD.
+    """
+    script, style = inline_assets()
+    html = ("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            f'<meta http-equiv="Content-Security-Policy" content="{policy()}">\n'
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             f"<title>{escape(title)}</title>\n<link rel=\"icon\" href=\"data:,\">\n"
-            f"<style>\n{asset('report.css')}</style>\n</head>\n<body>\n{body}\n"
-            f"<script type=\"application/json\" id=\"luxogp-data\">{payload}</script>\n"
-            f"<script>\n{script}</script>\n</body>\n</html>\n")
+            f"<style>{style}</style>\n</head>\n<body>\n{body}\n"
+            f"<script type=\"application/json\" id=\"luxogp-data\">{embed_json(data)}</script>\n"
+            f"<script>{script}</script>\n</body>\n</html>\n")
+    return html.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+def url_path(rel: str) -> str:
+    """A relative path of the file system as a URL path: every byte but letters, digits, ``/`` and ``-._~`` encoded.
+
+    File names that are not UTF-8 (lone surrogates in Python) keep their bytes, so the link
+    names the file; ``:`` is encoded, so no name reads as a scheme (``javascript:``).
+    """
+    return quote(os.fsencode(rel), safe="/")
 
 
 # --------------------------------------------------------------------------- a run
@@ -68,13 +113,14 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
                             "generations": None}
     if motion is not None:
         data["motion"] = motion_source(run, motion, prefix, live)
+        motion = motion if data["motion"] is not None else None
     kept = run.generations_motion()
     if motion is not None and kept is not None:
         data["generations"] = motion_source(run, kept, prefix, live)
     body = "\n".join([
         run_header(run, sweep_link(run, live)),
         "<main>",
-        '<p id="page-error" hidden></p>',
+        problem_note(run),
         viewer_section(run, motion, served=live is not None),
         charts_section(),
         cases_section(run),
@@ -88,10 +134,12 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
 
 
 def motion_source(run: RunFolder, name: str, prefix: str, live: str | None) -> dict[str, str]:
-    """Where the page gets a motion file: its URL when served, its bytes inline in a file report."""
+    """Where the page gets a motion file: its URL when served, its bytes inline in a file report (only a file
+    inside the folder, and not past the motion limit; None otherwise)."""
     if live:
-        return {"url": prefix + quote(name)}
-    return {"base64": base64.b64encode((run.path / name).read_bytes()).decode("ascii")}
+        return {"url": prefix + url_path(name)}
+    glb = run.read(name)
+    return None if glb is None else {"base64": base64.b64encode(glb).decode("ascii")}
 
 
 def sweep_link(run: RunFolder, live: str | None) -> str | None:
@@ -110,6 +158,13 @@ def sweep_link(run: RunFolder, live: str | None) -> str | None:
         return None
     up = "../" * len(run.path.relative_to(sweep).parts)
     return up if live else up + REPORT
+
+
+def problem_note(run: RunFolder) -> str:
+    """The page's error box: shown with the reason when the run folder is unreadable."""
+    if run.problem is None:
+        return '<p id="page-error" hidden></p>'
+    return f'<p id="page-error">This run folder is unreadable: {escape(run.problem)}</p>'
 
 
 def run_header(run: RunFolder, sweep: str | None = None) -> str:
@@ -193,7 +248,7 @@ def filmstrip_section(run: RunFolder, prefix: str) -> str:
     if run.file(FILMSTRIP) is None:
         return ""
     return ('<section><h2>Filmstrip</h2>'
-            f'<img class="figure" src="{escape(prefix + quote(FILMSTRIP))}" '
+            f'<img class="figure" src="{escape(prefix + url_path(FILMSTRIP))}" '
             'alt="poses of the best motion at intervals">'
             '</section>')
 
@@ -202,7 +257,7 @@ def files_section(run: RunFolder, prefix: str) -> str:
     names = [f for f in run.files if f.endswith(MOTION_SUFFIXES)] + [f for f in (*IMAGES, *TEXTS) if run.file(f)]
     if not names:
         return ""
-    items = "".join(f'<li><a href="{escape(prefix + quote(name))}">{escape(name)}</a> '
+    items = "".join(f'<li><a href="{escape(prefix + url_path(name))}">{escape(name)}</a> '
                     f'<span class="note">{size(run.path / name)}</span></li>' for name in names)
     return f'<section><h2>Files</h2><ul class="files">{items}</ul></section>'
 
@@ -219,26 +274,26 @@ def text_section(title: str, text: str | None, ident: str) -> str:
 def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolder], str], prefix: str = "") -> str:
     """The report of a sweep folder: its plots and tables, its runs' curves side by side, and a line
     per run linking to the run's report (``link``: the run's relative link, not yet percent-encoded)."""
-    images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and p.is_file())
-    figures = "".join(f'<img class="figure" src="{escape(prefix + quote(name))}" alt="{escape(name)}">'
+    images = sorted(p.name for p in folder.iterdir() if p.suffix == ".png" and inside(folder, p.name))
+    figures = "".join(f'<img class="figure" src="{escape(prefix + url_path(name))}" alt="{escape(name)}">'
                       for name in images)
     tables = []
     for name, title in ((COMPARE, "Values compared"), (SUMMARY, "Every run"), (HELDOUT, "Held-out evaluation")):
         frame = read_csv(folder / name)
         if frame is not None and len(frame):
-            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + quote(name))}">{name}</a>)</h2>'
+            tables.append(f'<section><h2>{title} (<a href="{escape(prefix + url_path(name))}">{name}</a>)</h2>'
                           f'<div class="table-wrap">{table(frame, name.removesuffix(".csv"))}</div></section>')
     rows = "".join(
-        f'<tr data-state="{run.state}"><td></td><td></td><td><a href="{escape(quote(link(run)))}">'
+        f'<tr data-state="{run.state}"><td></td><td></td><td><a href="{escape(url_path(link(run)))}">'
         f'{escape(run.path.relative_to(folder).as_posix())}</a></td>'
         f'<td><span class="state state-{run.state}">{run.state}</span></td>'
         f'<td class="num">{run.generation if run.generation is not None else "–"}</td>'
         f'<td class="num">{"–" if run.best_of_run is None else f"{run.best_of_run:.3f}"}</td></tr>'
         for run in runs)
-    listed = [{"path": run.path.relative_to(folder).as_posix(), "href": quote(link(run)), "state": run.state,
+    listed = [{"path": run.path.relative_to(folder).as_posix(), "href": url_path(link(run)), "state": run.state,
                "generation": run.generation, "last_generation": run.last_generation, "best_of_run": run.best_of_run,
                "updated": when(run.updated), **run.facts(), "sweep_depth": None,
-               "thumbnail": quote(f"{run.path.relative_to(folder).as_posix()}/{PREVIEW}") if run.file(PREVIEW)
+               "thumbnail": url_path(f"{run.path.relative_to(folder).as_posix()}/{PREVIEW}") if run.file(PREVIEW)
                else None,
                "log": run.log_columns()} for run in runs]
     body = (f"<header><h1>{escape(folder.name)} <span class=\"state\">sweep</span></h1>"
