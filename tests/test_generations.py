@@ -95,13 +95,17 @@ def test_a_runs_settings_leave_out_what_json_or_a_list_cannot_show(demo_run, tmp
     run = tmp_path / "odd"
     shutil.copytree(demo_run, run)
     text = (run / "config.yaml").read_text()
-    (run / "config.yaml").write_text(text.replace("seed: 1\n", "seed: .inf\n").replace("\nsim:\n", "\nsim_old:\n")
-                                     + "sim: [1, 2]\n")
+    (run / "config.yaml").write_text(text.replace("seed: 1\n", "seed: .inf\n"))
     folder = read_run(run)
     settings = folder.settings()
     assert "seed" not in settings and settings["backend"] == "pybullet" and settings["population"] == 16
     html = run_page(folder)  # json.dumps(allow_nan=False) would raise on an infinite seed
     assert "seed <b>" not in html
+    # a section that is not a mapping: the folder is unreadable, with its reason, and the page still renders
+    (run / "config.yaml").write_text(text.replace("\nsim:\n", "\nsim_old:\n") + "sim: [1, 2]\n")
+    folder = read_run(run)
+    assert folder.state == "unreadable" and folder.settings() == {"task": "hop", "backend": "pybullet"}
+    assert "config.yaml: sim is not a mapping" in run_page(folder)
 
 
 def test_a_runs_page_links_to_its_sweep_from_disk_and_served(demo_run, tmp_path):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from luxogp.errors import LuxoError
 from luxogp.report.folder import SUMMARY, find_runs, inside, is_run_folder, is_sweep_folder, read_run
-from luxogp.report.page import run_page, sweep_page, url_path
+from luxogp.report.page import run_page, sweep_page
 from luxogp.results import CONFIG, LOG, REPORT, atomic_write
 
 __all__ = ["REPORT", "write_report", "write_run_report", "write_sweep_report"]
@@ -29,7 +29,7 @@ def write_sweep_report(sweep_dir: str | Path) -> list[Path]:
     sweep_dir = Path(sweep_dir)
     runs = [read_run(p) for p in find_runs(sweep_dir) if p != sweep_dir]
     written = [write_run_report(run.path) for run in runs]
-    html = sweep_page(sweep_dir, runs, lambda run: f"{url_path(run.path.relative_to(sweep_dir).as_posix())}/{REPORT}")
+    html = sweep_page(sweep_dir, runs, lambda run: f"{run.path.relative_to(sweep_dir).as_posix()}/{REPORT}")
     return [atomic_write(sweep_dir / REPORT, html), *written]
 
 

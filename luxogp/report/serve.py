@@ -346,7 +346,7 @@ class Handler(BaseHTTPRequestHandler):
             html = run_page(run, live=API_STATE + url_path(rel))
         elif is_sweep_folder(target):
             runs = [read_run(p) for p in find_runs(target) if p != target]
-            html = sweep_page(target, runs, lambda r: f"{url_path(r.path.relative_to(target).as_posix())}/")
+            html = sweep_page(target, runs, lambda r: f"{r.path.relative_to(target).as_posix()}/")  # encoded there
         else:
             html = index_page(target, self.server.runs(target), f"{API_RUNS}?under={quote(os.fsencode(rel))}")
         self.send(html, "text/html", head, page=True)
