@@ -268,7 +268,7 @@ class ParallelConfig(Section):
     address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
     batches_per_worker: Count(1, 1000) = 4
     # s of CPU per individual; one that uses more fails all its cases
-    time_limit: Quantity(0.01, 86_400.0, "s") | None = 60.0
+    time_limit: Quantity(1e-6, 86_400.0, "s") | None = 60.0
     retries: Count(0, 100) = 2  # re-runs of an individual whose worker died
 
     @model_validator(mode="after")

@@ -199,6 +199,6 @@ def test_controller_out_of_time_fails_its_cases(spec):
 
 
 def test_run_where_every_controller_times_out_finishes_and_counts_them():
-    result = luxogp.run(tiny_config(**{"parallel.time_limit": 1e-9, "gp.generations": 2}), write=False)
+    result = luxogp.run(tiny_config(**{"parallel.time_limit": 1e-6, "gp.generations": 2}), write=False)
     assert (result.log["failed_cases"] == 12 * 2).all()
     assert np.isfinite(result.log["best_fitness"]).all()
