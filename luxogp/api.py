@@ -180,7 +180,8 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
             atomic_write(run_dir / BEST, controller_text(controller))
         try:
             log = pd.DataFrame(rows)
-            cases = with_gait(cases_frame(best.cases, config.fitness, task.layout), controller, sidecar, task.layout)
+            found = load_controller(controller, character=str(sidecar))  # the best, ready to simulate
+            cases = with_gait(cases_frame(best.cases, config.fitness, task.layout), found)
             if run_dir is not None:
                 write_table(cases, run_dir / BEST_CASES)
                 if config.output.plots:
@@ -189,7 +190,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
                     from luxogp.export.generations import export_generations
                     from luxogp.export.run import export_run
 
-                    export_run(load_controller(controller, character=str(sidecar)), run_dir, goals, config.export)
+                    export_run(found, run_dir, goals, config.export)
                     export_generations(run_dir, str(sidecar), goals, config.export)
         except LuxoError as exc:
             if run_dir is None:
@@ -204,12 +205,11 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     return result
 
 
-def with_gait(cases: pd.DataFrame, controller: Controller, sidecar: Path, layout: Layout) -> pd.DataFrame:
+def with_gait(cases: pd.DataFrame, ctx: ControllerContext) -> pd.DataFrame:
     """The best's cases with their gait figures (:mod:`luxogp.analysis.gait`), from a replay of the same cases."""
     from luxogp.analysis.gait import gait_cases
 
-    ctx = load_controller(controller, character=str(sidecar))
-    _, figures = gait_cases(ctx, table_cases(cases, layout))
+    _, figures = gait_cases(ctx, table_cases(cases, ctx.layout))
     return pd.concat([cases, figures], axis=1)
 
 
@@ -278,7 +278,7 @@ def running(run_dir: Path | None, replace: bool | None = None) -> Iterator[None]
         if holder is not None:
             raise LuxoError(f"is being run by another process ({holder}); wait for it, or stop it first", run_dir)
         if replace is not None:
-            prepare_run_dir(run_dir, replace, held=True)
+            prepare_run_dir(run_dir, replace)
         yield
 
 

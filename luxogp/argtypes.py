@@ -48,13 +48,6 @@ def allotment(text: str) -> float:
     return _within(text, 0.01, MAX_CASE_TIME, "s")
 
 
-def positive_number(text: str) -> float:
-    value = _number(text)
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"must be a positive number, got {text[:40]!r}")
-    return value
-
-
 def frame_rate(text: str) -> float:
     """Frames per second of an export: 1–240."""
     from luxogp.export.settings import MAX_FPS

@@ -204,8 +204,8 @@ def _shown(root: Path) -> str:
 def _description(sidecar: Path) -> str:
     """The sidecar's one-line description, or '' (a broken sidecar is reported when it is loaded)."""
     try:
-        raw = yaml.safe_load(sidecar.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        raw = load_yaml(read_text_limited(sidecar, MAX_SIDECAR_BYTES))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, FileRefused):
         return ""
     text = raw.get("description", "") if isinstance(raw, dict) else ""
     return str(text).strip().splitlines()[0] if str(text).strip() else ""

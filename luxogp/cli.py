@@ -221,18 +221,19 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from luxogp.api import character_of, check_config
+    from luxogp.api import check_config
+    from luxogp.character import resolve_character
     from luxogp.config import dump_config
-    from luxogp.sidecar import describe, stands
+    from luxogp.sidecar import stands
 
     config = _load(args)
     check_config(config, args.config.parent, str(args.config))
     print(dump_config(config), end="", flush=True)
-    _, sidecar, character = character_of(config, args.config.parent)
+    sidecar = resolve_character(config.character, args.config.parent)
     standing = stands(sidecar, config.sim.backend)
     if not standing.stands:
-        raise LuxoError(describe(character, standing), sidecar)
-    print(f"# {describe(character, standing)}", file=sys.stderr)
+        raise LuxoError(standing.sentence(), sidecar)
+    print(f"# {standing.sentence()}", file=sys.stderr)
     return 0
 
 

@@ -22,6 +22,10 @@ class FileRefused(Exception):
     """A file that is not a regular file, or larger than the limit (the message says which)."""
 
 
+class FileTooLarge(FileRefused):
+    """A regular file larger than the limit."""
+
+
 def read_limited(path: str | Path, limit: int) -> bytes:
     """The bytes of the regular file ``path``, at most ``limit`` of them (else :class:`FileRefused`).
 
@@ -33,9 +37,12 @@ def read_limited(path: str | Path, limit: int) -> bytes:
         raise FileRefused(f"is {kind}, not a regular file")
     fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
     try:
-        kind = _kind(os.fstat(fd).st_mode)  # what was opened, should the path have changed since
+        info = os.fstat(fd)  # what was opened, should the path have changed since
+        kind = _kind(info.st_mode)
         if kind:
             raise FileRefused(f"is {kind}, not a regular file")
+        if info.st_size > limit:  # a regular file's size, at least what it holds: refused before reading
+            raise FileTooLarge(f"is too large (over {limit:,} bytes)")
         chunks, size = [], 0
         while size <= limit:
             chunk = os.read(fd, min(1 << 20, limit + 1 - size))
@@ -46,7 +53,7 @@ def read_limited(path: str | Path, limit: int) -> bytes:
     finally:
         os.close(fd)
     if size > limit:
-        raise FileRefused(f"is too large (over {limit:,} bytes)")
+        raise FileTooLarge(f"is too large (over {limit:,} bytes)")
     return b"".join(chunks)
 
 

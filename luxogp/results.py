@@ -93,20 +93,17 @@ def remove_temporaries(folder: Path) -> None:
             tmp.unlink(missing_ok=True)
 
 
-def prepare_run_dir(path: Path, force: bool = False, *, held: bool = False) -> Path:
+def prepare_run_dir(path: Path, force: bool = False) -> Path:
     """Create the run folder; an existing non-empty one is refused unless ``force``.
 
-    ``held``: this process holds the folder's ``.running`` mark (see :func:`claim`), which
-    clearing the folder keeps, so that no other process can take the folder meanwhile.
+    The caller holds the folder's ``.running`` mark (see :func:`claim`), which clearing the
+    folder keeps, so that no other process can take the folder meanwhile.
     """
     path = Path(path)
     if path.exists() and not path.is_dir():
         raise LuxoError("exists and is not a folder", path)
-    contents = [p for p in path.iterdir() if not (held and p.name == RUNNING)] if path.is_dir() else []
+    contents = [p for p in path.iterdir() if p.name != RUNNING] if path.is_dir() else []
     if contents:
-        holder = None if held else claim_holder(path / RUNNING)
-        if holder is not None:
-            raise LuxoError(f"is being run by another process ({holder}); stop it before replacing the folder", path)
         if not force:
             raise LuxoError("run folder already exists and is not empty (use --force to replace it)", path)
         for entry in contents:

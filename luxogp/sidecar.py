@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from luxogp.character import CHARACTER_FILE, Character, Joint, load_character, parse_urdf
+from luxogp.character import CHARACTER_FILE, Joint, parse_urdf
 from luxogp.errors import CharacterError, LuxoError
 from luxogp.results import atomic_write
 
@@ -51,6 +51,7 @@ FOOT = 0.005  # m: a link whose lowest point is this close to the floor stands o
 class Standing:
     """How a character held its neutral pose for :data:`STAND_TIME` on one backend."""
 
+    character: str  # its name
     backend: str
     stands: bool
     moved_m: float  # how far the base drifted
@@ -67,6 +68,9 @@ class Standing:
                     f"{100 * self.joint_deviation:.0f} % off, {100 * self.end_speed:.1f} cm/s at the end)")
         return f"{why} on {self.backend} in its neutral pose"
 
+    def sentence(self) -> str:
+        return f"character '{self.character}' {self.describe()}"
+
 
 def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAND_TIME) -> Standing:
     """Hold the neutral pose for ``seconds``: no fall, the base within 1 cm of its start, the joints within
@@ -76,11 +80,11 @@ def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAN
     from luxogp.gp.tree import Const
     from luxogp.parallel import CaseRunner, EvalSpec
 
-    ch = load_character(sidecar)
     goal = 0.1
     spec = EvalSpec(str(Path(sidecar)), SimConfig(backend=backend), TaskConfig(duration=seconds), FitnessConfig(),
                     (goal,))
     runner = CaseRunner(spec)
+    ch = runner.character
     try:
         rows = runner.run(tuple((Const(0.0),) for _ in range(ch.n_joints)), (goal,))
     finally:
@@ -89,7 +93,7 @@ def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAN
     moved = abs(float(case["final_distance"]) - goal) if math.isfinite(case["final_distance"]) else math.inf
     ok = (not case["failed"] and case["fall"] == 0 and moved < 0.01 and case["neutral"] < 0.05
           and case["end_speed"] < 0.02)
-    return Standing(backend, bool(ok), moved, float(case["neutral"]), bool(case["fall"] or case["failed"]),
+    return Standing(ch.name, backend, bool(ok), moved, float(case["neutral"]), bool(case["fall"] or case["failed"]),
                     float(case["end_speed"]))
 
 
@@ -315,6 +319,3 @@ def write_sidecar(path: Path, sidecar: dict[str, Any], notes: Sequence[str]) -> 
     body = yaml.safe_dump(sidecar, sort_keys=False, default_flow_style=None, width=100)
     return atomic_write(path, "\n".join(head) + "\n" + body)
 
-
-def describe(character: Character, standing: Standing) -> str:
-    return f"character '{character.name}' {standing.describe()}"

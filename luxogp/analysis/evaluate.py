@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.analysis.gait import HOP_GOAL, hopping_goals, hops
+from luxogp.analysis.gait import HOP_GOAL, hopping_goals
 from luxogp.api import ControllerContext, load_controller, replay
 from luxogp.errors import LuxoError
 from luxogp.exact import median, nanmean
@@ -180,7 +180,7 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     summary["hopping_goals"] = int(hopping_goals(far).sum())
     for column in ("take_offs_per_s", "hops", "hop_share", "high_freq", "work_j"):
         summary[f"mean_{column}"] = nanmean(col(column))
-    summary["hops"] = hops(cases, distance)
+    summary["hops"] = bool(len(far)) and summary["hopping_goals"] == len(far)  # as luxogp.analysis.gait.hops
     keys = None
     report = getattr(ctx.task_class, "key_report", None)
     if report is not None:

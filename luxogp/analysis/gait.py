@@ -40,6 +40,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from luxogp.exact import fsum, mean
 from luxogp.gp.controller import controller_code
 from luxogp.sim import case_time, simulate
 from luxogp.sim.program import build_program
@@ -81,13 +82,17 @@ class Trace:
 
 def figures(trace: Trace) -> dict[str, float]:
     """The gait figures of one case (:data:`GAIT_COLUMNS`)."""
+    # Element-wise IEEE arithmetic and exact sums only (luxogp.exact): these figures are recorded results,
+    # the same bits on every CPU, so no BLAS (@) and no SIMD reductions.
     n, dt = len(trace.lowest), trace.dt
-    dist = np.hypot(trace.xy[:, 0] - trace.goal_xy[0], trace.xy[:, 1] - trace.goal_xy[1])
+    x, y = trace.xy[:, 0], trace.xy[:, 1]
+    gx, gy = trace.goal_xy
+    dist = np.sqrt((x - gx) * (x - gx) + (y - gy) * (y - gy))
     reached = np.flatnonzero(dist <= trace.tolerance)
     arrival = int(reached[0]) if len(reached) else n - 1
-    heading = np.array(trace.goal_xy) - trace.xy[0]
-    heading = heading / max(float(np.hypot(*heading)), 1e-12)
-    ahead = (trace.xy - trace.xy[0]) @ heading  # m travelled towards the goal
+    hx, hy = gx - float(x[0]), gy - float(y[0])
+    norm = max(math.sqrt(hx * hx + hy * hy), 1e-12)
+    ahead = (x - x[0]) * (hx / norm) + (y - y[0]) * (hy / norm)  # m travelled towards the goal
 
     air = trace.lowest > AIR
     flights: list[tuple[int, int]] = []  # (first step in the air, first step down again), taken off before arrival
@@ -102,7 +107,7 @@ def figures(trace: Trace) -> dict[str, float]:
         k += 1
     hops = [(a, b) for a, b in flights if (b - a) * dt >= HOP_TIME and trace.lowest[a:b].max() >= HOP_RISE]
     travel = float(ahead[arrival] - ahead[0])
-    in_hops = sum(float(ahead[min(b, arrival)] - ahead[a - 1]) for a, b in hops)
+    in_hops = fsum(ahead[min(b, arrival)] - ahead[a - 1] for a, b in hops)
     share = min(1.0, max(0.0, in_hops / travel)) if travel > 1e-3 else 0.0
     approach = max(arrival * dt, dt)
     return {
@@ -113,7 +118,7 @@ def figures(trace: Trace) -> dict[str, float]:
         "highest_flight_m": max((float(trace.lowest[a:b].max()) for a, b in flights), default=0.0),
         "hop_share": share,
         "high_freq": high_frequency_share(trace.dq, dt),
-        "work_j": float(np.abs(trace.torque * trace.dq[:-1]).sum() * dt),
+        "work_j": fsum(np.abs(trace.torque * trace.dq[:-1]).ravel().tolist()) * dt,
     }
 
 
@@ -121,10 +126,11 @@ def high_frequency_share(dq: np.ndarray, dt: float, cutoff: float = HIGH_FREQ) -
     """The share of the joints' velocity power above ``cutoff`` Hz (0 when nothing moves)."""
     if len(dq) < 4:
         return 0.0
-    power = np.abs(np.fft.rfft(dq - dq.mean(axis=0), axis=0)) ** 2
+    centred = dq - np.array([mean(dq[:, j].tolist()) for j in range(dq.shape[1])])
+    power = np.abs(np.fft.rfft(centred, axis=0)) ** 2  # pocketfft, built for numpy's baseline: not chosen by CPU
     freq = np.fft.rfftfreq(len(dq), dt)
-    total = float(power[freq > 0].sum())
-    return float(power[freq > cutoff].sum()) / total if total > 0 else 0.0
+    total = fsum(power[freq > 0].ravel().tolist())
+    return fsum(power[freq > cutoff].ravel().tolist()) / total if total > 0 else 0.0
 
 
 def record(ctx, runner, goal) -> tuple[np.ndarray, Trace | None]:

@@ -28,7 +28,7 @@ def write_sweep_report(sweep_dir: str | Path) -> list[Path]:
     """Write ``report.html`` into a sweep folder and into each of its run folders; the sweep's first."""
     sweep_dir = Path(sweep_dir)
     runs = [read_run(p) for p in find_runs(sweep_dir) if p != sweep_dir]
-    written = [write_run_report(run.path) for run in runs]
+    written = [atomic_write(run.path / REPORT, run_page(run)) for run in runs]  # each folder read once
     html = sweep_page(sweep_dir, runs, lambda run: f"{run.path.relative_to(sweep_dir).as_posix()}/{REPORT}")
     return [atomic_write(sweep_dir / REPORT, html), *written]
 

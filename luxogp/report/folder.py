@@ -25,6 +25,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
+from luxogp.files import FileRefused, FileTooLarge, read_limited
 from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, GENERATIONS_GLB, LOG, RUNNING, claim_holder
 
 SUMMARY = "summary.csv"
@@ -71,29 +72,18 @@ def inside(folder: Path, name: str, *, hidden: bool = False) -> Path | None:
 def read_bytes(folder: Path, name: str, limit: int, *, hidden: bool = False) -> bytes | None:
     """The bytes of ``folder/name`` if :func:`inside` the folder, else None; raises :class:`Unreadable` past ``limit``.
 
-    Opened without blocking and checked again once open, so a FIFO or device put in its place
-    between the check and the read is not read.
+    Read as :func:`luxogp.files.read_limited` reads (opened without blocking and checked again once
+    open), so a FIFO or device put in its place between the check and the read is not read.
     """
     real = inside(folder, name, hidden=hidden)
     if real is None:
         return None
     try:
-        fd = os.open(real, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
-    except OSError:
+        return read_limited(real, limit)
+    except FileTooLarge:
+        raise Unreadable(f"{name}: larger than {limit >> 20} MiB") from None
+    except (FileRefused, OSError):
         return None
-    with os.fdopen(fd, "rb") as fh:
-        info = os.fstat(fd)
-        if not stat.S_ISREG(info.st_mode):
-            return None
-        if info.st_size > limit:
-            raise Unreadable(f"{name}: larger than {limit >> 20} MiB")
-        try:
-            data = fh.read(limit + 1)
-        except OSError:
-            return None
-    if len(data) > limit:
-        raise Unreadable(f"{name}: larger than {limit >> 20} MiB")
-    return data
 
 
 @dataclass
@@ -154,10 +144,7 @@ class RunFolder:
             return None
 
     def cases(self) -> pd.DataFrame | None:
-        try:
-            return read_csv(self.path / BEST_CASES) if BEST_CASES in self.files else None
-        except Unreadable:
-            return None
+        return read_csv(self.path / BEST_CASES) if BEST_CASES in self.files else None
 
     def controller_text(self) -> str | None:
         try:
@@ -208,9 +195,10 @@ class RunFolder:
             out["eta_s"] = finite(max(last - now, 0) * float(recent.mean()))
         return out
 
-    def facts(self) -> dict[str, Any]:
-        """What a list of runs shows beside a run's state: its settings, pace, motion and sweep."""
-        sweep = sweep_of(self.path)
+    def facts(self, *, sweep: bool = True) -> dict[str, Any]:
+        """What a list of runs shows beside a run's state: its settings, pace, motion and (``sweep``) how deep
+        it lies in its sweep (a sweep's own page knows that, and is not walked up for it)."""
+        sweep = sweep_of(self.path) if sweep else None
         return {"name": self.name, "settings": self.settings(), "pace": self.pace(),
                 "motion": self.motion() is not None,
                 "sweep_depth": len(self.path.relative_to(sweep).parts) if sweep is not None else None}

@@ -106,9 +106,9 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     ``live``: the URL of the run's state (``luxogp serve``), which the page polls while the run
     runs; ``prefix`` goes before every link to a file of the folder.
     """
-    motion = run.motion()
+    motion, pace = run.motion(), run.pace()
     data: dict[str, Any] = {"kind": "run", "state": run.state, "generation": run.generation,
-                            "last_generation": run.last_generation, "pace": run.pace(),
+                            "last_generation": run.last_generation, "pace": pace,
                             "log": run.log_columns(), "live": live, "interval": 2000, "motion": None,
                             "generations": None}
     if motion is not None:
@@ -118,7 +118,7 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
     if motion is not None and kept is not None:
         data["generations"] = motion_source(run, kept, prefix, live)
     body = "\n".join([
-        run_header(run, sweep_link(run, live)),
+        run_header(run, pace, sweep_link(run, live)),
         "<main>",
         problem_note(run),
         viewer_section(run, motion, served=live is not None),
@@ -142,8 +142,8 @@ def motion_source(run: RunFolder, name: str, prefix: str, live: str | None) -> d
     return None if glb is None else {"base64": base64.b64encode(glb).decode("ascii")}
 
 
-def sweep_link(run: RunFolder, live: str | None) -> str | None:
-    """The relative link from a run's page to its sweep's, if the run is one of a sweep's.
+def sweep_link(run: RunFolder, live: str | None) -> tuple[str, str] | None:
+    """The relative link from a run's page to its sweep's, and the sweep's name, if the run is one of a sweep's.
 
     Served, the sweep must lie inside the folder served: the run's state URL (``…/api/state/REL``)
     says how deep the run lies in it.
@@ -157,7 +157,7 @@ def sweep_link(run: RunFolder, live: str | None) -> str | None:
     if sweep is None:
         return None
     up = "../" * len(run.path.relative_to(sweep).parts)
-    return up if live else up + REPORT
+    return (up if live else up + REPORT), sweep.name
 
 
 def problem_note(run: RunFolder) -> str:
@@ -167,13 +167,13 @@ def problem_note(run: RunFolder) -> str:
     return f'<p id="page-error">This run folder is unreadable: {escape(run.problem)}</p>'
 
 
-def run_header(run: RunFolder, sweep: str | None = None) -> str:
+def run_header(run: RunFolder, pace: dict[str, float | None], sweep: tuple[str, str] | None = None) -> str:
+    """The run's name, state and facts; ``pace`` as :meth:`RunFolder.pace`, ``sweep`` as :func:`sweep_link`."""
     generations = f" / {run.last_generation}" if run.last_generation is not None else ""
     best = "–" if run.best_of_run is None else f"{run.best_of_run:.3f}"
     items = "".join(f"<span>{escape(k)} <b>{escape(str(v))}</b></span>" for k, v in run.settings().items())
-    pace = run.pace()
-    back = (f'<span>one run of the sweep <a id="sweep-link" href="{escape(sweep)}">'
-            f"{escape(sweep_of(run.path).name)}</a></span>" if sweep else "")  # a sweep found above: its name
+    back = (f'<span>one run of the sweep <a id="sweep-link" href="{escape(sweep[0])}">'
+            f"{escape(sweep[1])}</a></span>" if sweep else "")
     return (f"<header><h1>{escape(run.name)} "
             f'<span id="run-state" class="state state-{run.state}">{run.state}</span></h1>'
             f'<div class="facts">{back}{items}'
@@ -292,7 +292,7 @@ def sweep_page(folder: Path, runs: Sequence[RunFolder], link: Callable[[RunFolde
         for run in runs)
     listed = [{"path": run.path.relative_to(folder).as_posix(), "href": url_path(link(run)), "state": run.state,
                "generation": run.generation, "last_generation": run.last_generation, "best_of_run": run.best_of_run,
-               "updated": when(run.updated), **run.facts(), "sweep_depth": None,
+               "updated": when(run.updated), **run.facts(sweep=False), "sweep_depth": None,
                "thumbnail": url_path(f"{run.path.relative_to(folder).as_posix()}/{PREVIEW}") if run.file(PREVIEW)
                else None,
                "log": run.log_columns()} for run in runs]

@@ -28,7 +28,7 @@ from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from typing import Any
-from urllib.parse import parse_qs, quote, unquote_to_bytes
+from urllib.parse import parse_qs, unquote_to_bytes
 
 from luxogp.errors import LuxoError
 from luxogp.report.folder import RunFolder, find_runs, inside, is_run_folder, is_sweep_folder, read_run, when
@@ -114,7 +114,7 @@ class RunsServer(ThreadingHTTPServer):
             return summary(read_run(folder), rel)
         except Exception as exc:  # read_run raises nothing it knows of: a folder changing under us, or a bug
             say(f"cannot read the run {rel or '.'}: {type(exc).__name__}: {exc}")
-            base = f"/{url_path(rel)}/" if rel else "/"
+            base = run_href(rel)
             return {"path": rel or ".", "href": base, "state": "unreadable", "problem": f"{type(exc).__name__}",
                     "generation": None, "last_generation": None, "best_of_run": None, "updated": "–",
                     "thumbnail": None}
@@ -237,8 +237,13 @@ def host_allowed(value: str, server: RunsServer) -> bool:
     return address.is_loopback or str(address) == server.server_address[0] or is_unspecified(server.server_address[0])
 
 
+def run_href(rel: str) -> str:
+    """The URL of the folder ``rel`` (relative to the runs folder), with its slash."""
+    return f"/{url_path(rel)}/" if rel else "/"
+
+
 def summary(run: RunFolder, rel: str) -> dict[str, Any]:
-    base = f"/{url_path(rel)}/" if rel else "/"
+    base = run_href(rel)
     return {"path": rel or ".", "href": base, "state": run.state, "problem": run.problem,
             "generation": run.generation, "last_generation": run.last_generation, "best_of_run": run.best_of_run,
             "updated": when(run.updated), "thumbnail": base + PREVIEW if run.file(PREVIEW) else None,
@@ -246,10 +251,8 @@ def summary(run: RunFolder, rel: str) -> dict[str, Any]:
 
 
 def state(run: RunFolder, rel: str) -> dict[str, Any]:
-    motion = run.motion()
-    base = f"/{url_path(rel)}/" if rel else "/"
-    return {**summary(run, rel), "log": run.log_columns(),
-            "motion": {"url": base + url_path(motion)} if motion else None}
+    line, motion = summary(run, rel), run.motion()
+    return {**line, "log": run.log_columns(), "motion": {"url": line["href"] + url_path(motion)} if motion else None}
 
 
 class Handler(BaseHTTPRequestHandler):
@@ -333,7 +336,7 @@ class Handler(BaseHTTPRequestHandler):
         if target.is_dir():
             if not path.endswith("/"):
                 rel = self.server.rel(target)
-                return self.redirect(f"/{url_path(rel)}/" if rel else "/")
+                return self.redirect(run_href(rel))
             return self.folder(target, head)
         if inside(target.parent, target.name) is not None:
             return self.send_file(target, head)
@@ -348,7 +351,7 @@ class Handler(BaseHTTPRequestHandler):
             runs = [read_run(p) for p in find_runs(target) if p != target]
             html = sweep_page(target, runs, lambda r: f"{r.path.relative_to(target).as_posix()}/")  # encoded there
         else:
-            html = index_page(target, self.server.runs(target), f"{API_RUNS}?under={quote(os.fsencode(rel))}")
+            html = index_page(target, self.server.runs(target), f"{API_RUNS}?under={url_path(rel)}")
         self.send(html, "text/html", head, page=True)
 
     # ------------------------------------------------------------------ replies
@@ -397,7 +400,7 @@ class Handler(BaseHTTPRequestHandler):
             self.send_header("Cache-Control", "no-cache")  # kept, asked again with its tag
             self.send_header("ETag", tag)
             if ctype is None:
-                name = quote(os.fsencode(target.name))
+                name = url_path(target.name)
                 self.send_header("Content-Disposition", f"attachment; filename*=UTF-8''{name}")
             self.end_headers()
             left = 0 if head else info.st_size

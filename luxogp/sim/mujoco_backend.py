@@ -159,7 +159,9 @@ class MuJoCoWorld:
         self._qadr = [int(m.joint(n).qposadr[0]) for n in ch.actuated]
         self._dadr = [int(m.joint(n).dofadr[0]) for n in ch.actuated]
         self._bodies = [m.body(n).id for n in ch.link_order()]
-        self._floor_id, self._geoms = m.geom(FLOOR).id, None  # the character's geoms: found on first use
+        self._floor_id = m.geom(FLOOR).id
+        mine = set(self._bodies)
+        self._geoms = [g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in mine]  # the character's, for ground()
         # pybullet reports the base's inertial frame as the URDF gives it (MuJoCo's body_iquat are the
         # principal axes it found, which may be turned): the centre of mass, and the URDF's rpy
         link = ch.links[ch.root]
@@ -264,9 +266,6 @@ class MuJoCoWorld:
         negative while it presses into it)."""
         m, d = self.model, self.data
         mujoco.mj_kinematics(m, d)  # geom poses of this state (a step leaves them one step behind)
-        if self._geoms is None:
-            mine = set(self._bodies)
-            self._geoms = [g for g in range(m.ngeom) if g != self._floor_id and int(m.geom_bodyid[g]) in mine]
         return min((mujoco.mj_geomDistance(m, d, g, self._floor_id, GROUND_RANGE, None) for g in self._geoms),
                    default=GROUND_RANGE)
 

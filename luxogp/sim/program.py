@@ -108,7 +108,7 @@ class Actuator:
 
     @classmethod
     def of(cls, sim) -> Actuator:
-        rate, tau = getattr(sim, "control_rate", None), getattr(sim, "target_smoothing", 0.0)
+        rate, tau = sim.control_rate, sim.target_smoothing
         period = 1 if rate is None else max(1, round(1.0 / (rate * sim.dt)))
         return cls(period, 1.0 if not tau else sim.dt / (tau + sim.dt))
 

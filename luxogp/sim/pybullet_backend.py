@@ -8,7 +8,7 @@ hulls) is reset the complete way: its contacts dropped, the state it was loaded 
 restored (it holds none) and the settling run again, step for step as in a fresh world.
 A character of one primitive shape a link keeps the cheap way, restoring the settled state,
 which gives the same bits (``tests/test_contracts.py`` runs cases alone, in order and
-reversed on every character; ``tools/bench.py --reset`` measures the cost of each way).
+reversed on every character; ``tools/bench_reset.py`` measures the cost of each way).
 """
 
 from __future__ import annotations

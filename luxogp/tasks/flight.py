@@ -58,7 +58,7 @@ class FlightHopTask(HopTask):
 
     def _step_code(self):
         base = super()._step_code()
-        p = self.settings = FlightParams.model_validate(self.task.params)
+        p = self.task.params  # checked and completed by TaskConfig against FlightParams
         step = (
             "if not started:",  # where the approach starts, and which way is forward
             "    started = True",
@@ -83,7 +83,7 @@ class FlightHopTask(HopTask):
         )
         return dataclasses.replace(
             base,
-            consts={**base.consts, "lift": p.lift, "min_flight": p.min_flight},
+            consts={**base.consts, "lift": p["lift"], "min_flight": p["min_flight"]},
             init=(*base.init, "sx = sy = z0 = hx = hy = hn = along = fl_t = fl_a = travel = approach = in_hops = 0.0",
                   "take_offs = 0", "started = arrived = was_air = air = landed = False"),
             step=(*base.step, *step),
@@ -110,6 +110,6 @@ class FlightEpisode(HopEpisode):
         if row[HOP_LAYOUT.index["failed"]]:
             return np.concatenate([row, [1.0, 1.0]])
         rate = self.take_offs / max(self.approach, 1e-9)
-        chatter = min(1.0, rate / self.task.settings.max_take_offs)
+        chatter = min(1.0, rate / self.task.task.params["max_take_offs"])
         shuffle = 1.0 - (min(1.0, max(0.0, self.in_hops / self.travel)) if self.travel > 1e-3 else 0.0)
         return np.concatenate([row, [chatter, shuffle]])

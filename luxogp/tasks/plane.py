@@ -44,7 +44,7 @@ class PlaneParams(BaseModel):
     @model_validator(mode="after")
     def _ordered(self) -> PlaneParams:
         low, high = self.bearing_range
-        if not (-180.0 <= low <= high <= 180.0):
+        if low > high:  # each end lies in [-180, 180] already (Bearing)
             raise ValueError(f"bearing_range must be [low, high] degrees with -180 <= low <= high <= 180, "
                              f"got [{low:g}, {high:g}]")
         return self
