@@ -16,7 +16,7 @@ def tiny_config(**overrides):
         "workers": 1, "output.plots": False, "export.enabled": False,
     }
     base.update(overrides)
-    return load_config(ROOT / "configs" / "lamp_hop_quick.yaml", overrides=base)
+    return load_config(ROOT / "configs" / "lamp_hop_quick_scratch.yaml", overrides=base)
 
 
 def slow_echo(item):

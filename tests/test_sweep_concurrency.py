@@ -195,7 +195,7 @@ def _restart(sweep: Path, out: Path, start, states) -> None:
 
 def test_sweeps_restarted_together_on_a_run_with_no_checkpoint_yet_run_it_once(tmp_path, fault_counts):
     sweep = tmp_path / "one.yaml"
-    sweep.write_text(ONE_RUN.format(base=ROOT / "configs" / "lamp_hop_quick.yaml"))
+    sweep.write_text(ONE_RUN.format(base=ROOT / "configs" / "lamp_hop_quick_scratch.yaml"))
     alone = tmp_path / "alone"
     run_sweep(sweep, alone)
     # A crash after the run folder got its config and before its first checkpoint: dead claim, dead mark.

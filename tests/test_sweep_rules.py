@@ -57,7 +57,7 @@ def test_set_on_a_key_the_sweep_varies_is_refused_in_one_line(item, varied, tmp_
 def test_set_on_a_key_a_variant_sets_is_refused_and_others_are_not(tmp_path):
     sweep = tmp_path / "tournament.yaml"
     sweep.write_text(yaml.safe_dump({
-        "name": "tournament", "base": str(ROOT / "configs" / "lamp_hop_quick.yaml"), "vary": "tournament",
+        "name": "tournament", "base": str(ROOT / "configs" / "lamp_hop_quick_scratch.yaml"), "vary": "tournament",
         "values": [{"label": f"t{n}", "set": {"gp.tournament_size": n}} for n in (2, 3)],
     }))
     with pytest.raises(ConfigError, match="varies gp.tournament_size"):

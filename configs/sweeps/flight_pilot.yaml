@@ -2,7 +2,7 @@
 # the quick demo's budget, three seeds, hop against hop_flight (style terms for flight) and
 # hop_flight with an actuator that cannot buzz (the trees at 30 Hz, a 30 ms low-pass).
 name: flight_pilot
-base: ../lamp_hop_quick.yaml
+base: ../lamp_hop_quick_scratch.yaml
 set: {export.enabled: false}
 vary: task.name
 values:

@@ -1,0 +1,60 @@
+"""The hand-made hop that the hop recipe and the quick demo start from (tools/clock_hop.py)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import luxogp
+from luxogp.analysis.evaluate import evaluate, parse_goals
+from luxogp.analysis.gait import hopping_goals
+from luxogp.api import load_controller
+from luxogp.gp.io import read_controller
+from luxogp.gp.tree import Const
+
+ROOT = Path(__file__).resolve().parent.parent
+CLOCK = ROOT / "docs" / "results" / "clock_hop_lamp.sexp"
+
+
+def test_the_clock_hop_is_robust_and_hops_on_the_held_out_goals():
+    # On its own, before any evolution, judged as every published controller is (20 held-out goals).
+    ev = evaluate(load_controller(CLOCK), parse_goals("0.05:0.60:20"))
+    assert ev.summary["robust"] and ev.summary["hops"], ev.summary
+    assert ev.summary["falls"] == 0
+    far = ev.cases[ev.cases["goal"] >= 0.15]
+    assert hopping_goals(far).all() and (far["hops"] >= 2).all() and (far["highest_flight_m"] >= 0.03).all()
+
+
+def test_the_clock_hop_is_a_square_wave_per_joint_gated_by_the_goal_distance():
+    ctl = read_controller(CLOCK)
+    assert ctl.meta["origin"]["run"] == "tools/clock_hop.py"
+    names = {tok.name for tree in ctl.trees for tok in tree if not isinstance(tok, Const)}
+    assert names == {"ifltz", "sin", "+", "-", "*", "goal_dist", "t"}  # a clock and the gate, no other sensor
+    assert all(tree[0].name == "ifltz" and tree[2].name == "goal_dist" for tree in ctl.trees)
+
+
+def test_clock_hop_writes_the_same_file_for_the_same_seed(tmp_path):
+    # A seeded search: the same arguments write the same bytes (one generation a stage keeps it short).
+    outs = []
+    for name in ("a.sexp", "b.sexp"):
+        out = tmp_path / name
+        proc = subprocess.run([sys.executable, str(ROOT / "tools" / "clock_hop.py"), "--out", str(out),
+                               "--generations", "1", "1", "--seed", "3"], capture_output=True, text=True,
+                              cwd=ROOT, timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        assert "stage 2: forward, in hops" in proc.stdout and f"wrote {out}" in proc.stdout
+        outs.append(out.read_text())
+    assert outs[0] == outs[1]
+    written = read_controller(tmp_path / "a.sexp")
+    assert all(tree[0].name == "ifltz" for tree in written.trees)  # every joint gated by the goal distance
+
+
+@pytest.mark.parametrize("config", ["lamp_hop_quick.yaml", "lamp_hop_flight.yaml"])
+def test_the_demo_and_the_hop_recipe_start_from_the_clock_hop(config):
+    cfg = luxogp.load_config(ROOT / "configs" / config)
+    assert cfg.task.name == "hop_flight" and "sin" in cfg.gp.functions
+    assert [Path(p).name for p in cfg.gp.start_from] == ["clock_hop_lamp.sexp"]
+    assert cfg.sim.backend == "mujoco"

@@ -1,0 +1,121 @@
+"""A hand-made hop for a character: a square-wave clock per joint, found by a small evolution strategy.
+
+Evolution from random trees finds a buzz or a slide (docs/results.md, *The gait of the published
+controllers*); a hop is a rhythm the joints keep together, and that is hard to stumble on.  This tool
+searches a family of 9 numbers that always is one: every joint switches between two angles on one
+clock, ``(ifltz (sin (+ phase (* w t))) low high)``, a shared frequency ``w`` and per joint a centre,
+a half-swing and (but the first) a phase.  A (mu, lambda) evolution strategy on one long goal
+
+1. first finds a rhythm that leaves the floor (any direction: hops counted, falls punished),
+2. then, from there, one that carries the character forward in hops without falling,
+
+and the tool writes the result *gated* by the goal distance: every joint holds its neutral angle once
+the base is within ``--gate`` cm of the goal, so the hops stop at the X.  That file is a start for
+evolution (``gp.start_from``; ``configs/lamp_hop_flight.yaml``), whose job is then to aim the hops.
+
+    python tools/clock_hop.py --out docs/results/clock_hop_lamp.sexp
+
+prints each generation's best and the written controller's gait on a few goals.  The search is
+seeded: the same arguments write the same file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from luxogp.api import load_controller, replay
+from luxogp.gp.controller import Controller
+from luxogp.gp.io import controller_from_text, write_controller
+
+ROOT = Path(__file__).resolve().parents[1]
+TEMPLATE = ROOT / "docs" / "results" / "recipe_seed3.sexp"  # the recipe's settings (MuJoCo, paced, a rest)
+#: w (rad/s), then per joint: half-swing A, centre B (degrees), phase (radians; the first joint's is 0)
+LOW = np.array([5, 0, -30, 0, -40, 0, 0, -40, 0], dtype=float)
+HIGH = np.array([14, 40, 30, 60, 40, 6.28, 70, 40, 6.28], dtype=float)
+
+
+def clock_trees(x: np.ndarray) -> list[str]:
+    w, a0, b0, a1, b1, p1, a2, b2, p2 = (float(v) for v in x)
+
+    def tree(a: float, b: float, p: float) -> str:
+        return f"(ifltz (sin (+ {p:.3f} (* {w:.3f} t))) {b - a:.3f} {b + a:.3f})"
+
+    return [tree(a0, b0, 0.0), tree(a1, b1, p1), tree(a2, b2, p2)]
+
+
+def controller(trees: list[str], template: str) -> Controller:
+    head = template.split("  (joint ")[0]
+    body = "\n".join(f"  (joint j{i} {t})" for i, t in enumerate(trees))
+    return controller_from_text(f"{head}{body})\n")
+
+
+def gait(trees: list[str], template: str, goal: float, backend: str | None):
+    ctx = load_controller(controller(trees, template), base_dir=TEMPLATE.parent, backend=backend)
+    return replay(ctx, [goal], gait=True).iloc[0]
+
+
+def score_any(r, goal: float) -> float:
+    """Stage 1: leave the floor, whichever way."""
+    return (0 if r.fall else 1) * (r.hop_share * max(goal - r.final_distance, 0) * 10 + min(r.hops, 6) * 0.2) \
+        - r.fall - 0.05 * max(0.0, r.take_offs_per_s - 3)
+
+
+def score_forward(r, goal: float) -> float:
+    """Stage 2: forward, in hops, standing."""
+    travel = goal - r.final_distance
+    return (0 if r.fall else 1) * (r.hop_share * max(travel, 0) * 10 + (min(r.hops, 6) * 0.1 if travel > 0 else 0)
+                                   + max(travel, -0.2)) - r.fall - 0.05 * max(0.0, r.take_offs_per_s - 3)
+
+
+def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4):
+    mean = start
+    best = (-math.inf, None, None)
+    for g in range(generations):
+        xs = np.clip(mean + sigma * (HIGH - LOW) * rng.standard_normal((lam, len(LOW))), LOW, HIGH)
+        rows = [gait(clock_trees(x), template, goal, backend) for x in xs]
+        scores = [score(r, goal) for r in rows]
+        order = np.argsort([-s for s in scores])
+        if scores[order[0]] > best[0]:
+            best = (scores[order[0]], xs[order[0]], rows[order[0]])
+        mean = xs[order[:mu]].mean(axis=0)
+        sigma *= 0.93
+        r = best[2]
+        print(f"  generation {g:2d}: best {best[0]:.3f} (travel {goal - r.final_distance:+.3f} m, "
+              f"{int(r.hops)} hops, {r.hop_share:.0%} in hops, fall {int(r.fall)})", flush=True)
+    return best[1]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, required=True, help="controller file to write")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--goal", type=float, default=0.6, help="the long goal the search hops to (m)")
+    ap.add_argument("--gate", type=float, default=5.0, help="cm from the goal where the hops stop")
+    ap.add_argument("--generations", type=int, nargs=2, default=(30, 40), metavar=("FIRST", "SECOND"))
+    ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
+    args = ap.parse_args(argv)
+    template = TEMPLATE.read_text()
+    rng = np.random.default_rng(args.seed)
+    print("stage 1: a rhythm that leaves the floor")
+    x = search(rng, rng.uniform(LOW, HIGH), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
+    print("stage 2: forward, in hops")
+    x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal, args.backend)
+    gated = [f"(ifltz (- goal_dist {args.gate:g}) 0 {t})" for t in clock_trees(x)]
+    ctl = controller(gated, template)
+    ctl.meta["origin"] = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal, "gate": args.gate}
+    write_controller(ctl, args.out)
+    print(f"wrote {args.out}")
+    for goal in (0.15, 0.3, 0.45, 0.6):
+        r = gait(gated, template, goal, args.backend)
+        print(f"  goal {goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {int(r.hops)} hops, "
+              f"{r.hop_share:.0%} of the travel in hops, {r.take_offs_per_s:.1f} take-offs a second, fall {int(r.fall)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
