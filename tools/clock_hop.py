@@ -104,7 +104,9 @@ def main(argv=None) -> int:
     print("stage 1: a rhythm that leaves the floor")
     x = search(rng, rng.uniform(LOW, HIGH), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
     print("stage 2: forward, in hops")
-    x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal, args.backend)
+    # stage 2 draws from a stream of its own, seeded alike
+    x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal,
+               args.backend)
     gated = [f"(ifltz (- goal_dist {args.gate:g}) 0 {t})" for t in clock_trees(x)]
     ctl = controller(gated, template)
     ctl.meta["origin"] = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal, "gate": args.gate}
@@ -113,7 +115,8 @@ def main(argv=None) -> int:
     for goal in (0.15, 0.3, 0.45, 0.6):
         r = gait(gated, template, goal, args.backend)
         print(f"  goal {goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {int(r.hops)} hops, "
-              f"{r.hop_share:.0%} of the travel in hops, {r.take_offs_per_s:.1f} take-offs a second, fall {int(r.fall)}")
+              f"{r.hop_share:.0%} of the travel in hops, {r.take_offs_per_s:.1f} take-offs a second, "
+              f"fall {int(r.fall)}")
     return 0
 
 
