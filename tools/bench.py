@@ -14,7 +14,8 @@ Figures, on the lamp with a 3 s allotment at 240 Hz:
     queries and motor calls every step, one process) and the speed-up over it;
   * simulations per second with 1 and 2 worker processes, and the scaling;
   * peak memory per worker;
-  * the wall time of configs/lamp_hop_quick.yaml, and projected wall times of the
+  * the wall time of configs/lamp_hop_quick_scratch.yaml (the former demo, from random trees on pybullet:
+    the trees benchmarked above are its last generation), and projected wall times of the
     Table-1 and tuned configs from the measured rates;
   * the same trees on the MuJoCo backend (sim.backend: mujoco): its own
     floor (qpos/qvel reads, torques into qfrc_applied, mj_step), its evaluation path and
@@ -322,8 +323,8 @@ def main() -> None:
     print(f"lamp, {config.task.duration:g} s allotment at {1 / config.sim.dt:g} Hz, "
           f"{config.sim.solver_iterations} solver iterations, self-collision {config.sim.self_collision}")
 
-    print("evolving the trees to benchmark on (configs/lamp_hop_quick.yaml)...", flush=True)
-    evolved, quick_wall, reuse = evolved_population(ROOT / "configs" / "lamp_hop_quick.yaml", args.quick)
+    print("evolving the trees to benchmark on (configs/lamp_hop_quick_scratch.yaml)...", flush=True)
+    evolved, quick_wall, reuse = evolved_population(ROOT / "configs" / "lamp_hop_quick_scratch.yaml", args.quick)
     evolved = evolved[:n_pop]
     zero = (((Const(0.0),),) * 3)
 
@@ -373,7 +374,7 @@ def main() -> None:
         ("throughput, 1 worker process", f"{rate1:7.1f} sims/s", ""),
         ("throughput, 2 worker processes", f"{rate2:7.1f} sims/s", f"{fig['scaling_2']:.2f} x 1 worker"),
         ("peak memory per worker", f"{fig['peak_rss_worker_mib']:7.1f} MiB", ""),
-        (f"configs/lamp_hop_quick.yaml wall time{' (reduced: --quick)' if args.quick else ''}",
+        (f"configs/lamp_hop_quick_scratch.yaml wall time{' (reduced: --quick)' if args.quick else ''}",
          f"{quick_wall:7.1f} s", f"reuse {100 * reuse:.0f} % of individuals"),
         ("configs/lamp_hop_table1.yaml, projected", f"{fig['table1_projected_min']:7.1f} min", "2 workers"),
         ("configs/lamp_hop_tuned.yaml, projected", f"{fig['tuned_projected_min']:7.1f} min", "2 workers"),
