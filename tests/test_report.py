@@ -47,6 +47,20 @@ def test_a_run_writes_its_report(demo_run):
                  'id="cases"', 'id="controller"', 'id="config"', 'id="fitness-chart"', 'id="scrubber"'):
         assert text in html
     assert "(character &quot;lamp&quot;)" in html  # the controller as text, escaped
+    assert '<p class="gait">The gait: ' in html and "hop by the hop rule" in html  # how it moves, in a sentence
+
+
+def test_the_gait_sentence_says_whether_the_cases_hop():
+    from luxogp.report.page import gait_sentence
+
+    gait = {"take_offs_per_s": [30.0, 2.0, 2.5], "flights": [90.0, 3.0, 4.0], "hops": [0.0, 3.0, 4.0],
+            "longest_flight_s": [0.02, 0.2, 0.25], "highest_flight_m": [0.004, 0.05, 0.06],
+            "hop_share": [0.0, 0.9, 0.8], "high_freq": [0.9, 0.4, 0.5], "work_j": [300.0, 30.0, 40.0]}
+    text = gait_sentence(pd.DataFrame({"goal": [0.1, 0.3, 0.5], **gait}))
+    assert "2.3 hops a case" in text and "6.0 cm up" in text and "2 of its 2 cases of 15 cm or more hop" in text
+    buzz = pd.DataFrame({"goal": [0.2, 0.4], **{k: v[:1] * 2 for k, v in gait.items()}})
+    assert "0 of its 2 cases of 15 cm or more hop" in gait_sentence(buzz)
+    assert gait_sentence(pd.DataFrame({"goal": [0.3], "final_distance": [0.01]})) == ""  # no gait recorded
 
 
 def test_the_report_is_self_contained(demo_run):

@@ -241,7 +241,30 @@ def cases_section(run: RunFolder) -> str:
     if cases is None:
         return ""
     return ('<section><h2>The best controller on every fitness case</h2>'
-            f'<div class="table-wrap">{table(cases, "cases")}</div></section>')
+            f'{gait_sentence(cases)}<div class="table-wrap">{table(cases, "cases")}</div></section>')
+
+
+def gait_sentence(cases: pd.DataFrame) -> str:
+    """How the best controller moves on its cases, in a sentence (the gait figures of best_cases.csv), or
+    nothing for a run that did not record them."""
+    from luxogp.analysis.gait import GAIT_COLUMNS, HOP_GOAL, hopping_goals
+
+    if not set(GAIT_COLUMNS) <= set(cases) or "goal" not in cases:
+        return ""
+    figures = cases[list(GAIT_COLUMNS)].apply(pd.to_numeric, errors="coerce")
+    if figures.isna().all().all():
+        return ""
+    mean = lambda column: math.fsum(v for v in figures[column] if not math.isnan(v)) / max(  # noqa: E731
+        1, int(figures[column].notna().sum()))
+    far = cases[pd.to_numeric(cases["goal"], errors="coerce") >= HOP_GOAL]
+    hopping = int(hopping_goals(figures.loc[far.index]).sum())
+    verdict = (f"{hopping} of its {len(far)} cases of {100 * HOP_GOAL:g} cm or more hop by the hop rule "
+               "(a hop, half the travel in hops, at most 5 take-offs a second)" if len(far) else
+               f"no case is {100 * HOP_GOAL:g} cm or more away, where the hop rule applies")
+    return (f'<p class="gait">The gait: {mean("hops"):.1f} hops a case carrying {mean("hop_share"):.0%} of the '
+            f'travel, {mean("take_offs_per_s"):.1f} take-offs a second, the highest flight '
+            f'{100 * float(figures["highest_flight_m"].max()):.1f} cm up; {mean("high_freq"):.0%} of the joints\' '
+            f'motion above 8 Hz, {mean("work_j"):.1f} J of work a case. {escape(verdict)}.</p>')
 
 
 def filmstrip_section(run: RunFolder, prefix: str) -> str:
