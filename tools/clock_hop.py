@@ -15,7 +15,8 @@ evolution (``gp.start_from``; ``configs/lamp_hop_flight.yaml``), whose job is th
 
     python tools/clock_hop.py --out docs/results/clock_hop_lamp.sexp
 
-prints each generation's best and the written controller's gait on a few goals.  The search is
+prints each generation's best, writes the controller and its cases on four goals beside it
+(``clock_hop_lamp_cases.csv``, as a run's ``best_cases.csv``), and prints their gait.  The search is
 seeded: the same arguments write the same file.
 """
 
@@ -31,11 +32,13 @@ import numpy as np
 from luxogp.api import load_controller, replay
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_from_text, write_controller
+from luxogp.results import write_table
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE = ROOT / "docs" / "results" / "recipe_seed3.sexp"  # the recipe's settings (MuJoCo, paced, a rest)
 #: w (rad/s), then per joint: half-swing A, centre B (degrees), phase (radians; the first joint's is 0)
 LOW = np.array([5, 0, -30, 0, -40, 0, 0, -40, 0], dtype=float)
+CASE_GOALS = (0.15, 0.3, 0.45, 0.6)  # the written controller's cases
 HIGH = np.array([14, 40, 30, 60, 40, 6.28, 70, 40, 6.28], dtype=float)
 
 
@@ -99,6 +102,7 @@ def main(argv=None) -> int:
     ap.add_argument("--generations", type=int, nargs=2, default=(30, 40), metavar=("FIRST", "SECOND"))
     ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
     args = ap.parse_args(argv)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
     template = TEMPLATE.read_text()
     rng = np.random.default_rng(args.seed)
     print("stage 1: a rhythm that leaves the floor")
@@ -111,10 +115,12 @@ def main(argv=None) -> int:
     ctl = controller(gated, template)
     ctl.meta["origin"] = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal, "gate": args.gate}
     write_controller(ctl, args.out)
-    print(f"wrote {args.out}")
-    for goal in (0.15, 0.3, 0.45, 0.6):
-        r = gait(gated, template, goal, args.backend)
-        print(f"  goal {goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {int(r.hops)} hops, "
+    # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
+    cases = replay(load_controller(args.out), list(CASE_GOALS), gait=True)
+    table = write_table(cases, args.out.with_name(f"{args.out.stem}_cases.csv"))
+    print(f"wrote {args.out} and {table}")
+    for r in cases.itertuples():
+        print(f"  goal {r.goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {int(r.hops)} hops, "
               f"{r.hop_share:.0%} of the travel in hops, {r.take_offs_per_s:.1f} take-offs a second, "
               f"fall {int(r.fall)}")
     return 0

@@ -59,7 +59,8 @@ def short_run(out: Path) -> None:
 
 
 def replays(out: Path) -> None:
-    """Every published controller on its recorded goals, as best_cases.csv would hold it."""
+    """Every published controller on its recorded goals, as best_cases.csv would hold it (with its gait figures
+    when the record has them)."""
     import pandas as pd
 
     from luxogp import api
@@ -69,8 +70,10 @@ def replays(out: Path) -> None:
     (out / "replay").mkdir()
     for controller in sorted(RESULTS.glob("*.sexp")):
         ctx = api.load_controller(controller)
-        goals = table_cases(pd.read_csv(RESULTS / f"{controller.stem}_cases.csv"), ctx.layout)
-        write_table(api.replay(ctx, goals), out / "replay" / f"{controller.stem}_cases.csv")
+        recorded = pd.read_csv(RESULTS / f"{controller.stem}_cases.csv")
+        goals = table_cases(recorded, ctx.layout)
+        gait = "take_offs_per_s" in recorded  # a record written since the gait is measured holds it too
+        write_table(api.replay(ctx, goals, gait=gait), out / "replay" / f"{controller.stem}_cases.csv")
 
 
 def exports(out: Path) -> None:
