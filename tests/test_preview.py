@@ -12,7 +12,15 @@ from PIL import Image
 from luxogp.api import load_controller
 from luxogp.export.formats import ExportOptions, export_bytes
 from luxogp.export.motion import record_motions
-from luxogp.export.preview import CLIP_PAUSE, _delays, goal_heading, pose_frames, pose_interval, side_camera
+from luxogp.export.preview import (
+    CLIP_PAUSE,
+    _delays,
+    apex_frames,
+    goal_heading,
+    pose_frames,
+    pose_interval,
+    side_camera,
+)
 from luxogp.gp import controller_from_text
 
 SMALL = ExportOptions(width=120, height=80)
@@ -60,7 +68,27 @@ def test_filmstrip_is_a_png_with_one_strip_per_clip(motions):
 def test_filmstrip_poses_are_at_whole_frame_round_intervals(motions):
     m = motions[0]  # 0.5 s at 24 fps: 13 frames
     assert pose_interval(m) == 3  # 0.125 s
-    assert pose_frames(m) == [0, 3, 6, 9, 12]
+    assert {0, 3, 6, 9, 12} <= set(pose_frames(m))  # and each flight's apex (below)
+
+
+def test_a_filmstrip_poses_each_hop_at_its_apex(motions):
+    import dataclasses
+
+    m = motions[0]  # 13 frames, the base held at its start height; then lifted in two flights, 3 cm and 6 cm,
+    pos = m.world_pos.copy()  # and a 5 mm wobble that is none
+    pos[:, 0, 2] = pos[0, 0, 2]
+    flat = dataclasses.replace(m, world_pos=pos.copy())
+    lift = np.zeros(m.n_frames)
+    lift[2:5] = [0.02, 0.03, 0.015]
+    lift[7:10] = [0.04, 0.06, 0.05]
+    lift[11] = 0.005
+    pos[:, 0, 2] += lift
+    hopping = dataclasses.replace(m, world_pos=pos)
+    assert apex_frames(hopping) == [3, 8]
+    assert pose_frames(hopping) == [0, 3, 6, 8, 9, 12]
+    assert apex_frames(hopping, limit=1) == [8]  # the highest, when there are more than the limit
+    assert apex_frames(flat) == [] and pose_frames(flat) == [0, 3, 6, 9, 12]
+    assert apex_frames(m) == [8, 12]  # the fixture's lamp leaves the floor 7 cm up, and is rising at its end
 
 
 def test_a_filmstrip_looks_across_the_way_to_each_clips_goal(motions):

@@ -294,12 +294,35 @@ def pose_interval(motion: Motion, max_poses: int = 10) -> int:
     return max(1, (motion.n_frames - 1) // (max_poses - 1))
 
 
+APEX_RISE = 0.01  # m: a flight whose base rises this much above its start height gets a pose at its apex
+MAX_APEXES = 8
+
+
+def apex_frames(motion: Motion, rise: float = APEX_RISE, limit: int = MAX_APEXES) -> list[int]:
+    """The frames at which the base is highest in each of its flights (each time it rises past ``rise`` above
+    its start height, one still up at the clip's end included): poses at a round interval miss the hops, these
+    show them (the ``limit`` highest, in time order)."""
+    z = motion.world_pos[:, 0, 2]  # the root link: the base
+    up = z > z[0] + rise
+    apexes: list[int] = []
+    k = 0
+    while k < len(z):
+        if up[k]:
+            end = k
+            while end < len(z) and up[end]:
+                end += 1
+            apexes.append(k + int(np.argmax(z[k:end])))
+            k = end
+        k += 1
+    return sorted(sorted(apexes, key=lambda f: -z[f])[:limit])
+
+
 def pose_frames(motion: Motion, max_poses: int = 10) -> list[int]:
-    """The frames overlaid in a filmstrip: every ``pose_interval`` frames, and the last."""
+    """The frames overlaid in a filmstrip: every ``pose_interval`` frames, the last, and each flight's apex."""
     frames = list(range(0, motion.n_frames, pose_interval(motion, max_poses)))
     if frames[-1] != motion.n_frames - 1:
         frames.append(motion.n_frames - 1)
-    return frames
+    return sorted(set(frames) | set(apex_frames(motion)))
 
 
 GHOST_RGB = np.array([40.0, 110.0, 230.0])  # the tint of a key pose drawn over the motion
@@ -364,8 +387,9 @@ def filmstrip_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
         s = motion.summary
         result = f", final distance {100 * s['final_distance']:.1f} cm" if s.get("final_distance") is not None else ""
         keys = ", key poses in blue" if motion.ghosts else ""
-        ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{keys}{result}",
-                     fontsize=10)
+        apexes = " and at each hop's apex" if apex_frames(motion) else ""
+        ax.set_title(f"{motion.name}: goal {motion.goal:.3f} m (dashed), poses every {step:.3g} s{apexes}{keys}"
+                     f"{result}", fontsize=10)
     turned = any(not np.array_equal(h, _start_heading(m)) for m, h in zip(motions, headings, strict=True))
     axes[-1, 0].set_xlabel("distance toward the goal (m)" if turned else "distance along the start heading (m)")
     out = io.BytesIO()
