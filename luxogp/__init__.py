@@ -2,18 +2,57 @@
 
 The data flow, one module or package each: config -> character -> sim ->
 gp (controller) -> tasks / fitness -> evolve -> parallel -> results -> export.
+
+``import luxogp`` is cheap: the names below are imported when first used (PEP 562), so a
+tool that needs only ``luxogp.__version__`` or one submodule does not pay for pandas, DEAP
+and the physics engines.
 """
 
-__version__ = "0.1.0"
+from __future__ import annotations
 
-from luxogp.api import ControllerContext, RunResult, load_controller, replay, run  # noqa: E402
-from luxogp.character import Character, load_character  # noqa: E402
-from luxogp.config import RunConfig, load_config  # noqa: E402
-from luxogp.errors import LuxoError  # noqa: E402
-from luxogp.gp import Controller, read_controller, write_controller  # noqa: E402
+import importlib
+from typing import TYPE_CHECKING, Any
+
+from luxogp._version import __version__
+
+#: the public names and the module each comes from
+_EXPORTS = {
+    "ControllerContext": "luxogp.api", "RunResult": "luxogp.api", "load_controller": "luxogp.api",
+    "replay": "luxogp.api", "run": "luxogp.api",
+    "Character": "luxogp.character", "load_character": "luxogp.character",
+    "RunConfig": "luxogp.config", "load_config": "luxogp.config",
+    "LuxoError": "luxogp.errors",
+    "Controller": "luxogp.gp", "read_controller": "luxogp.gp", "write_controller": "luxogp.gp",
+}
 
 __all__ = [
     "Character", "Controller", "ControllerContext", "LuxoError", "RunConfig", "RunResult", "__version__",
     "load_character", "load_config", "load_controller", "read_controller", "replay", "run",
     "write_controller",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        try:  # a submodule, as `import luxogp` followed by `luxogp.api` has always allowed
+            return importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__name__}.{name}":
+                raise
+            raise AttributeError(f"module {__name__!r} has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # once imported, an ordinary attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_EXPORTS})
+
+
+if TYPE_CHECKING:  # what type checkers and IDEs see
+    from luxogp.api import ControllerContext, RunResult, load_controller, replay, run
+    from luxogp.character import Character, load_character
+    from luxogp.config import RunConfig, load_config
+    from luxogp.errors import LuxoError
+    from luxogp.gp import Controller, read_controller, write_controller

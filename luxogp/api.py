@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 from pydantic import ValidationError
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.character import Character, load_character, resolve_character
 from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_checkpoint
 from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config

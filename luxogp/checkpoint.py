@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 from deap import gp
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.cache import CaseCache
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError

@@ -15,7 +15,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.argtypes import allotment, goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.cli import BACKEND_HELP, add_export_command, cmd_export

@@ -289,14 +289,16 @@ class RunConfig(Section):
     seed: Count(0, 2**32 - 1) = 1
     workers: Count(1, 1024) | None = None
     character: str = "lamp"
-    task: TaskConfig = TaskConfig()
-    sim: SimConfig = SimConfig()
-    cases: CasesConfig = CasesConfig()
-    gp: GPConfig = GPConfig()
-    fitness: FitnessConfig = FitnessConfig()
-    parallel: ParallelConfig = ParallelConfig()
-    output: OutputConfig = OutputConfig()
-    export: ExportConfig = ExportConfig()
+    # default factories, not instances: a TaskConfig checks its params against the task's class, which
+    # must not be imported while this module is (the task modules import the fitness layer, which imports this)
+    task: TaskConfig = Field(default_factory=TaskConfig)
+    sim: SimConfig = Field(default_factory=SimConfig)
+    cases: CasesConfig = Field(default_factory=CasesConfig)
+    gp: GPConfig = Field(default_factory=GPConfig)
+    fitness: FitnessConfig = Field(default_factory=FitnessConfig)
+    parallel: ParallelConfig = Field(default_factory=ParallelConfig)
+    output: OutputConfig = Field(default_factory=OutputConfig)
+    export: ExportConfig = Field(default_factory=ExportConfig)
     _base_dir: Path | None = PrivateAttr(default=None)  # the folder of the file it was loaded from
 
     @property

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions

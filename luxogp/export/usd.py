@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, Vt
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.character import Visual
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions

@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-from luxogp import __version__
+from luxogp._version import __version__
 from luxogp.errors import ControllerFormatError
 from luxogp.files import FileRefused, read_text_limited
 from luxogp.gp.controller import Controller
