@@ -283,7 +283,7 @@ def running(run_dir: Path | None, replace: bool | None = None) -> Iterator[None]
 
 
 def simulation_fingerprint(spec: EvalSpec) -> str:
-    """How this machine simulates the run's world (:mod:`luxogp.sim.fingerprint`)."""
+    """How this machine simulates the run's world (the simulation fingerprint: CaseRunner.fingerprint)."""
     from luxogp.parallel import CaseRunner
 
     runner = CaseRunner(spec)

@@ -102,7 +102,7 @@ class RunIdentity:
     character_digest: str
     source: str | None  # the config file the run was started from (recorded in the controller file)
     base_dir: str | None  # where relative character paths were resolved
-    fingerprint: str | None = None  # how the machine that started the run simulates (luxogp.sim.fingerprint)
+    fingerprint: str | None = None  # how the machine that started the run simulates (CaseRunner.fingerprint)
 
     @classmethod
     def of(cls, config: RunConfig, character_digest: str, source: str | None = None,

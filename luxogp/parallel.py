@@ -58,6 +58,12 @@ class Evaluator(Protocol):
     def close(self) -> None: ...
 
 
+#: the simulation fingerprint's case (CaseRunner.fingerprint): every joint crouches, then extends, a hop that
+#: exercises contacts, flight and landing
+PROBE_TREE = "(ifltz (- t 0.25) -20 30)"
+PROBE_GOAL = 0.3
+
+
 class CaseRunner:
     """A world, a task and the fitness cases: simulates controllers in this process."""
 
@@ -74,11 +80,25 @@ class CaseRunner:
 
     @property
     def fingerprint(self) -> str:
-        """How this process simulates (:mod:`luxogp.sim.fingerprint`), computed once."""
-        if self._fingerprint is None:
-            from luxogp.sim.fingerprint import fingerprint
+        """How this process simulates, in 16 hex digits: the bits of one fixed, short fitness case, computed once.
 
-            self._fingerprint = fingerprint(self)
+        luxogp's own arithmetic gives the same bits on every CPU (:mod:`luxogp.exact`), but the physics
+        engine's does not quite: pybullet's trigonometry goes through the C library's maths functions, and
+        glibc takes an FMA code path on CPUs with FMA and AVX2 and another, which rounds differently, on older
+        ones.  Two machines with the same fingerprint simulate alike; a run whose workers differ would depend
+        on which worker ran what, so the Dask evaluator refuses that, and a resume on a machine that simulates
+        differently says so.  A task whose fitness cases have several parameters names its probe case
+        (``probe_case``).
+        """
+        if self._fingerprint is None:
+            import hashlib
+
+            from luxogp.gp.io import parse_tree
+            from luxogp.gp.sexpr import parse
+
+            trees = (tuple(parse_tree(parse(PROBE_TREE)[0], set(self.task.terminals))),) * self.character.n_joints
+            cases = np.asarray(self.run(trees, (getattr(self.task, "probe_case", PROBE_GOAL),)), dtype="<f8")
+            self._fingerprint = hashlib.sha256(cases.tobytes()).hexdigest()[:16]
         return self._fingerprint
 
     def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,

@@ -131,12 +131,14 @@ def test_sweep_seeds_reproduce_plain_runs(tmp_path):
     ("base: ../missing.yaml\nvary: gp.population\nvalues: [5]\n", "no such file"),
     ("base: ../lamp_hop_quick_scratch.yaml\nvary: gp.population\nvalues: [5]\nheldout: '0.05:0.6'\n",
      "heldout: expects LOW:HIGH:N"),
-    ("base: ../lamp_hop_quick_scratch.yaml\nvary: gp.population\nvalues: [5]\nheldout: '0.1,nan'\n", "heldout: must give"),
+    ("base: ../lamp_hop_quick_scratch.yaml\nvary: gp.population\nvalues: [5]\nheldout: '0.1,nan'\n",
+     "heldout: must give"),
 ])
 def test_bad_sweep_files(tmp_path, text, message):
     folder = tmp_path / "sweeps"
     folder.mkdir()
-    (tmp_path / "lamp_hop_quick_scratch.yaml").write_text((ROOT / "configs" / "lamp_hop_quick_scratch.yaml").read_text())
+    base = "lamp_hop_quick_scratch.yaml"
+    (tmp_path / base).write_text((ROOT / "configs" / base).read_text())
     path = folder / "bad.yaml"
     path.write_text(text)
     with pytest.raises(ConfigError) as info:
@@ -316,7 +318,8 @@ def test_a_sweep_with_heldout_goals_scores_each_run_as_it_finishes(tmp_path):
 
     spec = "0.1:0.3:3"
     sweep_file = tmp_path / "held.yaml"
-    smoke = SMOKE.read_text().replace("../lamp_hop_quick_scratch.yaml", str(ROOT / "configs" / "lamp_hop_quick_scratch.yaml"))
+    base = "lamp_hop_quick_scratch.yaml"
+    smoke = SMOKE.read_text().replace(f"../{base}", str(ROOT / "configs" / base))
     sweep_file.write_text(smoke + f"heldout: '{spec}'\n")
     out = tmp_path / "held"
     seen = []

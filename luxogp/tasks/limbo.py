@@ -121,7 +121,7 @@ class LimboTask(HopTask):
     name = "limbo"
     layout = LAYOUT
     Params = LimboParams
-    probe_case = (0.4, 0.27)  # the case luxogp.sim.fingerprint simulates
+    probe_case = (0.4, 0.27)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
     counts = {"pole": "touched the pole"}  # what luxogp evaluate counts over the held-out cases
     #: what luxogp evaluate counts again, replayed with these params, when a controller's differ: one evolved
     #: with the head as its only contact link also says how often any link touched the pole

@@ -98,7 +98,7 @@ class GoalInPlaneTask(HopTask):
     name = "goal_in_plane"
     layout = LAYOUT
     Params = PlaneParams
-    probe_case = (0.3, 30.0)  # the case luxogp.sim.fingerprint simulates
+    probe_case = (0.3, 30.0)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
 
     def __init__(self, character, task, fitness) -> None:
         super().__init__(character, task, fitness)

@@ -94,7 +94,7 @@ class ReachAside(Reach):
     name = "reach_aside"
     layout = Layout(columns=("goal", "side", "final_distance", "hit", "main", "failed", "end_speed", "fall", "tilt"),
                     terms={"fall": 1.0, "tilt": 0.5}, params=("goal", "side"))
-    probe_case = (0.3, 0.0)  # the case luxogp.sim.fingerprint simulates
+    probe_case = (0.3, 0.0)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
 
     class Params(BaseModel):
         """The task's own parameters: ``task.params`` in a config."""
