@@ -47,6 +47,7 @@ from luxogp.results import (
     remove_temporaries,
     write_table,
 )
+from luxogp.schema import describe
 from luxogp.tasks import case_schedule, check_cases_by_rules, make_task
 
 Hook = Callable[[Generation, list[Individual]], None]
@@ -392,13 +393,16 @@ def load_controller(path_or_controller: str | Path | Controller, character: str 
     sidecar = resolve_character(spec, base_dir)
     ch = load_character(sidecar)
     recorded = meta.get("sim", {})
-    try:
-        sim = SimConfig.model_validate({**recorded, "backend": backend} if backend else recorded)
-        task = TaskConfig.model_validate(meta.get("task", {}))
-        fit = FitnessConfig.model_validate(meta.get("fitness", {}))
-    except ValidationError as exc:
-        err = exc.errors()[0]
-        raise ControllerFormatError(f"settings: {'.'.join(map(str, err['loc']))}: {err['msg']}", source) from None
+    sections = {"sim": (SimConfig, {**recorded, "backend": backend} if backend and isinstance(recorded, dict)
+                        else recorded),
+                "task": (TaskConfig, meta.get("task", {})), "fitness": (FitnessConfig, meta.get("fitness", {}))}
+    settings = {}
+    for name, (model, data) in sections.items():
+        try:
+            settings[name] = model.model_validate(data)
+        except ValidationError as exc:
+            raise ControllerFormatError(f"settings: {name}: {describe(exc, data, model)}", source) from None
+    sim, task, fit = settings["sim"], settings["task"], settings["fitness"]
     evolved_on = recorded.get("backend", "pybullet") if isinstance(recorded, dict) else "pybullet"
     if backend and backend != evolved_on:
         logger.warning("luxogp: warning: %s was evolved on %s; on %s its motion will differ", source, evolved_on,

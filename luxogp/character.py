@@ -25,6 +25,7 @@ from luxogp import registry
 from luxogp.errors import CharacterError
 from luxogp.files import FileRefused, load_yaml, read_limited, read_text_limited
 from luxogp.registry import Entry
+from luxogp.schema import describe
 
 CHARACTER_FILE = "character.yaml"
 MAX_SIDECAR_BYTES = 1 << 20  # a sidecar is a few hundred bytes
@@ -247,11 +248,7 @@ def load_character(spec: str | Path, relative_to: Path | None = None) -> Charact
     try:
         side = _Sidecar.model_validate(raw)
     except ValidationError as exc:
-        errors = exc.errors()
-        err = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
-        key = ".".join(str(p) for p in err["loc"]) or "(top level)"
-        what = f"unknown key '{key}'" if err["type"] == "extra_forbidden" else f"{key}: {err['msg']}"
-        raise CharacterError(what, sidecar_path) from None
+        raise CharacterError(describe(exc, raw, _Sidecar), sidecar_path) from None
     folder = sidecar_path.parent.resolve()
     urdf_path = _confined(folder, side.urdf, sidecar_path)
     links, joints, root = parse_urdf(urdf_path)

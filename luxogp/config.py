@@ -7,19 +7,33 @@ validation.
 
 from __future__ import annotations
 
-import difflib
 import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import AfterValidator, BaseModel, Field, PrivateAttr, ValidationError, model_validator
+from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
 
 from luxogp import registry
 from luxogp.errors import ConfigError
 from luxogp.export.settings import ExportConfig
 from luxogp.files import AliasBomb, FileRefused, load_yaml, read_text_limited
-from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, Count, Probability, Quantity, Seconds, Section, Weight, shown, span
+from luxogp.schema import (
+    MAX_CASE_TIME,
+    MAX_GOAL,
+    Count,
+    Probability,
+    Quantity,
+    Seconds,
+    Section,
+    Weight,
+    describe,
+    first_error,
+    key_path,
+    shown,
+    span,
+    suggest_key,
+)
 
 
 def registered(reg: registry.Registry) -> AfterValidator:
@@ -65,10 +79,14 @@ class TaskConfig(Section):
         try:
             checked = model.model_validate(self.params).model_dump(mode="python")
         except ValidationError as exc:
-            err = _first(exc.errors())
-            where = ".".join(_where(err["loc"], self.params))
-            what = "unknown key" if err["type"] == "extra_forbidden" else err["msg"].removeprefix("Value error, ")
-            raise ValueError(f"task.params.{where}: {what} (task '{self.name}')") from None
+            err = first_error(exc.errors())
+            loc = key_path(err["loc"], self.params)
+            if err["type"] == "extra_forbidden":
+                hint = suggest_key(model, loc)
+                what = "unknown key" + (f" (did you mean 'task.params.{hint}'?)" if hint else "")
+            else:
+                what = err["msg"].removeprefix("Value error, ")
+            raise ValueError(f"task.params.{'.'.join(loc)}: {what} (task '{self.name}')") from None
         object.__setattr__(self, "params", checked)
         return self
 
@@ -410,99 +428,7 @@ def validate(raw: dict[str, Any], source: str = "<config>") -> RunConfig:
     try:
         return RunConfig.model_validate(raw)
     except ValidationError as exc:
-        raise ConfigError(_describe(exc, raw), source) from None
-
-
-def _describe(exc: ValidationError, raw: dict[str, Any]) -> str:
-    """One line for the first problem (and a count of the others)."""
-    errors = exc.errors()
-    first = _first(errors)
-    loc = _where(first["loc"], raw)
-    key = ".".join(loc) if loc else ""
-    if first["type"] == "extra_forbidden":
-        hint = _suggest(loc)
-        message = f"unknown key '{key}'" + (f" (did you mean '{hint}'?)" if hint else "")
-    else:
-        got = _lookup(raw, loc)
-        msg = first["msg"].removeprefix("Value error, ")
-        quoted = f"'{got}'" in msg or (isinstance(got, str) and repr(got) in msg) or _echoed(got, msg)
-        given = f" (got {got!r})" if got is not _MISSING and not isinstance(got, dict) and not quoted else ""
-        message = msg if not key or msg.startswith(f"{key}.") else f"{key}: {msg}{given}"
-    if len(errors) > 1:
-        message += f" [+{len(errors) - 1} more problem{'s' if len(errors) > 2 else ''}]"
-    return message
-
-
-def _first(errors: list[dict]) -> dict:
-    """The error to show: of a union's failed members, the one that says why (a range or a rule), if any."""
-    return next((e for e in errors if e["type"] == "value_error"), errors[0])
-
-
-def _where(loc, raw: Any) -> list[str]:
-    """A key path without pydantic's names of union members (``literal['cases']``, ``list[...]``): a part
-    that is not a key (or an index) of the data there and reads as such a name is left out."""
-    path, node = [], raw
-    for part in loc:
-        is_key = isinstance(node, dict) and part in node
-        if is_key or (isinstance(node, (list, tuple)) and isinstance(part, int) and 0 <= part < len(node)):
-            node = node[part]
-        elif isinstance(part, str) and part.endswith("]") and "[" in part:
-            continue
-        else:
-            node = None
-        path.append(str(part))
-    return path
-
-
-def _echoed(got: Any, msg: str) -> bool:
-    """Whether a range error (:mod:`luxogp.schema`) already shows the value it refuses."""
-    if isinstance(got, bool):
-        return f"got {str(got).lower()}" in msg
-    try:
-        value = float(got) if isinstance(got, str) else got
-    except ValueError:
-        return False
-    return isinstance(value, (int, float)) and msg.startswith(f"{shown(value)} ")
-
-
-_MISSING = object()
-
-
-def _lookup(raw: Any, loc: list[str]) -> Any:
-    node = raw
-    for part in loc:
-        if isinstance(node, dict) and part in node:
-            node = node[part]
-        elif isinstance(node, (list, tuple)) and part.isdigit() and int(part) < len(node):
-            node = node[int(part)]
-        else:
-            return _MISSING
-    if isinstance(node, (dict, list)) and len(repr(node)) > 60:
-        return _MISSING
-    return node
-
-
-def _suggest(loc: list[str]) -> str | None:
-    """The closest valid key path for a misspelt one."""
-    model: type[BaseModel] = RunConfig
-    prefix: list[str] = []
-    for part in loc[:-1]:
-        field = model.model_fields.get(part)
-        annotation = getattr(field, "annotation", None) if field else None
-        if not (isinstance(annotation, type) and issubclass(annotation, BaseModel)):
-            return None
-        model = annotation
-        prefix.append(part)
-    close = difflib.get_close_matches(loc[-1], list(model.model_fields), n=1, cutoff=0.6)
-    if not close and len(loc) == 1:
-        # A nested key written at the top level, e.g. 'population' for 'gp.population'.
-        for name, field in RunConfig.model_fields.items():
-            annotation = field.annotation
-            if (isinstance(annotation, type) and issubclass(annotation, BaseModel)
-                    and loc[-1] in annotation.model_fields):
-                return f"{name}.{loc[-1]}"
-        return None
-    return ".".join(prefix + close) if close else None
+        raise ConfigError(describe(exc, raw, RunConfig), source) from None
 
 
 def parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):

@@ -257,7 +257,8 @@ def test_a_task_brings_its_own_parameter_model(test_plugin, tmp_path):
     run = luxogp.run(cfg, out=tmp_path / "narrow")
     assert run.best_cases["side"].abs().max() <= 0.02
     assert "(params\n      (side_range 0.02))" in (tmp_path / "narrow" / "best_controller.sexp").read_text()
-    with pytest.raises(ConfigError, match=r"task\.params\.side_rang: unknown key \(task 'reach_aside'\)$"):
+    with pytest.raises(ConfigError, match=r"task\.params\.side_rang: unknown key \(did you mean "
+                                          r"'task\.params\.side_range'\?\) \(task 'reach_aside'\)$"):
         tiny_config(**{"task.name": "reach_aside", "task.params": {"side_rang": 0.02}})
     with pytest.raises(ConfigError, match=r"task\.params\.side_range: Input should be less than or equal to 0\.5"):
         tiny_config(**{"task.name": "reach_aside", "task.params": {"side_range": 2}})

@@ -59,6 +59,7 @@ from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, 
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError, LuxoError
 from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
+from luxogp.schema import describe
 
 GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
 
@@ -109,12 +110,7 @@ def load_sweep(path: str | Path) -> tuple[SweepConfig, Path]:
         sweep = SweepConfig.model_validate(raw)
         sweep.variants()
     except (ValidationError, ValueError) as exc:
-        if isinstance(exc, ValidationError):
-            err = exc.errors()[0]
-            key = ".".join(str(p) for p in err["loc"]) or "(top level)"
-            message = f"unknown key '{key}'" if err["type"] == "extra_forbidden" else f"{key}: {err['msg']}"
-        else:
-            message = str(exc)
+        message = describe(exc, raw, SweepConfig) if isinstance(exc, ValidationError) else str(exc)
         raise ConfigError(message, path) from None
     try:
         sweep.heldout_goals()
