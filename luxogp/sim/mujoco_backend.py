@@ -32,6 +32,7 @@ from luxogp.config import SimConfig
 from luxogp.errors import CharacterError
 from luxogp.sim.backend import GROUND_RANGE, Prop, State
 from luxogp.sim.program import EngineCode
+from luxogp.sim.spring import make_spring
 
 os.environ.setdefault("MUJOCO_GL", "disable")  # physics only: never look for an OpenGL context
 try:
@@ -180,11 +181,10 @@ class MuJoCoWorld:
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
-        ch = self.character
+        spring, neutral = make_spring(self.character), (0.0,) * self.character.n_joints
         for _ in range(max(1, steps)):
             s = self.read()
-            self.step([min(max(kp * (q0 - q) - kd * dq, -lim), lim)
-                       for q, dq, q0, kp, kd, lim in zip(s.q, s.dq, ch.neutral, ch.kp, ch.kd, ch.torque_limit)])
+            self.step(list(spring(neutral, s.q, s.dq)))
 
     def _state(self) -> np.ndarray:
         state = np.empty(mujoco.mj_stateSize(self.model, self._start_kind))

@@ -21,6 +21,7 @@ from luxogp.config import SimConfig
 from luxogp.sim.backend import GROUND_RANGE, Prop, State
 from luxogp.sim.bullet import pb
 from luxogp.sim.program import EngineCode
+from luxogp.sim.spring import make_spring
 
 _joint_states = pb.getJointStates
 _base_pose = pb.getBasePositionAndOrientation
@@ -152,12 +153,10 @@ class PyBulletWorld:
 
     def _settle(self, steps: int) -> None:
         """Let the character come to rest on the floor, its springs holding the neutral pose."""
-        ch = self.character
+        spring, neutral = make_spring(self.character), (0.0,) * self.character.n_joints
         for _ in range(max(1, steps)):
             state = pb.getJointStates(self.body, self.joint_ids, physicsClientId=self.cid)
-            torques = [min(max(kp * (q0 - s[0]) - kd * s[1], -lim), lim)
-                       for s, q0, kp, kd, lim in zip(state, ch.neutral, ch.kp, ch.kd, ch.torque_limit)]
-            self.step([float(t) for t in torques])
+            self.step(list(spring(neutral, [s[0] for s in state], [s[1] for s in state])))
 
     # ------------------------------------------------------------------ per case
 
