@@ -47,9 +47,9 @@ from luxogp.cache import CaseCache
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError
 from luxogp.evolve import EvolutionState, Individual
-from luxogp.gp.io import parse_tree
-from luxogp.gp.sexpr import SexprError, atom_text, parse
-from luxogp.gp.tree import Op, Token, Var, from_deap, to_deap
+from luxogp.gp.io import parse_tree, tree_line
+from luxogp.gp.sexpr import SexprError, parse
+from luxogp.gp.tree import from_deap, to_deap
 from luxogp.results import CACHE_JOURNAL, CHECKPOINT, atomic_write, output_error
 
 FORMAT = 3  # 3: per-case rows carry end_speed; the cache journal may add goals to a known individual
@@ -179,25 +179,6 @@ class CheckpointWriter:
 
 def _trees(ind: Individual) -> list[str]:
     return [tree_line(from_deap(tree)) for tree in ind]
-
-
-def tree_line(tokens: Sequence[Token]) -> str:
-    """Prefix tokens as one line of S-expression text (as :func:`~luxogp.gp.io.tree_text`, unwrapped)."""
-    parts: list[str] = []
-    pending: list[int] = []  # arguments still due, per open form
-    for tok in tokens:
-        if isinstance(tok, Op):
-            parts.append("(" + tok.name)
-            pending.append(tok.arity)
-            continue
-        parts.append(tok.name if isinstance(tok, Var) else atom_text(float(tok.value)))
-        while pending:
-            pending[-1] -= 1
-            if pending[-1]:
-                break
-            pending.pop()
-            parts[-1] += ")"
-    return " ".join(parts)
 
 
 def _rng_data(state: tuple) -> list:

@@ -242,9 +242,8 @@ def test_tree_line_reads_back_and_matches_the_controller_writer():
 
     from deap import gp as dgp
 
-    from luxogp.checkpoint import tree_line
     from luxogp.gp import make_pset
-    from luxogp.gp.io import parse_tree, tree_text
+    from luxogp.gp.io import parse_tree, tree_line, tree_text
     from luxogp.gp.rng import RNG
     from luxogp.gp.sexpr import parse
     from luxogp.gp.tree import from_deap
@@ -257,3 +256,6 @@ def test_tree_line_reads_back_and_matches_the_controller_writer():
         line = tree_line(tokens)
         assert "\n" not in line and line == " ".join(tree_text(tokens).split())
         assert parse_tree(parse(line)[0], set(terms)) == tokens
+    known = parse_tree(parse("(ifltz (- t 0.25) (* a0 -2.5) goal_met)")[0], set(terms))
+    assert tree_line(known) == "(ifltz (- t 0.25) (* a0 -2.5) goal_met)"
+    assert tree_text(known, width=20) == "(ifltz (- t 0.25)\n       (* a0 -2.5)\n       goal_met)"

@@ -64,7 +64,7 @@ def first_generation(run_dir) -> list[list[str]]:
 
 
 def test_the_start_share_of_the_first_generation_are_copies_spread_over_it(tmp_path):
-    from luxogp.checkpoint import tree_line
+    from luxogp.gp.io import tree_line
 
     expected = [tree_line(t) for t in adapt_trees(read_controller(LAMP_HOP), SWIVEL, PLANE_TERMINALS)[1:]]
     luxogp.run(plane_config(**{"gp.start_share": 0.2}), out=tmp_path / "seeded")

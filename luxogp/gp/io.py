@@ -25,30 +25,48 @@ FORMAT = 1
 WIDTH = 88
 
 
-def tree_text(tokens: list[Token] | tuple[Token, ...], indent: int = 0) -> str:
-    """Prefix tokens as an S-expression, broken over lines when long."""
-    pos = 0
-
-    def build() -> Any:
-        nonlocal pos
-        tok = tokens[pos]
-        pos += 1
-        if isinstance(tok, Op):
-            return [tok.name] + [build() for _ in range(tok.arity)]
-        return tok.name if isinstance(tok, Var) else atom_text(float(tok.value))
+def tree_text(tokens: list[Token] | tuple[Token, ...], indent: int = 0, width: int | None = WIDTH) -> str:
+    """Prefix tokens as an S-expression, broken over lines when longer than ``width`` from column ``indent``
+    (``width=None``: one line, as checkpoints and the evaluation cache hold trees).  The one tree writer."""
+    node = _nested(tokens)
 
     def flat(node: Any) -> str:
         return node if isinstance(node, str) else "(" + " ".join(flat(n) for n in node) + ")"
 
     def pretty(node: Any, col: int) -> str:
         text = flat(node)
-        if isinstance(node, str) or col + len(text) <= WIDTH:
+        if isinstance(node, str) or width is None or col + len(text) <= width:
             return text
         head = f"({node[0]} "
         inner = col + len(head)
         return head + ("\n" + " " * inner).join(pretty(child, inner) for child in node[1:]) + ")"
 
-    return pretty(build(), indent)
+    return pretty(node, indent)
+
+
+def tree_line(tokens: list[Token] | tuple[Token, ...]) -> str:
+    """Prefix tokens as one line of S-expression text."""
+    return tree_text(tokens, width=None)
+
+
+def _nested(tokens) -> Any:
+    """Prefix tokens as nested lists of atoms' texts (a function's name first), built without recursion."""
+    stack: list[list] = [[]]
+    due: list[int] = []  # arguments still due, per open form
+    for tok in tokens:
+        if isinstance(tok, Op):
+            stack.append([tok.name])
+            due.append(tok.arity)
+            continue
+        stack[-1].append(tok.name if isinstance(tok, Var) else atom_text(float(tok.value)))
+        while due:
+            due[-1] -= 1
+            if due[-1]:
+                break
+            due.pop()
+            done = stack.pop()
+            stack[-1].append(done)
+    return stack[0][0]
 
 
 def controller_text(controller: Controller) -> str:
