@@ -191,25 +191,6 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     return Evaluation(cases, summary, ctx.layout, keys, ctx.task_class)
 
 
-def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:
-    """Every finished run of a sweep folder, its best controller on ``goals``: a row per run.
-
-    Written to ``heldout.csv`` in the sweep folder by the CLI; the columns are the
-    sweep summary's keys (order, value, seed, best-of-run fitness) and the
-    evaluation summary, with ``robust`` marking the runs that meet the target.
-    """
-    from luxogp.analysis.sweep import finished_runs, heldout_row, run_folder
-    from luxogp.results import BEST
-
-    sweep_dir = Path(sweep_dir)
-    runs = finished_runs(sweep_dir / "summary.csv")
-    rows = []
-    for run in runs.itertuples():
-        controller = run_folder(sweep_dir, run.value, run.seed) / BEST
-        rows.append(heldout_row(run, evaluate(controller, goals, duration=duration).summary))
-    return pd.DataFrame(rows)
-
-
 def plot_errors(evaluation: Evaluation, path: Path) -> Path:
     import matplotlib
 

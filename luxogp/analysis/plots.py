@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from luxogp.analysis.sweep import GOOD, finished_runs
+from luxogp.analysis.tables import GOOD, finished_runs
 from luxogp.errors import LuxoError
 from luxogp.results import atomic_write
 
@@ -57,7 +57,7 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
 def plot_heldout(table: pd.DataFrame, path: str | Path, title: str | None = None) -> list[Path]:
     """One dot per run: its best controller's mean final error on held-out goals.
 
-    ``table`` is :func:`~luxogp.analysis.evaluate.evaluate_sweep`'s; writes ``path``
+    ``table`` is :func:`~luxogp.analysis.sweep.evaluate_sweep`'s; writes ``path``
     with the suffixes .png and .svg.
     """
     from luxogp.analysis.evaluate import ROBUST_ERROR_M

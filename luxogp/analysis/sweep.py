@@ -56,12 +56,11 @@ import pandas as pd
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
+from luxogp.analysis.tables import GOOD, finished_runs, read_table
 from luxogp.config import RunConfig, load_config, read_yaml
 from luxogp.errors import ConfigError, LuxoError
 from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
 from luxogp.schema import describe
-
-GOOD = 0.5  # GP-97: raw fitness below 0.5 "tended to correspond to good-looking motion"
 
 
 class Variant(BaseModel):
@@ -439,24 +438,6 @@ def uncollected_runs(sweep_dir: str | Path) -> list[Path]:
     return sorted(p.parent for p in sweep_dir.glob(f"*/seed*/{BEST}") if p.parent not in listed)
 
 
-def read_table(path: Path) -> pd.DataFrame:
-    """A sweep table as written by :func:`collect`; one with no runs yet reads as empty."""
-    try:
-        return pd.read_csv(path)
-    except pd.errors.EmptyDataError:  # written before any run had finished
-        return pd.DataFrame()
-
-
-def finished_runs(path: Path) -> pd.DataFrame:
-    """A sweep table to report on: one-line errors for a missing one and for one with no runs yet."""
-    if not path.is_file():
-        raise LuxoError(f"no {path.name}: run the sweep first (luxogp sweep SWEEP.yaml)", path.parent)
-    table = read_table(path)
-    if table.empty:
-        raise LuxoError(f"{path.name} has no finished runs", path)
-    return table
-
-
 def by_value(summary: pd.DataFrame) -> pd.DataFrame:
     """One row per value, over its seeds: medians and quartiles of what the paper compares.
 
@@ -512,3 +493,22 @@ def compare(summary: pd.DataFrame) -> pd.DataFrame:
     if len(table):
         table.insert(table.columns.get_loc("p_fitness") + 1, "p_fitness_holm", holm(table["p_fitness"].tolist()))
     return table
+
+
+def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | None = None) -> pd.DataFrame:
+    """Every finished run of a sweep folder, its best controller on ``goals``: a row per run.
+
+    Written to ``heldout.csv`` in the sweep folder by the CLI; the columns are the
+    sweep summary's keys (order, value, seed, best-of-run fitness) and the
+    evaluation summary, with ``robust`` marking the runs that meet the target.
+    """
+    from luxogp.analysis.evaluate import evaluate
+    from luxogp.results import BEST
+
+    sweep_dir = Path(sweep_dir)
+    runs = finished_runs(sweep_dir / "summary.csv")
+    rows = []
+    for run in runs.itertuples():
+        controller = run_folder(sweep_dir, run.value, run.seed) / BEST
+        rows.append(heldout_row(run, evaluate(controller, goals, duration=duration).summary))
+    return pd.DataFrame(rows)
