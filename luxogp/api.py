@@ -192,7 +192,8 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
                     from luxogp.export.run import export_run
 
                     export_run(found, run_dir, goals, config.export)
-                    export_generations(run_dir, str(sidecar), goals, config.export)
+                    export_generations(run_dir, lambda path: load_controller(path, character=str(sidecar)),
+                                       goals, config.export)
         except LuxoError as exc:
             if run_dir is None:
                 raise

@@ -17,7 +17,8 @@ from luxogp.config import FitnessConfig, SimConfig, TaskConfig, load_config
 from luxogp.errors import ConfigError
 from luxogp.parallel import CaseRunner, EvalSpec
 from luxogp.sim import case_time, simulate
-from luxogp.sim.program import Actuator, build_program, callable_code
+from luxogp.sim.backend import Actuator
+from luxogp.sim.program import build_program, callable_code
 
 RESULTS = Path(__file__).resolve().parent.parent / "docs" / "results"
 ROOT = Path(__file__).resolve().parent.parent

@@ -83,7 +83,7 @@ def test_a_runs_settings_and_its_sweep(demo_run, tmp_path):
     (sweep / "summary.csv").write_text("order,value,seed\n")
     facts = read_run(run).facts()
     assert facts["sweep_depth"] == 2 and facts["motion"] is True
-    assert facts["settings"]["population"] == 16 and facts["settings"]["task"] == "hop"
+    assert facts["settings"]["population"] == 16 and facts["settings"]["task"] == "hop_flight"
     assert sweep_of(run) == sweep
     assert sweep_of(run, root=sweep / "gp.population=16") is None, "never above the folder served"
     assert read_run(demo_run).facts()["sweep_depth"] is None
@@ -98,7 +98,7 @@ def test_a_runs_settings_leave_out_what_json_or_a_list_cannot_show(demo_run, tmp
     (run / "config.yaml").write_text(text.replace("seed: 1\n", "seed: .inf\n"))
     folder = read_run(run)
     settings = folder.settings()
-    assert "seed" not in settings and settings["backend"] == "pybullet" and settings["population"] == 16
+    assert "seed" not in settings and settings["backend"] == "mujoco" and settings["population"] == 16
     html = run_page(folder)  # json.dumps(allow_nan=False) would raise on an infinite seed
     assert "seed <b>" not in html
     # a section that is not a mapping: the folder is unreadable, with its reason, and the page still renders

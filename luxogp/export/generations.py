@@ -10,7 +10,7 @@ the report's generation slider plays.  Nothing of this feeds the search: results
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -78,14 +78,14 @@ def middle_case(goals: Sequence) -> Any:
     return ordered[len(ordered) // 2]
 
 
-def export_generations(run_dir: str | Path, character: str, goals: Sequence,
+def export_generations(run_dir: str | Path, load: Callable[[Path], Any], goals: Sequence,
                        settings: ExportConfig | None = None) -> list[Path]:
     """Write ``generations.glb``: every kept generation's best on the pool's middle case.
 
-    ``character`` is the sidecar the run was evolved with; nothing is written when the run
-    kept no generation or its export has no binary glTF.
+    ``load`` reads a kept controller file into what the motion recorder simulates (the run's
+    ``luxogp.api.load_controller``, with the sidecar it was evolved with); nothing is written when
+    the run kept no generation or its export has no binary glTF.
     """
-    from luxogp.api import load_controller
     from luxogp.export.formats import ExportOptions, export
     from luxogp.export.motion import record_motions
 
@@ -97,7 +97,7 @@ def export_generations(run_dir: str | Path, character: str, goals: Sequence,
     goal = middle_case(goals)
     motions = []
     for generation, path in kept:
-        ctx = load_controller(path, character=character)
+        ctx = load(path)
         motions += record_motions(ctx, [goal], settings.fps, names=[f"generation {generation}"])
     options = ExportOptions(physics=False, ground=settings.ground, goal_marker=settings.goal_marker)
     return export(motions, run_dir / GENERATIONS_GLB, options)

@@ -256,7 +256,8 @@ def config_sections() -> tuple[str, ...]:
     """The top-level keys of a run config whose values are mappings (its sections)."""
     from luxogp.config import RunConfig, Section
 
-    return tuple(name for name, f in RunConfig.model_fields.items() if isinstance(f.default, Section))
+    return tuple(name for name, f in RunConfig.model_fields.items()
+                 if isinstance(f.annotation, type) and issubclass(f.annotation, Section))
 
 
 class _NoAliases(yaml.SafeLoader):

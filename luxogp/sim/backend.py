@@ -13,6 +13,7 @@ the case program inlines; the pybullet backend does, and that is its fast path.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 if TYPE_CHECKING:
@@ -80,11 +81,33 @@ class World(Protocol):
     # def place(self, name: str, position, quaternion) -> None: put prop ``name`` there (after a reset)
 
 
+@dataclass(frozen=True)
+class Actuator:
+    """How the controller's desired angles reach the springs (``sim.control_rate``, ``sim.target_smoothing``).
+
+    ``period``: the trees are evaluated every ``period`` steps and their angles held in between
+    (1: every step, GP-97's way); ``alpha``: each step the springs' target moves this share of the
+    way to the desired angle, a first-order low-pass of time constant tau = dt (1 - alpha) / alpha
+    starting from the neutral pose (1: no filter).
+    """
+
+    period: int = 1
+    alpha: float = 1.0
+
+    @classmethod
+    def of(cls, sim) -> Actuator:
+        rate, tau = sim.control_rate, sim.target_smoothing
+        period = 1 if rate is None else max(1, round(1.0 / (rate * sim.dt)))
+        return cls(period, 1.0 if not tau else sim.dt / (tau + sim.dt))
+
+
+EVERY_STEP = Actuator()
+
+
 def make_world(character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> World:
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
     from luxogp.errors import LuxoError
     from luxogp.registry import backends
-    from luxogp.sim.program import Actuator
 
     make = backends.get(sim.backend)
     if props and not getattr(make, "takes_props", False):

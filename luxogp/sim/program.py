@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from luxogp.exact import sin
+from luxogp.sim.backend import EVERY_STEP, Actuator, State
 from luxogp.sim.spring import spring_lines
 
 #: How often (in steps) a case looks at the clock when it has a deadline.
@@ -91,29 +92,6 @@ class ControllerCode:
     outputs: tuple[str, ...]
     args: Mapping[str, str]  # terminal -> local name, for the terminals the lines read
     names: Mapping[str, Any] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
-class Actuator:
-    """How the controller's desired angles reach the springs (``sim.control_rate``, ``sim.target_smoothing``).
-
-    ``period``: the trees are evaluated every ``period`` steps and their angles held in between
-    (1: every step, GP-97's way); ``alpha``: each step the springs' target moves this share of the
-    way to the desired angle, a first-order low-pass of time constant tau = dt (1 - alpha) / alpha
-    starting from the neutral pose (1: no filter).
-    """
-
-    period: int = 1
-    alpha: float = 1.0
-
-    @classmethod
-    def of(cls, sim) -> Actuator:
-        rate, tau = sim.control_rate, sim.target_smoothing
-        period = 1 if rate is None else max(1, round(1.0 / (rate * sim.dt)))
-        return cls(period, 1.0 if not tau else sim.dt / (tau + sim.dt))
-
-
-EVERY_STEP = Actuator()
 
 
 def callable_code(fn: Callable[..., Sequence[float]], terminals: Sequence[str], n_joints: int) -> ControllerCode:
@@ -246,8 +224,6 @@ def plain_step_code(task) -> StepCode:
     ``sensors`` are then the task's terminals, in order.  :func:`run_case` ends the case with
     ``fail()`` (if it failed) and ``finish()``; the row is the episode's ``result(character)``.
     """
-    from luxogp.sim.backend import State
-
     n = task.character.n_joints
     qs, dqs = ", ".join(f"q{i}" for i in range(n)), ", ".join(f"dq{i}" for i in range(n))
     step = (f"if not _observe(_State(({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall, touch), t):",
