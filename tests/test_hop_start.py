@@ -58,3 +58,25 @@ def test_the_demo_and_the_hop_recipe_start_from_the_clock_hop(config):
     assert cfg.task.name == "hop_flight" and "sin" in cfg.gp.functions
     assert [Path(p).name for p in cfg.gp.start_from] == ["clock_hop_lamp.sexp"]
     assert cfg.sim.backend == "mujoco"
+
+
+def test_hop_table_counts_the_runs_that_are_robust_and_hop(tmp_path):
+    import pandas as pd
+
+    base = {"goals": 20, "hit_tolerance_m": 0.015, "median_final_error_m": 0.01, "max_final_error_m": 0.03,
+            "hits": 5, "mean_take_offs_per_s": 2.5, "mean_hops": 4.0, "mean_hop_share": 0.9, "mean_high_freq": 0.5,
+            "mean_work_j": 30.0, "hop_goals": 16}
+    rows = [{"value": "start", "seed": 1, "mean_final_error_m": 0.012, "within_tolerance_at_end": 14, "falls": 1,
+             "hopping_goals": 16},  # robust and hops
+            {"value": "start", "seed": 2, "mean_final_error_m": 0.019, "within_tolerance_at_end": 9, "falls": 0,
+             "hopping_goals": 16},  # hops, 9 of 20 within 1.5 cm: not robust
+            {"value": "start", "seed": 3, "mean_final_error_m": 0.006, "within_tolerance_at_end": 19, "falls": 0,
+             "hopping_goals": 15}]  # robust, one goal that does not hop
+    sweep = tmp_path / "sweep"
+    sweep.mkdir()
+    pd.DataFrame([{**base, **r} for r in rows]).to_csv(sweep / "heldout.csv", index=False)
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "hop_table.py"), str(sweep), "--runs"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "| sweep | start | 3 | 2 of 3 (21–94 %) | 2 of 3 (21–94 %) | **1 of 3 (6–79 %)** | – |" in proc.stdout
+    assert "| start | 2 | 1.90 | 9/20 | 0 | no | 16/16 | yes |" in proc.stdout
