@@ -127,7 +127,10 @@ def high_frequency_share(dq: np.ndarray, dt: float, cutoff: float = HIGH_FREQ) -
     if len(dq) < 4:
         return 0.0
     centred = dq - np.array([mean(dq[:, j].tolist()) for j in range(dq.shape[1])])
-    power = np.abs(np.fft.rfft(centred, axis=0)) ** 2  # pocketfft, built for numpy's baseline: not chosen by CPU
+    spectrum = np.fft.rfft(centred, axis=0)  # pocketfft, built for numpy's baseline: not chosen by CPU
+    # |F|^2 as re*re + im*im, element-wise products and sums (correctly rounded in any SIMD path); np.abs of a
+    # complex array goes through a hypot whose vector and scalar loops round differently
+    power = spectrum.real * spectrum.real + spectrum.imag * spectrum.imag
     freq = np.fft.rfftfreq(len(dq), dt)
     total = fsum(power[freq > 0].ravel().tolist())
     return fsum(power[freq > cutoff].ravel().tolist()) / total if total > 0 else 0.0
