@@ -465,7 +465,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 def cmd_list(args: argparse.Namespace) -> int:
     from luxogp.character import available_characters
-    from luxogp.registry import REGISTRIES, task_terms
+    from luxogp.registry import REGISTRIES, task_terms, tolerating
 
     def catalog(kind: str):
         if kind == "characters":
@@ -473,16 +473,19 @@ def cmd_list(args: argparse.Namespace) -> int:
         return task_terms() if kind == "terms" else REGISTRIES[kind].entries()
 
     kinds = [args.kind] if args.kind else list(REGISTRIES)
-    for n, kind in enumerate(kinds):
-        entries = catalog(kind)
-        if len(kinds) > 1:
-            print(("\n" if n else "") + f"{kind}:")
-        width = max((len(e.name) for e in entries), default=0)
-        for e in entries:
-            print(f"  {e.name:<{width}}  {e.description or '-'}  [{e.origin}]")
-        if not entries:
-            print("  (none)")
-    return 0
+    with tolerating() as broken:  # a broken plugin is said at the end; what works is listed
+        for n, kind in enumerate(kinds):
+            entries = catalog(kind)
+            if len(kinds) > 1:
+                print(("\n" if n else "") + f"{kind}:")
+            width = max((len(e.name) for e in entries), default=0)
+            for e in entries:
+                print(f"  {e.name:<{width}}  {e.description or '-'}  [{e.origin}]")
+            if not entries:
+                print("  (none)")
+        for line in broken:
+            print(f"luxogp: error: {line}", file=sys.stderr)
+    return 2 if broken else 0
 
 
 COMMANDS = {"run": cmd_run, "list": cmd_list, "replay": cmd_replay, "check": cmd_check, "character": cmd_character,

@@ -189,30 +189,61 @@ def registering_as(origin: str) -> Iterator[None]:
 
 
 def load_plugins(force: bool = False) -> None:
-    """Call every ``luxogp.plugins`` entry point once (again with ``force``, as after installing one)."""
+    """Call every ``luxogp.plugins`` entry point once (again with ``force``, as after installing one).
+
+    A plugin that cannot be imported or fails to register is one line (:class:`RegistryError`, the first
+    such plugin's), raised each time the plugins are needed, except inside :func:`tolerating`; the plugins
+    that work are registered either way, and luxogp's own names never read the entry points.
+    """
     global _loaded, _loading
-    if (_loaded and not force) or _loading:
+    if _loading:
         return
-    _loading = True
+    if not _loaded or force:
+        _loading = True
+        _failures.clear()
+        try:
+            for ep in sorted(importlib.metadata.entry_points(group=GROUP), key=lambda ep: ep.name):
+                failure = _load_plugin(ep)
+                if failure:
+                    _failures.append(failure)
+            _loaded = True
+        finally:
+            _loading = False
+    if _failures and not _tolerant:
+        raise RegistryError(_failures[0])
+
+
+def _load_plugin(ep) -> str | None:
+    """Import and register one entry point; what went wrong, in one line, or None."""
+    dist = ep.dist.name if ep.dist is not None else ep.value
     try:
-        for ep in sorted(importlib.metadata.entry_points(group=GROUP), key=lambda ep: ep.name):
-            dist = ep.dist.name if ep.dist is not None else ep.value
-            try:
-                register: Callable[[], Any] = ep.load()
-            except Exception as exc:  # noqa: BLE001 - any failure of a third-party import is one line
-                raise RegistryError(f"plugin '{ep.name}' of {dist} cannot be imported ({ep.value}): "
-                                    f"{type(exc).__name__}: {exc}") from None
-            with registering_as(dist):
-                try:
-                    register()
-                except RegistryError:
-                    raise
-                except Exception as exc:  # noqa: BLE001
-                    raise RegistryError(f"plugin '{ep.name}' of {dist} failed to register: "
-                                        f"{type(exc).__name__}: {exc}") from None
-        _loaded = True
+        register: Callable[[], Any] = ep.load()
+    except Exception as exc:  # noqa: BLE001 - any failure of a third-party import is one line
+        return f"plugin '{ep.name}' of {dist} cannot be imported ({ep.value}): {type(exc).__name__}: {exc}"
+    with registering_as(dist):
+        try:
+            register()
+        except RegistryError as exc:
+            return exc.message
+        except Exception as exc:  # noqa: BLE001
+            return f"plugin '{ep.name}' of {dist} failed to register: {type(exc).__name__}: {exc}"
+    return None
+
+
+_failures: list[str] = []  # the plugins that could not be loaded, one line each
+_tolerant = False
+
+
+@contextmanager
+def tolerating() -> Iterator[list[str]]:
+    """Inside, a broken plugin does not stop what works (``luxogp list`` shows the rest): the lines saying
+    what is broken are yielded, filled in as the plugins are loaded."""
+    global _tolerant
+    before, _tolerant = _tolerant, True
+    try:
+        yield _failures
     finally:
-        _loading = False
+        _tolerant = before
 
 
 def registry(kind: str) -> Registry:

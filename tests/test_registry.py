@@ -32,12 +32,13 @@ def clean_registries():
     """Leave the registries as they were (a test may load the test plugin or register throw-away names)."""
     registry._builtins()
     saved = {kind: dict(reg._entries) for kind, reg in REGISTRIES.items()}
-    loaded = registry._loaded
+    loaded, failures = registry._loaded, list(registry._failures)
     yield
     for kind, reg in REGISTRIES.items():
         reg._entries.clear()
         reg._entries.update(saved[kind])
     registry._loaded = loaded
+    registry._failures[:] = failures
     sys.modules.pop("luxogp_testplugin", None)
 
 
@@ -160,7 +161,8 @@ def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, m
         registry.load_plugins(force=True)
     sys.modules.pop("broken_plugin", None)
     out = cli("list", env_extra={"PYTHONPATH": str(tmp_path)})
-    assert out.returncode == 2 and out.stdout == ""
+    assert out.returncode == 2  # the built-ins are still listed, and the broken plugin said once at the end
+    assert "  hop " in out.stdout and "  lamp " in out.stdout and "  tournament " in out.stdout
     assert out.stderr == ("luxogp: error: plugin 'broken' of broken-plugin failed to register: "
                           "RuntimeError: no licence file\n")
     assert cli("check", str(ROOT / "configs" / "lamp_hop_quick.yaml"), env_extra={"PYTHONPATH": str(tmp_path)}
@@ -168,7 +170,13 @@ def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, m
     (tmp_path / "broken_plugin.py").write_text("import not_a_module_anywhere\n")
     with pytest.raises(RegistryError, match="plugin 'broken' of broken-plugin cannot be imported"):
         registry.load_plugins(force=True)
+    with pytest.raises(RegistryError, match="cannot be imported"):  # said again each time plugins are needed
+        registry.tasks.entries()
+    with registry.tolerating() as broken:  # but what works is still there
+        assert "hop" in registry.tasks.names() and len(broken) == 1
     sys.modules.pop("broken_plugin", None)
+    out = cli("list", "tasks", env_extra={"PYTHONPATH": str(tmp_path)})
+    assert out.returncode == 2 and "  hop " in out.stdout and "cannot be imported" in out.stderr
 
 
 # --------------------------------------------------------------------------- characters by name
