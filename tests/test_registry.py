@@ -86,9 +86,10 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 
 
 @pytest.mark.parametrize(("key", "value", "message"), [
-    ("task.name", "hopp",
-     "task.name: unknown task 'hopp' (known: goal_in_plane, hop, hop_flight, keyframes, limbo); did you mean 'hop'?"),
-    ("sim.backend", "bullet", "sim.backend: unknown physics backend 'bullet' (known: mujoco, pybullet)"),
+    # the known names are what is registered: an installed plugin adds its own
+    ("task.name", "hopp", ("task.name: unknown task 'hopp' (known: ", "goal_in_plane, hop, hop_flight, keyframes, limbo",
+                           "); did you mean 'hop'?")),
+    ("sim.backend", "bullet", ("sim.backend: unknown physics backend 'bullet' (known: ", "mujoco, pybullet")),
     ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
     ("fitness.phase", "sqr", "did you mean 'sqrt'?"),
     ("cases.sampling", "stratify", "did you mean 'stratified'?"),
@@ -97,7 +98,9 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 def test_the_config_is_validated_against_the_registries(key, value, message):
     with pytest.raises(ConfigError) as err:
         tiny_config(**{key: value})
-    assert message in str(err.value) and "\n" not in str(err.value) and "Value error" not in str(err.value)
+    for part in (message,) if isinstance(message, str) else message:
+        assert part in str(err.value)
+    assert "\n" not in str(err.value) and "Value error" not in str(err.value)
 
 
 def test_a_name_registered_twice_by_different_origins_is_an_error(clean_registries):
