@@ -245,7 +245,17 @@ def check_outputs(config: RunConfig, spec_name: str, sidecar: Path, character: C
     """Before a run spends anything: its export clips obey the task's rules, and a controller file with its
     settings can be written and read back (else a finished run could not save what it found)."""
     from luxogp.gp.tree import Const
+    from luxogp.registry import RegistryError, backends, exporters, phases, samplers, selections
 
+    # every plugin the run will use, imported now: a misspelt module:attr is found before a generation is spent
+    used = [(selections, config.gp.selection), (phases, config.fitness.phase), (samplers, config.cases.sampling),
+            (backends, config.sim.backend)]
+    used += [(exporters, f) for f in config.export.formats] if config.export.enabled else []
+    for kind, name in used:
+        try:
+            kind.get(name)
+        except RegistryError as exc:
+            raise ConfigError(exc.message, source) from None
     clips = config.export.clips
     if config.export.enabled and clips != "cases":
         check_cases_by_rules(task, [tuple(c) if isinstance(c, (list, tuple)) else c for c in clips], "export.clips")

@@ -87,8 +87,8 @@ def test_an_unknown_name_lists_the_known_ones_with_a_did_you_mean():
 
 @pytest.mark.parametrize(("key", "value", "message"), [
     # the known names are what is registered: an installed plugin adds its own
-    ("task.name", "hopp", ("task.name: unknown task 'hopp' (known: ", "goal_in_plane, hop, hop_flight, keyframes, limbo",
-                           "); did you mean 'hop'?")),
+    ("task.name", "hopp", ("task.name: unknown task 'hopp' (known: ",
+                           "goal_in_plane, hop, hop_flight, keyframes, limbo", "); did you mean 'hop'?")),
     ("sim.backend", "bullet", ("sim.backend: unknown physics backend 'bullet' (known: ", "mujoco, pybullet")),
     ("gp.selection", "tournamnet", "did you mean 'tournament'?"),
     ("fitness.phase", "sqr", "did you mean 'sqrt'?"),
@@ -275,3 +275,19 @@ def test_a_task_brings_its_own_parameter_model(test_plugin, tmp_path):
         tiny_config(**{"task.name": "reach_aside", "task.params": {"side_range": 2}})
     with pytest.raises(ConfigError, match=r"task\.params: task 'hop' takes no params \(got side_range\)$"):
         tiny_config(**{"task.params": {"side_range": 0.02}})
+
+
+def test_a_misspelt_plugin_target_is_found_by_check_before_a_run(clean_registries, tmp_path):
+    from luxogp.api import check_config
+
+    with registry.registering_as("a-plugin"):
+        registry.selections.register("typo", "luxogp.selection:tournamnet", "a selection whose target is misspelt")
+        registry.phases.register("gone", "no_such_module_anywhere:phase", "a phase whose module is missing")
+    for key, name in (("gp.selection", "typo"), ("fitness.phase", "gone")):
+        cfg = tiny_config(**{key: name})  # the name is registered: the config is valid
+        with pytest.raises(ConfigError, match=f"'{name}' \\(a-plugin\\) cannot be loaded from") as err:
+            check_config(cfg, source="run.yaml")
+        assert str(err.value).startswith("run.yaml: ") and "\n" not in str(err.value)
+        with pytest.raises(ConfigError, match="cannot be loaded from"):
+            luxogp.run(cfg, out=tmp_path / name)
+        assert not (tmp_path / name / "log.csv").exists()  # refused before a generation
