@@ -396,7 +396,7 @@ def test_the_runs_list_sorts_filters_and_groups_a_sweep(browser, runs_root):
 
         running = p.locator("#runs-body tr[data-path='sweep/a/seed2']")
         solo = p.locator("#runs-body tr[data-path='solo']")
-        assert "hop · pybullet · 16 × 2" in solo.locator("td.settings").inner_text()
+        assert "hop_flight · mujoco · 16 × 2" in solo.locator("td.settings").inner_text()
         assert "seed 1" in solo.locator("td.settings").inner_text()
         pace = running.locator("td.pace").inner_text()
         assert "left" in pace and "sims/s" in pace, pace
