@@ -70,6 +70,11 @@ class TaskConfig(Section):
         if self.pace is not None and not getattr(task, "paced", False):
             raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
                              f"(task.duration); it cannot grow with the goal's distance")
+        honours = getattr(task, "honours", frozenset())  # a setting a task would silently ignore is refused
+        for key in ("goal_sensor", "end_on_fall"):
+            if key not in honours and getattr(self, key) != type(self).model_fields[key].default:
+                raise ValueError(f"task.{key}: task '{self.name}' does not read it (leave it at "
+                                 f"{type(self).model_fields[key].default!r})")
         model = getattr(task, "Params", None)
         if model is None:
             if self.params:

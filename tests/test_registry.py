@@ -291,3 +291,13 @@ def test_a_misspelt_plugin_target_is_found_by_check_before_a_run(clean_registrie
         with pytest.raises(ConfigError, match="cannot be loaded from"):
             luxogp.run(cfg, out=tmp_path / name)
         assert not (tmp_path / name / "log.csv").exists()  # refused before a generation
+
+
+def test_a_setting_a_task_does_not_read_is_refused(test_plugin):
+    # reach is plain Python: it has no step code that reads goal_sensor or end_on_fall
+    assert tiny_config(**{"task.name": "reach"}).task.goal_sensor == "allotment"  # the defaults pass
+    for key, value in (("task.end_on_fall", True), ("task.goal_sensor", "always")):
+        with pytest.raises(ConfigError, match=f"{key}: task 'reach' does not read it"):
+            tiny_config(**{"task.name": "reach", key: value})
+        assert tiny_config(**{key: value}).task.name == "hop"  # hop (and its subclasses) read both
+    assert tiny_config(**{"task.name": "stick_hop", "task.end_on_fall": True}).task.end_on_fall

@@ -58,6 +58,7 @@ class HopTask:
     layout = LAYOUT
     TERMS_HELP = TERMS_HELP
     paced = True  # its episodes take their allotment from task.pace (and say how long they run: case_time)
+    honours = frozenset({"goal_sensor", "end_on_fall"})  # the task.* settings its step code reads
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
         self.character = character
