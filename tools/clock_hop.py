@@ -30,35 +30,63 @@ from pathlib import Path
 import numpy as np
 
 from luxogp.api import load_controller, replay
+from luxogp.character import load_character, resolve_character
+from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.gp.controller import Controller
-from luxogp.gp.io import controller_from_text, write_controller
+from luxogp.gp.io import parse_tree, read_controller, write_controller
+from luxogp.gp.sexpr import parse
 from luxogp.results import write_table
+from luxogp.tasks import make_task
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE = ROOT / "docs" / "results" / "recipe_seed3.sexp"  # the recipe's settings (MuJoCo, paced, a rest)
-#: w (rad/s), then per joint: half-swing A, centre B (degrees), phase (radians; the first joint's is 0)
-LOW = np.array([5, 0, -30, 0, -40, 0, 0, -40, 0], dtype=float)
 CASE_GOALS = (0.15, 0.3, 0.45, 0.6)  # the written controller's cases
-HIGH = np.array([14, 40, 30, 60, 40, 6.28, 70, 40, 6.28], dtype=float)
+
+
+def bounds(n_joints: int) -> tuple[np.ndarray, np.ndarray]:
+    """The search box: w (rad/s), then the first joint's half-swing A and centre B (degrees), then each other
+    joint's A, B and phase (radians); the second joint swings up to 60 degrees, the later ones up to 70."""
+    low, high = [5.0, 0.0, -30.0], [14.0, 40.0, 30.0]
+    for j in range(1, n_joints):
+        low += [0.0, -40.0, 0.0]
+        high += [60.0 if j == 1 else 70.0, 40.0, 6.28]
+    return np.array(low), np.array(high)
 
 
 def clock_trees(x: np.ndarray) -> list[str]:
-    w, a0, b0, a1, b1, p1, a2, b2, p2 = (float(v) for v in x)
+    w, values = float(x[0]), [float(v) for v in x[1:]]
 
     def tree(a: float, b: float, p: float) -> str:
         return f"(ifltz (sin (+ {p:.3f} (* {w:.3f} t))) {b - a:.3f} {b + a:.3f})"
 
-    return [tree(a0, b0, 0.0), tree(a1, b1, p1), tree(a2, b2, p2)]
+    trees = [tree(values[0], values[1], 0.0)]
+    for j in range(2, len(values), 3):
+        trees.append(tree(*values[j:j + 3]))
+    return trees
 
 
-def controller(trees: list[str], template: str) -> Controller:
-    head = template.split("  (joint ")[0]
-    body = "\n".join(f"  (joint j{i} {t})" for i, t in enumerate(trees))
-    return controller_from_text(f"{head}{body})\n")
+class Template:
+    """The settings a clock is simulated with (the recipe's: MuJoCo, paced, a rest window), for a character."""
+
+    def __init__(self, character: str) -> None:
+        base = read_controller(TEMPLATE)
+        ch = load_character(resolve_character(character, TEMPLATE.parent))
+        self.character = character
+        self.joints = ch.actuated
+        if character == base.meta["character"]:
+            self.meta, self.terminals = base.meta, base.terminals
+        else:
+            self.meta = {**base.meta, "character": character, "character_digest": ch.digest}
+            task = TaskConfig.model_validate(base.meta["task"])
+            self.terminals = make_task(ch, task, FitnessConfig.model_validate(base.meta["fitness"])).terminals
+
+    def controller(self, trees: list[str]) -> Controller:
+        tokens = tuple(tuple(parse_tree(parse(t)[0], set(self.terminals))) for t in trees)
+        return Controller(tuple(self.joints), tuple(self.terminals), tokens, dict(self.meta))
 
 
-def gait(trees: list[str], template: str, goal: float, backend: str | None):
-    ctx = load_controller(controller(trees, template), base_dir=TEMPLATE.parent, backend=backend)
+def gait(trees: list[str], template: Template, goal: float, backend: str | None):
+    ctx = load_controller(template.controller(trees), base_dir=TEMPLATE.parent, backend=backend)
     return replay(ctx, [goal], gait=True).iloc[0]
 
 
@@ -76,10 +104,11 @@ def score_forward(r, goal: float) -> float:
 
 
 def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4):
+    low, high = bounds(len(template.joints))
     mean = start
     best = (-math.inf, None, None)
     for g in range(generations):
-        xs = np.clip(mean + sigma * (HIGH - LOW) * rng.standard_normal((lam, len(LOW))), LOW, HIGH)
+        xs = np.clip(mean + sigma * (high - low) * rng.standard_normal((lam, len(low))), low, high)
         rows = [gait(clock_trees(x), template, goal, backend) for x in xs]
         scores = [score(r, goal) for r in rows]
         order = np.argsort([-s for s in scores])
@@ -101,18 +130,20 @@ def main(argv=None) -> int:
     ap.add_argument("--gate", type=float, default=5.0, help="cm from the goal where the hops stop")
     ap.add_argument("--generations", type=int, nargs=2, default=(30, 40), metavar=("FIRST", "SECOND"))
     ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
+    ap.add_argument("--character", default="lamp", help="a character's name or folder (default: the lamp)")
     args = ap.parse_args(argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    template = TEMPLATE.read_text()
+    template = Template(args.character)
+    low, high = bounds(len(template.joints))
     rng = np.random.default_rng(args.seed)
     print("stage 1: a rhythm that leaves the floor")
-    x = search(rng, rng.uniform(LOW, HIGH), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
+    x = search(rng, rng.uniform(low, high), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
     print("stage 2: forward, in hops")
     # stage 2 draws from a stream of its own, seeded alike
     x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal,
                args.backend)
     gated = [f"(ifltz (- goal_dist {args.gate:g}) 0 {t})" for t in clock_trees(x)]
-    ctl = controller(gated, template)
+    ctl = template.controller(gated)
     ctl.meta["origin"] = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal, "gate": args.gate}
     write_controller(ctl, args.out)
     # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
