@@ -52,6 +52,19 @@ def test_clock_hop_writes_the_same_file_for_the_same_seed(tmp_path):
     assert all(tree[0].name == "ifltz" for tree in written.trees)  # every joint gated by the goal distance
 
 
+def test_clock_hop_makes_a_clock_for_any_character(tmp_path):
+    from luxogp.character import load_character
+
+    out = tmp_path / "stool.sexp"
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "clock_hop.py"), "--out", str(out), "--character",
+                           "stool", "--generations", "1", "1"], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    ctx = load_controller(out)  # it loads: its joints and terminals are the stool's
+    stool = load_character("stool")
+    assert ctx.controller.joints == stool.actuated and ctx.character.name == "stool"
+    assert len(ctx.controller.trees) == stool.n_joints and (out.parent / "stool_cases.csv").is_file()
+
+
 @pytest.mark.parametrize("config", ["lamp_hop_quick.yaml", "lamp_hop_flight.yaml"])
 def test_the_demo_and_the_hop_recipe_start_from_the_clock_hop(config):
     cfg = luxogp.load_config(ROOT / "configs" / config)
