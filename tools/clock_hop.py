@@ -118,7 +118,7 @@ def search(rng, start, sigma, generations, score, template, goal, backend, lam=1
         sigma *= 0.93
         r = best[2]
         print(f"  generation {g:2d}: best {best[0]:.3f} (travel {goal - r.final_distance:+.3f} m, "
-              f"{int(r.hops)} hops, {r.hop_share:.0%} in hops, fall {int(r.fall)})", flush=True)
+              f"{r.hops:.0f} hops, {r.hop_share:.0%} in hops, fall {r.fall:.0f})", flush=True)
     return best[1]
 
 
@@ -151,9 +151,9 @@ def main(argv=None) -> int:
     table = write_table(cases, args.out.with_name(f"{args.out.stem}_cases.csv"))
     print(f"wrote {args.out} and {table}")
     for r in cases.itertuples():
-        print(f"  goal {r.goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {int(r.hops)} hops, "
+        print(f"  goal {r.goal:.2f} m: final distance {100 * r.final_distance:.1f} cm, {r.hops:.0f} hops, "
               f"{r.hop_share:.0%} of the travel in hops, {r.take_offs_per_s:.1f} take-offs a second, "
-              f"fall {int(r.fall)}")
+              f"fall {r.fall:.0f}")  # NaN where a case failed (the gait cannot be measured)
     return 0
 
 
