@@ -301,3 +301,23 @@ def test_a_setting_a_task_does_not_read_is_refused(test_plugin):
             tiny_config(**{"task.name": "reach", key: value})
         assert tiny_config(**{key: value}).task.name == "hop"  # hop (and its subclasses) read both
     assert tiny_config(**{"task.name": "stick_hop", "task.end_on_fall": True}).task.end_on_fall
+
+
+def test_a_task_whose_result_does_not_match_its_layout_is_one_line(clean_registries):
+    from luxogp.tasks.hop import HopEpisode, HopTask
+
+    class ShortEpisode(HopEpisode):
+        def result(self, character):
+            return super().result(character)[:-1]  # one column short of the layout
+
+    class ShortTask(HopTask):
+        name = "short"
+
+        def episode(self, goal):
+            return ShortEpisode(self, goal)
+
+    registry.tasks.register("short", ShortTask, "a task whose rows are one column short")
+    cfg = tiny_config(**{"task.name": "short"})
+    with pytest.raises(luxogp.LuxoError, match=r"task 'short': a case's result has shape \(10,\), its layout "
+                                               r"names 11 columns \(goal, final_distance"):
+        luxogp.run(cfg, write=False)

@@ -7,6 +7,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from luxogp.errors import LuxoError
 from luxogp.sim.backend import World
 from luxogp.sim.program import CaseProgram, ControllerCode, build_program, callable_code, run_case
 
@@ -39,4 +40,10 @@ def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[.
             controller = callable_code(controller, episode.task.terminals, world.character.n_joints)
         controller = build_program(world, controller, episode.task)
     run_case(world, controller, episode, duration, on_step, deadline)
-    return episode.result(world.character)
+    row = np.asarray(episode.result(world.character))
+    layout = getattr(episode.task, "layout", None)
+    if layout is not None and row.shape != (len(layout.columns),):
+        raise LuxoError(f"task '{getattr(episode.task, 'name', type(episode.task).__name__)}': a case's result has "
+                        f"shape {row.shape}, its layout names {len(layout.columns)} columns "
+                        f"({', '.join(layout.columns)})")
+    return row
