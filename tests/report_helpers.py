@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import socket
+import threading
 from pathlib import Path
 
 import pandas as pd
@@ -31,3 +33,17 @@ def add_generation(run_dir: Path) -> int:
     row["best_fitness"] *= 0.9
     write_table(pd.concat([log, row], ignore_index=True), run_dir / "log.csv")
     return int(row["generation"].iloc[0])
+
+
+@contextlib.contextmanager
+def serving(root: Path):
+    """``luxogp serve`` of ``root`` on a free loopback port, in a thread, for the block: its URL."""
+    from luxogp.report.serve import make_server
+
+    server = make_server(root, "127.0.0.1", 0)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        yield server.url
+    finally:
+        server.shutdown()
+        server.server_close()

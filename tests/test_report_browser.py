@@ -12,15 +12,12 @@ import io
 import os
 import re
 import shutil
-import threading
 import time
 
 import pandas as pd
 import pytest
 from PIL import Image, ImageStat
-from report_helpers import add_generation, running_copy
-
-from luxogp.report.serve import make_server
+from report_helpers import add_generation, running_copy, serving
 
 CHROMIUM_FLAGS = ["--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -119,11 +116,8 @@ def served(demo_run, tmp_path):
     root = tmp_path / "runs"
     shutil.copytree(demo_run, root / "finished")
     running_copy(demo_run, root / "running")
-    server = make_server(root, "127.0.0.1", 0)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield root, server.url
-    server.shutdown()
-    server.server_close()
+    with serving(root) as url:
+        yield root, url
 
 
 def test_served_runs_list_and_a_finished_run(browser, served, demo_run):
@@ -311,11 +305,8 @@ def runs_root(demo_run, tmp_path):
     shutil.copytree(demo_run, root / "sweep" / "a" / "seed1")
     running_copy(demo_run, root / "sweep" / "a" / "seed2")
     (root / "sweep" / "summary.csv").write_text("order,value,seed\n")
-    server = make_server(root, "127.0.0.1", 0)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield root, server.url
-    server.shutdown()
-    server.server_close()
+    with serving(root) as url:
+        yield root, url
 
 
 def series(page, chart: str = "fitness") -> list[str]:
@@ -460,30 +451,27 @@ def test_links_to_runs_with_url_characters_in_their_names_work(browser, demo_run
     root = tmp_path / "runs"
     shutil.copytree(demo_run, root / "sweep #2" / name)
     (root / "sweep #2" / "summary.csv").write_text("order,value,seed\n")
-    server = make_server(root, "127.0.0.1", 0)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    page = Page(browser, (server.url, "data:", "blob:"))
-    try:
-        page.open(server.url)
-        p = page.page
-        assert p.get_attribute("#runs-body tr.group a", "href") == "/sweep%20%232/"
-        assert p.get_attribute("#runs-body a.run-link", "href") == "/sweep%20%232/odd%20%231%20%3F50%25%20%C3%BC/"
-        assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
-        p.click("#runs-body a.run-link")
-        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
-        p.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
-        p.click("#sweep-link")
-        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
-        assert p.evaluate("decodeURIComponent(location.pathname)") == "/sweep #2/"
-        assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
-        p.click("#runs-body a.run-link")  # the sweep's link to its run
-        p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
-        assert p.evaluate("decodeURIComponent(location.pathname)") == f"/sweep #2/{name}/"
-        page.check_clean()
-    finally:
-        page.close()
-        server.shutdown()
-        server.server_close()
+    with serving(root) as url:
+        page = Page(browser, (url, "data:", "blob:"))
+        try:
+            page.open(url)
+            p = page.page
+            assert p.get_attribute("#runs-body tr.group a", "href") == "/sweep%20%232/"
+            assert p.get_attribute("#runs-body a.run-link", "href") == "/sweep%20%232/odd%20%231%20%3F50%25%20%C3%BC/"
+            assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
+            p.click("#runs-body a.run-link")
+            p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+            p.wait_for_function("() => window.luxogp.viewer && window.luxogp.clips.length > 0", timeout=60_000)
+            p.click("#sweep-link")
+            p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'sweep'")
+            assert p.evaluate("decodeURIComponent(location.pathname)") == "/sweep #2/"
+            assert p.evaluate("document.querySelector('#runs-body img.thumb').naturalWidth") > 0
+            p.click("#runs-body a.run-link")  # the sweep's link to its run
+            p.wait_for_function("() => window.luxogp && window.luxogp.ready && window.luxogp.data.kind === 'run'")
+            assert p.evaluate("decodeURIComponent(location.pathname)") == f"/sweep #2/{name}/"
+            page.check_clean()
+        finally:
+            page.close()
 
 
 #: a strict policy of the kind `luxogp serve` sends: no eval, no other origin, no inline handlers

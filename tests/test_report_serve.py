@@ -7,15 +7,14 @@ import os
 import shutil
 import subprocess
 import sys
-import threading
 import urllib.error
 import urllib.request
 from pathlib import Path
 
 import pytest
-from report_helpers import add_generation, running_copy
+from report_helpers import add_generation, running_copy, serving
 
-from luxogp.report.serve import is_loopback, make_server
+from luxogp.report.serve import is_loopback
 
 
 def snapshot(root: Path) -> dict[str, tuple[int, int]]:
@@ -33,12 +32,8 @@ def served(demo_run, tmp_path):
     secret.write_text("not for the browser")
     os.symlink(secret, root / "lamp_hop_quick" / "leak.txt")
     os.symlink(tmp_path, root / "outside")
-    server = make_server(root, "127.0.0.1", 0)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield root, server.url
-    server.shutdown()
-    server.server_close()
+    with serving(root) as url:
+        yield root, url
 
 
 def get(url: str, method: str = "GET") -> tuple[int, bytes, str]:
