@@ -248,14 +248,14 @@ def gait_sentence(cases: pd.DataFrame) -> str:
     """How the best controller moves on its cases, in a sentence (the gait figures of best_cases.csv), or
     nothing for a run that did not record them."""
     from luxogp.analysis.gait import GAIT_COLUMNS, HOP_GOAL, hopping_goals
+    from luxogp.exact import nanmean
 
     if not set(GAIT_COLUMNS) <= set(cases) or "goal" not in cases:
         return ""
     figures = cases[list(GAIT_COLUMNS)].apply(pd.to_numeric, errors="coerce")
     if figures.isna().all().all():
         return ""
-    mean = lambda column: math.fsum(v for v in figures[column] if not math.isnan(v)) / max(  # noqa: E731
-        1, int(figures[column].notna().sum()))
+    mean = lambda column: nanmean(figures[column].tolist())  # noqa: E731
     far = cases[pd.to_numeric(cases["goal"], errors="coerce") >= HOP_GOAL]
     hopping = int(hopping_goals(figures.loc[far.index]).sum())
     verdict = (f"{hopping} of its {len(far)} cases of {100 * HOP_GOAL:g} cm or more hop by the hop rule "
