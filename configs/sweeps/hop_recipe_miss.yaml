@@ -10,5 +10,5 @@ values:
   - {label: start_flight, set: {fitness.miss_weight: 0.0}}
   - {label: tune_miss, set: {gp.tune_miss_weight: 1.0}}
   - {label: miss, set: {fitness.miss_weight: 1.0}}
-seeds: [1, 2, 3, 4, 5]
+seeds: [3, 4, 1, 2, 5]   # the two that miss by one goal first
 heldout: "0.05:0.60:20"

@@ -1,0 +1,43 @@
+# Limbo in hops (issue: hops an animator would keep, item 5): configs/lamp_limbo_hopping.yaml, started from
+# the hop recipe's seed 1, with hop_flight's two flight terms added to limbo's (task.terms: chatter punishes
+# take-offs a second over 10, shuffle the share of the travel not made in flights of 0.1 s or more). Without
+# them the same start traded its hops for a buzz under the pole (docs/results.md, "Hops").
+name: lamp_limbo_flight
+seed: 1
+character: lamp
+task:
+  name: limbo
+  duration: 3.0
+  hit_tolerance: 0.015
+  rest_time: 1.0
+  pace: 0.1               # the hop recipe's: a goal beyond 0.3 m gets goal / 0.1 s
+  params:
+    pole_distance: 0.18
+    height_range: [0.24, 0.32]
+    contact_links: [head]
+  terms: [chatter, shuffle]   # hop_flight's flight terms, added to limbo's own
+sim:
+  backend: mujoco
+  dt: 1/240
+cases:
+  count: 12
+  goal_range: [0.35, 0.55]
+  subset: 4
+  validation: 8
+  validate_top: 3
+gp:
+  population: 250
+  generations: 40
+  max_simulations: 40000
+  selection: tournament
+  tournament_size: 6
+  crossover_rate: 0.8
+  tune_top: 2
+  tune_simulations: 4000
+  functions: ["+", "-", "*", "%", "ifltz", "sin"]
+  start_from: [../docs/results/hop_recipe_seed1.sexp]
+fitness:
+  phase: sqrt
+  weights: {fall: 3.0}
+export:
+  clips: [[0.40, 0.24], [0.45, 0.28], [0.50, 0.32]]  # goal distance (m), pole height (m)
