@@ -1,7 +1,7 @@
 """luxogp: evolve controllers for physically simulated characters with genetic programming.
 
-The data flow, one module or package each: config -> character -> sim ->
-gp (controller) -> tasks / fitness -> evolve -> parallel -> results -> export.
+The data flow, one package each: core -> config -> character -> sim -> gp (controller) ->
+tasks (and fitness) -> search (evolution) -> run (the run folder) -> export, report, analysis.
 
 ``import luxogp`` is cheap: the names below are imported when first used (PEP 562), so a
 tool that needs only ``luxogp.__version__`` or one submodule does not pay for pandas, DEAP

@@ -1,4 +1,4 @@
-"""Imported only by the multiprocessing fork server that :mod:`luxogp.pool` starts.
+"""Imported only by the multiprocessing fork server that :mod:`luxogp.search.pool` starts.
 
 A SIGTERM sent to the whole process group (``kill -- -PGID``, a batch
 scheduler's ``scancel``) would otherwise kill the fork server, and

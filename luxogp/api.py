@@ -19,21 +19,18 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from pydantic import ValidationError
 
 from luxogp._version import __version__
+from luxogp.analysis.replay import ControllerContext, load_controller, replay, with_gait
 from luxogp.character import Character, load_character, resolve_character
-from luxogp.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_checkpoint
-from luxogp.config import FitnessConfig, RunConfig, SimConfig, TaskConfig, dump_config, load_config
-from luxogp.errors import ConfigError, ControllerFormatError, LuxoError
-from luxogp.evolve import Evolution, Generation, Individual
-from luxogp.fitness import Layout, cases_frame, check_cases, table_cases
+from luxogp.config import RunConfig, dump_config, load_config
+from luxogp.errors import ConfigError, LuxoError
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import controller_from_text, controller_text, read_controller
 from luxogp.gp.primitives import make_pset
 from luxogp.gp.transfer import adapt_trees
-from luxogp.parallel import EvalSpec, default_workers, make_evaluator
-from luxogp.results import (
+from luxogp.results.checkpoint import Checkpoint, CheckpointWriter, RunIdentity, read_checkpoint
+from luxogp.results.folder import (
     BEST,
     BEST_CASES,
     CONFIG,
@@ -47,8 +44,13 @@ from luxogp.results import (
     remove_temporaries,
     write_table,
 )
-from luxogp.schema import describe
+from luxogp.search.evolve import Evolution, Generation, Individual
+from luxogp.search.parallel import EvalSpec, default_workers, make_evaluator
 from luxogp.tasks import case_schedule, check_cases_by_rules, make_task
+from luxogp.tasks.fitness import cases_frame
+
+__all__ = ["ControllerContext", "RunResult", "check_config", "load_controller", "replay", "resume_run", "run",
+           "run_config"]
 
 Hook = Callable[[Generation, list[Individual]], None]
 logger = logging.getLogger("luxogp.api")
@@ -207,14 +209,6 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     return result
 
 
-def with_gait(cases: pd.DataFrame, ctx: ControllerContext) -> pd.DataFrame:
-    """The best's cases with their gait figures (:mod:`luxogp.analysis.gait`), from a replay of the same cases."""
-    from luxogp.analysis.gait import gait_cases
-
-    _, figures = gait_cases(ctx, table_cases(cases, ctx.layout))
-    return pd.concat([cases, figures], axis=1)
-
-
 def check_config(config: RunConfig, base_dir: Path | None = None, source: str | None = None) -> None:
     """Everything :func:`run` checks before it evolves, without running anything (``luxogp check``): the
     character, the task and its parameters against it, the cases by the task's rules, the export clips,
@@ -296,7 +290,7 @@ def running(run_dir: Path | None, replace: bool | None = None) -> Iterator[None]
 
 def simulation_fingerprint(spec: EvalSpec) -> str:
     """How this machine simulates the run's world (the simulation fingerprint: CaseRunner.fingerprint)."""
-    from luxogp.parallel import CaseRunner
+    from luxogp.search.parallel import CaseRunner
 
     runner = CaseRunner(spec)
     try:
@@ -343,114 +337,14 @@ def controller_meta(config: RunConfig, spec_name: str, character: Character, bes
         origin["config"] = source
     if config.gp.start_from:
         origin["start_from"] = list(config.gp.start_from)
-    task = {k: v for k, v in dump["task"].items() if not (k == "params" and not v)}  # hop has none
+    task = {k: v for k, v in dump["task"].items()  # hop has no params, most tasks no added terms
+            if not (k in ("params", "terms", "term_params") and not v)}
+    sim = {k: v for k, v in dump["sim"].items() if not (k == "backend_params" and not v)}
+    fitness = {k: v for k, v in dump["fitness"].items() if not (k == "phase_params" and not v)}
     return {"character": spec_name, "character_digest": character.digest, "task": task,
-            "sim": dump["sim"], "fitness": dump["fitness"], "origin": origin}
+            "sim": sim, "fitness": fitness, "origin": origin}
 
 
 def _finite(value: Any) -> Any:
     """A number a controller file can hold (nil for a non-finite one: a run is never lost to its record)."""
     return value if not isinstance(value, float) or np.isfinite(value) else None
-
-
-# --------------------------------------------------------------------------- replay
-
-
-@dataclass
-class ControllerContext:
-    """A controller with the character and settings it was evolved with."""
-
-    controller: Controller
-    character: Character
-    sidecar: Path
-    sim: SimConfig
-    task: TaskConfig
-    fitness: FitnessConfig
-
-    @property
-    def task_class(self):
-        """The controller's task (:data:`luxogp.registry.tasks`)."""
-        from luxogp.registry import tasks
-
-        return tasks.get(self.task.name)
-
-    @property
-    def layout(self) -> Layout:
-        """The per-case columns and style terms of the controller's task."""
-        return self.task_class.layout
-
-    def runner(self, goals: Sequence[float] = ()):
-        from luxogp.parallel import CaseRunner
-
-        return CaseRunner(EvalSpec(str(self.sidecar), self.sim, self.task, self.fitness, tuple(goals)))
-
-
-def load_controller(path_or_controller: str | Path | Controller, character: str | None = None,
-                    base_dir: Path | None = None, backend: str | None = None) -> ControllerContext:
-    """Read a controller file (strictly) and resolve what it needs to be simulated.
-
-    It is simulated on the physics backend it was evolved on (its ``sim.backend``) unless
-    ``backend`` names another, which is allowed with a warning: the motion will differ.
-    """
-    if isinstance(path_or_controller, Controller):
-        ctl, source = path_or_controller, "<controller>"
-    else:
-        ctl, source = read_controller(path_or_controller), str(path_or_controller)
-        base_dir = base_dir or Path(path_or_controller).parent
-    meta = ctl.meta
-    spec = character or meta.get("character")
-    if not isinstance(spec, str):
-        raise ControllerFormatError("does not name its character (use --character)", source)
-    sidecar = resolve_character(spec, base_dir)
-    ch = load_character(sidecar)
-    recorded = meta.get("sim", {})
-    sections = {"sim": (SimConfig, {**recorded, "backend": backend} if backend and isinstance(recorded, dict)
-                        else recorded),
-                "task": (TaskConfig, meta.get("task", {})), "fitness": (FitnessConfig, meta.get("fitness", {}))}
-    settings = {}
-    for name, (model, data) in sections.items():
-        try:
-            settings[name] = model.model_validate(data)
-        except ValidationError as exc:
-            raise ControllerFormatError(f"settings: {name}: {describe(exc, data, model)}", source) from None
-    sim, task, fit = settings["sim"], settings["task"], settings["fitness"]
-    evolved_on = recorded.get("backend", "pybullet") if isinstance(recorded, dict) else "pybullet"
-    if backend and backend != evolved_on:
-        logger.warning("luxogp: warning: %s was evolved on %s; on %s its motion will differ", source, evolved_on,
-                       backend)
-    if tuple(ctl.joints) != ch.actuated:
-        raise ControllerFormatError(f"joints {list(ctl.joints)} do not match character "
-                                    f"'{ch.name}' ({list(ch.actuated)})", source)
-    expected = make_task(ch, task, fit).terminals
-    if tuple(ctl.terminals) != expected:
-        raise ControllerFormatError(f"terminals {' '.join(ctl.terminals)} do not match the task's "
-                                    f"({' '.join(expected)})", source)
-    return ControllerContext(ctl, ch, sidecar, sim, task, fit)
-
-
-def replay(controller: str | Path | Controller | ControllerContext, goals: float | Sequence,
-           character: str | None = None, backend: str | None = None, gait: bool = False) -> pd.DataFrame:
-    """Simulate a controller for each goal; one row per goal, columns as in ``best_cases.csv``.
-
-    A goal is a distance, or for a task whose cases have several parameters a tuple of them;
-    a sequence is always a sequence of goals.  ``gait``: the gait figures too
-    (:mod:`luxogp.analysis.gait`: take-offs, flights, hops, smoothness, work), from the same cases.
-    """
-    ctx = (controller if isinstance(controller, ControllerContext)
-           else load_controller(controller, character, backend=backend))
-    goals = [goals] if isinstance(goals, (int, float)) else list(goals)
-    goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
-                        ctx.layout, ctx.task.name)
-    check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness), goals)
-    if gait:
-        from luxogp.analysis.gait import gait_cases
-
-        cases, figures = gait_cases(ctx, goals)
-        return pd.concat([cases_frame(cases, ctx.fitness, ctx.layout), figures], axis=1)
-    runner = ctx.runner(goals)
-    try:
-        cases = runner.run(ctx.controller.trees, goals)
-    finally:
-        runner.close()
-    return cases_frame(cases, ctx.fitness, ctx.layout)
-

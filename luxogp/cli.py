@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from luxogp._version import __version__
-from luxogp.argtypes import allotment, goal_case
+from luxogp.config.argtypes import allotment, goal_case
 from luxogp.errors import LuxoError
 from luxogp.export.cli import BACKEND_HELP, add_export_command, cmd_export
 
@@ -158,9 +158,9 @@ def _speed_overrides(args: argparse.Namespace) -> list[str]:
 def cmd_run(args: argparse.Namespace) -> int:
     from luxogp.api import default_run_dir, resume_run, run, run_config
     from luxogp.errors import Interrupted
-    from luxogp.progress import ProgressBar
-    from luxogp.results import CHECKPOINT
-    from luxogp.signals import GracefulStop
+    from luxogp.results.folder import CHECKPOINT
+    from luxogp.results.progress import ProgressBar
+    from luxogp.results.signals import GracefulStop
 
     if args.resume is not None:
         if args.config is not None or args.overrides or args.seed is not None or args.out or args.force:
@@ -198,7 +198,7 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"mean final distance {100 * best['final_distance'].mean():.1f} cm, "
           f"hits {int(best['hit'].sum())}/{len(best)}")
     print(f"run folder: {result.run_dir}")
-    from luxogp.results import REPORT
+    from luxogp.results.folder import REPORT
 
     report = Path(result.run_dir) / REPORT
     if report.is_file():
@@ -221,10 +221,10 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from luxogp.analysis.sidecar import stands
     from luxogp.api import check_config
     from luxogp.character import resolve_character
     from luxogp.config import dump_config
-    from luxogp.sidecar import stands
 
     config = _load(args)
     check_config(config, args.config.parent, str(args.config))
@@ -238,7 +238,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_character(args: argparse.Namespace) -> int:
-    from luxogp.sidecar import init_character
+    from luxogp.analysis.sidecar import init_character
 
     made = init_character(args.urdf, args.out, name=args.name, force=args.force)
     print(f"wrote {made.path}; what it guessed:")
@@ -261,7 +261,7 @@ def _jsonable(value):
 
 
 def _controller_path(path: Path) -> Path:
-    from luxogp.results import BEST
+    from luxogp.results.folder import BEST
 
     return path / BEST if path.is_dir() else path
 
@@ -296,9 +296,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
           f"mean {s['mean_take_offs_per_s']:.1f} take-offs a second, {s['mean_hops']:.1f} hops, "
           f"{s['mean_hop_share']:.0%} of the travel in hops, {s['mean_high_freq']:.0%} of the joints' motion "
           f"above 8 Hz, {s['mean_work_j']:.1f} J of work")
-    for column, what in getattr(evaluation.task_class, "counts", {}).items():
+    for column, what in evaluation.task_class.counts.items():
         print(f"{what} on {s[f'{column}_count']}/{s['goals']}")
-    audit = getattr(evaluation.task_class, "audit", None) or {"counts": {}}
+    audit = evaluation.task_class.audit or {"counts": {}}
     for column, what in audit["counts"].items():
         if f"{column}_audit_count" in s:
             shown = ", ".join(f"{k}: {v}" for k, v in audit["params"].items())
@@ -325,10 +325,10 @@ def _print_keys(evaluation) -> None:
 
 
 def _evaluate_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis import evaluate_sweep, parse_goals
+    from luxogp.analysis import parse_goals
     from luxogp.analysis.plots import plot_heldout
-    from luxogp.analysis.sweep import HELDOUT
-    from luxogp.results import write_table
+    from luxogp.results.folder import write_table
+    from luxogp.sweep import HELDOUT, evaluate_sweep
 
     if args.character:
         raise LuxoError("--character applies to one controller, not to a sweep folder", args.controller)
@@ -368,7 +368,7 @@ def _print_heldout(table) -> None:
 
 def _warn_uncollected(sweep_dir: Path, command: str) -> None:
     """Say so when runs finished after the sweep folder's tables were written."""
-    from luxogp.analysis.sweep import uncollected_runs
+    from luxogp.sweep import uncollected_runs
 
     missing = uncollected_runs(sweep_dir) if (sweep_dir / "summary.csv").is_file() else []
     if missing:
@@ -379,12 +379,12 @@ def _warn_uncollected(sweep_dir: Path, command: str) -> None:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from luxogp.analysis.sweep import CLAIMS, HELDOUT, check_sweep, load_sweep, run_config, run_folder, run_sweep
     from luxogp.config import parse_overrides
     from luxogp.errors import Interrupted
-    from luxogp.progress import SweepProgress
-    from luxogp.results import BEST
-    from luxogp.signals import GracefulStop
+    from luxogp.results.folder import BEST
+    from luxogp.results.progress import SweepProgress
+    from luxogp.results.signals import GracefulStop
+    from luxogp.sweep import CLAIMS, HELDOUT, check_sweep, load_sweep, run_config, run_folder, run_sweep
 
     sweep, base = load_sweep(args.sweep)
     extra = dict(parse_overrides(args.overrides, str(args.sweep)))
@@ -423,8 +423,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
         print(f"\nheld out ({sweep.heldout}), each run's best:")
         _print_heldout(pd.read_csv(held))
-    from luxogp.analysis.sweep import tables_lock
     from luxogp.report import write_sweep_report
+    from luxogp.sweep import tables_lock
 
     with tables_lock(out):  # from the tables as they are, not as another process rewrites them
         report = write_sweep_report(out)[0]

@@ -2,9 +2,10 @@
 
 Targets are ``"module:attr"`` strings, so that registering imports nothing: a
 backend's engine, an exporter's pxr or a task's numpy code is loaded only when a
-run uses it, and :mod:`luxogp.registry` stays the bottom layer.  Style terms are
-not listed here: each task declares its own (``Task.layout.terms``), and
-``luxogp list terms`` reads them from the tasks.
+run uses it, and :mod:`luxogp.registry` stays the bottom layer.  The style terms
+listed here are those any task can take (a :class:`luxogp.tasks.TermSet`); each
+task declares its own besides (``Task.layout.terms``), and ``luxogp list terms``
+reads those from the tasks.
 """
 
 from __future__ import annotations
@@ -19,15 +20,20 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
      "GP-97's limbo: hop to the X under a pole across the path without touching it"),
     ("tasks", "hop_flight", "luxogp.tasks.flight:FlightHopTask",
      "hop, in hops: style terms that ask for flight (shuffle) and punish chatter"),
-    ("selections", "tournament", "luxogp.selection:tournament",
+    ("terms", "chatter", "luxogp.tasks.flight:FlightTerms",
+     "take-offs a second before arrival over max_take_offs (1 at that rate or more); any task (task.terms)"),
+    ("terms", "shuffle", "luxogp.tasks.flight:FlightTerms",
+     "1 - the share of the travel before arrival made in flights of min_flight or more; any task (task.terms)"),
+    ("selections", "tournament", "luxogp.search.selection:tournament",
      "the best of gp.tournament_size individuals drawn at random"),
-    ("selections", "proportionate", "luxogp.selection:proportionate",
+    ("selections", "proportionate", "luxogp.search.selection:proportionate",
      "roulette on Koza's adjusted fitness 1 / (1 + f)"),
-    ("selections", "lexicase", "luxogp.selection:lexicase",
+    ("selections", "lexicase", "luxogp.search.selection:lexicase",
      "semi-dynamic epsilon-lexicase over per-goal fitness and the task's lexicase terms"),
-    ("phases", "sqrt", "luxogp.fitness:phase_sqrt", "phi = sqrt(x), x = g / (G - 1) or the budget spent: GP-97's"),
-    ("phases", "linear", "luxogp.fitness:phase_linear", "phi = x, the run's progress"),
-    ("phases", "constant", "luxogp.fitness:phase_constant", "phi = 1 from the first generation"),
+    ("phases", "sqrt", "luxogp.tasks.fitness:phase_sqrt",
+     "phi = sqrt(x), x = g / (G - 1) or the budget spent: GP-97's"),
+    ("phases", "linear", "luxogp.tasks.fitness:phase_linear", "phi = x, the run's progress"),
+    ("phases", "constant", "luxogp.tasks.fitness:phase_constant", "phi = 1 from the first generation"),
     ("samplers", "poisson", "luxogp.tasks.cases:poisson_goals",
      "Poisson-disk goals over the range (GP-97's spread of fitness cases)"),
     ("samplers", "stratified", "luxogp.tasks.cases:stratified_goals",

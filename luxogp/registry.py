@@ -54,27 +54,50 @@ class Entry:
     description: str
     origin: str  # "luxogp" for the built-ins, else the distribution that registered it
     params: Any = None  # a pydantic model of the plugin's own config parameters, if it has any
+    base: str | None = None  # "module:attr" of the class every plugin of this kind subclasses (its contract)
 
     def load(self) -> Any:
-        """The plugin object (importing its module on first use)."""
+        """The plugin object (importing its module on first use), checked against its kind's contract."""
         if not isinstance(self.target, str):
-            return self.target
-        module, _, attr = self.target.partition(":")
-        try:
-            obj = importlib.import_module(module)
-            for part in attr.split(".") if attr else ():
-                obj = getattr(obj, part)
-        except (ImportError, AttributeError) as exc:
-            raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}) cannot be loaded from "
-                                f"{self.target}: {exc}") from None
+            obj = self.target
+        else:
+            try:
+                obj = _resolve(self.target)
+            except (ImportError, AttributeError) as exc:
+                raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}) cannot be loaded from "
+                                    f"{self.target}: {exc}") from None
+        if self.base is not None:
+            base = _resolve(self.base)
+            if not (isinstance(obj, type) and issubclass(obj, base)):
+                shown = self.target if isinstance(self.target, str) else repr(obj)
+                raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}): {shown} is not a subclass of "
+                                    f"{base.__module__.rsplit('.', 1)[0]}.{base.__name__} (its contract: "
+                                    f"docs/plugins.md)")
         return obj
+
+    def params_model(self) -> Any:
+        """The pydantic model of the plugin's own parameters: ``params=`` at registration (a model or
+        ``"module:attr"``), else the plugin object's ``Params`` attribute (a task class's, a selection
+        function's...), else None: it takes none."""
+        if self.params is not None:
+            return _resolve(self.params) if isinstance(self.params, str) else self.params
+        return getattr(self.load(), "Params", None)
+
+
+def _resolve(target: str) -> Any:
+    """The object a ``"module:attr"`` string names."""
+    module, _, attr = target.partition(":")
+    obj = importlib.import_module(module)
+    for part in attr.split(".") if attr else ():
+        obj = getattr(obj, part)
+    return obj
 
 
 class Registry:
     """The plugins of one kind, by name."""
 
-    def __init__(self, kind: str, singular: str) -> None:
-        self.kind, self.singular = kind, singular
+    def __init__(self, kind: str, singular: str, base: str | None = None) -> None:
+        self.kind, self.singular, self.base = kind, singular, base
         self._entries: dict[str, Entry] = {}
 
     def register(self, name: str, target: Any, description: str = "", *, params: Any = None) -> Entry:
@@ -87,7 +110,7 @@ class Registry:
         if old is not None and (old.origin, old.target) != (origin, target):
             raise RegistryError(f"{self.singular} '{name}' is registered twice: by {old.origin} and by {origin}")
         entry = Entry(self.singular, name, target, description.strip().splitlines()[0] if description.strip() else "",
-                      origin, params)
+                      origin, params, self.base)
         self._entries[name] = entry
         return entry
 
@@ -147,12 +170,12 @@ class Registry:
 
 
 characters = Registry("characters", "character")
-tasks = Registry("tasks", "task")
-terms = Registry("terms", "style term")
+tasks = Registry("tasks", "task", base="luxogp.tasks.base:Task")  # luxogp.tasks.Task is the contract
+terms = Registry("terms", "style term", base="luxogp.tasks.base:TermSet")  # terms any task can take
 selections = Registry("selections", "selection method")
 phases = Registry("phases", "phase function")
 samplers = Registry("samplers", "case sampler")
-backends = Registry("backends", "physics backend")
+backends = Registry("backends", "physics backend", base="luxogp.sim.backend:World")  # luxogp.sim.World
 exporters = Registry("exporters", "exporter")
 
 #: every kind, by the name ``luxogp list`` takes
@@ -260,9 +283,8 @@ def task_terms() -> list[Entry]:
     declared: dict[str, list] = {}  # term -> the tasks that declare it, and its help
     for task in tasks.entries():
         cls = task.load()
-        helps = getattr(cls, "TERMS_HELP", {})
         for term in cls.layout.terms:
-            declared.setdefault(term, []).append((task, helps.get(term, "")))
+            declared.setdefault(term, []).append((task, cls.TERMS_HELP.get(term, "")))
     for term, by in declared.items():
         if term not in found:
             first = by[0][0]

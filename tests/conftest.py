@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 
 import pytest
@@ -35,6 +36,35 @@ def lamp_sidecar() -> str:
 @pytest.fixture
 def tiny():
     return tiny_config
+
+
+@pytest.fixture
+def clean_registries():
+    """Leave the registries as they were (a test may load the test plugin or register throw-away names)."""
+    from luxogp import registry
+
+    registry._builtins()
+    saved = {kind: dict(reg._entries) for kind, reg in registry.REGISTRIES.items()}
+    loaded, failures = registry._loaded, list(registry._failures)
+    yield
+    for kind, reg in registry.REGISTRIES.items():
+        reg._entries.clear()
+        reg._entries.update(saved[kind])
+    registry._loaded = loaded
+    registry._failures[:] = failures
+    sys.modules.pop("luxogp_testplugin", None)
+
+
+@pytest.fixture
+def test_plugin(clean_registries, monkeypatch):
+    """tests/plugins on the path, as if ``pip install`` had put luxogp-testplugin there."""
+    from luxogp import registry
+
+    plugins = ROOT / "tests" / "plugins"
+    monkeypatch.syspath_prepend(str(plugins))
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(plugins), os.environ.get("PYTHONPATH")])))
+    registry.load_plugins(force=True)
+    return plugins
 
 
 # --------------------------------------------------------------------------- fault-injection counts

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from luxogp.results import RUNNING, write_table
+from luxogp.results.folder import RUNNING, write_table
 
 
 def running_copy(finished: Path, dest: Path, generations: int = 1) -> Path:

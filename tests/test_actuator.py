@@ -15,8 +15,8 @@ from luxogp.api import load_controller
 from luxogp.character import resolve_character
 from luxogp.config import FitnessConfig, SimConfig, TaskConfig, load_config
 from luxogp.errors import ConfigError
-from luxogp.parallel import CaseRunner, EvalSpec
-from luxogp.sim import case_time, simulate
+from luxogp.search.parallel import CaseRunner, EvalSpec
+from luxogp.sim import simulate
 from luxogp.sim.backend import Actuator
 from luxogp.sim.program import build_program, callable_code
 
@@ -38,7 +38,7 @@ def run(sim: SimConfig, fn, duration: float = 0.5):
         code = callable_code(controller, runner.task.terminals, 3)
         program = build_program(runner.world, code, runner.task, torque_probe=torques.append)
         episode = runner.task.episode(0.2)
-        row = simulate(runner.world, program, episode, case_time(episode, runner.spec.task))
+        row = simulate(runner.world, program, episode, episode.case_time)
     finally:
         runner.close()
     return row, calls, np.array(torques)

@@ -10,9 +10,10 @@ import pytest
 from helpers import tiny_config
 
 import luxogp
-from luxogp.analysis import evaluate, load_sweep, parse_goals, run_sweep
+from luxogp.analysis import evaluate, parse_goals
 from luxogp.analysis.plots import plot_best_of_run, plot_sweep
 from luxogp.errors import ConfigError, LuxoError
+from luxogp.sweep import load_sweep, run_sweep
 
 ROOT = Path(__file__).resolve().parent.parent
 SMOKE = ROOT / "configs" / "sweeps" / "smoke.yaml"
@@ -160,8 +161,8 @@ def test_plot_without_runs_is_a_clear_error(tmp_path):
 
 
 def test_interrupted_sweep_run_resumes_from_its_checkpoint(tmp_path):
-    from luxogp.analysis.sweep import run_config
     from luxogp.errors import Interrupted
+    from luxogp.sweep import run_config
 
     out = tmp_path / "smoke"
     _, first = run_sweep(SMOKE, out)
@@ -286,7 +287,7 @@ def test_evaluate_sweep_names_finished_runs_its_summary_does_not_list(tmp_path):
 
 
 def test_simulated_seconds_count_every_case_the_run_simulated(tmp_path):
-    from luxogp.analysis.sweep import simulated_seconds
+    from luxogp.sweep import simulated_seconds
 
     # validation and tuning cases are simulated too: the journal holds them all
     cfg = tiny_config(**{"task.rest_time": 0.25, "cases.count": 4, "cases.validation": 2, "gp.tune_top": 1,
@@ -298,8 +299,8 @@ def test_simulated_seconds_count_every_case_the_run_simulated(tmp_path):
 
 
 def test_simulated_seconds_give_a_paced_case_its_own_allotment(tmp_path):
-    from luxogp.analysis.sweep import simulated_seconds
     from luxogp.config import dump_config
+    from luxogp.sweep import simulated_seconds
 
     folder = tmp_path / "run"
     folder.mkdir()
@@ -314,7 +315,7 @@ def test_simulated_seconds_give_a_paced_case_its_own_allotment(tmp_path):
 
 
 def test_a_sweep_with_heldout_goals_scores_each_run_as_it_finishes(tmp_path):
-    from luxogp.analysis.sweep import HELDOUT
+    from luxogp.sweep import HELDOUT
 
     spec = "0.1:0.3:3"
     sweep_file = tmp_path / "held.yaml"

@@ -18,7 +18,6 @@ from deap import gp
 from luxogp.api import load_controller
 from luxogp.character import load_character
 from luxogp.config import FitnessConfig, SimConfig, TaskConfig, load_config
-from luxogp.fitness import cases_frame
 from luxogp.gp.controller import controller_code
 from luxogp.gp.primitives import make_pset
 from luxogp.gp.rng import stream
@@ -26,6 +25,7 @@ from luxogp.gp.tree import from_deap
 from luxogp.sim import make_world, simulate
 from luxogp.sim.program import build_program, callable_code
 from luxogp.tasks import make_task
+from luxogp.tasks.fitness import cases_frame
 
 ROOT = Path(__file__).resolve().parent.parent
 BACKENDS = ("pybullet", "mujoco")
@@ -273,7 +273,7 @@ def test_goal_sensitivity_moves_a_standing_lamps_distance_by_the_goals_own_move(
     final distance by exactly that: the tool scales the goals it says and reads the distance."""
     from luxogp.character import resolve_character
     from luxogp.gp.tree import Const
-    from luxogp.parallel import CaseRunner, EvalSpec
+    from luxogp.search.parallel import CaseRunner, EvalSpec
 
     tool = _tool("goal_sensitivity")
     config = load_config(ROOT / "configs" / "lamp_hop.yaml", overrides={"sim.backend": backend})

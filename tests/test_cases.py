@@ -70,8 +70,8 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     import hashlib
     import json
 
-    from luxogp.checkpoint import LATER, UNHASHED, config_hash
     from luxogp.config import load_config
+    from luxogp.results.checkpoint import LATER, UNHASHED, config_hash
 
     config = load_config()
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}

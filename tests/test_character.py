@@ -188,3 +188,11 @@ def test_a_hostile_sidecar_or_urdf_is_refused_in_one_line(tmp_path, what):
     with pytest.raises(CharacterError) as err:
         load_character(folder)
     assert str(folder) in str(err.value) and "\n" not in str(err.value), str(err.value)
+
+
+def test_the_shipped_characters_are_found_from_any_working_directory(tmp_path, monkeypatch):
+    from luxogp.character import available_characters, resolve_character
+
+    monkeypatch.chdir(tmp_path)  # no ./characters here: the bundled or the repository's ones
+    assert resolve_character("lamp").name == "character.yaml"
+    assert {"lamp", "hopper", "stool", "inchworm", "swivel_lamp"} <= set(available_characters())

@@ -10,12 +10,12 @@ import pytest
 from helpers import tiny_config
 
 import luxogp
-from luxogp import results
 from luxogp.api import resume_run
-from luxogp.checkpoint import CheckpointError, config_hash, read_checkpoint
 from luxogp.config import dump_config
 from luxogp.errors import Interrupted, OutputError
 from luxogp.gp import controller_text
+from luxogp.results import folder as results
+from luxogp.results.checkpoint import CheckpointError, config_hash, read_checkpoint
 
 TINY = {"gp.population": 10, "gp.generations": 4, "task.duration": 0.4}
 

@@ -116,7 +116,7 @@ def test_cli_misspelt_key_is_one_line_exit_2(tmp_path):
 def test_the_recommended_config_is_the_arm_it_was_measured_as():
     """configs/lamp_hop.yaml runs what the recipe_mujoco sweep ran, so its results page holds for it;
     on pybullet it is the recipe_pace arm, the same settings screened there."""
-    from luxogp.analysis.sweep import load_sweep, run_config
+    from luxogp.sweep import load_sweep, run_config
 
     def arm(sweep_file: str) -> dict:
         sweep, base = load_sweep(ROOT / "configs" / "sweeps" / sweep_file)

@@ -161,7 +161,7 @@ def test_a_dask_cluster_of_differently_set_workers_gives_the_same_run(probes, tm
             luxogp.run(config, out=tmp_path / "run")
             # each worker's setting, and whether it simulated any of the individuals
             state = client.run(lambda: (os.environ.get("OPENBLAS_CORETYPE"),
-                                        bool(importlib.import_module("luxogp.parallel")._DASK_RUNNERS)))
+                                        bool(importlib.import_module("luxogp.search.parallel")._DASK_RUNNERS)))
         finally:
             for worker in workers:
                 worker.terminate()
@@ -180,7 +180,7 @@ def test_a_dask_cluster_of_differently_set_workers_gives_the_same_run(probes, tm
 #: glibc's maths functions take their FMA code path only with both FMA and AVX2; this switches it off
 NO_FMA = {"GLIBC_TUNABLES": "glibc.cpu.hwcaps=-FMA,-AVX2"}
 FINGERPRINT = ("import sys; sys.path.insert(0, 'tests'); from helpers import tiny_config; "
-               "from luxogp.api import simulation_fingerprint; from luxogp.parallel import EvalSpec; "
+               "from luxogp.api import simulation_fingerprint; from luxogp.search.parallel import EvalSpec; "
                "from luxogp.character import resolve_character; c = tiny_config(**{{'sim.backend': '{backend}'}}); "
                "print(simulation_fingerprint(EvalSpec(str(resolve_character('lamp')), c.sim, c.task, c.fitness, ())))")
 

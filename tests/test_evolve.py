@@ -8,9 +8,9 @@ import pytest
 from deap import gp
 
 from luxogp.config import FitnessConfig, GPConfig
-from luxogp.evolve import Evolution, Individual, select_proportionate
 from luxogp.gp import make_pset
 from luxogp.gp.rng import RNG, stream
+from luxogp.search.evolve import Evolution, Individual, select_proportionate
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.hop import CASE_COLUMNS, COL
 

@@ -24,11 +24,11 @@ from export_helpers import (
 from luxogp import registry
 from luxogp.api import load_controller
 from luxogp.cli import main
+from luxogp.config.export import ExportConfig
 from luxogp.errors import LuxoError
 from luxogp.export import formats as formats_module
 from luxogp.export.formats import ExportOptions, export, export_bytes, exporters, format_for
 from luxogp.export.motion import Motion, frame_steps, record_motions
-from luxogp.export.settings import ExportConfig
 from luxogp.export.transforms import compose, quat_angle, quat_from_rpy
 from luxogp.gp import controller_from_text
 

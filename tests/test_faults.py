@@ -24,7 +24,7 @@ import yaml
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from luxogp.checkpoint import DELAY_ENV, UNHASHED, read_checkpoint
+from luxogp.results.checkpoint import DELAY_ENV, UNHASHED, read_checkpoint
 
 pytestmark = pytest.mark.faults
 
@@ -456,7 +456,7 @@ def test_unwritable_output_folder_through_the_cli(tmp_path, fault_counts):
 def test_disk_full_mid_run_through_the_cli(tmp_path, fault_counts, monkeypatch):
     import errno
 
-    from luxogp import results
+    from luxogp.results import folder as results
 
     out = tmp_path / "run"
     real_open = open

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from luxogp.config import FitnessConfig, TaskConfig
-from luxogp.fitness import case_fitness, fitness, hits, phase, style
 from luxogp.sim.backend import State
+from luxogp.tasks.fitness import case_fitness, fitness, hits, phase, style
 from luxogp.tasks.hop import COL, HopTask
 
 
@@ -153,7 +153,7 @@ def test_rest_window_reads_the_end_but_hits_only_count_in_the_allotment(lamp):
 
 def test_rest_window_is_simulated(lamp_sidecar):
     from luxogp.config import load_config
-    from luxogp.parallel import CaseRunner, EvalSpec
+    from luxogp.search.parallel import CaseRunner, EvalSpec
 
     cfg = load_config(overrides={"task.duration": 0.5, "task.rest_time": 0.25})
     runner = CaseRunner(EvalSpec(lamp_sidecar, cfg.sim, cfg.task, cfg.fitness, (0.2,)))

@@ -12,7 +12,7 @@ from report_helpers import add_generation, running_copy
 from luxogp.export.generations import kept_generations, middle_case
 from luxogp.gp.io import read_controller
 from luxogp.report.folder import read_run, sweep_of
-from luxogp.results import GENERATIONS_GLB
+from luxogp.results.folder import GENERATIONS_GLB
 
 
 def test_the_run_keeps_each_generations_best_when_it_changed(demo_run):

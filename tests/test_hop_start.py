@@ -65,12 +65,31 @@ def test_clock_hop_makes_a_clock_for_any_character(tmp_path):
     assert len(ctx.controller.trees) == stool.n_joints and (out.parent / "stool_cases.csv").is_file()
 
 
-@pytest.mark.parametrize("config", ["lamp_hop_quick.yaml", "lamp_hop_flight.yaml"])
-def test_the_demo_and_the_hop_recipe_start_from_the_clock_hop(config):
+@pytest.mark.parametrize(("config", "start"), [("lamp_hop_quick.yaml", "clock_hop_lamp.sexp"),
+                                               ("lamp_hop_flight.yaml", "clock_hop_lamp.sexp"),
+                                               ("lamp_hop_aimed.yaml", "clock_hop_lamp_aimed.sexp")])
+def test_the_demo_and_the_hop_recipes_start_from_a_clock_hop(config, start):
     cfg = luxogp.load_config(ROOT / "configs" / config)
     assert cfg.task.name == "hop_flight" and "sin" in cfg.gp.functions
-    assert [Path(p).name for p in cfg.gp.start_from] == ["clock_hop_lamp.sexp"]
+    assert [Path(p).name for p in cfg.gp.start_from] == [start]
     assert cfg.sim.backend == "mujoco"
+
+
+def test_the_aimed_recipe_is_the_aimed_arm_of_its_screening():
+    # configs/lamp_hop_aimed.yaml and the sweeps' aimed arm (lamp_hop_flight.yaml with the aimed start) are one
+    # config but for its name, which changes no bit of a run
+    import yaml
+
+    recipe = luxogp.load_config(ROOT / "configs" / "lamp_hop_aimed.yaml").to_dict()
+    for name in ("hop_recipe_aimed.yaml", "hop_aimed.yaml"):
+        sweep = yaml.safe_load((ROOT / "configs" / "sweeps" / name).read_text())
+        assert sweep["base"] == "../lamp_hop_flight.yaml"
+        (arm,) = [v["set"] for v in sweep["values"] if v["label"] == "aimed"]
+        assert arm == {"gp.start_from": ["../docs/results/clock_hop_lamp_aimed.sexp"]}
+    flight = luxogp.load_config(ROOT / "configs" / "lamp_hop_flight.yaml",
+                                overrides={"gp.start_from": ["../docs/results/clock_hop_lamp_aimed.sexp"]}).to_dict()
+    recipe.pop("name"), flight.pop("name")
+    assert recipe == flight
 
 
 def test_hop_table_counts_the_runs_that_are_robust_and_hop(tmp_path):
@@ -93,3 +112,51 @@ def test_hop_table_counts_the_runs_that_are_robust_and_hop(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert "| sweep | start | 3 | 2 of 3 (21–94 %) | 2 of 3 (21–94 %) | **1 of 3 (6–79 %)** | – |" in proc.stdout
     assert "| start | 2 | 1.90 | 9/20 | 0 | no | 16/16 | yes |" in proc.stdout
+
+
+AIMED = ROOT / "docs" / "results" / "clock_hop_lamp_aimed.sexp"
+
+
+def clock_tool():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("clock_hop", ROOT / "tools" / "clock_hop.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_aimed_hop_is_the_clock_with_its_swing_shrinking_near_the_x():
+    from luxogp.gp.io import tree_line
+
+    tool, clock, aimed = clock_tool(), read_controller(CLOCK), read_controller(AIMED)
+    origin = aimed.meta["origin"]
+    assert origin["seed"] == clock.meta["origin"]["seed"] and {"s0", "reach", "stop"} <= set(origin)
+    # the same clock (w, swings, centres, phases) as the published one, read back from its trees
+    lines = [tree_line(t) for t in clock.trees]
+    w = float(lines[0].split("(* ")[1].split()[0])
+    x = [w]
+    for j, line in enumerate(lines):
+        lo, hi = (float(v) for v in line.rstrip(")").split()[-2:])
+        phase = float(line.split("(sin (+ ")[1].split()[0])
+        x += [(hi - lo) / 2, (lo + hi) / 2] + ([phase] if j else [])
+    trees = tool.aimed_trees(__import__("numpy").array(x), origin["s0"], origin["reach"], origin["stop"])
+    assert [tree_line(t) for t in aimed.trees] == [tree_line(t) for t in tool.Template("lamp").controller(trees).trees]
+
+
+def test_the_aimed_hop_is_robust_and_hops_on_the_held_out_goals():
+    ev = evaluate(load_controller(AIMED), parse_goals("0.05:0.60:20"))
+    assert ev.summary["robust"] and ev.summary["hops"], ev.summary
+    assert ev.summary["within_tolerance_at_end"] >= 13
+
+
+def test_the_aim_is_chosen_by_its_neighbourhood_the_same_each_time(monkeypatch):
+    import numpy as np
+
+    tool = clock_tool()
+    monkeypatch.setattr(tool, "AIM_GRID", {"s0": (0.7, 0.75), "reach": (30.0,), "stop": (1.0, 1.2)})
+    monkeypatch.setattr(tool, "AIM_GOALS", (0.1, 0.3))
+    x = np.array([6.085, 20.35, 18.05, 0.0, -34.402, 0.54, 56.88, 8.77, 0.337])  # the published clock
+    template = tool.Template("lamp")
+    first = tool.aim(x, template, None)
+    assert first == tool.aim(x, template, None) and first in {(a, 30.0, c) for a in (0.7, 0.75) for c in (1.0, 1.2)}

@@ -15,11 +15,11 @@ from test_evolve import make_evolution
 
 import luxogp
 from luxogp.character import load_character
-from luxogp.checkpoint import read_checkpoint
 from luxogp.errors import ConfigError, Interrupted
-from luxogp.evolve import Individual, islands
 from luxogp.gp import make_pset
 from luxogp.gp.rng import RNG, stream
+from luxogp.results.checkpoint import read_checkpoint
+from luxogp.search.evolve import Individual, islands
 from luxogp.tasks import make_task
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.hop import CASE_COLUMNS, COL
@@ -56,7 +56,7 @@ def test_without_migration_offspring_come_from_their_own_island_only():
 def test_migration_sends_copies_of_the_best_around_the_ring_in_place_of_the_worst():
     evo = make_evolution(population=12, islands=2, migration_interval=3, migrants=2)
     pop = population(evo)
-    demes = evo.migrate(islands(pop, 2), g=2)  # (2 + 1) % 3 == 0
+    demes = evo.structure.migrate(islands(pop, 2), g=2)  # (2 + 1) % 3 == 0
     for i, source in ((0, pop[6:8]), (1, pop[0:2])):
         deme = demes[i]
         assert [ind.fitness.values[0] for ind in deme[:4]] == [0.0, 1.0, 2.0, 3.0]  # the best 4 stay
@@ -65,7 +65,7 @@ def test_migration_sends_copies_of_the_best_around_the_ring_in_place_of_the_wors
         assert [ind.fitness.values[0] for ind in incoming] == [0.0, 1.0]
         assert all(a is not b for a, b in zip(incoming, source, strict=True))  # copies
     assert [ind.key() for ind in pop[:6]] == ["\n".join(["t"] * evo.n_trees)] * 6  # the old lists are untouched
-    assert evo.migrate(islands(pop, 2), g=1) == islands(pop, 2)
+    assert evo.structure.migrate(islands(pop, 2), g=1) == islands(pop, 2)
 
 
 def test_one_island_breeds_as_before():
@@ -126,7 +126,7 @@ def test_cull_picks_the_island_of_the_best_champion():
     final = [ind.fitness.values[0] for ind in pop]
     kept, kept_final, cost = evo.cull(pop, final)  # no validation goals: judged on the training fitness
     assert kept == pop[4:8] and kept_final == [1.0, 2.0, 3.0, 4.0] and cost == 0
-    assert evo.demes(0) == 3 and evo.demes(1) == 1 and evo.examined(3, 4) == 12 * 2 + 4 * 2
+    assert evo.structure.demes(0) == 3 and evo.structure.demes(1) == 1 and evo.examined(3, 4) == 12 * 2 + 4 * 2
 
 
 def test_cull_judges_the_champions_on_the_validation_goals_not_the_training_ones():

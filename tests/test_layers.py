@@ -11,14 +11,14 @@ from helpers import assert_same_with_two_workers_and_after_a_resume, tiny_config
 from test_evolve import make_evolution
 
 from luxogp.errors import ConfigError
-from luxogp.evolve import Individual
 from luxogp.gp.rng import stream
+from luxogp.search.evolve import Individual
 
 
 def test_layers_hold_hornbys_polynomial_ages():
     evo = make_evolution(population=50, layers=5, age_gap=5)
-    assert evo.age_limits() == [5, 10, 20, 45, math.inf]
-    assert make_evolution(population=20, layers=2, age_gap=3).age_limits() == [3, math.inf]
+    assert evo.structure.age_limits() == [5, 10, 20, 45, math.inf]
+    assert make_evolution(population=20, layers=2, age_gap=3).structure.age_limits() == [3, math.inf]
 
 
 def tagged(evo, terminal: str, fit: float, age: int) -> Individual:

@@ -13,12 +13,12 @@ import luxogp
 from luxogp.analysis.evaluate import is_robust
 from luxogp.analysis.stats import wilson_interval
 from luxogp.api import resume_run
-from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig
 from luxogp.errors import ConfigError, Interrupted
-from luxogp.evolve import lexicase_errors
-from luxogp.fitness import case_fitness
+from luxogp.search.cache import CaseCache
+from luxogp.search.evolve import lexicase_errors
 from luxogp.tasks.cases import CaseSchedule, case_schedule
+from luxogp.tasks.fitness import case_fitness
 from luxogp.tasks.hop import CASE_COLUMNS, COL
 
 #: down-sampled, resampled every 2 generations, validated, lexicase

@@ -11,7 +11,7 @@ from helpers import tiny_config
 
 import luxogp
 from luxogp.gp import controller_text
-from luxogp.parallel import DaskEvaluator, split
+from luxogp.search.parallel import DaskEvaluator, split
 
 pytest.importorskip("distributed")
 

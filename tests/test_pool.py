@@ -11,11 +11,11 @@ import pytest
 from helpers import slow_echo, tiny_config
 
 import luxogp
-from luxogp import pool as pool_module
 from luxogp.gp.controller import compile_trees  # noqa: F401  (the workers import it too)
 from luxogp.gp.tree import Const, Op, Var
-from luxogp.parallel import CaseRunner, EvalSpec, PoolEvaluator, SerialEvaluator
-from luxogp.pool import SupervisedPool, WorkerError
+from luxogp.search import pool as pool_module
+from luxogp.search.parallel import CaseRunner, EvalSpec, PoolEvaluator, SerialEvaluator
+from luxogp.search.pool import SupervisedPool, WorkerError
 from luxogp.tasks.hop import COL
 
 pytestmark = pytest.mark.faults

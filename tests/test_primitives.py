@@ -5,7 +5,7 @@ import random
 import pytest
 from deap import gp
 
-from luxogp.exact import sin
+from luxogp.core.exact import sin
 from luxogp.gp.primitives import FUNCTIONS, TABLE1_FUNCTIONS, ifltz, make_pset, protected_div
 from luxogp.gp.rng import RNG
 
@@ -73,7 +73,7 @@ def test_pset_terminals_and_constants():
 
 
 def test_individual_with_constants_pickles():
-    from luxogp.evolve import Individual
+    from luxogp.search.evolve import Individual
 
     pset = make_pset(TERMS)
     RNG.current = random.Random(1)

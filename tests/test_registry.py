@@ -22,33 +22,10 @@ from luxogp.character import available_characters, load_character, resolve_chara
 from luxogp.config import TaskConfig
 from luxogp.errors import CharacterError, ConfigError, Interrupted
 from luxogp.registry import REGISTRIES, RegistryError
+from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import CASE_COLUMNS
 
 PLUGINS = ROOT / "tests" / "plugins"
-
-
-@pytest.fixture
-def clean_registries():
-    """Leave the registries as they were (a test may load the test plugin or register throw-away names)."""
-    registry._builtins()
-    saved = {kind: dict(reg._entries) for kind, reg in REGISTRIES.items()}
-    loaded, failures = registry._loaded, list(registry._failures)
-    yield
-    for kind, reg in REGISTRIES.items():
-        reg._entries.clear()
-        reg._entries.update(saved[kind])
-    registry._loaded = loaded
-    registry._failures[:] = failures
-    sys.modules.pop("luxogp_testplugin", None)
-
-
-@pytest.fixture
-def test_plugin(clean_registries, monkeypatch):
-    """tests/plugins on the path, as if ``pip install`` had put luxogp-testplugin there."""
-    monkeypatch.syspath_prepend(str(PLUGINS))
-    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(filter(None, [str(PLUGINS), os.environ.get("PYTHONPATH")])))
-    registry.load_plugins(force=True)
-    return PLUGINS
 
 
 def cli(*args, env_extra=None, cwd=None):
@@ -281,16 +258,19 @@ def test_a_misspelt_plugin_target_is_found_by_check_before_a_run(clean_registrie
     from luxogp.api import check_config
 
     with registry.registering_as("a-plugin"):
-        registry.selections.register("typo", "luxogp.selection:tournamnet", "a selection whose target is misspelt")
+        registry.selections.register("typo", "luxogp.search.selection:tournamnet",
+                                     "a selection whose target is misspelt")
         registry.phases.register("gone", "no_such_module_anywhere:phase", "a phase whose module is missing")
     for key, name in (("gp.selection", "typo"), ("fitness.phase", "gone")):
-        cfg = tiny_config(**{key: name})  # the name is registered: the config is valid
+        # the config loads the plugin to check its parameters against its own model: one line, before any run
         with pytest.raises(ConfigError, match=f"'{name}' \\(a-plugin\\) cannot be loaded from") as err:
-            check_config(cfg, source="run.yaml")
-        assert str(err.value).startswith("run.yaml: ") and "\n" not in str(err.value)
+            tiny_config(**{key: name})
+        assert str(err.value).startswith(str(ROOT / "configs")) and "\n" not in str(err.value)
         with pytest.raises(ConfigError, match="cannot be loaded from"):
-            luxogp.run(cfg, out=tmp_path / name)
-        assert not (tmp_path / name / "log.csv").exists()  # refused before a generation
+            luxogp.run(luxogp.load_config(ROOT / "configs" / "lamp_hop_quick_scratch.yaml", overrides={key: name}),
+                       out=tmp_path / name)
+        assert not (tmp_path / name).exists()  # refused before a generation
+    check_config(tiny_config(), source="run.yaml")  # what is registered and loads passes
 
 
 def test_a_setting_a_task_does_not_read_is_refused(test_plugin):
@@ -321,3 +301,64 @@ def test_a_task_whose_result_does_not_match_its_layout_is_one_line(clean_registr
     with pytest.raises(luxogp.LuxoError, match=r"task 'short': a case's result has shape \(10,\), its layout "
                                                r"names 11 columns \(goal, final_distance"):
         luxogp.run(cfg, write=False)
+
+
+class NotATask:
+    """A class with a task's parts that does not subclass luxogp.tasks.Task."""
+
+    name = "not_a_task"
+    layout = Layout(columns=("goal", "final_distance", "hit", "main", "failed", "end_speed", "fall"), terms={})
+
+
+class NotAWorld:
+    takes_props = False
+
+    def __init__(self, character, sim):
+        pass
+
+
+def test_a_task_or_backend_outside_its_contract_is_refused_in_one_line(clean_registries):
+    registry.tasks.register("not_a_task", NotATask, "a look-alike")
+    with pytest.raises(ConfigError, match=r"task 'not_a_task' \(luxogp\): .*NotATask.* is not a subclass of "
+                                          r"luxogp\.tasks\.Task"):
+        tiny_config(**{"task.name": "not_a_task"})
+    registry.backends.register("not_a_world", NotAWorld, "a look-alike")
+    with pytest.raises(luxogp.LuxoError, match=r"physics backend 'not_a_world' .* is not a subclass of luxogp\.sim\."
+                                               r"World"):
+        from luxogp.sim import make_world
+        make_world(load_character("lamp"), tiny_config().sim.model_copy(update={"backend": "not_a_world"}))
+
+
+def test_a_task_gets_every_optional_part_from_the_contract():
+    from luxogp.tasks import Episode, Task
+
+    class Bare(Task):
+        name = "bare"
+        layout = Layout(columns=("goal", "final_distance", "hit", "main", "failed", "end_speed", "fall"), terms={})
+
+    cfg = tiny_config()
+    task = Bare(load_character("lamp"), cfg.task, cfg.fitness)
+    assert task.step_code is None and task.props == () and task.Params is None and task.counts == {}
+    assert task.fitness_cases(cfg.cases, 1, "training") is None  # goal distances drawn as cases says
+    assert task.probe_case == 0.3 and task.case_name(0.25) == "bare_0.250m" and task.key_report(None, []) is None
+    assert task.goal_point(task.character, 0.25)[0] == pytest.approx(task.character.start_position[0] + 0.25)
+    task.check_case(0.4)  # accepts anything
+    episode = Episode(task, 0.4)
+    assert episode.case_time == cfg.task.case_time and episode.prop_poses() == {} and episode.goal_xy is None
+    with pytest.raises(NotImplementedError, match="Task.episode"):
+        task.episode(0.4)
+    with pytest.raises(NotImplementedError, match="Episode.observe"):
+        episode.observe(None, 0.0)
+
+
+def test_a_character_on_the_path_that_a_plugin_also_registers_is_a_clash(test_plugin, tmp_path, monkeypatch):
+    stick = test_plugin / "luxogp_testplugin" / "stick"
+    assert resolve_character("stick") == stick / "character.yaml"  # the plugin's
+    shadow = tmp_path / "chars" / "stick"
+    shutil.copytree(stick, shadow)
+    monkeypatch.setenv("LUXOGP_CHARACTER_PATH", str(tmp_path / "chars"))
+    with pytest.raises(CharacterError, match=r"character 'stick' is both .*chars/stick \(on the character path\) "
+                                             r"and registered by luxogp-testplugin .*: rename one"):
+        resolve_character("stick")
+    assert resolve_character(str(shadow)) == shadow / "character.yaml"  # a path is not a name: no clash
+    assert resolve_character("lamp").parent.name == "lamp"  # the others load as before

@@ -20,7 +20,7 @@ from report_helpers import running_copy
 from luxogp.errors import LuxoError
 from luxogp.report import write_report
 from luxogp.report.folder import read_run
-from luxogp.results import RUNNING
+from luxogp.results.folder import RUNNING
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from luxogp import api
-from luxogp.fitness import table_cases
+from luxogp.tasks.fitness import table_cases
 
 RESULTS = Path(__file__).resolve().parent.parent / "docs" / "results"
 PUBLISHED = sorted(p.stem for p in RESULTS.glob("*.sexp"))

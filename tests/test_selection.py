@@ -1,4 +1,4 @@
-"""ε-lexicase and tournament selection on per-case errors (luxogp.selection)."""
+"""ε-lexicase and tournament selection on per-case errors (luxogp.search.selection)."""
 
 import math
 import random
@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from luxogp.selection import mad_epsilons, select_lexicase, select_tournament
+from luxogp.search.selection import mad_epsilons, select_lexicase, select_tournament
 
 # --------------------------------------------------------------------------- strategies
 
@@ -305,8 +305,8 @@ def test_tournament_draws_what_deaps_seltournament_drew_under_the_runs_stream():
     """Runs from before selection became a registry (DEAP's selTournament) evolve the same today."""
     from deap import tools
 
-    from luxogp.evolve import Fitness
     from luxogp.gp.rng import stream
+    from luxogp.search.evolve import Fitness
 
     class Ind(list):
         def __init__(self, value):

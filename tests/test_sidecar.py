@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from luxogp.analysis.sidecar import draft, init_character, stands
 from luxogp.character import load_character
 from luxogp.errors import LuxoError
-from luxogp.sidecar import draft, init_character, stands
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -10,7 +10,7 @@ import pytest
 
 from luxogp.config import load_config
 from luxogp.gp import controller_from_text
-from luxogp.parallel import CaseRunner, EvalSpec
+from luxogp.search.parallel import CaseRunner, EvalSpec
 from luxogp.sim import make_world, simulate
 from luxogp.tasks import make_task
 from luxogp.tasks.hop import COL
@@ -112,7 +112,7 @@ def test_same_case_same_numbers_in_a_fresh_process(lamp_sidecar, backend):
 import json, sys
 from luxogp.config import load_config
 from luxogp.gp import controller_from_text
-from luxogp.parallel import CaseRunner, EvalSpec
+from luxogp.search.parallel import CaseRunner, EvalSpec
 cfg = load_config(overrides={{"task.duration": 1.0, "sim.backend": {backend!r}}})
 runner = CaseRunner(EvalSpec({lamp_sidecar!r}, cfg.sim, cfg.task, cfg.fitness, (0.15, 0.4)))
 print(json.dumps([[float(x) for x in row] for row in runner.run(controller_from_text(sys.stdin.read()).trees)]))

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from luxogp.analysis import stats
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
-from luxogp.analysis.sweep import compare
+from luxogp.sweep import compare
 
 
 def brute_rank_sum_p(a, b):

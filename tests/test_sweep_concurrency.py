@@ -22,8 +22,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from luxogp.analysis import run_sweep
-from luxogp.results import CLAIMED, RUNNING, claim, claim_holder
+from luxogp.results.folder import CLAIMED, RUNNING, claim, claim_holder
+from luxogp.sweep import run_sweep
 
 pytestmark = pytest.mark.faults
 
@@ -49,15 +49,15 @@ def dead_pid() -> int:
 def _contend(path: Path, rounds: int, start, tried, released, wins) -> None:
     import random
 
-    import luxogp.results
+    import luxogp.results.folder
 
-    alive = luxogp.results.alive
+    alive = luxogp.results.folder.alive
 
     def slow_alive(holder: str) -> bool:  # widen the window between reading a claim and acting on it
         time.sleep(random.uniform(0, 0.005))
         return alive(holder)
 
-    luxogp.results.alive = slow_alive
+    luxogp.results.folder.alive = slow_alive
     for n in range(rounds):
         start.wait()
         with claim(path) as holder:
@@ -180,15 +180,15 @@ seeds: [1]
 
 
 def _restart(sweep: Path, out: Path, start, states) -> None:
-    import luxogp.results
+    import luxogp.results.folder
 
-    alive = luxogp.results.alive
+    alive = luxogp.results.folder.alive
 
     def slow_alive(holder: str) -> bool:  # widen the window between reading a claim and acting on it
         time.sleep(0.2)
         return alive(holder)
 
-    luxogp.results.alive = slow_alive
+    luxogp.results.folder.alive = slow_alive
     start.wait()
     run_sweep(sweep, out, on_run=lambda label, seed, state: states.put(state))
 
@@ -280,7 +280,7 @@ COLLECT_PAUSED = """\
 import sys, time
 from pathlib import Path
 import pandas as pd
-import luxogp.analysis.sweep as sweep
+import luxogp.sweep as sweep
 out, seen = Path(sys.argv[2]), Path(sys.argv[3])
 write = sweep.write_table
 def paused(frame, path):
@@ -299,7 +299,7 @@ def paused(frame, path):
 sweep.write_table = paused
 sweep.collect(sweep.load_sweep(sys.argv[1])[0], out)
 """
-COLLECT = "import sys; from pathlib import Path; import luxogp.analysis.sweep as s; " \
+COLLECT = "import sys; from pathlib import Path; import luxogp.sweep as s; " \
           "s.collect(s.load_sweep(sys.argv[1])[0], Path(sys.argv[2]))"
 
 

@@ -12,9 +12,8 @@ import pytest
 import yaml
 
 import luxogp
-from luxogp.analysis import load_sweep, run_sweep
-from luxogp.analysis.sweep import run_config
 from luxogp.errors import ConfigError, Interrupted, LuxoError
+from luxogp.sweep import load_sweep, run_config, run_sweep
 
 ROOT = Path(__file__).resolve().parent.parent
 SMOKE = ROOT / "configs" / "sweeps" / "smoke.yaml"

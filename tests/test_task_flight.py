@@ -29,7 +29,7 @@ def feed(states, goal: float = 0.3, **params) -> dict[str, float]:
     for k, (x, z, force) in enumerate(states):
         episode.observe(State(tuple(ch.neutral), (0.0,) * 3, (x, 0.0, z), (0.0, 0.0, 0.0), 1.0, force, False), k * DT)
     episode.finish()
-    return dict(zip(LAYOUT.columns, episode.result(ch), strict=True))
+    return dict(zip(LAYOUT.columns, episode.row(ch), strict=True))
 
 
 def test_a_hop_that_carries_the_travel_neither_chatters_nor_shuffles():

@@ -97,8 +97,9 @@ def test_bad_limbo_settings_are_one_line_errors(tmp_path):
 
 def test_a_backend_that_cannot_hold_props_says_so(monkeypatch):
     from luxogp import registry
+    from luxogp.sim import World
 
-    class NoProps:
+    class NoProps(World):  # takes_props is False by default
         def __init__(self, character, sim):
             raise AssertionError("not reached")
 

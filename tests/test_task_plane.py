@@ -13,8 +13,8 @@ from luxogp.api import replay, run
 from luxogp.character import load_character
 from luxogp.config import CasesConfig, FitnessConfig, TaskConfig, load_config
 from luxogp.errors import ConfigError, LuxoError
-from luxogp.fitness import check_cases
 from luxogp.tasks import make_task
+from luxogp.tasks.fitness import check_cases
 from luxogp.tasks.plane import LAYOUT, GoalInPlaneTask, sector_cases, sector_point
 
 CONFIG = ROOT / "configs" / "swivel_lamp_goal_in_plane.yaml"

@@ -10,7 +10,7 @@ from helpers import tiny_config
 
 import luxogp
 from luxogp.gp.tree import Const, Op, Var
-from luxogp.tune import SepCMA, constants, tune, with_constants
+from luxogp.search.tune import SepCMA, constants, tune, with_constants
 
 TREES = ((Op("+", 2), Const(2.0), Op("*", 2), Var("t"), Const(-3.5)), (Const(7.0),))
 

@@ -48,12 +48,12 @@ sys.path.insert(0, str(ROOT))
 import luxogp  # noqa: E402
 from luxogp.character import resolve_character  # noqa: E402
 from luxogp.config import load_config  # noqa: E402
-from luxogp.evolve import Generation, Individual  # noqa: E402
 from luxogp.gp.controller import controller_code  # noqa: E402
 from luxogp.gp.primitives import make_pset  # noqa: E402
 from luxogp.gp.rng import stream  # noqa: E402
 from luxogp.gp.tree import Const, Op, Var, from_deap  # noqa: E402
-from luxogp.parallel import CaseRunner, EvalSpec, PoolEvaluator  # noqa: E402
+from luxogp.search.evolve import Generation, Individual  # noqa: E402
+from luxogp.search.parallel import CaseRunner, EvalSpec, PoolEvaluator  # noqa: E402
 from luxogp.sim import simulate  # noqa: E402
 from luxogp.sim.program import build_program  # noqa: E402
 
@@ -276,8 +276,6 @@ def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[st
     its cases: measured here on the bench goals, scaled to the mean simulated time of a case
     over the goal range, and spread over 2 workers at pybullet's measured scaling.
     """
-    from luxogp.sim.episode import case_time
-
     c = load_config(ROOT / "configs/lamp_hop.yaml")
     backends = ("pybullet", "mujoco")  # both dependencies of luxogp
     grid = np.linspace(*c.cases.goal_range, 56).tolist()
@@ -285,8 +283,8 @@ def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[st
     for backend in backends:
         bc = c.model_copy(update={"sim": c.sim.model_copy(update={"backend": backend})})
         runner = CaseRunner(spec_for(bc))
-        mean_case_s = float(np.mean([case_time(runner.task.episode(g), c.task) for g in grid]))
-        bench_s = sum(case_time(runner.task.episode(g), c.task) for g in GOALS)
+        mean_case_s = float(np.mean([runner.task.episode(g).case_time for g in grid]))
+        bench_s = sum(runner.task.episode(g).case_time for g in GOALS)
         ms = per_sim(lambda r=runner: [r.run(t) for t in evolved], len(evolved) * len(GOALS), repeat)
         runner.close()
         per_case = ms * len(GOALS) / bench_s * mean_case_s  # ms for a case of the mean length

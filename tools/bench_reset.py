@@ -35,8 +35,8 @@ from luxogp.gp import make_pset  # noqa: E402
 from luxogp.gp.controller import controller_code  # noqa: E402
 from luxogp.gp.rng import stream  # noqa: E402
 from luxogp.gp.tree import from_deap  # noqa: E402
-from luxogp.parallel import CaseRunner, EvalSpec  # noqa: E402
-from luxogp.sim import case_time, simulate  # noqa: E402
+from luxogp.search.parallel import CaseRunner, EvalSpec  # noqa: E402
+from luxogp.sim import simulate  # noqa: E402
 from luxogp.sim.program import build_program  # noqa: E402
 from luxogp.sim.pybullet_backend import PyBulletWorld  # noqa: E402
 
@@ -76,12 +76,12 @@ def measure(character: str, sims: int, duration: float, rounds: int = 3) -> dict
                     fresh = PyBulletWorld(ch, spec.sim)
                     try:
                         simulate(fresh, build_program(fresh, code, task), episode,
-                                 case_time(episode, spec.task))
+                                 episode.case_time)
                     finally:
                         fresh.close()
                 else:
                     world.complete_reset = way == "complete"
-                    simulate(world, program, episode, case_time(episode, spec.task))
+                    simulate(world, program, episode, episode.case_time)
 
     best = {"restore": float("inf"), "complete": float("inf"), "fresh": float("inf")}
     try:

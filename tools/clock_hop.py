@@ -13,7 +13,16 @@ and the tool writes the result *gated* by the goal distance: every joint holds i
 the base is within ``--gate`` cm of the goal, so the hops stop at the X.  That file is a start for
 evolution (``gp.start_from``; ``configs/lamp_hop_flight.yaml``), whose job is then to aim the hops.
 
+A full-size hop carries the lamp about 12 cm, so where the last one lands is a lottery: within 1.5 cm
+of the X on 8 to 13 of 20 goals, whatever the gate.  With ``--aim`` a third stage makes the hops
+shrink as the X nears -- every joint's swing times ``k = min(1, s0 + goal_dist / reach)``, neutral
+within ``stop`` cm -- the settle of an animator's last hops.  It chooses ``s0``, ``reach`` and
+``stop`` on a grid (:data:`AIM_GRID`) by their ending within 1.5 cm of 20 goals set apart from the
+held-out grid (:data:`AIM_GOALS`), each cell scored with its neighbours so that the choice sits on a
+plateau, not on a lucky cell.
+
     python tools/clock_hop.py --out docs/results/clock_hop_lamp.sexp
+    python tools/clock_hop.py --aim --out docs/results/clock_hop_lamp_aimed.sexp
 
 prints each generation's best, writes the controller and its cases on four goals beside it
 (``clock_hop_lamp_cases.csv``, as a run's ``best_cases.csv``), and prints their gait.  The search is
@@ -23,6 +32,7 @@ seeded: the same arguments write the same file.
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import sys
 from pathlib import Path
@@ -35,12 +45,17 @@ from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import parse_tree, read_controller, write_controller
 from luxogp.gp.sexpr import parse
-from luxogp.results import write_table
+from luxogp.results.folder import write_table
 from luxogp.tasks import make_task
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE = ROOT / "docs" / "results" / "recipe_seed3.sexp"  # the recipe's settings (MuJoCo, paced, a rest)
 CASE_GOALS = (0.15, 0.3, 0.45, 0.6)  # the written controller's cases
+#: the goals the aim is chosen on: 20 across the range, between the held-out grid's (0.05:0.60:20)
+AIM_GOALS = tuple(float(g) for g in np.round(np.linspace(0.0625, 0.5875, 20), 4))
+#: the aim's grid: the least share of the swing (s0), the distance (cm) over which the swing grows back to
+#: full (reach), and the distance (cm) within which the joints go neutral (stop)
+AIM_GRID = {"s0": (0.65, 0.7, 0.75, 0.8), "reach": (30.0, 40.0, 50.0, 60.0), "stop": (1.0, 1.2, 1.4)}
 
 
 def bounds(n_joints: int) -> tuple[np.ndarray, np.ndarray]:
@@ -63,6 +78,43 @@ def clock_trees(x: np.ndarray) -> list[str]:
     for j in range(2, len(values), 3):
         trees.append(tree(*values[j:j + 3]))
     return trees
+
+
+def aimed_trees(x: np.ndarray, s0: float, reach: float, stop: float) -> list[str]:
+    """The clock with every swing scaled by ``k = min(1, s0 + goal_dist / reach)``, neutral within ``stop`` cm."""
+    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
+    out = []
+    for tree in clock_trees(x):
+        clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
+        b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
+        out.append(f"(ifltz (- goal_dist {stop:g}) 0 (ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) "
+                   f"(+ {b:.3f} (* {a:.3f} {k}))))")
+    return out
+
+
+def aim(x: np.ndarray, template: Template, backend: str | None) -> tuple[float, float, float]:
+    """Stage 3: the grid cell (s0, reach, stop) whose neighbourhood ends within 1.5 cm of the most goals."""
+    cells = list(itertools.product(*AIM_GRID.values()))
+    score = {}
+    for cell in cells:
+        ctx = load_controller(template.controller(aimed_trees(x, *cell)), base_dir=TEMPLATE.parent,
+                              backend=backend)
+        d = replay(ctx, list(AIM_GOALS))
+        on = int((d.final_distance <= 0.015).sum())
+        score[cell] = on - 3 * int(d.fall.sum())
+        print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {on}/20 within 1.5 cm, "
+              f"mean {100 * d.final_distance.mean():.2f} cm, {int(d.fall.sum())} falls", flush=True)
+    def neighbourhood(cell) -> float:
+        near = [cell]
+        for i, values in enumerate(AIM_GRID.values()):
+            j = values.index(cell[i])
+            near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
+        return sum(score[c] for c in near) / len(near)
+
+    best = max(cells, key=lambda c: (neighbourhood(c), score[c]))  # ties: the first in grid order
+    print(f"  chosen: s0 {best[0]:g}, reach {best[1]:g} cm, stop {best[2]:g} cm "
+          f"(neighbourhood {neighbourhood(best):.2f}, itself {score[best]})")
+    return best
 
 
 class Template:
@@ -131,6 +183,7 @@ def main(argv=None) -> int:
     ap.add_argument("--generations", type=int, nargs=2, default=(30, 40), metavar=("FIRST", "SECOND"))
     ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
     ap.add_argument("--character", default="lamp", help="a character's name or folder (default: the lamp)")
+    ap.add_argument("--aim", action="store_true", help="a third stage: the hops shrink as the X nears")
     args = ap.parse_args(argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     template = Template(args.character)
@@ -142,9 +195,17 @@ def main(argv=None) -> int:
     # stage 2 draws from a stream of its own, seeded alike
     x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal,
                args.backend)
-    gated = [f"(ifltz (- goal_dist {args.gate:g}) 0 {t})" for t in clock_trees(x)]
-    ctl = template.controller(gated)
-    ctl.meta["origin"] = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal, "gate": args.gate}
+    origin = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal}
+    if args.aim:
+        print("stage 3: aim, the hops shrinking as the X nears")
+        s0, reach, stop = aim(x, template, args.backend)
+        trees = aimed_trees(x, s0, reach, stop)
+        origin |= {"s0": s0, "reach": reach, "stop": stop}
+    else:
+        trees = [f"(ifltz (- goal_dist {args.gate:g}) 0 {t})" for t in clock_trees(x)]
+        origin["gate"] = args.gate
+    ctl = template.controller(trees)
+    ctl.meta["origin"] = origin
     write_controller(ctl, args.out)
     # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
     cases = replay(load_controller(args.out), list(CASE_GOALS), gait=True)

@@ -23,12 +23,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from luxogp.character import resolve_character  # noqa: E402
-from luxogp.checkpoint import read_checkpoint  # noqa: E402
 from luxogp.config import load_config  # noqa: E402
 from luxogp.errors import LuxoError  # noqa: E402
 from luxogp.gp.io import parse_tree  # noqa: E402
 from luxogp.gp.sexpr import parse  # noqa: E402
-from luxogp.parallel import CaseRunner, EvalSpec  # noqa: E402
+from luxogp.results.checkpoint import read_checkpoint  # noqa: E402
+from luxogp.search.parallel import CaseRunner, EvalSpec  # noqa: E402
 
 
 def population(run_dir: Path, terminals: set[str], n: int) -> list[tuple]:

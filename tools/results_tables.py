@@ -18,8 +18,8 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from luxogp.analysis.sweep import by_value, collect, compare, load_sweep  # noqa: E402
 from luxogp.errors import LuxoError  # noqa: E402
+from luxogp.sweep import by_value, collect, compare, load_sweep  # noqa: E402
 
 
 def _count(value) -> str:

@@ -11,13 +11,13 @@ import numpy as np
 import pandas as pd
 
 from luxogp.analysis.gait import HOP_GOAL, hopping_goals
-from luxogp.api import ControllerContext, load_controller, replay
+from luxogp.analysis.replay import ControllerContext, load_controller, replay
+from luxogp.core.exact import median, nanmean
+from luxogp.core.schema import MAX_CASE_TIME, MAX_GOAL, shown, span
 from luxogp.errors import LuxoError
-from luxogp.exact import median, nanmean
-from luxogp.fitness import Layout
 from luxogp.gp.controller import Controller
-from luxogp.results import atomic_write, write_table
-from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, shown, span
+from luxogp.results.folder import atomic_write, write_table
+from luxogp.tasks.fitness import Layout
 
 DEFAULT_GOALS = "0.05:0.60:20"
 #: luxogp's reading of GP-97's "robust" claim: on held-out goals over [5, 60] cm, read at the
@@ -164,9 +164,9 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     }
     for term in ctx.layout.terms:  # the task's style terms
         summary[f"mean_{term}"] = nanmean(col(term))
-    for column in getattr(ctx.task_class, "counts", {}):  # cases a task counts (limbo: those that touched the pole)
+    for column in ctx.task_class.counts:  # cases a task counts (limbo: those that touched the pole)
         summary[f"{column}_count"] = int((cases[column] > 0).sum())
-    audit = getattr(ctx.task_class, "audit", None)  # limbo: the pole touched by any link, not only the head
+    audit = ctx.task_class.audit  # limbo: the pole touched by any link, not only the head
     if audit and any(ctx.task.params.get(k) != v for k, v in audit["params"].items()):
         wider = dataclasses.replace(ctx, task=ctx.task.model_copy(update={"params": {**ctx.task.params,
                                                                                      **audit["params"]}}))
@@ -181,10 +181,8 @@ def evaluate(controller: str | Path | Controller | ControllerContext, goals: lis
     for column in ("take_offs_per_s", "hops", "hop_share", "high_freq", "work_j"):
         summary[f"mean_{column}"] = nanmean(col(column))
     summary["hops"] = bool(len(far)) and summary["hopping_goals"] == len(far)  # as luxogp.analysis.gait.hops
-    keys = None
-    report = getattr(ctx.task_class, "key_report", None)
-    if report is not None:
-        keys = report(ctx, list(goals))
+    keys = ctx.task_class.key_report(ctx, list(goals))  # a table of its own (key poses), or None
+    if keys is not None:
         summary["mean_key_angle_deg"] = nanmean(keys["angle_deg"].to_numpy(float).tolist())
         summary["mean_key_height_m"] = nanmean(keys["height_m"].to_numpy(float).tolist())
         summary["mean_key_position_m"] = nanmean(keys["position_m"].to_numpy(float).tolist())

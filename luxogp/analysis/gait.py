@@ -40,9 +40,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from luxogp.exact import fsum, mean
+from luxogp.core.exact import fsum, mean
 from luxogp.gp.controller import controller_code
-from luxogp.sim import case_time, simulate
+from luxogp.sim import simulate
 from luxogp.sim.program import build_program
 
 AIR = 0.001  # m: the lowest point higher than this above the floor is in the air
@@ -82,7 +82,7 @@ class Trace:
 
 def figures(trace: Trace) -> dict[str, float]:
     """The gait figures of one case (:data:`GAIT_COLUMNS`)."""
-    # Element-wise IEEE arithmetic and exact sums only (luxogp.exact): these figures are recorded results,
+    # Element-wise IEEE arithmetic and exact sums only (luxogp.core.exact): these figures are recorded results,
     # the same bits on every CPU, so no BLAS (@) and no SIMD reductions.
     n, dt = len(trace.lowest), trace.dt
     x, y = trace.xy[:, 0], trace.xy[:, 1]
@@ -140,7 +140,7 @@ def record(ctx, runner, goal) -> tuple[np.ndarray, Trace | None]:
     """Run one case with the recorder: its row (as a plain run gives it) and its :class:`Trace`
     (None when the backend cannot say where the floor is, or the case failed)."""
     world, task = runner.world, runner.task
-    ground = getattr(world, "ground", None)
+    ground = world.ground if world.measures_ground else None
     torques: list[tuple[float, ...]] = []
     xy, lowest, dq = [], [], []
 
@@ -153,9 +153,9 @@ def record(ctx, runner, goal) -> tuple[np.ndarray, Trace | None]:
     episode = task.episode(goal)
     program = build_program(world, controller_code(ctx.controller.trees, task.terminals), task,
                             torque_probe=torques.append)
-    row = simulate(world, program, episode, case_time(episode, ctx.task), on_step if ground else None)
-    goal_xy = getattr(episode, "gx", None), getattr(episode, "gy", None)
-    if (ground is None or None in goal_xy or len(torques) != len(xy) - 1
+    row = simulate(world, program, episode, episode.case_time, on_step if ground else None)
+    goal_xy = episode.goal_xy
+    if (ground is None or goal_xy is None or len(torques) != len(xy) - 1
             or not all(math.isfinite(v) for v in lowest)):
         return row, None  # no floor to ask, no goal point, or a case that failed
     return row, Trace(world.dt, goal_xy, ctx.task.hit_tolerance, np.array(xy), np.array(lowest), np.array(dq),

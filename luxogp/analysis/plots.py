@@ -11,7 +11,7 @@ import pandas as pd
 
 from luxogp.analysis.tables import GOOD, finished_runs
 from luxogp.errors import LuxoError
-from luxogp.results import atomic_write
+from luxogp.results.folder import atomic_write
 
 LABELS = {"best_fitness": "best-of-generation fitness (phased)",
           "best_final_fitness": "best of generation at full phase (phi = 1)",
@@ -57,7 +57,7 @@ def plot_best_of_run(sweep_dir: str | Path, title: str | None = None) -> list[Pa
 def plot_heldout(table: pd.DataFrame, path: str | Path, title: str | None = None) -> list[Path]:
     """One dot per run: its best controller's mean final error on held-out goals.
 
-    ``table`` is :func:`~luxogp.analysis.sweep.evaluate_sweep`'s; writes ``path``
+    ``table`` is :func:`~luxogp.sweep.evaluate_sweep`'s; writes ``path``
     with the suffixes .png and .svg.
     """
     from luxogp.analysis.evaluate import ROBUST_ERROR_M

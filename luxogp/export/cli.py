@@ -13,11 +13,11 @@ import csv
 from collections.abc import Sequence
 from pathlib import Path
 
-from luxogp.argtypes import frame_rate, goal_case
+from luxogp.config.argtypes import frame_rate, goal_case
+from luxogp.config.export import MAX_FPS, MAX_PREVIEW_SIDE
 from luxogp.errors import LuxoError
 from luxogp.export.formats import ExportOptions, check_writable, export, exporters, format_for
 from luxogp.export.motion import DEFAULT_FPS
-from luxogp.export.settings import MAX_FPS, MAX_PREVIEW_SIDE
 
 #: clips one export may hold (as ``export.clips``)
 MAX_CLIPS = 100
@@ -27,7 +27,7 @@ MAX_CLIPS = 100
 
 def resolve_source(source: str | Path) -> Path:
     """A controller file, or a run folder's best controller."""
-    from luxogp.results import BEST
+    from luxogp.results.folder import BEST
 
     path = Path(source)
     if path.is_dir():
@@ -44,7 +44,7 @@ def case_goals(controller_path: Path, params: Sequence[str] = ("goal",)) -> list
 
     A case is its goal, or for a task whose cases have several ``params`` a tuple of them.
     """
-    from luxogp.results import BEST_CASES
+    from luxogp.results.folder import BEST_CASES
 
     table = controller_path.parent / BEST_CASES
     if not table.is_file():
@@ -61,7 +61,7 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
                       fps: float = DEFAULT_FPS, options: ExportOptions | None = None,
                       character: str | None = None, backend: str | None = None) -> list[Path]:
     """Simulate a controller (file or run folder) for each goal; write every output; return the files."""
-    from luxogp.api import load_controller
+    from luxogp.analysis.replay import load_controller
     from luxogp.export.motion import record_motions
 
     if not outputs:
@@ -83,8 +83,8 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
                         path)
     if len(goals) > MAX_CLIPS:
         raise LuxoError(f"{len(goals)} goals: an export holds at most {MAX_CLIPS} clips")
-    from luxogp.fitness import check_cases
     from luxogp.tasks import check_cases_by_rules, make_task
+    from luxogp.tasks.fitness import check_cases
 
     check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness),
                          check_cases(goals, ctx.layout, ctx.task.name), "--goal")

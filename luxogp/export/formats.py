@@ -123,7 +123,7 @@ def export(motions: Motion | Sequence[Motion], path: str | Path, options: Export
 
 
 def write_atomic(path: Path, data: bytes) -> Path:
-    from luxogp.results import atomic_write
+    from luxogp.results.folder import atomic_write
 
     try:
         return atomic_write(path, data)

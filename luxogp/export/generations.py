@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from luxogp.export.settings import ExportConfig
-from luxogp.results import GENERATIONS, GENERATIONS_GLB, atomic_write
+from luxogp.config.export import ExportConfig
+from luxogp.results.folder import GENERATIONS, GENERATIONS_GLB, atomic_write
 
 _KEPT = re.compile(r"^gen(\d{4,})\.sexp$")
 

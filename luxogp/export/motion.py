@@ -27,7 +27,6 @@ from luxogp.export.transforms import (
     relative,
 )
 from luxogp.sim.backend import Prop
-from luxogp.sim.episode import case_time
 
 DEFAULT_FPS = 24.0
 
@@ -169,17 +168,13 @@ def frame_steps(duration: float, dt: float, fps: float) -> np.ndarray:
     return np.array([round(f / fps / dt) for f in range(n)], dtype=int)
 
 
-def clip_name(task: str, goal: float) -> str:
-    return f"{task}_{goal:.3f}m"
-
-
 def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
                    names: Sequence[str] | None = None) -> list[Motion]:
     """Simulate ``ctx`` (a :class:`luxogp.api.ControllerContext`) for each fitness case and record it.
 
     A case is a goal distance, or for a task whose cases have several parameters a tuple of them.
     """
-    from luxogp.fitness import cases_frame, check_cases
+    from luxogp.tasks.fitness import cases_frame, check_cases
 
     goals = [tuple(float(v) for v in g) if isinstance(g, (tuple, list, np.ndarray)) else float(g) for g in goals]
     if not goals:
@@ -193,18 +188,16 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
     goals = check_cases(goals, ctx.layout, ctx.task.name)
     dt = ctx.sim.dt
     task_cls = ctx.task_class
-    named = getattr(task_cls, "case_name", None)
-    names = list(names) if names is not None else unique_names(
-        [named(g) if named is not None else clip_name(ctx.task.name, g) for g in goals])
+    names = list(names) if names is not None else unique_names([task_cls.case_name(g) for g in goals])
 
     runner = ctx.runner(goals)
-    keyed = getattr(runner.task, "ghost_poses", None)  # a task with poses to draw over its motion
+    keyed = runner.task.ghost_poses if runner.task.draws_ghosts else None  # poses to draw over its motion
     motions = []
     try:
         n_links = len(ctx.character.link_order())
         for goal, name in zip(goals, names, strict=True):
             episode = runner.task.episode(goal)
-            steps = frame_steps(case_time(episode, ctx.task), dt, fps)  # a clip as long as its case
+            steps = frame_steps(episode.case_time, dt, fps)  # a clip as long as its case
             frames_at: dict[int, list[int]] = {}
             for f, k in enumerate(steps):
                 frames_at.setdefault(int(k), []).append(f)
@@ -231,13 +224,12 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
                 pos[last[0] + 1:] = pos[last[0]]
                 quat[last[0] + 1:] = quat[last[0]]
             summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness, ctx.layout).iloc[0].to_dict().items()}
-            point = goal_point(ctx, goal)
+            point = tuple(float(v) for v in task_cls.goal_point(ctx.character, goal))  # where its X lies
             x0, y0, _ = ctx.character.start_position
             distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
-            placed = getattr(episode, "prop_poses", None)
-            poses = placed() if placed is not None else {}
+            poses = episode.prop_poses()
             props = tuple(PlacedProp(p, *(tuple(map(float, v)) for v in poses[p.name]))
-                          for p in getattr(runner.task, "props", ()) if p.name in poses)
+                          for p in runner.task.props if p.name in poses)
             ghosts = () if keyed is None else tuple(
                 Ghost(t, label, *pose_links(ctx.character, root_pos, root_quat, q))
                 for t, label, q, root_pos, root_quat in keyed(goal, states, dt))
@@ -250,19 +242,6 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
     return motions
 
 
-def goal_point(ctx, goal) -> tuple[float, float, float]:
-    """Where the goal lies on the floor: ``goal`` metres ahead of the start along its heading.
-
-    A case of several parameters lies its first parameter ahead, unless its task says where
-    (``Task.goal_point(character, case)``: goal_in_plane's bearing).
-    """
-    ch: Character = ctx.character
-    placed = getattr(ctx.task_class, "goal_point", None)
-    if placed is not None:
-        return tuple(float(v) for v in placed(ch, goal))
-    ahead = goal[0] if isinstance(goal, tuple) else goal
-    x0, y0, _ = ch.start_position
-    return (x0 + ahead * math.cos(ch.start_yaw), y0 + ahead * math.sin(ch.start_yaw), 0.0)
 
 
 def unique_names(names: Sequence[str]) -> list[str]:

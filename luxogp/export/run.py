@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from luxogp.config.export import ExportConfig
 from luxogp.export.formats import ExportOptions, export
 from luxogp.export.motion import record_motions
-from luxogp.export.settings import ExportConfig
-from luxogp.results import FILMSTRIP, PREVIEW
+from luxogp.results.folder import FILMSTRIP, PREVIEW
 
 
 def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig | None = None) -> list[Path]:

@@ -25,7 +25,7 @@ _TEMPLATES = {
     "%": "{0} / {1} if {1} != 0.0 else 1.0",
     "/": "{0} / {1}",  # division by a non-zero constant, after folding
     "ifltz": "{1} if {0} < 0.0 else {2}",
-    "sin": "_sin({0})",  # luxogp.exact.sin, in the namespace of luxogp.sim.program.compile_function
+    "sin": "_sin({0})",  # luxogp.core.exact.sin, in the namespace of luxogp.sim.program.compile_function
 }
 
 

@@ -13,8 +13,8 @@ from pathlib import Path
 from typing import Any
 
 from luxogp._version import __version__
+from luxogp.core.files import FileRefused, read_text_limited
 from luxogp.errors import ControllerFormatError
-from luxogp.files import FileRefused, read_text_limited
 from luxogp.gp.controller import Controller
 from luxogp.gp.primitives import FUNCTIONS
 from luxogp.gp.sexpr import SexprError, Symbol, atom_text, data_form, form_data, parse

@@ -1,7 +1,7 @@
 """The Table 1 function and terminal sets, as a DEAP primitive set.
 
 Functions: ``+ - * %`` (protected division) and ``ifltz`` (a < 0 ? b : c), GP-97's
-set; ``sin`` (of radians, the same bits on every CPU: :func:`luxogp.exact.sin`) may
+set; ``sin`` (of radians, the same bits on every CPU: :func:`luxogp.core.exact.sin`) may
 be added with ``gp.functions``.
 Terminals: the task's sensor names, plus the ephemeral random constant ``R``.
 """
@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 from deap import gp
 
-from luxogp.exact import sin
+from luxogp.core.exact import sin
 from luxogp.gp.rng import RNG
 
 #: every function a tree may use: name -> arity, in the order they are added to a primitive set.

@@ -13,7 +13,7 @@ from pathlib import Path
 from luxogp.errors import LuxoError
 from luxogp.report.folder import SUMMARY, find_runs, inside, is_run_folder, is_sweep_folder, read_run
 from luxogp.report.page import run_page, sweep_page
-from luxogp.results import CONFIG, LOG, REPORT, atomic_write
+from luxogp.results.folder import CONFIG, LOG, REPORT, atomic_write
 
 __all__ = ["REPORT", "write_report", "write_run_report", "write_sweep_report"]
 

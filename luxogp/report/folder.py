@@ -25,8 +25,8 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from luxogp.files import FileRefused, FileTooLarge, read_limited
-from luxogp.results import BEST, BEST_CASES, CHECKPOINT, CONFIG, GENERATIONS_GLB, LOG, RUNNING, claim_holder
+from luxogp.core.files import FileRefused, FileTooLarge, read_limited
+from luxogp.results.folder import BEST, BEST_CASES, CHECKPOINT, CONFIG, GENERATIONS_GLB, LOG, RUNNING, claim_holder
 
 SUMMARY = "summary.csv"
 COMPARE = "compare.csv"
@@ -72,7 +72,7 @@ def inside(folder: Path, name: str, *, hidden: bool = False) -> Path | None:
 def read_bytes(folder: Path, name: str, limit: int, *, hidden: bool = False) -> bytes | None:
     """The bytes of ``folder/name`` if :func:`inside` the folder, else None; raises :class:`Unreadable` past ``limit``.
 
-    Read as :func:`luxogp.files.read_limited` reads (opened without blocking and checked again once
+    Read as :func:`luxogp.core.files.read_limited` reads (opened without blocking and checked again once
     open), so a FIFO or device put in its place between the check and the read is not read.
     """
     real = inside(folder, name, hidden=hidden)

@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 from luxogp.report.folder import COMPARE, HELDOUT, MOTION_SUFFIXES, SUMMARY, RunFolder, inside, read_csv, sweep_of, when
-from luxogp.results import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW, REPORT
+from luxogp.results.folder import BEST, BEST_CASES, CONFIG, FILMSTRIP, LOG, PLOT, PREVIEW, REPORT
 
 IMAGES = (PREVIEW, FILMSTRIP, PLOT)
 #: the x-axes a page's curves can be drawn against: log column, label
@@ -248,7 +248,7 @@ def gait_sentence(cases: pd.DataFrame) -> str:
     """How the best controller moves on its cases, in a sentence (the gait figures of best_cases.csv), or
     nothing for a run that did not record them."""
     from luxogp.analysis.gait import GAIT_COLUMNS, HOP_GOAL, hopping_goals
-    from luxogp.exact import nanmean
+    from luxogp.core.exact import nanmean
 
     if not set(GAIT_COLUMNS) <= set(cases) or "goal" not in cases:
         return ""

@@ -33,7 +33,7 @@ from urllib.parse import parse_qs, unquote_to_bytes
 from luxogp.errors import LuxoError
 from luxogp.report.folder import RunFolder, find_runs, inside, is_run_folder, is_sweep_folder, read_run, when
 from luxogp.report.page import index_page, policy, run_page, sweep_page, url_path
-from luxogp.results import PREVIEW
+from luxogp.results.folder import PREVIEW
 
 API_RUNS = "/api/runs"
 API_STATE = "/api/state/"

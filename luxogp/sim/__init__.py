@@ -1,6 +1,6 @@
-"""Simulation: a backend protocol, the pybullet backend, and the episode loop."""
+"""Simulation: the backend contract (World), the pybullet and MuJoCo backends, PD springs and case programs."""
 
 from luxogp.sim.backend import State, World, make_world
-from luxogp.sim.episode import case_time, simulate
+from luxogp.sim.episode import simulate
 
-__all__ = ["State", "World", "case_time", "make_world", "simulate"]
+__all__ = ["State", "World", "make_world", "simulate"]

@@ -4,17 +4,17 @@ A task may put static props in the world (:class:`Prop`: the limbo pole); a back
 takes ``props`` builds them once and moves them per case with ``place``, and reports in
 ``State.touch`` whether any of a prop's ``touch_links`` touches it.
 
-A backend is plain Python: :func:`luxogp.sim.program.build_program` runs any world through
-its ``read`` and ``step``, one call each per physics step.  A backend may also offer
-``engine_code()`` (:class:`luxogp.sim.program.EngineCode`), its reads and writes as lines
-the case program inlines; the pybullet backend does, and that is its fast path.
+A backend is plain Python, a subclass of :class:`World`: :func:`luxogp.sim.program.build_program`
+runs any world through its ``read`` and ``step``, one call each per physics step.  A backend may
+also offer ``engine_code()`` (:class:`luxogp.sim.program.EngineCode`), its reads and writes as
+lines the case program inlines; both built-in backends do, and that is their fast path.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, NamedTuple, Protocol
+from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple
 
 if TYPE_CHECKING:
     from luxogp.character import Character
@@ -38,6 +38,16 @@ class State(NamedTuple):
     touch: bool = False  # a prop's touch link touches that prop
 
 
+@dataclass(frozen=True)
+class EngineCode:
+    """A backend's per-step engine calls as source lines, and the names they use (its fast path; the names
+    the lines must define are listed in :mod:`luxogp.sim.program`)."""
+
+    read: tuple[str, ...]
+    apply: tuple[str, ...]
+    names: Mapping[str, Any]
+
+
 class Prop(NamedTuple):
     """A static obstacle a task puts in the world, posed anew for every case.
 
@@ -51,34 +61,6 @@ class Prop(NamedTuple):
     size: tuple[float, ...]
     rgba: tuple[float, float, float, float] = (0.8, 0.55, 0.2, 1.0)
     touch_links: tuple[str, ...] = ()
-
-
-class World(Protocol):
-    """One simulated world holding one character; reset to its start for every case."""
-
-    character: Character
-    dt: float
-
-    def reset(self) -> None:
-        """Return to the start state, independent of anything simulated before."""
-
-    def read(self) -> State:
-        """The current state."""
-
-    def step(self, torques: Sequence[float]) -> None:
-        """Apply joint torques (N m) for one time step and advance."""
-
-    def link_poses(self) -> list[tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
-        """World position and xyzw quaternion of every link frame, in ``character.link_order()``."""
-
-    def close(self) -> None:
-        """Release the engine."""
-
-    # A backend may also say how high the character's lowest point is above the floor (m, at most
-    # GROUND_RANGE), for the gait figures (luxogp.analysis.gait); without it they are not measured:
-    # def ground(self) -> float: ...
-    # A backend that takes props also has:
-    # def place(self, name: str, position, quaternion) -> None: put prop ``name`` there (after a reset)
 
 
 @dataclass(frozen=True)
@@ -104,13 +86,66 @@ class Actuator:
 EVERY_STEP = Actuator()
 
 
+class World:
+    """One simulated world holding one character, reset to its start for every case: the backend contract.
+
+    A backend subclasses it and implements ``__init__(character, sim_cfg)`` (and ``props=`` if it sets
+    ``takes_props``), :meth:`reset`, :meth:`read`, :meth:`step`, :meth:`link_poses` and :meth:`close`;
+    the rest are optional, with the defaults here.
+    """
+
+    #: the character it holds
+    character: Character
+    #: s, one physics step
+    dt: float
+    #: it builds a task's props (``__init__(..., props=...)``) and moves them with :meth:`place`
+    takes_props: ClassVar[bool] = False
+    #: it answers :meth:`ground` (the gait figures, :mod:`luxogp.analysis.gait`, are measured only then)
+    measures_ground: ClassVar[bool] = False
+    #: how the case programs built for it hold and filter the desired angles (:func:`make_world` sets it)
+    actuator: Actuator = EVERY_STEP
+
+    def reset(self) -> None:
+        """Return to the start state, independent of anything simulated before."""
+        raise NotImplementedError
+
+    def read(self) -> State:
+        """The current state."""
+        raise NotImplementedError
+
+    def step(self, torques: Sequence[float]) -> None:
+        """Apply joint torques (N m) for one time step and advance."""
+        raise NotImplementedError
+
+    def link_poses(self) -> list[tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
+        """World position and xyzw quaternion of every link frame, in ``character.link_order()``."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Release the engine."""
+
+    def place(self, name: str, position: Sequence[float], quaternion: Sequence[float]) -> None:
+        """Put prop ``name`` there (after a reset); a backend that ``takes_props`` implements it."""
+        raise NotImplementedError(f"{type(self).__name__} holds no props")
+
+    def ground(self) -> float:
+        """How high the character's lowest point is above the floor, m (at most :data:`GROUND_RANGE`; negative
+        while it presses into it); a backend that ``measures_ground`` implements it."""
+        raise NotImplementedError(f"{type(self).__name__} cannot say where the floor is")
+
+    def engine_code(self) -> EngineCode | None:
+        """Its reads and writes as source lines the case program inlines (the fast path), or None: the program
+        then calls :meth:`read` and :meth:`step`, one call each a step."""
+        return None
+
+
 def make_world(character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> World:
     """Build the configured backend's world (imported lazily, so pybullet is loaded only when used)."""
     from luxogp.errors import LuxoError
     from luxogp.registry import backends
 
     make = backends.get(sim.backend)
-    if props and not getattr(make, "takes_props", False):
+    if props and not make.takes_props:
         raise LuxoError(f"sim.backend: backend '{sim.backend}' cannot hold props "
                         f"({', '.join(p.name for p in props)}), which this task needs")
     world = make(character, sim, props=tuple(props)) if props else make(character, sim)

@@ -12,13 +12,6 @@ from luxogp.sim.backend import World
 from luxogp.sim.program import CaseProgram, ControllerCode, build_program, callable_code, run_case
 
 
-def case_time(episode, task) -> float:
-    """How long ``episode`` is simulated (s): its own ``case_time`` if it says (a case whose allotment grows
-    with its goal's distance, ``task.pace``), else the task config's allotment and rest window."""
-    own = getattr(episode, "case_time", None)
-    return task.case_time if own is None else own
-
-
 def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[..., Sequence[float]], episode,
              duration: float | None = None, on_step: Callable[[int, World], None] | None = None,
              deadline: float = math.inf) -> np.ndarray:
@@ -31,7 +24,7 @@ def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[.
     step k (k = 0 is the start state).  ``controller`` is a compiled program, a
     controller's code (:func:`luxogp.gp.controller.controller_code`), or any
     callable ``f(*sensors)``; the loop runs as one fused case program.  ``duration``
-    (s) defaults to the episode's own ``case_time`` (the built-in tasks' episodes have one).
+    (s) defaults to the episode's ``case_time`` (:class:`luxogp.tasks.Episode`).
     """
     if duration is None:
         duration = episode.case_time
@@ -40,10 +33,10 @@ def simulate(world: World, controller: ControllerCode | CaseProgram | Callable[.
             controller = callable_code(controller, episode.task.terminals, world.character.n_joints)
         controller = build_program(world, controller, episode.task)
     run_case(world, controller, episode, duration, on_step, deadline)
-    row = np.asarray(episode.result(world.character))
-    layout = getattr(episode.task, "layout", None)
-    if layout is not None and row.shape != (len(layout.columns),):
-        raise LuxoError(f"task '{getattr(episode.task, 'name', type(episode.task).__name__)}': a case's result has "
+    row = np.asarray(episode.row(world.character))
+    layout = episode.task.layout
+    if row.shape != (len(layout.columns),):
+        raise LuxoError(f"task '{episode.task.name}': a case's result has "
                         f"shape {row.shape}, its layout names {len(layout.columns)} columns "
                         f"({', '.join(layout.columns)})")
     return row

@@ -30,8 +30,7 @@ import numpy as np
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.errors import CharacterError
-from luxogp.sim.backend import GROUND_RANGE, Prop, State
-from luxogp.sim.program import EngineCode
+from luxogp.sim.backend import GROUND_RANGE, EngineCode, Prop, State, World
 from luxogp.sim.spring import make_spring
 
 os.environ.setdefault("MUJOCO_GL", "disable")  # physics only: never look for an OpenGL context
@@ -52,10 +51,11 @@ _CONTACT = mujoco.mjtSensor.mjSENS_CONTACT
 _FOUND, _NET_FORCE = [1, 0, 1], [3, 3, 1]  # contact sensor intprm: (data: found | force, reduce: netforce, num)
 
 
-class MuJoCoWorld:
+class MuJoCoWorld(World):
     """A floor, one character and a task's props in a MuJoCo model; one ``MjData``, restored per case."""
 
     takes_props = True
+    measures_ground = True
 
     def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
         self.character = character

@@ -40,8 +40,8 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from luxogp.exact import sin
-from luxogp.sim.backend import EVERY_STEP, Actuator, State
+from luxogp.core.exact import sin
+from luxogp.sim.backend import EVERY_STEP, Actuator, EngineCode, State
 from luxogp.sim.spring import spring_lines
 
 #: How often (in steps) a case looks at the clock when it has a deadline.
@@ -73,15 +73,6 @@ class StepCode:
     step: tuple[str, ...]
     sensors: Mapping[str, str]  # terminal -> expression
     outputs: tuple[str, ...]
-
-
-@dataclass(frozen=True)
-class EngineCode:
-    """A backend's per-step engine calls as source lines, and the names they use."""
-
-    read: tuple[str, ...]
-    apply: tuple[str, ...]
-    names: Mapping[str, Any]
 
 
 @dataclass(frozen=True)
@@ -244,14 +235,14 @@ def build_program(world, controller: ControllerCode, task, plain: bool = False,
     """
     fast_engine, spring = _world_parts(world)
     engine = fast_engine if fast_engine is not None and not plain else plain_engine_code(world)
-    fast_task = None if plain else getattr(task, "step_code", None)
+    fast_task = None if plain else task.case_code()
     steps = fast_task if fast_task is not None else plain_step_code(task)
     if torque_probe is not None:
         n = world.character.n_joints
         spring = (*spring, f"_torque_probe(({', '.join(f'tau{i}' for i in range(n))},))")
         controller = dataclasses.replace(controller, names={**controller.names, "_torque_probe": torque_probe})
     return CaseProgram(engine, steps, controller, spring, plain=fast_task is None,
-                       actuator=getattr(world, "actuator", EVERY_STEP))
+                       actuator=world.actuator)
 
 
 #: per world, made once (a program is built per controller): its fast engine lines, if it has them, and its
@@ -261,8 +252,7 @@ _PARTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 def _world_parts(world) -> tuple[EngineCode | None, tuple[str, ...]]:
     if world not in _PARTS:
-        fast = getattr(world, "engine_code", None)
-        _PARTS[world] = (fast() if fast is not None else None, spring_case_lines(world.character))
+        _PARTS[world] = (world.engine_code(), spring_case_lines(world.character))
     return _PARTS[world]
 
 
@@ -273,10 +263,8 @@ def run_case(world, program: CaseProgram, episode, duration: float, on_step=None
     ``on_step(k, world)`` is called after each read (k = 0 is the start state).
     """
     world.reset()
-    placed = getattr(episode, "prop_poses", None)  # where this case puts the task's props
-    if placed is not None:
-        for name, (position, quaternion) in placed().items():
-            world.place(name, position, quaternion)
+    for name, (position, quaternion) in episode.prop_poses().items():  # where this case puts the task's props
+        world.place(name, position, quaternion)
     hook = None if on_step is None else (lambda k: on_step(k, world))
     steps = round(duration / world.dt)
     if program.plain:
@@ -286,4 +274,4 @@ def run_case(world, program: CaseProgram, episode, duration: float, on_step=None
         episode.finish()
     else:
         failed, outputs = program(episode.case_args(), steps, world.dt, deadline, hook)
-        episode.finish_case(failed, outputs)
+        episode.end_case(failed, outputs)

@@ -18,9 +18,8 @@ from collections.abc import Sequence
 
 from luxogp.character import Character
 from luxogp.config import SimConfig
-from luxogp.sim.backend import GROUND_RANGE, Prop, State
+from luxogp.sim.backend import GROUND_RANGE, EngineCode, Prop, State, World
 from luxogp.sim.bullet import pb
-from luxogp.sim.program import EngineCode
 from luxogp.sim.spring import make_spring
 
 _joint_states = pb.getJointStates
@@ -48,10 +47,11 @@ def needs_complete_reset(body: int, cid: int) -> bool:
     return False
 
 
-class PyBulletWorld:
+class PyBulletWorld(World):
     """A floor, one character and a task's props in a DIRECT-mode pybullet client."""
 
     takes_props = True
+    measures_ground = True
 
     def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
         self.character = character

@@ -76,8 +76,10 @@ def stratified_1d(count: int, low: float, high: float, rng: np.random.Generator)
 
 
 def fitness_case_goals(count: int, goal_range: tuple[float, float], seed: int,
-                       min_spacing: float | None = None, sampling: str = "poisson") -> np.ndarray:
-    """The run's fitness cases: sorted goal distances (m), reproducible from the seed."""
+                       min_spacing: float | None = None, sampling: str = "poisson",
+                       params: dict | None = None) -> np.ndarray:
+    """The run's fitness cases: sorted goal distances (m), reproducible from the seed; ``params`` are the
+    sampler's own (``cases.sampling_params``), given as keywords."""
     from luxogp.registry import RegistryError, samplers
 
     rng = np.random.default_rng([seed, 0x60A1])  # a stream of its own, apart from evolution's
@@ -85,7 +87,7 @@ def fitness_case_goals(count: int, goal_range: tuple[float, float], seed: int,
         sampler = samplers.get(sampling)
     except RegistryError as exc:
         raise ValueError(exc.message) from None
-    return np.asarray(sampler(count, goal_range, rng, min_spacing), dtype=float)
+    return np.asarray(sampler(count, goal_range, rng, min_spacing, **(params or {})), dtype=float)
 
 
 def poisson_goals(count: int, goal_range: tuple[float, float], rng: np.random.Generator,
@@ -142,12 +144,12 @@ def case_schedule(cases, seed: int, task=None) -> CaseSchedule:
     seed, stream)`` gives the training cases (``stream`` "training") or the validation ones
     ("validation"), each a tuple in the order of its ``layout.params``.
     """
-    draw = getattr(task, "fitness_cases", None)
-    if draw is not None:
-        validation = tuple(draw(cases, seed, "validation")) if cases.validation else ()
-        return CaseSchedule(tuple(draw(cases, seed, "training")), cases.subset, cases.resample_every, seed,
-                            validation, cases.validate_top)
-    pool = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling)
+    drawn = None if task is None else task.fitness_cases(cases, seed, "training")
+    if drawn is not None:
+        validation = tuple(task.fitness_cases(cases, seed, "validation")) if cases.validation else ()
+        return CaseSchedule(tuple(drawn), cases.subset, cases.resample_every, seed, validation, cases.validate_top)
+    pool = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling,
+                              cases.sampling_params)
     validation: tuple[float, ...] = ()
     if cases.validation:
         rng = np.random.default_rng([seed, 0x7A11D])  # apart from the training goals' stream

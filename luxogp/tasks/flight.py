@@ -14,29 +14,41 @@ when the floor pushes on it no more, no fall link touches it and the base is mor
 ``task.params.lift`` above its height at the start.  That fits a character that stands on
 its base (the lamp, the hopper); the gait figures (:mod:`luxogp.analysis.gait`), measured on
 the character's lowest point, judge the result.
+
+The two terms are a :class:`~luxogp.tasks.base.TermSet` (:class:`FlightTerms`), so any built-in
+task can take them: ``task.terms: [chatter, shuffle]`` with ``task.term_params`` for the
+parameters above (limbo, goal in the plane and key poses, in hops).  ``hop_flight`` is hop with
+them built in, its parameters in ``task.params``.
 """
 
 from __future__ import annotations
 
-import dataclasses
+from collections.abc import Mapping
+from typing import Any
 
-import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from luxogp.fitness import Layout
-from luxogp.schema import Quantity
+from luxogp.core.schema import Quantity
+from luxogp.sim.program import StepCode
+from luxogp.tasks.base import Episode, Task, TermSet
+from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
-from luxogp.tasks.hop import HopEpisode, HopTask
+from luxogp.tasks.hop import HopTask
 
+TERMS = {"chatter": 0.5, "shuffle": 0.5}  # with their default weights
 LAYOUT = Layout(
-    columns=(*HOP_LAYOUT.columns, "chatter", "shuffle"),
-    terms={**HOP_LAYOUT.terms, "chatter": 0.5, "shuffle": 0.5},
+    columns=(*HOP_LAYOUT.columns, *TERMS),
+    terms={**HOP_LAYOUT.terms, **TERMS},
     lexicase=(*HOP_LAYOUT.lexicase, "shuffle"),
 )
+TERMS_HELP = {
+    "chatter": "take-offs a second before arrival over max_take_offs (1 at that rate or more)",
+    "shuffle": "1 - the share of the travel before arrival made in flights of at least min_flight",
+}
 
 
 class FlightParams(BaseModel):
-    """``task.params`` of hop_flight."""
+    """The flight terms' parameters: hop_flight's ``task.params``, or ``task.term_params`` where they are added."""
 
     model_config = ConfigDict(extra="forbid")
     min_flight: Quantity(0.005, 5.0, "s") = 0.10  # a flight this long is a hop
@@ -44,21 +56,19 @@ class FlightParams(BaseModel):
     lift: Quantity(0.0001, 0.5, "m") = 0.001  # above its start the base must rise to be off the floor
 
 
-class FlightHopTask(HopTask):
-    """Hop to the X, and get there in hops."""
+class FlightTerms(TermSet):
+    """chatter and shuffle, over the approach (until the base first comes within the hit tolerance)."""
 
-    name = "hop_flight"
-    layout = LAYOUT
+    columns = tuple(TERMS)
+    terms = TERMS
+    lexicase = ("shuffle",)
     Params = FlightParams
-    TERMS_HELP = {
-        **HopTask.TERMS_HELP,
-        "chatter": "take-offs a second before arrival over task.params.max_take_offs (1 at that rate or more)",
-        "shuffle": "1 - the share of the travel before arrival made in flights of at least task.params.min_flight",
-    }
+    TERMS_HELP = TERMS_HELP
+    needs = ("x", "y", "z", "force", "fall", "t", "gx", "gy", "t_goal")
 
-    def _step_code(self):
-        base = super()._step_code()
-        p = self.task.params  # checked and completed by TaskConfig against FlightParams
+    def __init__(self, task: Task, params: Mapping[str, Any]) -> None:
+        super().__init__(task, FlightParams.model_validate(dict(params)).model_dump())
+        p = self.params
         step = (
             "if not started:",  # where the approach starts, and which way is forward
             "    started = True",
@@ -81,35 +91,37 @@ class FlightHopTask(HopTask):
             "    travel, approach = along, t",
             "was_air = air",
         )
-        return dataclasses.replace(
-            base,
-            consts={**base.consts, "lift": p["lift"], "min_flight": p["min_flight"]},
-            init=(*base.init, "sx = sy = z0 = hx = hy = hn = along = fl_t = fl_a = travel = approach = in_hops = 0.0",
+        self._code = StepCode(
+            args=(), consts={"lift": p["lift"], "min_flight": p["min_flight"]},
+            init=("sx = sy = z0 = hx = hy = hn = along = fl_t = fl_a = travel = approach = in_hops = 0.0",
                   "take_offs = 0", "started = arrived = was_air = air = landed = False"),
-            step=(*base.step, *step),
-            outputs=(*base.outputs, "take_offs", "in_hops", "travel", "approach"),
-        )
+            step=step, sensors={}, outputs=("take_offs", "in_hops", "travel", "approach"))
 
-    def episode(self, goal: float) -> FlightEpisode:
-        return FlightEpisode(self, goal)
+    def step_code(self) -> StepCode:
+        return self._code
+
+    def values(self, episode: Episode, outputs: tuple | None, failed: bool) -> list[float]:
+        if failed:
+            return [1.0, 1.0]
+        take_offs, in_hops, travel, approach = outputs
+        rate = take_offs / max(approach, 1e-9)
+        chatter = min(1.0, rate / self.params["max_take_offs"])
+        shuffle = 1.0 - (min(1.0, max(0.0, in_hops / travel)) if travel > 1e-3 else 0.0)
+        return [chatter, shuffle]
 
 
-class FlightEpisode(HopEpisode):
-    """A hop case that also counts its take-offs and the travel it made in hops."""
+class FlightHopTask(HopTask):
+    """Hop to the X, and get there in hops: hop with the flight terms built in."""
 
-    def __init__(self, task: FlightHopTask, goal: float) -> None:
-        super().__init__(task, goal)
-        self.take_offs, self.in_hops, self.travel, self.approach = 0, 0.0, 0.0, 0.0
+    name = "hop_flight"
+    layout = LAYOUT
+    Params = FlightParams
+    TERMS_HELP = {
+        **HopTask.TERMS_HELP,
+        "chatter": "take-offs a second before arrival over task.params.max_take_offs (1 at that rate or more)",
+        "shuffle": "1 - the share of the travel before arrival made in flights of at least task.params.min_flight",
+    }
 
-    def finish_case(self, failed: bool, outputs: tuple) -> None:
-        super().finish_case(failed, outputs[:-4])
-        self.take_offs, self.in_hops, self.travel, self.approach = outputs[-4:]
-
-    def result(self, character) -> np.ndarray:
-        row = super().result(character)
-        if row[HOP_LAYOUT.index["failed"]]:
-            return np.concatenate([row, [1.0, 1.0]])
-        rate = self.take_offs / max(self.approach, 1e-9)
-        chatter = min(1.0, rate / self.task.task.params["max_take_offs"])
-        shuffle = 1.0 - (min(1.0, max(0.0, self.in_hops / self.travel)) if self.travel > 1e-3 else 0.0)
-        return np.concatenate([row, [chatter, shuffle]])
+    def __init__(self, character, task, fitness) -> None:
+        super().__init__(character, task, fitness)
+        self.term_sets = (FlightTerms(self, task.params), *self.term_sets)  # its own, before any added

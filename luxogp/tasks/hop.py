@@ -24,10 +24,11 @@ import numpy as np
 
 from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
-from luxogp.exact import mean
-from luxogp.fitness import Layout
+from luxogp.core.exact import mean
 from luxogp.sim.backend import State
 from luxogp.sim.program import StepCode, compile_function, kernel_source
+from luxogp.tasks.base import Episode, Task
+from luxogp.tasks.fitness import Layout
 
 DEG = 180.0 / math.pi
 CM = 100.0
@@ -51,19 +52,18 @@ TERMS_HELP = {  # what ``luxogp list terms`` shows
 }
 
 
-class HopTask:
-    """Factory of episodes, one per fitness case (goal distance)."""
+class HopTask(Task):
+    """GP-97's hop: one episode per fitness case (a goal distance straight ahead)."""
 
     name = "hop"
     layout = LAYOUT
     TERMS_HELP = TERMS_HELP
     paced = True  # its episodes take their allotment from task.pace (and say how long they run: case_time)
     honours = frozenset({"goal_sensor", "end_on_fall"})  # the task.* settings its step code reads
+    hosts_terms = True  # its step code has x y z, force, fall, t, gx gy and t_goal for task.terms' lines
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
-        self.character = character
-        self.task = task
-        self.fitness = fitness
+        super().__init__(character, task, fitness)
         self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "s0",
                           "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
         self.step_code = self._step_code()
@@ -126,12 +126,13 @@ class HopTask:
     def kernel(self):
         """The step code as a generator fed one state at a time (compiled on first use)."""
         if self._kernel is None:
-            self._kernel = compile_function(kernel_source(self.step_code, self.character.n_joints), "kernel",
-                                            self.step_code.consts, filename="<luxogp hop kernel>")
+            code = self.case_code()
+            self._kernel = compile_function(kernel_source(code, self.character.n_joints), "kernel",
+                                            code.consts, filename="<luxogp hop kernel>")
         return self._kernel
 
 
-class HopEpisode:
+class HopEpisode(Episode):
     """One fitness case: the goal it is judged against, and the statistics of its motion.
 
     A case program (:mod:`luxogp.sim.program`) runs the task's step code inline
@@ -140,8 +141,8 @@ class HopEpisode:
     """
 
     def __init__(self, task: HopTask, goal: float) -> None:
+        super().__init__(task, goal)
         ch = task.character
-        self.task = task
         self.goal = goal
         self.allotment = task.task.allotment(goal)  # s (task.pace: it grows with the goal)
         self.case_time = self.allotment + task.task.rest_time  # s the case is simulated
@@ -153,12 +154,14 @@ class HopEpisode:
         self.time_to_goal: float | None = None
         self.after_goal_path = 0.0
         self.fell = False
-        self.failed = False
         self.final_q: tuple[float, ...] | None = None
         self.final_pos: tuple[float, float, float] | None = None
         self.end_speed = math.nan  # m/s, of the base when the case is judged
-        self.sensors: tuple[float, ...] = ()
         self._kernel = None
+
+    @property
+    def goal_xy(self) -> tuple[float, float]:
+        return self.gx, self.gy
 
     def case_args(self) -> tuple[float, float, float]:
         """The values of the step code's ``args`` (the tolerance absorbs k * dt's rounding at the allotment's end)."""
@@ -179,7 +182,7 @@ class HopEpisode:
                                               s.fall_contact, s.touch))
         except StopIteration as end:
             self._kernel = None
-            self.finish_case(*end.value)
+            self.end_case(*end.value)
             return False
         return True
 
@@ -189,11 +192,8 @@ class HopEpisode:
             try:
                 self._kernel.send(None)
             except StopIteration as end:
-                self.finish_case(*end.value)
+                self.end_case(*end.value)
             self._kernel = None
-
-    def fail(self) -> None:
-        self.failed = True
 
     def result(self, character: Character) -> np.ndarray:
         """The case's raw terms, in :data:`CASE_COLUMNS` order."""

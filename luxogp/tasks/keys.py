@@ -23,11 +23,11 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from luxogp.core.exact import fsum, mean
+from luxogp.core.schema import MAX_CASE_TIME, MAX_GOAL, Quantity, Weight, shown
 from luxogp.errors import LuxoError
-from luxogp.exact import fsum, mean
-from luxogp.fitness import Layout
-from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, Quantity, Weight, shown
 from luxogp.sim.program import StepCode
+from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
@@ -184,6 +184,8 @@ class KeyframesTask(HopTask):
     def key_report(ctx, goals: Sequence[float]):
         """Each goal's deviation at each key (:func:`key_report`): what ``luxogp evaluate`` prints."""
         return key_report(ctx, goals)
+
+    draws_ghosts = True
 
     def ghost_poses(self, goal: float, states: Sequence, dt: float) -> list[tuple]:
         """Each key as a pose to draw over the motion of ``goal``: ``(t, label, q, root_pos, root_quat)``.

@@ -21,11 +21,11 @@ import math
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from luxogp.core.schema import Quantity, shown, span
 from luxogp.errors import LuxoError
-from luxogp.fitness import Layout
-from luxogp.schema import Quantity, shown, span
 from luxogp.sim.backend import Prop
 from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
@@ -121,7 +121,7 @@ class LimboTask(HopTask):
     name = "limbo"
     layout = LAYOUT
     Params = LimboParams
-    probe_case = (0.4, 0.27)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
+    probe_case = (0.4, 0.27)  # the case luxogp.search.parallel.CaseRunner.fingerprint simulates
     counts = {"pole": "touched the pole"}  # what luxogp evaluate counts over the held-out cases
     #: what luxogp evaluate counts again, replayed with these params, when a controller's differ: one evolved
     #: with the head as its only contact link also says how often any link touched the pole
@@ -208,6 +208,7 @@ class LimboEpisode(HopEpisode):
     def __init__(self, task: LimboTask, case) -> None:
         goal, height = (float(v) for v in case)
         super().__init__(task, goal)
+        self.case = case
         self.pole_height = height
         self.touched = False
 

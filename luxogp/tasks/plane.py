@@ -17,10 +17,10 @@ import math
 import numpy as np
 from pydantic import BaseModel, ConfigDict, model_validator
 
+from luxogp.core.schema import Quantity, shown, span
 from luxogp.errors import LuxoError
-from luxogp.fitness import Layout
-from luxogp.schema import Quantity, shown, span
 from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
 
@@ -98,7 +98,7 @@ class GoalInPlaneTask(HopTask):
     name = "goal_in_plane"
     layout = LAYOUT
     Params = PlaneParams
-    probe_case = (0.3, 30.0)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
+    probe_case = (0.3, 30.0)  # the case luxogp.search.parallel.CaseRunner.fingerprint simulates
 
     def __init__(self, character, task, fitness) -> None:
         super().__init__(character, task, fitness)
@@ -149,6 +149,7 @@ class PlaneEpisode(HopEpisode):
     def __init__(self, task: GoalInPlaneTask, case) -> None:
         goal, bearing = (float(v) for v in case)
         super().__init__(task, goal)
+        self.case = case
         self.bearing = bearing
         self.gx, self.gy, _ = task.goal_point(task.character, (goal, bearing))
 

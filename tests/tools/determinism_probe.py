@@ -64,8 +64,8 @@ def replays(out: Path) -> None:
     import pandas as pd
 
     from luxogp import api
-    from luxogp.fitness import table_cases
-    from luxogp.results import write_table
+    from luxogp.results.folder import write_table
+    from luxogp.tasks.fitness import table_cases
 
     (out / "replay").mkdir()
     for controller in sorted(RESULTS.glob("*.sexp")):

@@ -1,8 +1,8 @@
 """A plugin package as a third party writes one, found through the ``luxogp.plugins`` entry point.
 
 It brings a character, three tasks (a subclass of hop; one in plain Python with a style term
-of its own; and one whose fitness cases have two parameters), a selection method and a phase
-function.
+of its own; and one whose fitness cases have two parameters), a style term any built-in task can
+take, a selection method and a phase function.
 
 The tests put ``tests/plugins`` on the path; ``luxogp_testplugin-0.1.dist-info`` there is
 what ``pip install`` of a package with this in its ``pyproject.toml`` would leave::
@@ -19,8 +19,9 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from luxogp.fitness import Layout
-from luxogp.tasks.hop import HopTask
+from luxogp.sim.program import StepCode
+from luxogp.tasks import Episode, HopTask, Task, TermSet
+from luxogp.tasks.fitness import Layout
 
 HERE = Path(__file__).resolve().parent
 CALLS = {"register": 0}
@@ -32,10 +33,11 @@ class StickHop(HopTask):
     name = "stick_hop"
 
 
-class Reach:
+class Reach(Task):
     """A task in plain Python, with a style term of its own: come to rest at the goal, staying upright.
 
-    No source lines: ``luxogp.sim.program.plain_step_code`` calls ``observe`` once per step.
+    No source lines: ``luxogp.sim.program.plain_step_code`` calls ``observe`` once per step.  What is not
+    written here (the case's duration, props, check_case, ...) is :class:`luxogp.tasks.Task`'s default.
     """
 
     name = "reach"
@@ -43,22 +45,23 @@ class Reach:
                     terms={"fall": 1.0, "tilt": 0.5})
 
     def __init__(self, character, task, fitness):
-        self.character, self.task, self.fitness = character, task, fitness
+        super().__init__(character, task, fitness)
         self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "px", "vx", "goal_dist")
 
     def episode(self, goal):
         return ReachEpisode(self, goal)
 
 
-class ReachEpisode:
+class ReachEpisode(Episode):
     def __init__(self, task, goal):
-        self.task, self.goal = task, goal
+        super().__init__(task, goal)
+        self.goal = goal
         x0, y0, _ = task.character.start_position
         self.gx, self.gy = x0 + goal, y0
         self.neutral = [float(q) for q in task.character.neutral]
         self.min_up = math.cos(task.character.max_tilt)
-        self.failed = self.fell = self.hit = False
-        self.tilt, self.pos, self.speed, self.sensors = 0.0, None, math.nan, ()
+        self.fell = self.hit = False
+        self.tilt, self.pos, self.speed = 0.0, None, math.nan
 
     def observe(self, state, t):
         x, y, _ = state.base_pos
@@ -74,12 +77,6 @@ class ReachEpisode:
                         100.0 * (x - self.gx), 100.0 * vx, 100.0 * dist)
         return True
 
-    def fail(self):
-        self.failed = True
-
-    def finish(self):
-        pass
-
     def result(self, character):
         if self.failed or self.pos is None:
             return np.array([self.goal, math.nan, 0.0, self.task.fitness.failure_penalty, 1.0, math.nan, 1.0, 1.0])
@@ -94,7 +91,7 @@ class ReachAside(Reach):
     name = "reach_aside"
     layout = Layout(columns=("goal", "side", "final_distance", "hit", "main", "failed", "end_speed", "fall", "tilt"),
                     terms={"fall": 1.0, "tilt": 0.5}, params=("goal", "side"))
-    probe_case = (0.3, 0.0)  # the case luxogp.parallel.CaseRunner.fingerprint simulates
+    probe_case = (0.3, 0.0)  # the case luxogp.search.parallel.CaseRunner.fingerprint simulates
 
     class Params(BaseModel):
         """The task's own parameters: ``task.params`` in a config."""
@@ -135,6 +132,22 @@ class ReachAsideEpisode(ReachEpisode):
         return np.concatenate([[self.case[0], self.case[1]], row[1:]])
 
 
+class Lift(TermSet):
+    """A style term any built-in task can take (``task.terms: [lift]``): 1 - the highest the base rose, over 10 cm."""
+
+    columns = ("lift",)
+    terms = {"lift": 0.2}
+    needs = ("z",)
+
+    def step_code(self):
+        return StepCode(args=(), consts={}, init=("_lift_z0 = None", "_lift_top = 0.0"),
+                        step=("if _lift_z0 is None:", "    _lift_z0 = z", "_lift_top = max(_lift_top, z - _lift_z0)"),
+                        sensors={}, outputs=("_lift_top",))
+
+    def values(self, episode, outputs, failed):
+        return [1.0 if failed else max(0.0, 1.0 - outputs[0] / 0.1)]
+
+
 def pick_random(population, k, run):
     """A selection method that draws parents uniformly from the run's own stream."""
     return [population[run.rng.randrange(len(population))] for _ in range(k)]
@@ -156,4 +169,4 @@ def register():
     registry.tasks.register("reach", "luxogp_testplugin:Reach", "come to rest on the goal, upright (plain Python)")
     registry.tasks.register("reach_aside", "luxogp_testplugin:ReachAside",
                             "reach, to a goal off the line: a fitness case of two parameters")
-    registry.terms.register("tilt", "luxogp_testplugin:Reach", "the most the base tipped, 1 - up_z (reach)")
+    registry.terms.register("lift", "luxogp_testplugin:Lift", "1 - the highest the base rose over 10 cm; any task")

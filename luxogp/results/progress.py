@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from luxogp.evolve import Generation
+from luxogp.search.evolve import Generation
 
 
 class ProgressBar:

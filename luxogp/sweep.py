@@ -17,7 +17,7 @@ may share one sweep folder (one per core or per machine): each claims a run in
 rules keep a sweep folder honest:
 
 - a run is run by one process at a time: its claim is an OS lock
-  (:func:`luxogp.results.claim`), so of processes that find it free or dead at
+  (:func:`luxogp.results.folder.claim`), so of processes that find it free or dead at
   once exactly one gets it;
 - the sweep's own values and seeds label the runs, so an override of a key it
   varies (or of ``seed``) is refused, and a run folder that holds evolved work
@@ -58,9 +58,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.analysis.tables import GOOD, finished_runs, read_table
 from luxogp.config import RunConfig, load_config, read_yaml
+from luxogp.core.schema import describe
 from luxogp.errors import ConfigError, LuxoError
-from luxogp.results import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
-from luxogp.schema import describe
+from luxogp.results.folder import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
 
 
 class Variant(BaseModel):
@@ -260,7 +260,7 @@ HELDOUT = "heldout"  # a run folder's held-out evaluation: heldout.csv, heldout.
 def score_heldout(run_dir: Path, spec: str, goals: list) -> None:
     """Score a finished run's best controller on ``goals`` (parsed from ``spec``); write it into the run folder."""
     from luxogp.analysis.evaluate import evaluate
-    from luxogp.results import atomic_write
+    from luxogp.results.folder import atomic_write
 
     evaluation = evaluate(run_dir / BEST, goals)
     evaluation.write(run_dir / HELDOUT)
@@ -296,7 +296,7 @@ def config_difference(run_dir: Path, config: RunConfig) -> str | None:
 
     As a checkpoint is checked: ``workers`` and ``parallel`` change how fast a run goes, not what it finds.
     """
-    from luxogp.checkpoint import UNHASHED, config_hash
+    from luxogp.results.checkpoint import UNHASHED, config_hash
 
     try:
         ran = load_config(run_dir / CONFIG)
@@ -503,7 +503,7 @@ def evaluate_sweep(sweep_dir: str | Path, goals: list[float], duration: float | 
     evaluation summary, with ``robust`` marking the runs that meet the target.
     """
     from luxogp.analysis.evaluate import evaluate
-    from luxogp.results import BEST
+    from luxogp.results.folder import BEST
 
     sweep_dir = Path(sweep_dir)
     runs = finished_runs(sweep_dir / "summary.csv")

@@ -13,7 +13,7 @@ the pool, with ``np.median``) and draws from the global ``random``, so it is not
 
 Every random choice comes from the ``random.Random`` passed in, and all
 arithmetic is plain Python floats (sorting, comparisons, one addition or
-halving), so the selections are the same bits on every CPU (see :mod:`luxogp.exact`).
+halving), so the selections are the same bits on every CPU (see :mod:`luxogp.core.exact`).
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import random
 from collections.abc import Sequence
 from typing import Any
 
-from luxogp.exact import median
+from luxogp.core.exact import median
 
 __all__ = ["lexicase", "mad_epsilons", "proportionate", "select_lexicase", "select_proportionate",
            "select_tournament", "tournament"]
@@ -154,7 +154,7 @@ def select_tournament(fitness: Sequence[float], k: int, rng: random.Random, size
 # --------------------------------------------------------------------------- the registered methods
 #
 # A selection method (luxogp.registry.selections) is ``method(population, k, run)`` -> k parents, where
-# ``run`` is the luxogp.evolve.Evolution breeding: ``run.rng`` is the only random stream it may draw
+# ``run`` is the luxogp.search.evolve.Evolution breeding: ``run.rng`` is the only random stream it may draw
 # from, ``run.cfg`` the gp section, ``run.case_errors(population)`` lexicase's per-case errors.
 
 

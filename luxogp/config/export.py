@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, Field, field_validator
 
 from luxogp import registry
-from luxogp.schema import MAX_GOAL, Count, Quantity, Section
+from luxogp.core.schema import MAX_GOAL, Count, Quantity, Section
 
 #: an exporter's name (:data:`luxogp.registry.exporters`), its file suffix without the dot
 Format = Annotated[str, AfterValidator(registry.exporters.check)]

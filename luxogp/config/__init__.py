@@ -15,10 +15,9 @@ import yaml
 from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_validator
 
 from luxogp import registry
-from luxogp.errors import ConfigError
-from luxogp.export.settings import ExportConfig
-from luxogp.files import AliasBomb, FileRefused, load_yaml, read_text_limited
-from luxogp.schema import (
+from luxogp.config.export import ExportConfig
+from luxogp.core.files import AliasBomb, FileRefused, load_yaml, read_text_limited
+from luxogp.core.schema import (
     MAX_CASE_TIME,
     MAX_GOAL,
     Count,
@@ -34,11 +33,52 @@ from luxogp.schema import (
     span,
     suggest_key,
 )
+from luxogp.errors import ConfigError
 
 
 def registered(reg: registry.Registry) -> AfterValidator:
     """A config string that must name a plugin of ``reg`` (unknown: the known ones and a did-you-mean)."""
     return AfterValidator(reg.check)
+
+
+def checked_params(model, params: dict[str, Any], where: str, owner: str) -> dict[str, Any]:
+    """``params`` validated against a plugin's own model, its defaults filled in; a ValueError in one line
+    (``task.params.side_rang: unknown key (did you mean 'task.params.side_range'?) (task 'reach_aside')``)."""
+    try:
+        return model.model_validate(params).model_dump(mode="python")
+    except ValidationError as exc:
+        err = first_error(exc.errors())
+        loc = key_path(err["loc"], params)
+        if err["type"] == "extra_forbidden":
+            hint = suggest_key(model, loc)
+            what = "unknown key" + (f" (did you mean '{where}.{hint}'?)" if hint else "")
+        else:
+            what = err["msg"].removeprefix("Value error, ")
+        raise ValueError(f"{where}.{'.'.join(loc)}: {what} ({owner})") from None
+
+
+def plugin_params(reg: registry.Registry, name: str, params: dict[str, Any], where: str) -> dict[str, Any]:
+    """A plugin's ``*_params`` checked against its own model (:meth:`luxogp.registry.Entry.params_model`)."""
+    try:
+        model = reg.entry(name).params_model()
+    except registry.RegistryError as exc:
+        raise ValueError(exc.message) from None
+    if model is None:
+        if params:
+            raise ValueError(f"{where}: {reg.singular} '{name}' takes no params (got {', '.join(map(str, params))})")
+        return {}
+    return checked_params(model, params, where, f"{reg.singular} '{name}'")
+
+
+def own_params(field: str, reg: registry.Registry, owner: str, where: str):
+    """A section's validator that checks its ``field`` against the model of the plugin its ``owner`` field names."""
+
+    def check(self):
+        object.__setattr__(self, field, plugin_params(reg, getattr(self, owner), getattr(self, field), where))
+        return self
+
+    check.__name__ = f"_own_{field}"
+    return model_validator(mode="after")(check)
 
 
 class TaskConfig(Section):
@@ -60,40 +100,73 @@ class TaskConfig(Section):
     pace: Quantity(0.001, 10.0, "m/s") | None = None
     # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
     params: dict[str, Any] = Field(default_factory=dict)
+    # style terms added to the task's own (luxogp.tasks.TermSet: hop_flight's chatter and shuffle can be
+    # added to any built-in task), and their term sets' parameters
+    terms: list[str] = Field(default_factory=list)
+    term_params: dict[str, Any] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _task_params(self) -> TaskConfig:
         if self.case_time > MAX_CASE_TIME:
             raise ValueError(f"task.duration + task.rest_time: {shown(self.case_time)} s is longer than the "
                              f"{shown(MAX_CASE_TIME)} s a fitness case may last")
-        task = registry.tasks.get(self.name)
-        if self.pace is not None and not getattr(task, "paced", False):
+        try:
+            task = registry.tasks.get(self.name)  # a luxogp.tasks.Task subclass (the registry checks it)
+        except registry.RegistryError as exc:
+            raise ValueError(exc.message) from None
+        if self.pace is not None and not task.paced:
             raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
                              f"(task.duration); it cannot grow with the goal's distance")
-        honours = getattr(task, "honours", frozenset())  # a setting a task would silently ignore is refused
-        for key in ("goal_sensor", "end_on_fall"):
-            if key not in honours and getattr(self, key) != type(self).model_fields[key].default:
+        for key in ("goal_sensor", "end_on_fall"):  # a setting a task would silently ignore is refused
+            if key not in task.honours and getattr(self, key) != type(self).model_fields[key].default:
                 raise ValueError(f"task.{key}: task '{self.name}' does not read it (leave it at "
                                  f"{type(self).model_fields[key].default!r})")
-        model = getattr(task, "Params", None)
-        if model is None:
-            if self.params:
-                raise ValueError(f"task.params: task '{self.name}' takes no params "
-                                 f"(got {', '.join(map(str, self.params))})")
-            return self
-        try:
-            checked = model.model_validate(self.params).model_dump(mode="python")
-        except ValidationError as exc:
-            err = first_error(exc.errors())
-            loc = key_path(err["loc"], self.params)
-            if err["type"] == "extra_forbidden":
-                hint = suggest_key(model, loc)
-                what = "unknown key" + (f" (did you mean 'task.params.{hint}'?)" if hint else "")
-            else:
-                what = err["msg"].removeprefix("Value error, ")
-            raise ValueError(f"task.params.{'.'.join(loc)}: {what} (task '{self.name}')") from None
-        object.__setattr__(self, "params", checked)
+        if task.Params is None and self.params:
+            raise ValueError(f"task.params: task '{self.name}' takes no params "
+                             f"(got {', '.join(map(str, self.params))})")
+        if task.Params is not None:
+            object.__setattr__(self, "params", checked_params(task.Params, self.params, "task.params",
+                                                              f"task '{self.name}'"))
+        self._added_terms(task)
         return self
+
+    def _added_terms(self, task) -> None:
+        """``terms``: each a term set's (luxogp.tasks.TermSet), added to a task that hosts them; ``term_params``
+        checked against the models of the sets they come from."""
+        sets = []
+        for name in self.terms:
+            if name not in registry.terms:
+                can = [e.name for e in registry.terms.entries()]
+                raise ValueError(f"task.terms: {name!r} is not a term that can be added to a task (those are: "
+                                 f"{', '.join(can) or 'none'}){registry.did_you_mean(name, can)}")
+            try:
+                added = registry.terms.get(name)
+            except registry.RegistryError as exc:
+                raise ValueError(f"task.terms: {exc.message}") from None
+            if added not in sets:
+                sets.append(added)
+        if sets and not task.hosts_terms:
+            raise ValueError(f"task.terms: task '{self.name}' cannot take added terms (it has no step code for "
+                             f"their lines)")
+        if len(set(self.terms)) != len(self.terms):
+            raise ValueError(f"task.terms: a term is listed twice ({', '.join(self.terms)})")
+        mine = [t for s in sets for t in s.columns]
+        missing = [t for t in mine if t not in self.terms]
+        if missing:  # a term set adds all its columns: say so rather than add one not asked for
+            raise ValueError(f"task.terms: {', '.join(missing)} come(s) with {', '.join(self.terms)}: list them too")
+        given, completed = dict(self.term_params), {}
+        for added in sets:
+            if added.Params is None:
+                continue
+            own = {k: v for k, v in given.items() if k in added.Params.model_fields}
+            completed |= checked_params(added.Params, own, "task.term_params", f"terms {', '.join(added.columns)}")
+            given = {k: v for k, v in given.items() if k not in own}
+        if given:
+            known = [f for s in sets if s.Params is not None for f in s.Params.model_fields]
+            key = next(iter(given))
+            raise ValueError(f"task.term_params.{key}: unknown key (the added terms' parameters: "
+                             f"{', '.join(known) or 'none'}){registry.did_you_mean(key, known)}")
+        object.__setattr__(self, "term_params", completed)
 
     @property
     def case_time(self) -> float:
@@ -117,6 +190,8 @@ class TaskConfig(Section):
 
 class SimConfig(Section):
     backend: Annotated[str, registered(registry.backends)] = "pybullet"
+    # the backend's own parameters, checked against its model (``Params``; the built-ins take none)
+    backend_params: dict[str, Any] = Field(default_factory=dict)
     dt: Quantity(0.0001, 0.05, "s") = 1 / 240  # at most 0.05 s for a stable simulation
     gravity: Quantity(0.0, 100.0, "m/s²") = 9.81
     solver_iterations: Count(1, 1000) = 5
@@ -128,6 +203,8 @@ class SimConfig(Section):
     # desired angles on their way to the springs (0: none).  Either keeps a controller from buzzing.
     control_rate: Quantity(0.01, 10_000.0, "Hz") | None = None
     target_smoothing: Quantity(0.0, 10.0, "s") = 0.0
+
+    _own_backend_params = own_params("backend_params", registry.backends, "backend", "sim.backend_params")
 
     @model_validator(mode="after")
     def _control_rate_sane(self) -> SimConfig:
@@ -143,6 +220,7 @@ class CasesConfig(Section):
     min_spacing: Quantity(0.0, MAX_GOAL, "m") | None = None
     # poisson: Poisson-disk over the range; stratified: one goal drawn in each of count equal bins
     sampling: Annotated[str, registered(registry.samplers)] = "poisson"
+    sampling_params: dict[str, Any] = Field(default_factory=dict)  # the sampler's own (its ``Params``)
     # down-sampling: each generation is judged on this many of the count goals (none: on all of them),
     # a seeded subset drawn anew every resample_every generations, spread over the pool's strata
     subset: Count(1, 1000) | None = None
@@ -151,6 +229,8 @@ class CasesConfig(Section):
     # the training cases; 0 keeps the best at phi = 1 on the training cases
     validation: Count(0, 1000) = 0
     validate_top: Count(1, 1000) = 5  # best of each generation scored on them
+
+    _own_sampling_params = own_params("sampling_params", registry.samplers, "sampling", "cases.sampling_params")
 
     @model_validator(mode="after")
     def _range_ordered(self) -> CasesConfig:
@@ -165,8 +245,11 @@ class CasesConfig(Section):
 class GPConfig(Section):
     population: Count(2, 1_000_000) = 400
     generations: Count(1, 100_000) = 50
-    # lexicase: semi-dynamic epsilon-lexicase over the per-case errors (luxogp.selection)
+    # lexicase: semi-dynamic epsilon-lexicase over the per-case errors (luxogp.search.selection)
     selection: Annotated[str, registered(registry.selections)] = "tournament"
+    # the selection method's own parameters, checked against its model (``Params``): a plugin's reads
+    # them as ``run.cfg.selection_params`` (tournament's size stays gp.tournament_size)
+    selection_params: dict[str, Any] = Field(default_factory=dict)
     tournament_size: Count(1, 1000) = 6
     crossover_rate: Probability = 0.9
     mutation_rate: Probability = 0.0
@@ -194,7 +277,7 @@ class GPConfig(Section):
     # (validation included); generations is then the most it may take
     max_simulations: Count(1, 10**12) | None = None
     # after the last generation, tune the constants of this many of the best controllers with sep-CMA-ES
-    # (luxogp.tune) on every training goal, spending at most tune_simulations cases (within max_simulations)
+    # (luxogp.search.tune) on every training goal, spending at most tune_simulations cases (within max_simulations)
     tune_top: Count(0, 100) = 0
     tune_simulations: Count(1, 10**12) = 3000
     tune_sigma: Quantity(1e-6, 100.0) = 0.1  # first step, as a fraction of each constant's size (at least 1)
@@ -221,6 +304,8 @@ class GPConfig(Section):
     # layer starts again from random individuals
     layers: Count(1, 100) = 1
     age_gap: Count(1, 100_000) = 5
+
+    _own_selection_params = own_params("selection_params", registry.selections, "selection", "gp.selection_params")
 
     @model_validator(mode="after")
     def _consistent(self) -> GPConfig:
@@ -269,6 +354,7 @@ class GPConfig(Section):
 
 class FitnessConfig(Section):
     phase: Annotated[str, registered(registry.phases)] = "sqrt"
+    phase_params: dict[str, Any] = Field(default_factory=dict)  # the phase function's own (its ``Params``)
     # the phase's clock: "generations" (GP-97: g / (G - 1)) or "simulations" (the share of gp.max_simulations
     # spent before the generation, tuning's share left out), so that phi reaches 1 when a budget ends the run
     phase_clock: Literal["generations", "simulations"] = "generations"
@@ -284,6 +370,8 @@ class FitnessConfig(Section):
     # more (in distance units), so stopping on the X is worth more than stopping just short of it
     miss_weight: Weight = 0.0
     miss_radius: Quantity(0.0001, 1.0, "m") = 0.015
+
+    _own_phase_params = own_params("phase_params", registry.phases, "phase", "fitness.phase_params")
 
 
 class ParallelConfig(Section):
@@ -337,7 +425,7 @@ class RunConfig(Section):
     @model_validator(mode="after")
     def _task_terms(self) -> RunConfig:
         """Check the style weights against the task's terms and fill in the defaults, in the task's order."""
-        layout = registry.tasks.get(self.task.name).layout
+        layout = registry.tasks.get(self.task.name).layout_for(self.task)
         for term in self.fitness.weights:
             if term not in layout.terms:
                 raise ValueError(f"fitness.weights.{term}: task '{self.task.name}' has no style term '{term}' "

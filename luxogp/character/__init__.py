@@ -22,10 +22,10 @@ from defusedxml import ElementTree
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp import registry
+from luxogp.core.files import FileRefused, load_yaml, read_limited, read_text_limited
+from luxogp.core.schema import describe
 from luxogp.errors import CharacterError
-from luxogp.files import FileRefused, load_yaml, read_limited, read_text_limited
 from luxogp.registry import Entry
-from luxogp.schema import describe
 
 CHARACTER_FILE = "character.yaml"
 MAX_SIDECAR_BYTES = 1 << 20  # a sidecar is a few hundred bytes
@@ -166,7 +166,7 @@ PATH_VARIABLE = "LUXOGP_CHARACTER_PATH"
 
 def character_search_path() -> list[Path]:
     """Where character names are looked up: ./characters, then $LUXOGP_CHARACTER_PATH, then the bundled ones."""
-    package = Path(__file__).resolve().parent
+    package = Path(__file__).resolve().parents[1]  # luxogp/ (this module is luxogp/character/__init__.py)
     extra = [Path(p) for p in os.environ.get(PATH_VARIABLE, "").split(os.pathsep) if p]
     paths = [Path.cwd() / "characters", *extra, package.parent / "characters", package / "_characters"]
     unique: list[Path] = []
@@ -215,18 +215,21 @@ def _description(sidecar: Path) -> str:
 def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
     """A character name ('lamp') or a path to its folder or sidecar -> sidecar path."""
     candidates: list[Path] = []
+    roots = character_search_path()
     as_path = Path(spec)
     if relative_to is not None and not as_path.is_absolute():
         candidates.append(relative_to / as_path)
     candidates.append(as_path)
     by_name = "/" not in spec and "\\" not in spec
     if by_name:
-        candidates += [root / spec for root in character_search_path()]
-    for c in candidates:
-        if c.is_file():
-            return c
-        if c.is_dir() and (c / CHARACTER_FILE).is_file():
-            return c / CHARACTER_FILE
+        candidates += [root / spec for root in roots]
+    for i, c in enumerate(candidates):
+        found = c if c.is_file() else c / CHARACTER_FILE if c.is_dir() and (c / CHARACTER_FILE).is_file() else None
+        if found is None:
+            continue
+        if by_name and i >= len(candidates) - len(roots):  # found by name on the character path
+            _refuse_a_clash(spec, found)
+        return found
     known = available_characters()
     if by_name and spec in known:
         folder = Path(known[spec].load())
@@ -235,6 +238,17 @@ def resolve_character(spec: str, relative_to: Path | None = None) -> Path:
         raise CharacterError(f"character '{spec}' ({known[spec].origin}) has no {CHARACTER_FILE} in its folder")
     raise CharacterError(f"no character '{spec}' (known: {', '.join(sorted(known)) or 'none'})"
                          f"{registry.did_you_mean(spec, known)}")
+
+
+def _refuse_a_clash(name: str, sidecar: Path) -> None:
+    """A name on the character path that a plugin also registers, for another folder, is an error (as two plugins
+    registering one name are): which one a run would get must not depend on the working directory."""
+    with registry.tolerating():  # a broken plugin elsewhere does not stop the lamp from loading
+        entry = registry.characters.entry(name) if name in registry.characters else None
+    if entry is None or Path(entry.load()).resolve() == sidecar.parent.resolve():
+        return
+    raise CharacterError(f"character '{name}' is both {sidecar.parent} (on the character path) and registered by "
+                         f"{entry.origin} ({entry.load()}): rename one")
 
 
 def load_character(spec: str | Path, relative_to: Path | None = None) -> Character:

@@ -43,14 +43,14 @@ import numpy as np
 from deap import gp
 
 from luxogp._version import __version__
-from luxogp.cache import CaseCache
 from luxogp.config import RunConfig
 from luxogp.errors import ControllerFormatError, LuxoError
-from luxogp.evolve import EvolutionState, Individual
 from luxogp.gp.io import parse_tree, tree_line
 from luxogp.gp.sexpr import SexprError, parse
 from luxogp.gp.tree import from_deap, to_deap
-from luxogp.results import CACHE_JOURNAL, CHECKPOINT, atomic_write, output_error
+from luxogp.results.folder import CACHE_JOURNAL, CHECKPOINT, atomic_write, output_error
+from luxogp.search.cache import CaseCache
+from luxogp.search.evolve import EvolutionState, Individual
 
 FORMAT = 3  # 3: per-case rows carry end_speed; the cache journal may add goals to a known individual
 KIND = "luxogp-checkpoint"
@@ -72,7 +72,9 @@ LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", 
          ("task", "end_on_fall"): False, ("output", "report"): True, ("gp", "cull_after"): None,
          ("task", "pace"): None, ("fitness", "miss_weight"): 0.0, ("fitness", "miss_radius"): 0.015,
          ("gp", "tune_miss_weight"): None, ("gp", "cull_by"): "champion", ("sim", "control_rate"): None,
-         ("sim", "target_smoothing"): 0.0}
+         ("sim", "target_smoothing"): 0.0, ("task", "terms"): [], ("task", "term_params"): {},
+         ("sim", "backend_params"): {}, ("cases", "sampling_params"): {}, ("fitness", "phase_params"): {},
+         ("gp", "selection_params"): {}}
 
 
 def config_hash(config: RunConfig) -> str:
@@ -233,7 +235,7 @@ class Checkpoint:
         """The evolution state, trees rebuilt through the strict parser against ``pset``.
 
         ``columns``: the width of the task's per-case rows, ``params`` how many of them name
-        the case (:class:`luxogp.fitness.Layout`).
+        the case (:class:`luxogp.tasks.fitness.Layout`).
         """
         doc = self.doc
         terminals = {t.value for t in pset.terminals[pset.ret] if isinstance(getattr(t, "value", None), str)}

@@ -18,7 +18,7 @@ import math
 import random
 from collections.abc import Callable, Sequence
 
-from luxogp.exact import fsum
+from luxogp.core.exact import fsum
 from luxogp.gp.tree import Const, Token
 
 Trees = tuple[tuple[Token, ...], ...]

@@ -1,12 +1,12 @@
 """The evaluation cache: per-case results by individual and fitness case, so nothing is simulated twice.
 
 Keyed by the individual's tree text and the fitness case: the case's parameters,
-the first columns of its row (:attr:`luxogp.fitness.Layout.params`; hop has one,
+the first columns of its row (:attr:`luxogp.tasks.fitness.Layout.params`; hop has one,
 the goal distance, and a case is then that float; a task with several has tuples
 of them).  It serves both fixed fitness cases and cases that change between
 generations: an individual judged on new goals is simulated only on the goals it
 has not met yet.  It remembers the order in which results were added, which is
-what the checkpoint journal (:mod:`luxogp.checkpoint`) appends and replays.
+what the checkpoint journal (:mod:`luxogp.results.checkpoint`) appends and replays.
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ is split.
 Faults: an individual that uses more than ``parallel.time_limit`` seconds of CPU
 fails all its cases (checked between physics steps; the process pool also kills
 a worker stuck inside the engine).  A pool worker that dies is replaced and its
-individuals are simulated again (:mod:`luxogp.pool`).  Dask reschedules the
+individuals are simulated again (:mod:`luxogp.search.pool`).  Dask reschedules the
 tasks of lost workers itself.
 """
 
@@ -30,7 +30,7 @@ from luxogp.gp.controller import controller_code
 from luxogp.gp.tree import Token
 from luxogp.sim.program import OutOfTime, clock
 
-log = logging.getLogger("luxogp.parallel")
+log = logging.getLogger("luxogp.search.parallel")
 
 Trees = tuple[tuple[Token, ...], ...]
 Goals = tuple[float, ...]
@@ -75,14 +75,14 @@ class CaseRunner:
         self.spec = spec
         self.character = load_character(spec.character)
         self.task = make_task(self.character, spec.task, spec.fitness)
-        self.world = make_world(self.character, spec.sim, getattr(self.task, "props", ()))
+        self.world = make_world(self.character, spec.sim, self.task.props)
         self._fingerprint: str | None = None
 
     @property
     def fingerprint(self) -> str:
         """How this process simulates, in 16 hex digits: the bits of one fixed, short fitness case, computed once.
 
-        luxogp's own arithmetic gives the same bits on every CPU (:mod:`luxogp.exact`), but the physics
+        luxogp's own arithmetic gives the same bits on every CPU (:mod:`luxogp.core.exact`), but the physics
         engine's does not quite: pybullet's trigonometry goes through the C library's maths functions, and
         glibc takes an FMA code path on CPUs with FMA and AVX2 and another, which rounds differently, on older
         ones.  Two machines with the same fingerprint simulate alike; a run whose workers differ would depend
@@ -97,13 +97,13 @@ class CaseRunner:
             from luxogp.gp.sexpr import parse
 
             trees = (tuple(parse_tree(parse(PROBE_TREE)[0], set(self.task.terminals))),) * self.character.n_joints
-            cases = np.asarray(self.run(trees, (getattr(self.task, "probe_case", PROBE_GOAL),)), dtype="<f8")
+            cases = np.asarray(self.run(trees, (self.task.probe_case,)), dtype="<f8")
             self._fingerprint = hashlib.sha256(cases.tobytes()).hexdigest()[:16]
         return self._fingerprint
 
     def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
             deadline: float = math.inf) -> np.ndarray:
-        from luxogp.sim import case_time, simulate
+        from luxogp.sim import simulate
         from luxogp.sim.program import build_program
 
         program = build_program(self.world, controller_code(trees, self.task.terminals), self.task)
@@ -111,7 +111,7 @@ class CaseRunner:
         rows = []
         for g in goals:
             episode = self.task.episode(g)
-            rows.append(simulate(self.world, program, episode, case_time(episode, self.spec.task), on_step, deadline))
+            rows.append(simulate(self.world, program, episode, episode.case_time, on_step, deadline))
         return np.stack(rows)
 
     def evaluate(self, trees: Trees, time_limit: float | None = None, goals: Goals | None = None) -> np.ndarray:
@@ -135,7 +135,7 @@ def failed_cases(task, character, goals: Sequence[float]) -> np.ndarray:
     for goal in goals:
         episode = task.episode(goal)
         episode.fail()
-        rows.append(episode.result(character))
+        rows.append(episode.row(character))
     return np.stack(rows)
 
 
@@ -169,7 +169,7 @@ def _run_one(item: Item) -> np.ndarray:
 class PoolEvaluator:
     """A local process pool; individuals are sent in batches to keep overhead low.
 
-    Supervised (:class:`luxogp.pool.SupervisedPool`): a worker that dies is
+    Supervised (:class:`luxogp.search.pool.SupervisedPool`): a worker that dies is
     replaced and its individuals run again, at most ``retries`` more times each;
     a worker stuck for well past ``time_limit`` is killed and its individual fails.
     """
@@ -177,7 +177,7 @@ class PoolEvaluator:
     def __init__(self, spec: EvalSpec, workers: int, batches_per_worker: int = 4, time_limit: float | None = None,
                  retries: int = 2) -> None:
         from luxogp.character import load_character
-        from luxogp.pool import SupervisedPool
+        from luxogp.search.pool import SupervisedPool
         from luxogp.tasks import make_task
 
         self.workers = workers

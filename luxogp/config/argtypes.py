@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from luxogp.schema import MAX_CASE_TIME, MAX_GOAL, shown, span
+from luxogp.core.schema import MAX_CASE_TIME, MAX_GOAL, shown, span
 
 
 def _number(text: str) -> float:
@@ -50,6 +50,6 @@ def allotment(text: str) -> float:
 
 def frame_rate(text: str) -> float:
     """Frames per second of an export: 1–240."""
-    from luxogp.export.settings import MAX_FPS
+    from luxogp.config.export import MAX_FPS
 
     return _within(text, 1.0, MAX_FPS, "frames/s")

@@ -36,7 +36,7 @@ import yaml
 
 from luxogp.character import CHARACTER_FILE, Joint, parse_urdf
 from luxogp.errors import CharacterError, LuxoError
-from luxogp.results import atomic_write
+from luxogp.results.folder import atomic_write
 
 GRAVITY = 9.81
 STAND_TIME = 2.0  # s
@@ -75,10 +75,10 @@ class Standing:
 def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAND_TIME) -> Standing:
     """Hold the neutral pose for ``seconds``: no fall, the base within 1 cm of its start, the joints within
     5 % of their ranges of neutral, the base at rest at the end."""
-    from luxogp.api import cases_frame
     from luxogp.config import FitnessConfig, SimConfig, TaskConfig
     from luxogp.gp.tree import Const
-    from luxogp.parallel import CaseRunner, EvalSpec
+    from luxogp.search.parallel import CaseRunner, EvalSpec
+    from luxogp.tasks.fitness import cases_frame
 
     goal = 0.1
     spec = EvalSpec(str(Path(sidecar)), SimConfig(backend=backend), TaskConfig(duration=seconds), FitnessConfig(),

@@ -41,12 +41,11 @@ Choices the paper leaves open, made here:
   best on the training cases; the validation simulations count in ``simulations``.
 * After the initial population and after every generation the loop hands an
   :class:`EvolutionState` to its ``checkpoint`` callback; :meth:`Evolution.run`
-  can go on from such a state with the very same results (:mod:`luxogp.checkpoint`).
+  can go on from such a state with the very same results (:mod:`luxogp.results.checkpoint`).
 """
 
 from __future__ import annotations
 
-import itertools
 import math
 import random
 import time
@@ -56,17 +55,29 @@ from dataclasses import dataclass, field
 import numpy as np
 from deap import base, gp
 
-from luxogp.cache import CaseCache
 from luxogp.config import FitnessConfig, GPConfig
+from luxogp.core.exact import mean, median
 from luxogp.errors import Interrupted
-from luxogp.exact import mean, median
-from luxogp.fitness import Cases, Layout, case_fitness, column_mean, fitness, hits, layout_of, phase, phase_at, style
 from luxogp.gp.rng import stream
 from luxogp.gp.tree import Token, from_deap, to_deap
 from luxogp.registry import selections
-from luxogp.selection import mad_epsilons, select_proportionate
+from luxogp.search.cache import CaseCache
+from luxogp.search.populations import Islands, islands, structure_for
+from luxogp.search.selection import mad_epsilons, select_proportionate
+from luxogp.search.tune import constants, tune, with_constants
 from luxogp.tasks.cases import CaseSchedule
-from luxogp.tune import constants, tune, with_constants
+from luxogp.tasks.fitness import (
+    Cases,
+    Layout,
+    case_fitness,
+    column_mean,
+    fitness,
+    hits,
+    layout_of,
+    phase,
+    phase_at,
+    style,
+)
 
 
 class Fitness(base.Fitness):
@@ -199,6 +210,7 @@ class Evolution:
         self.island_best: list[float] = []  # gp.cull_by best_so_far, during the race
         self._phi, self._lexicase = 0.0, None  # the generation being bred: its phase, its lexicase errors
         self._select = None  # the selection method, loaded on first use
+        self.structure = structure_for(gp_cfg)  # islands (one: a single population) or age layers
         self.population: list[Individual] = []
 
     # ------------------------------------------------------------------ the loop
@@ -327,8 +339,8 @@ class Evolution:
         """phi for generation g: by generations (GP-97), or by the share of the budget spent before it."""
         budget = self.search_budget()
         if self.fitness_cfg.phase_clock == "simulations" and budget is not None:
-            return phase_at(self.spent / budget, self.fitness_cfg.phase)
-        return phase(g, self.cfg.generations, self.fitness_cfg.phase)
+            return phase_at(self.spent / budget, self.fitness_cfg.phase, self.fitness_cfg.phase_params)
+        return phase(g, self.cfg.generations, self.fitness_cfg.phase, self.fitness_cfg.phase_params)
 
     def choose_best(self, population: list[Individual], final: list[float], g: int) -> int:
         """Update the best of run from generation g (``final``: fitness at phi = 1); returns the validation cases."""
@@ -393,11 +405,6 @@ class Evolution:
         winner = blocks[scores.index(min(scores))]
         return [population[i] for i in winner], [final[i] for i in winner], cost
 
-    def demes(self, g: int) -> int:
-        """How many islands breed apart after generation g (one once the race is over)."""
-        culled = self.cfg.cull_after is not None and g >= self.cfg.cull_after
-        return 1 if culled else self.cfg.islands
-
     def examined(self, g: int, size: int) -> int:
         """Individuals examined by the end of generation g, whose population has ``size`` members."""
         c = self.cfg.cull_after
@@ -419,7 +426,7 @@ class Evolution:
         return Individual([to_deap(tree, self.pset) for tree in trees])
 
     def tune_best(self, population: list[Individual], final: list[float]) -> int:
-        """Tune the constants of the best of run and the next best of the last generation (:mod:`luxogp.tune`).
+        """Tune the constants of the best of run and the next best of the last generation (:mod:`luxogp.search.tune`).
 
         Each is tuned on every training goal at phi = 1; the best of run is then chosen among
         them and the untuned best, on the validation goals if there are any, else on the
@@ -479,75 +486,15 @@ class Evolution:
             failed_cases=sum(int(row[failed]) for ind in population for row in ind.cases.tolist()),
             wall_s=wall, simulations=simulations, distinct=len({ind.key() for ind in population}) / len(population),
             best_validation=self.last_validation, best_of_run=self.best_final,
-            best_of_run_generation=self.best_generation, islands=self.demes(g), best=best,
+            best_of_run_generation=self.best_generation, islands=Islands(self.cfg).demes(g), best=best,
         )
 
     # ------------------------------------------------------------------ breeding
 
     def breed(self, population: list[Individual], g: int = 0) -> list[Individual]:
-        """The next generation: each island bred apart from its own members, after any migration."""
+        """The next generation, as the population strategy (:mod:`luxogp.search.populations`) groups it."""
         self._lexicase = None  # self._phi: the phase the population was assessed at
-        if self.cfg.layers > 1:
-            return self.breed_layers(population, g)
-        demes = self.migrate(islands(population, self.demes(g)), g)
-        return [child for deme in demes for child in self.breed_deme(deme)]
-
-    def migrate(self, demes: list[list[Individual]], g: int) -> list[list[Individual]]:
-        """Every ``migration_interval`` generations, island i's best replace island i+1's worst (a ring).
-
-        The migrants are copies taken before any island changes, with the fitness of the
-        generation just assessed, so they compete at once in the island they join.
-        """
-        cfg, k = self.cfg, len(demes)
-        if k == 1 or cfg.migrants == 0 or (g + 1) % cfg.migration_interval:
-            return demes
-        emigrants = [[ind.clone() for ind in sorted(deme, key=lambda ind: ind.fitness.values[0])[: cfg.migrants]]
-                     for deme in demes]
-        moved = []
-        for i, deme in enumerate(demes):
-            worst = sorted(range(len(deme)), key=lambda j: deme[j].fitness.values[0])[len(deme) - cfg.migrants:]
-            deme = list(deme)
-            for j, migrant in zip(sorted(worst), emigrants[(i - 1) % k], strict=True):
-                deme[j] = migrant
-            moved.append(deme)
-        return moved
-
-    def age_limits(self) -> list[float]:
-        """The age at which a member leaves each layer for the next: age_gap * (1, 2, 4, 9, 16, ...), the top none."""
-        scheme = [1, 2, *(i * i for i in range(2, self.cfg.layers))]
-        return [self.cfg.age_gap * f for f in scheme[: self.cfg.layers - 1]] + [math.inf]
-
-    def breed_layers(self, population: list[Individual], g: int) -> list[Individual]:
-        """The next generation of an age-layered population (ALPS, Hornby 2006).
-
-        Top layer first, each layer's members as old as its limit or older move up to the next
-        one, where the best of its members and the newcomers keep its places; then each layer is
-        bred from itself and the layer below (its elites from itself), every offspring one
-        generation older than its oldest parent.  Every ``age_gap`` generations the bottom
-        layer's members all move up and it starts again from random individuals of age 0.
-        """
-        layers = [list(layer) for layer in islands(population, self.cfg.layers)]
-        sizes = [len(layer) for layer in layers]
-        limits = self.age_limits()
-        refresh = (g + 1) % self.cfg.age_gap == 0
-        for i in reversed(range(len(layers) - 1)):
-            old = [ind.age >= limits[i] or (i == 0 and refresh) for ind in layers[i]]
-            movers = [ind for ind, o in zip(layers[i], old, strict=True) if o]
-            if movers:
-                layers[i] = [ind for ind, o in zip(layers[i], old, strict=True) if not o]
-                merged = sorted(layers[i + 1] + movers, key=lambda ind: ind.fitness.values[0])  # stable
-                layers[i + 1] = merged[: sizes[i + 1]]
-        children: list[Individual] = []
-        for i, size in enumerate(sizes):
-            pool = layers[i] + (layers[i - 1] if i > 0 else [])
-            if (i == 0 and refresh) or not pool:
-                children += self.random_individuals(size)
-                continue
-            offspring = self.breed_deme(pool, size, elite=layers[i])
-            for child in offspring:
-                child.age += 1
-            children += offspring
-        return children
+        return self.structure.breed(self, population, g)
 
     def breed_deme(self, population: list[Individual], size: int | None = None,
                    elite: list[Individual] | None = None) -> list[Individual]:
@@ -627,13 +574,6 @@ class Evolution:
         return child
 
 
-def islands(population: list[Individual], k: int) -> list[list[Individual]]:
-    """The population's k islands: consecutive blocks, the first ``len % k`` one larger."""
-    size, extra = divmod(len(population), k)
-    bounds = list(itertools.accumulate([0] + [size + (i < extra) for i in range(k)]))
-    return [population[a:b] for a, b in itertools.pairwise(bounds)]
-
-
 def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float, layout: Layout | None = None) -> list[float]:
     """Lexicase's cases: per goal its phased fitness, then each of the task's ``lexicase`` terms per goal
     (for hop: falling, and moving on after the goal)."""
@@ -644,4 +584,4 @@ def lexicase_errors(cases: np.ndarray, cfg: FitnessConfig, phi: float, layout: L
 
 
 __all__ = ["Evolution", "EvolutionState", "Fitness", "Generation", "Individual", "islands",
-           "select_proportionate"]
+           "select_proportionate"]  # islands: luxogp.search.populations's, as the loop uses it

@@ -7,23 +7,23 @@ the earlier the goal is met, which keeps fitness non-negative (as Koza's
 fitness-proportionate selection needs).
 
 Fitness feeds selection, so it is reduced in plain floats with exact sums
-(:mod:`luxogp.exact`), never through BLAS or numpy's SIMD reductions: the same
+(:mod:`luxogp.core.exact`), never through BLAS or numpy's SIMD reductions: the same
 per-case terms give the same fitness to the bit on every CPU.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache, cached_property
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from luxogp.config import FitnessConfig
+from luxogp.core.exact import dot, mean
 from luxogp.errors import LuxoError
-from luxogp.exact import dot, mean
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -85,20 +85,21 @@ def layout_of(layout: Layout | None) -> Layout:
     return default_layout() if layout is None else layout
 
 
-def phase(generation: int, generations: int, kind: str = "sqrt") -> float:
+def phase(generation: int, generations: int, kind: str = "sqrt", params: Mapping[str, Any] | None = None) -> float:
     """phi at generation g of G: the phase function ``kind`` at the run's progress g / (G - 1)."""
-    return phase_at(progress(generation, generations), kind)
+    return phase_at(progress(generation, generations), kind, params)
 
 
-def phase_at(x: float, kind: str = "sqrt") -> float:
-    """phi of the phase function ``kind`` (:data:`luxogp.registry.phases`) at progress x in [0, 1]."""
+def phase_at(x: float, kind: str = "sqrt", params: Mapping[str, Any] | None = None) -> float:
+    """phi of the phase function ``kind`` (:data:`luxogp.registry.phases`) at progress x in [0, 1], given its own
+    parameters (``fitness.phase_params``) as keywords."""
     from luxogp.registry import RegistryError, phases
 
     try:
         fn = phases.get(kind)
     except RegistryError as exc:
         raise ValueError(exc.message) from None
-    return float(fn(min(max(x, 0.0), 1.0)))
+    return float(fn(min(max(x, 0.0), 1.0), **(params or {})))
 
 
 def progress(generation: int, generations: int) -> float:

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
-log = logging.getLogger("luxogp.pool")
+log = logging.getLogger("luxogp.search.pool")
 
 START_TIMEOUT = 300.0  # s a new worker may take to start (import, build its world)
 MAX_START_FAILURES = 3  # workers that die while starting, in a row, before giving up
@@ -95,7 +95,7 @@ class SupervisedPool:
         self.ctx = mp.get_context(context or ("forkserver" if "forkserver" in methods else "spawn"))
         if self.ctx.get_start_method() == "forkserver":
             # Workers fork from a server that has imported luxogp already: a replacement starts in ms.
-            self.ctx.set_forkserver_preload(["luxogp._forkserver", "luxogp.parallel"])
+            self.ctx.set_forkserver_preload(["luxogp._forkserver", "luxogp.search.parallel"])
         self.work, self.give_up, self.init, self.init_args = work, give_up, init, init_args
         self.time_limit, self.retries = time_limit, retries
         self.deaths = 0  # workers lost (died or killed), for the record
