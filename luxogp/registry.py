@@ -55,6 +55,7 @@ class Entry:
     origin: str  # "luxogp" for the built-ins, else the distribution that registered it
     params: Any = None  # a pydantic model of the plugin's own config parameters, if it has any
     base: str | None = None  # "module:attr" of the class every plugin of this kind subclasses (its contract)
+    instances: bool = False  # its plugins are instances of ``base`` (a GP function), not subclasses
 
     def load(self) -> Any:
         """The plugin object (importing its module on first use), checked against its kind's contract."""
@@ -68,9 +69,11 @@ class Entry:
                                     f"{self.target}: {exc}") from None
         if self.base is not None:
             base = _resolve(self.base)
-            if not (isinstance(obj, type) and issubclass(obj, base)):
+            ok = isinstance(obj, base) if self.instances else isinstance(obj, type) and issubclass(obj, base)
+            if not ok:
                 shown = self.target if isinstance(self.target, str) else repr(obj)
-                raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}): {shown} is not a subclass of "
+                raise RegistryError(f"{self.kind} '{self.name}' ({self.origin}): {shown} is not "
+                                    f"{'an instance' if self.instances else 'a subclass'} of "
                                     f"{base.__module__.rsplit('.', 1)[0]}.{base.__name__} (its contract: "
                                     f"docs/plugins.md)")
         return obj
@@ -96,8 +99,8 @@ def _resolve(target: str) -> Any:
 class Registry:
     """The plugins of one kind, by name."""
 
-    def __init__(self, kind: str, singular: str, base: str | None = None) -> None:
-        self.kind, self.singular, self.base = kind, singular, base
+    def __init__(self, kind: str, singular: str, base: str | None = None, instances: bool = False) -> None:
+        self.kind, self.singular, self.base, self.instances = kind, singular, base, instances
         self._entries: dict[str, Entry] = {}
 
     def register(self, name: str, target: Any, description: str = "", *, params: Any = None) -> Entry:
@@ -110,7 +113,7 @@ class Registry:
         if old is not None and (old.origin, old.target) != (origin, target):
             raise RegistryError(f"{self.singular} '{name}' is registered twice: by {old.origin} and by {origin}")
         entry = Entry(self.singular, name, target, description.strip().splitlines()[0] if description.strip() else "",
-                      origin, params, self.base)
+                      origin, params, self.base, self.instances)
         self._entries[name] = entry
         return entry
 
@@ -177,10 +180,14 @@ phases = Registry("phases", "phase function")
 samplers = Registry("samplers", "case sampler")
 backends = Registry("backends", "physics backend", base="luxogp.sim.backend:World")  # luxogp.sim.World
 exporters = Registry("exporters", "exporter")
+#: the evaluation engines (parallel.engine): ``(spec, workers, parallel) -> Evaluator`` factories
+engines = Registry("engines", "evaluation engine")
+#: the functions a GP tree may use (gp.functions), each a luxogp.gp.primitives.Function
+functions = Registry("functions", "GP function", base="luxogp.gp.primitives:Function", instances=True)
 
 #: every kind, by the name ``luxogp list`` takes
 REGISTRIES: dict[str, Registry] = {r.kind: r for r in (characters, tasks, terms, selections, phases, samplers,
-                                                        backends, exporters)}
+                                                        backends, exporters, functions, engines)}
 
 _origin = BUILTIN
 _loaded = False

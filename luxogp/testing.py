@@ -31,8 +31,8 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-__all__ = ["BackendContract", "CharacterContract", "PhaseContract", "SamplerContract", "SelectionContract",
-           "TaskContract", "TermSetContract", "random_trees", "simulate"]
+__all__ = ["BackendContract", "CharacterContract", "EngineContract", "FunctionContract", "PhaseContract",
+           "SamplerContract", "SelectionContract", "TaskContract", "TermSetContract", "random_trees", "simulate"]
 
 
 def random_trees(terminals: Sequence[str], n_trees: int, seed: int) -> tuple:
@@ -100,10 +100,11 @@ class TaskContract:
 
     def cases(self) -> tuple:
         """Three cases: the probe case, and two more of its kind (a distance scaled, the rest kept)."""
-        probe = self.made().probe_case
-        if isinstance(probe, (tuple, list)):
-            return tuple((probe[0] * f, *probe[1:]) for f in (1.0, 0.8, 1.2))
-        return tuple(probe * f for f in (1.0, 0.8, 1.2))
+        from luxogp.tasks import Case
+
+        task = self.made()
+        probe = task.case(task.probe_case)
+        return tuple(Case((probe.goal * f, *probe.values[1:]), probe.names) for f in (1.0, 0.8, 1.2))
 
     def test_it_is_a_task_with_sensors_and_a_layout(self):
         from luxogp.tasks import Episode, Task
@@ -126,7 +127,7 @@ class TaskContract:
             assert rows.shape == (3, len(task.layout.columns)), (backend, rows.shape)
             for row, case in zip(rows, self.cases(), strict=True):
                 named = row[: len(task.layout.params)].tolist()
-                assert named == list(case if isinstance(case, (tuple, list)) else [case]), (backend, named, case)
+                assert named == list(case.values), (backend, named, case)
             frame = cases_frame(rows, FitnessConfig(), task.layout)
             base = fitness(rows, FitnessConfig(), 1.0, task.layout)
             assert math.isfinite(base), backend
@@ -356,3 +357,84 @@ class BackendContract(CharacterContract):
                 "reset did not return to the start state"
         finally:
             world.close()
+
+
+class EngineContract:
+    """An evaluation engine: each individual's rows as :class:`luxogp.search.parallel.CaseRunner` gives them,
+    in the batch's order, whatever the number of workers, its own goals per individual or the spec's."""
+
+    engine: ClassVar[str] = ""
+    params: ClassVar[Mapping[str, Any]] = {}
+    workers: ClassVar[tuple[int, ...]] = (1, 2)
+
+    def spec(self):
+        from luxogp.character import resolve_character
+        from luxogp.config import FitnessConfig, SimConfig, TaskConfig
+        from luxogp.search.parallel import EvalSpec
+        from luxogp.tasks import Case
+
+        return EvalSpec(str(resolve_character("lamp")), SimConfig(), TaskConfig(duration=0.4), FitnessConfig(),
+                        (Case((0.2,)), Case((0.35,))))
+
+    def test_it_gives_the_rows_a_case_runner_gives_in_order(self):
+        from luxogp.character import load_character
+        from luxogp.config import ParallelConfig
+        from luxogp.search.parallel import CaseRunner, make_evaluator
+        from luxogp.tasks import Case, make_task
+
+        spec = self.spec()
+        terminals = make_task(load_character(spec.character), spec.task, spec.fitness).terminals
+        batch = [random_trees(terminals, 3, seed) for seed in range(5)]
+        own = [None, (Case((0.1,)),), None, (Case((0.35,)), Case((0.2,))), None]
+        runner = CaseRunner(spec)
+        try:
+            expected = [runner.run(trees, spec.goals if g is None else g) for trees, g in zip(batch, own, strict=True)]
+        finally:
+            runner.close()
+        parallel = ParallelConfig(engine=self.engine, engine_params=dict(self.params))
+        for workers in self.workers:
+            evaluator = make_evaluator(spec, workers, parallel)
+            try:
+                got = evaluator.evaluate(batch, own)
+                assert len(got) == len(batch), (workers, len(got))
+                for i, (rows, want) in enumerate(zip(got, expected, strict=True)):
+                    assert np.asarray(rows).tobytes() == want.tobytes(), (self.engine, workers, "individual", i)
+                assert evaluator.evaluate([], []) == [], "an empty batch"
+            finally:
+                evaluator.close()
+
+
+class FunctionContract:
+    """A GP function: its compiled form (the template, or the call) gives its ``impl``'s bits on every argument,
+    the awkward ones too (signed zeros, infinities, NaN), and a tree that uses it reads back from text."""
+
+    function: ClassVar[str] = ""
+    VALUES: ClassVar[tuple[float, ...]] = (0.0, -0.0, 1.0, -2.5, 1e-300, 3e8, math.inf, -math.inf, math.nan)
+
+    def test_its_compiled_form_gives_its_impls_bits(self):
+        import itertools
+        import struct
+
+        from luxogp.gp.controller import compile_trees
+        from luxogp.gp.primitives import Function, function
+        from luxogp.gp.tree import Op, Var
+
+        fn = function(self.function)
+        assert isinstance(fn, Function)
+        names = tuple(f"x{i}" for i in range(fn.arity))
+        compiled = compile_trees([[Op(self.function, fn.arity), *(Var(n) for n in names)]], names)
+        for args in itertools.product(self.VALUES, repeat=fn.arity):
+            want = float(fn.impl(*args))
+            got = compiled(*args)[0]
+            assert struct.pack("<d", got) == struct.pack("<d", want) or (math.isnan(got) and math.isnan(want)), \
+                (self.function, args, got, want)
+
+    def test_a_tree_with_it_reads_back_from_text(self):
+        from luxogp.gp.io import parse_tree, tree_line
+        from luxogp.gp.primitives import function
+        from luxogp.gp.sexpr import parse
+        from luxogp.gp.tree import Const, Op, Var
+
+        arity = function(self.function).arity
+        tokens = [Op(self.function, arity), Var("t"), *(Const(1.5) for _ in range(arity - 1))]
+        assert parse_tree(parse(tree_line(tokens))[0], {"t"}) == tokens

@@ -67,16 +67,31 @@ def test_poisson_goals_can_leave_an_end_uncovered():
 
 
 def test_a_setting_added_later_keeps_old_checkpoints_resumable():
+    """The config hash leaves out every setting at its default, so a new one (at a default that keeps the old
+    behaviour) needs no entry anywhere; checkpoints hashed the older way (LATER, frozen) still resume."""
     import hashlib
     import json
 
-    from luxogp.config import load_config
-    from luxogp.results.checkpoint import LATER, UNHASHED, config_hash
+    from luxogp.config import RunConfig, TaskConfig, load_config
+    from luxogp.results.checkpoint import LATER, UNHASHED, config_hash, hashed_settings, legacy_config_hash
 
     config = load_config()
+    assert hashed_settings(config)["task"] == {} and "workers" not in hashed_settings(config)
+    assert config_hash(load_config(overrides={"cases.sampling": "stratified"})) != config_hash(config)
+    assert config_hash(load_config(overrides={"task.rest_time": 0.5})) != config_hash(config)
+    assert config_hash(load_config(overrides={"workers": 2})) == config_hash(config)
+
+    class LaterTask(TaskConfig):  # a release that adds task.new_knob, at a default that changes nothing
+        new_knob: float = 0.5
+
+    class LaterRun(RunConfig):
+        task: LaterTask = LaterTask()
+
+    later = LaterRun.model_validate(config.to_dict())
+    assert later.to_dict()["task"]["new_knob"] == 0.5 and config_hash(later) == config_hash(config)
+    assert config_hash(LaterRun.model_validate({**config.to_dict(), "task": {"new_knob": 1.0}})) != config_hash(config)
+
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
     for section, key in LATER:
         del data[section][key]  # as the config was before the key existed
-    assert config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
-    assert config_hash(load_config(overrides={"cases.sampling": "stratified"})) != config_hash(config)
-    assert config_hash(load_config(overrides={"task.rest_time": 0.5})) != config_hash(config)
+    assert legacy_config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()

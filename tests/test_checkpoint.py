@@ -15,7 +15,7 @@ from luxogp.config import dump_config
 from luxogp.errors import Interrupted, OutputError
 from luxogp.gp import controller_text
 from luxogp.results import folder as results
-from luxogp.results.checkpoint import CheckpointError, config_hash, read_checkpoint
+from luxogp.results.checkpoint import CheckpointError, config_hash, legacy_config_hash, read_checkpoint
 
 TINY = {"gp.population": 10, "gp.generations": 4, "task.duration": 0.4}
 
@@ -69,6 +69,25 @@ def test_stopped_and_resumed_run_is_identical(reference, tmp_path, generations):
     resumed = resume_run(out)
     same_run(reference, out)
     assert list(resumed.log["generation"]) == [0, 1, 2, 3]
+
+
+def test_a_checkpoint_hashed_the_older_way_still_resumes(reference, tmp_path):
+    """Checkpoints written before the hash left the defaults out recorded the LATER-table hash."""
+    out = tmp_path / "old"
+    with pytest.raises(Interrupted):
+        luxogp.run(tiny_config(**TINY), out=out, stop=stop_after(1))
+    path = out / "checkpoint.json"
+    doc = json.loads(path.read_text())
+    for sha, resumes in [(legacy_config_hash(tiny_config(**TINY)), True), ("0" * 64, False)]:
+        path.write_text(json.dumps({**doc, "config_sha256": sha}))
+        if resumes:
+            read_checkpoint(out).check(tiny_config(**TINY), read_checkpoint(out).identity.character_digest)
+        else:
+            with pytest.raises(CheckpointError, match="different config"):
+                read_checkpoint(out).check(tiny_config(**TINY), read_checkpoint(out).identity.character_digest)
+    path.write_text(json.dumps({**doc, "config_sha256": legacy_config_hash(tiny_config(**TINY))}))
+    resume_run(out)
+    same_run(reference, out)
 
 
 def test_resuming_a_finished_run_changes_nothing(reference, tmp_path):

@@ -31,6 +31,8 @@ from luxogp.tasks.hop import CASE_COLUMNS
 from luxogp.testing import (
     BackendContract,
     CharacterContract,
+    EngineContract,
+    FunctionContract,
     PhaseContract,
     SamplerContract,
     SelectionContract,
@@ -42,6 +44,7 @@ BUILTIN = {kind: [e.name for e in reg.entries() if e.origin == registry.BUILTIN]
            for kind, reg in registry.REGISTRIES.items()}
 BUILTIN["terms"] = [e.name for e in registry.task_terms() if e.origin == registry.BUILTIN]  # the tasks declare them
 CHARACTERS = [e.name for e in available_characters().values()]
+FUNCTION_NAMES = {"+": "add", "-": "sub", "*": "mul", "%": "div"}  # test class names for the operators
 SIM = SimConfig()
 TASK = TaskConfig(duration=0.8)
 
@@ -111,6 +114,9 @@ CONTRACTS = [
     *((f"TestPhase_{n}", PhaseContract, {"phase": n}) for n in BUILTIN["phases"]),
     *((f"TestSampler_{n}", SamplerContract, {"sampler": n}) for n in BUILTIN["samplers"]),
     *((f"TestBackend_{n}", BackendContract, {"backend": n}) for n in BUILTIN["backends"]),
+    *((f"TestEngine_{n}", EngineContract, {"engine": n, "workers": (1, 2) if n == "local" else (2,)})
+      for n in BUILTIN["engines"]),
+    *((f"TestFunction_{FUNCTION_NAMES.get(n, n)}", FunctionContract, {"function": n}) for n in BUILTIN["functions"]),
     *((f"TestCharacter_{n}", CharacterContract, {"character": n}) for n in CHARACTERS),
     # the test plugin's characters, by folder (strider's links are of several collision shapes each); they are
     # not made to stand

@@ -26,7 +26,7 @@ def fake_evaluate(batch, goals):
     for trees, case_goals in zip(batch, goals, strict=True):
         size = sum(len(t) for t in trees)
         row = np.zeros((len(case_goals), len(CASE_COLUMNS)))
-        row[:, COL["goal"]] = case_goals
+        row[:, COL["goal"]] = [case.goal for case in case_goals]
         row[:, COL["main"]] = abs(size - 20) / 10
         row[:, COL["hit"]] = size == 20
         out.append(row)

@@ -325,17 +325,17 @@ EXPORT_FAILS = textwrap.dedent("""
 
 UNRECORDABLE = textwrap.dedent("""
     import sys
-    import luxogp.api as api
+    import luxogp.pipeline.problem as problem
     from luxogp.cli import main
 
-    real = api.controller_meta
+    real = problem.controller_meta
 
     def meta(*args, **kwargs):  # settings a controller file cannot hold, however they got past validation
         out = real(*args, **kwargs)
         out["task"] = {**out["task"], "duration": float("inf")}
         return out
 
-    api.controller_meta = meta
+    problem.controller_meta = meta
     sys.exit(main(sys.argv[1:]))
 """)
 

@@ -134,7 +134,7 @@ def test_cull_judges_the_champions_on_the_validation_goals_not_the_training_ones
         rows = []
         for trees, case_goals in zip(batch, goals, strict=True):
             row = np.zeros((len(case_goals), len(CASE_COLUMNS)))
-            row[:, COL["goal"]] = case_goals
+            row[:, COL["goal"]] = [case.goal for case in case_goals]
             row[:, COL["main"]] = 0.0 if "px" not in str(trees) else 1.0
             rows.append(row)
         return rows
@@ -155,7 +155,7 @@ def by_terminal(batch, goals):
     rows = []
     for trees, case_goals in zip(batch, goals, strict=True):
         row = np.zeros((len(case_goals), len(CASE_COLUMNS)))
-        row[:, COL["goal"]] = case_goals
+        row[:, COL["goal"]] = [case.goal for case in case_goals]
         row[:, COL["main"]] = VALIDATION[trees[0][0].name]  # each tree one terminal (token Var)
         rows.append(row)
     return rows

@@ -17,6 +17,7 @@ from luxogp.config import FitnessConfig
 from luxogp.errors import ConfigError, Interrupted
 from luxogp.search.cache import CaseCache
 from luxogp.search.evolve import lexicase_errors
+from luxogp.tasks import Case
 from luxogp.tasks.cases import CaseSchedule, case_schedule
 from luxogp.tasks.fitness import case_fitness
 from luxogp.tasks.hop import CASE_COLUMNS, COL
@@ -31,7 +32,7 @@ LEVERS = {"cases.count": 6, "cases.subset": 2, "cases.resample_every": 2, "cases
 
 
 def test_subsets_take_one_goal_per_stratum_and_change_every_block():
-    pool = tuple(0.05 + 0.05 * i for i in range(12))
+    pool = tuple(Case((0.05 + 0.05 * i,)) for i in range(12))
     schedule = CaseSchedule(pool, subset=4, resample_every=3, seed=7)
     subsets = [schedule.training(g) for g in range(12)]
     for subset in subsets:
@@ -47,7 +48,7 @@ def test_subsets_take_one_goal_per_stratum_and_change_every_block():
 
 def test_without_subset_every_generation_sees_the_whole_pool():
     schedule = CaseSchedule.fixed([0.1, 0.3, 0.5])
-    assert all(schedule.training(g) == (0.1, 0.3, 0.5) for g in range(5))
+    assert all(schedule.training(g) == tuple(Case((g,)) for g in (0.1, 0.3, 0.5)) for g in range(5))
     assert schedule.validation == ()
 
 
@@ -56,7 +57,7 @@ def test_validation_goals_are_their_own_stream_and_cover_the_range(tiny):
     schedule = case_schedule(cfg, seed=3)
     assert len(schedule.validation) == 5 and not set(schedule.validation) & set(schedule.pool)
     width = 0.55 / 5
-    assert all(0.05 + i * width <= v <= 0.05 + (i + 1) * width for i, v in enumerate(schedule.validation))
+    assert all(0.05 + i * width <= v.goal <= 0.05 + (i + 1) * width for i, v in enumerate(schedule.validation))
     assert case_schedule(cfg, seed=3) == schedule and case_schedule(cfg, seed=4).validation != schedule.validation
 
 
@@ -76,14 +77,17 @@ def rows(goals, main=0.5):
 
 
 def test_the_cache_adds_goals_to_known_individuals_and_keeps_the_order():
+    def cases(*goals):
+        return tuple(Case((g,)) for g in goals)
+
     cache = CaseCache()
     cache.add("a", rows([0.1, 0.2]))
-    assert cache.missing("a", (0.1, 0.2, 0.3)) == (0.3,) and cache.missing("b", (0.1,)) == (0.1,)
+    assert cache.missing("a", cases(0.1, 0.2, 0.3)) == cases(0.3) and cache.missing("b", cases(0.1)) == cases(0.1)
     cache.add("a", rows([0.3], main=0.7))
-    np.testing.assert_array_equal(cache.get("a", (0.3, 0.1))[:, COL["main"]], [0.7, 0.5])
+    np.testing.assert_array_equal(cache.get("a", cases(0.3, 0.1))[:, COL["main"]], [0.7, 0.5])
     assert len(cache) == 2 and cache.individuals() == 1
     replayed = CaseCache(cache.added)
-    np.testing.assert_array_equal(replayed.get("a", (0.1, 0.2, 0.3)), cache.get("a", (0.1, 0.2, 0.3)))
+    np.testing.assert_array_equal(replayed.get("a", cases(0.1, 0.2, 0.3)), cache.get("a", cases(0.1, 0.2, 0.3)))
 
 
 # --------------------------------------------------------------------------- standing on the X
@@ -167,7 +171,7 @@ def test_a_run_with_every_lever_logs_its_budget_and_diversity(lever_run):
     assert log["best_validation"].notna().all()
     assert log["best_of_run"].is_monotonic_decreasing and log["best_of_run"].iloc[-1] == log["best_validation"].min()
     cases = pd.read_csv(lever_run / "best_cases.csv")
-    assert tuple(cases["goal"]) == schedule.pool  # the best is reported on every training goal
+    assert tuple(cases["goal"]) == tuple(c.goal for c in schedule.pool)  # the best is reported on every training goal
 
 
 def test_a_lever_run_is_the_same_with_two_workers_and_after_a_resume(lever_run, tmp_path):

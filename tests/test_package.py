@@ -50,7 +50,8 @@ def test_one_version_for_the_package_and_its_metadata():
 #: the package's layers in the order of its data flow: a module may import only from its own layer or those
 #: before it (errors, registry and plugins are the ground every layer may stand on)
 LAYERS = ["errors", "plugins", "registry", "_version", "core", "config", "character", "sim", "gp", "tasks", "search",
-          "results", "analysis", "export", "report", "api", "sweep", "testing", "cli", "__main__", "_forkserver"]
+          "results", "analysis", "export", "report", "pipeline", "api", "sweep", "testing", "cli", "__main__",
+          "_forkserver"]
 
 
 def imports_of(path: Path) -> set[str]:

@@ -35,14 +35,14 @@ def test_function_set_is_table_1_unless_asked():
     names = {p.name for p in make_pset(TERMS).primitives[object]}
     assert names == set(TABLE1_FUNCTIONS)
     assert {p.name for p in make_pset(TERMS, functions=["+", "sin"]).primitives[object]} == {"+", "sin"}
-    # the config's choices are these names, in the same order
-    from typing import get_args
-
+    # the config's choices are the registered functions, luxogp's own in this order
     from luxogp.config import GPConfig
+    from luxogp.gp.primitives import function_names
 
-    (literal,) = get_args(GPConfig.model_fields["functions"].annotation)
-    assert get_args(literal) == tuple(FUNCTIONS)
+    assert function_names()[: len(FUNCTIONS)] == list(FUNCTIONS)
     assert GPConfig().functions == list(TABLE1_FUNCTIONS)
+    with pytest.raises(ValueError, match=r"unknown GP function 'sinn' \(known: .*\); did you mean 'sin'"):
+        GPConfig(functions=["+", "sinn"])
     with pytest.raises(ValueError, match="functions must be some of"):
         make_pset(TERMS, functions=["cos"])
 

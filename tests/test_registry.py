@@ -340,8 +340,9 @@ def test_a_task_gets_every_optional_part_from_the_contract():
     task = Bare(load_character("lamp"), cfg.task, cfg.fitness)
     assert task.step_code is None and task.props == () and task.Params is None and task.counts == {}
     assert task.fitness_cases(cfg.cases, 1, "training") is None  # goal distances drawn as cases says
-    assert task.probe_case == 0.3 and task.case_name(0.25) == "bare_0.250m" and task.key_report(None, []) is None
-    assert task.goal_point(task.character, 0.25)[0] == pytest.approx(task.character.start_position[0] + 0.25)
+    assert task.probe_case == 0.3 and task.case_name(task.case(0.25)) == "bare_0.250m"
+    assert task.key_report(None, []) is None
+    assert task.goal_point(task.character, task.case(0.25))[0] == pytest.approx(task.character.start_position[0] + 0.25)
     task.check_case(0.4)  # accepts anything
     episode = Episode(task, 0.4)
     assert episode.case_time == cfg.task.case_time and episode.prop_poses() == {} and episode.goal_xy is None

@@ -231,16 +231,17 @@ def test_sweeps_restarted_together_on_a_run_with_no_checkpoint_yet_run_it_once(t
 def _run_forced(out: Path, start, said) -> None:
     from helpers import tiny_config
 
-    import luxogp.api
+    import luxogp
+    import luxogp.pipeline.record as record
 
-    write = luxogp.api.atomic_write
+    write = record.atomic_write
 
     def slow_write(path, data, *args, **kwargs):  # widen the window between clearing the folder and marking it
         if Path(path).name == "config.yaml":
             time.sleep(0.3)
         return write(path, data, *args, **kwargs)
 
-    luxogp.api.atomic_write = slow_write
+    record.atomic_write = slow_write
     start.wait()
     try:
         luxogp.run(tiny_config(**{"output.report": False}), out=out, force=True)

@@ -13,8 +13,7 @@ from luxogp.api import replay, run
 from luxogp.character import load_character
 from luxogp.config import CasesConfig, FitnessConfig, TaskConfig, load_config
 from luxogp.errors import ConfigError, LuxoError
-from luxogp.tasks import make_task
-from luxogp.tasks.fitness import check_cases
+from luxogp.tasks import Case, held_out_cases, make_task
 from luxogp.tasks.plane import LAYOUT, GoalInPlaneTask, sector_cases, sector_point
 
 CONFIG = ROOT / "configs" / "swivel_lamp_goal_in_plane.yaml"
@@ -86,10 +85,15 @@ def test_held_out_points_parse_as_grids_and_lists():
 
 
 def test_a_case_of_the_wrong_shape_is_named_with_the_form_the_task_wants():
-    with pytest.raises(LuxoError, match=r"takes cases of 2 parameters \(goal@bearing\)"):
-        check_cases([0.3], LAYOUT, "goal_in_plane")
+    lamp = load_character("lamp")
+    plane = make_task(lamp, TaskConfig(name="goal_in_plane"), FitnessConfig())
+    with pytest.raises(LuxoError, match=r"takes cases of 2 parameters \(goal@bearing\); --goals gave 1"):
+        held_out_cases(plane, [0.3])
     with pytest.raises(LuxoError, match="takes cases of 1 parameter"):
-        check_cases([(0.3, 45.0)], make_task(load_character("lamp"), TaskConfig(), FitnessConfig()).layout, "hop")
+        held_out_cases(make_task(lamp, TaskConfig(), FitnessConfig()), [(0.3, 45.0)])
+    assert held_out_cases(plane, [(0.3, 45)]) == [Case((0.3, 45.0), ("goal", "bearing"))]
+    with pytest.raises(LuxoError, match=r"--goals 0.3@200: bearing 200° is outside"):
+        held_out_cases(plane, [(0.3, 200)])
 
 
 def test_a_short_run_trains_on_the_sector_and_replays_its_cases(tmp_path):

@@ -23,11 +23,17 @@ PAGE = ROOT / "docs" / "contracts.md"
 
 #: (heading, "module:Class") in the page's order: the data flow's
 CONTRACTS = [
+    ("A character (what a task and a backend read of it)", "luxogp.character:Character"),
     ("A backend", "luxogp.sim.backend:World"),
+    ("A state (what a backend reads after each step)", "luxogp.sim.backend:State"),
     ("A task", "luxogp.tasks.base:Task"),
     ("An episode (one fitness case)", "luxogp.tasks.base:Episode"),
     ("A term set (style terms any task can take)", "luxogp.tasks.base:TermSet"),
     ("A task's row", "luxogp.tasks.fitness:Layout"),
+    ("A fitness case", "luxogp.tasks.case:Case"),
+    ("A GP function", "luxogp.gp.primitives:Function"),
+    ("An individual (what a selection method picks)", "luxogp.search.evolve:Individual"),
+    ("An exporter", "luxogp.export.formats:Format"),
     ("Contract tests: a task", "luxogp.testing:TaskContract"),
     ("Contract tests: a term set", "luxogp.testing:TermSetContract"),
     ("Contract tests: a selection method", "luxogp.testing:SelectionContract"),
@@ -35,6 +41,8 @@ CONTRACTS = [
     ("Contract tests: a case sampler", "luxogp.testing:SamplerContract"),
     ("Contract tests: a character", "luxogp.testing:CharacterContract"),
     ("Contract tests: a backend", "luxogp.testing:BackendContract"),
+    ("Contract tests: an evaluation engine", "luxogp.testing:EngineContract"),
+    ("Contract tests: a GP function", "luxogp.testing:FunctionContract"),
 ]
 
 
@@ -55,6 +63,8 @@ def attribute_comments(cls: type) -> list[tuple[str, str, str]]:
         while k >= 0 and lines[k].strip().startswith("#:"):
             comment.insert(0, lines[k].strip()[2:].strip())
             k -= 1
+        if not comment and "  # " in lines[node.lineno - 1]:  # else a trailing comment says what it is
+            comment = [lines[node.lineno - 1].rsplit("  # ", 1)[1].strip()]
         if name.startswith("_") or not comment and not note:
             continue
         out.append((name, note[len("ClassVar["):-1] if note.startswith("ClassVar[") else note, " ".join(comment)))

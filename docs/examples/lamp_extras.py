@@ -27,10 +27,10 @@ class Glide(Task):
 
 
 class GlideEpisode(Episode):
-    def __init__(self, task, goal):
-        super().__init__(task, goal)
+    def __init__(self, task, case):
+        super().__init__(task, case)  # self.case: a Case, here of one parameter, the goal
         ch = task.character
-        self.gx, self.gy, _ = task.goal_point(ch, goal)
+        self.gx, self.gy, _ = task.goal_point(ch, self.case)
         self.neutral, self.min_up = [float(q) for q in ch.neutral], math.cos(ch.max_tilt)
         self.hit = self.fell = False
         self.bob, self.z, self.pos, self.speed = 0.0, None, None, math.nan
@@ -55,9 +55,9 @@ class GlideEpisode(Episode):
     def result(self, character):
         unit, penalty = self.task.fitness.distance_unit, self.task.fitness.failure_penalty
         if self.failed or self.pos is None:
-            return np.array([self.case, math.nan, 0.0, penalty, 1.0, math.nan, 1.0, 1.0])
+            return np.array([self.case.goal, math.nan, 0.0, penalty, 1.0, math.nan, 1.0, 1.0])
         final = math.hypot(self.pos[0] - self.gx, self.pos[1] - self.gy)
-        return np.array([self.case, final, float(self.hit), final / unit, 0.0, self.speed, float(self.fell),
+        return np.array([self.case.goal, final, float(self.hit), final / unit, 0.0, self.speed, float(self.fell),
                          self.bob / unit])
 
 

@@ -20,8 +20,8 @@ from luxogp.errors import ControllerFormatError
 from luxogp.gp.controller import Controller
 from luxogp.gp.io import read_controller
 from luxogp.search.parallel import EvalSpec
-from luxogp.tasks import check_cases_by_rules, make_task
-from luxogp.tasks.fitness import Layout, cases_frame, check_cases, table_cases
+from luxogp.tasks import Case, held_out_cases, make_task
+from luxogp.tasks.fitness import Layout, cases_frame, table_cases
 
 logger = logging.getLogger("luxogp.api")
 
@@ -49,7 +49,12 @@ class ControllerContext:
         """The per-case columns and style terms of the controller's task (and of the terms it adds)."""
         return self.task_class.layout_for(self.task)
 
-    def runner(self, goals: Sequence[float] = ()):
+    def cases(self, values: Sequence, what: str = "--goals") -> list[Case]:
+        """The controller's task's cases from what a user gives (``0.3``, ``(0.4, 0.27)``), each checked
+        against the task's rules (:func:`luxogp.tasks.held_out_cases`: one line for the first refused)."""
+        return held_out_cases(make_task(self.character, self.task, self.fitness), values, what)
+
+    def runner(self, goals: Sequence[Case] = ()):
         from luxogp.search.parallel import CaseRunner
 
         return CaseRunner(EvalSpec(str(self.sidecar), self.sim, self.task, self.fitness, tuple(goals)))
@@ -108,10 +113,7 @@ def replay(controller: str | Path | Controller | ControllerContext, goals: float
     """
     ctx = (controller if isinstance(controller, ControllerContext)
            else load_controller(controller, character, backend=backend))
-    goals = [goals] if isinstance(goals, (int, float)) else list(goals)
-    goals = check_cases([tuple(float(v) for v in g) if isinstance(g, (tuple, list)) else g for g in goals],
-                        ctx.layout, ctx.task.name)
-    check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness), goals)
+    goals = ctx.cases([goals] if isinstance(goals, (int, float)) else list(goals), "goal")
     if gait:
         from luxogp.analysis.gait import gait_cases
 

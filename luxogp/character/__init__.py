@@ -73,25 +73,25 @@ class Joint:
 class Character:
     """An articulated figure with what the framework needs to drive it."""
 
-    name: str
-    folder: Path
+    name: str  # the sidecar's name (what a config's character names)
+    folder: Path  # the character's folder (its URDF and meshes are read from it alone)
     urdf: Path
-    links: dict[str, Link]
-    joints: dict[str, Joint]
-    root: str
-    base_link: str
-    actuated: tuple[str, ...]
-    neutral: np.ndarray  # rad, one per actuated joint
-    lower: np.ndarray  # rad
-    upper: np.ndarray  # rad
-    kp: np.ndarray  # N m / rad
-    kd: np.ndarray  # N m s / rad
-    torque_limit: np.ndarray  # N m
-    fall_links: tuple[str, ...]
-    max_tilt: float  # rad
-    start_position: tuple[float, float, float]
-    start_yaw: float  # rad
-    digest: str = field(default="")
+    links: dict[str, Link]  # by name: mass, inertia, visuals and collision shapes
+    joints: dict[str, Joint]  # by name: type, parent and child links, axis, limits
+    root: str  # the URDF's root link
+    base_link: str  # the link whose position is the character's (the goal is measured to it)
+    actuated: tuple[str, ...]  # the joints a controller drives, in the order of its trees and its a0, a1... sensors
+    neutral: np.ndarray  # rad, one per actuated joint: what a tree's 0 degrees means
+    lower: np.ndarray  # rad, the joints' lower limits
+    upper: np.ndarray  # rad, the joints' upper limits
+    kp: np.ndarray  # N m / rad, the PD springs' stiffness, one per actuated joint
+    kd: np.ndarray  # N m s / rad, their damping
+    torque_limit: np.ndarray  # N m, the most a spring may apply
+    fall_links: tuple[str, ...]  # links that must not touch the floor (one that does is a fall)
+    max_tilt: float  # rad: the base tilted further than this is a fall
+    start_position: tuple[float, float, float]  # m, where the base starts
+    start_yaw: float  # rad, the heading it starts with (a goal lies ahead along it)
+    digest: str = field(default="")  # of the URDF and the sidecar: a checkpoint and a controller file match it
     mujoco: dict[str, Any] = field(default_factory=dict)  # the sidecar's optional mujoco: settings
 
     @property

@@ -261,9 +261,10 @@ class GPConfig(Section):
     init_depth: tuple[Count(1, 17), Count(1, 17)] = (2, 6)
     max_depth: Count(1, 60) = 17
     constant_range: tuple[Quantity(-1e4, 1e4), Quantity(-1e4, 1e4)] = (-30.0, 30.0)
-    # the function set (luxogp.gp.primitives.FUNCTIONS): GP-97's Table 1 by default; "sin" (of radians)
-    # adds a rhythm a tree can scale and shift, sin(k * t) a clock of any frequency
-    functions: list[Literal["+", "-", "*", "%", "ifltz", "sin"]] = Field(
+    # the function set (the functions registry: luxogp's + - * % ifltz sin, and a plugin's): GP-97's
+    # Table 1 by default; "sin" (of radians) adds a rhythm a tree can scale and shift, sin(k * t) a clock
+    # of any frequency
+    functions: list[Annotated[str, registered(registry.functions)]] = Field(
         default_factory=lambda: ["+", "-", "*", "%", "ifltz"], min_length=1)
     # sensors the trees may not read, e.g. [t]: without the clock a controller is a feedback law on the
     # figure's state and the goal (checked against the task's terminals when the run starts)
@@ -375,12 +376,16 @@ class FitnessConfig(Section):
 
 
 class ParallelConfig(Section):
-    engine: Literal["local", "dask"] = "local"
+    # the evaluation engine (the engines registry): local (one process, or a pool of workers) or dask
+    engine: Annotated[str, registered(registry.engines)] = "local"
+    engine_params: dict[str, Any] = Field(default_factory=dict)  # the engine's own (its ``Params``)
     address: str | None = None  # a Dask scheduler, e.g. tcp://host:8786; none = start a local cluster
     batches_per_worker: Count(1, 1000) = 4
     # s of CPU per individual; one that uses more fails all its cases
     time_limit: Quantity(1e-6, 86_400.0, "s") | None = 60.0
     retries: Count(0, 100) = 2  # re-runs of an individual whose worker died
+
+    _own_engine_params = own_params("engine_params", registry.engines, "engine", "parallel.engine_params")
 
     @model_validator(mode="after")
     def _address_needs_dask(self) -> ParallelConfig:

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, Field, field_validator
+from pydantic import AfterValidator, Field, field_validator, model_validator
 
 from luxogp import registry
 from luxogp.core.schema import MAX_GOAL, Count, Quantity, Section
@@ -35,6 +35,21 @@ class ExportConfig(Section):
     preview: bool = True  # preview.gif and filmstrip.png
     preview_size: tuple[PreviewSide, PreviewSide] = (480, 320)
     basename: Annotated[str, Field(pattern=r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$", max_length=100)] = "best_motion"
+    # an exporter's own settings, by format (a plugin's exporter with a ``Params`` model): {fmt: {key: value}}
+    format_params: dict[str, dict[str, Any]] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _own_format_params(self) -> ExportConfig:
+        from luxogp.config import plugin_params
+
+        checked = {}
+        for fmt, params in self.format_params.items():
+            if fmt not in self.formats:
+                raise ValueError(f"export.format_params.{fmt}: '{fmt}' is not among export.formats "
+                                 f"({', '.join(self.formats) or 'none'})")
+            checked[fmt] = plugin_params(registry.exporters, fmt, params, f"export.format_params.{fmt}")
+        object.__setattr__(self, "format_params", checked)
+        return self
 
     @field_validator("formats")
     @classmethod

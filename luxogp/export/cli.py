@@ -83,11 +83,7 @@ def export_controller(source: str | Path, outputs: Sequence[str | Path], goals: 
                         path)
     if len(goals) > MAX_CLIPS:
         raise LuxoError(f"{len(goals)} goals: an export holds at most {MAX_CLIPS} clips")
-    from luxogp.tasks import check_cases_by_rules, make_task
-    from luxogp.tasks.fitness import check_cases
-
-    check_cases_by_rules(make_task(ctx.character, ctx.task, ctx.fitness),
-                         check_cases(goals, ctx.layout, ctx.task.name), "--goal")
+    goals = ctx.cases(goals, "--goal")
     for out in outputs:
         check_writable(out)  # before the simulation: refuse an output folder that cannot be written
     motions = record_motions(ctx, goals, fps)

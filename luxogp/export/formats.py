@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import importlib
 import os
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from luxogp.errors import LuxoError
 from luxogp.export.motion import Motion
@@ -27,19 +28,28 @@ class ExportOptions:
     goal_marker: bool = True  # an X on the floor at the goal
     width: int = 480  # preview size, pixels
     height: int = 320
+    #: each exporter's own settings (``export.format_params``), by format name (the suffix without the dot)
+    format_params: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
 class Format:
+    """An exporter (the ``exporters`` registry's contract, registered under its suffix without the dot)."""
+
     suffix: str
-    writer: str  # "module:function" taking (motions, options) -> bytes
+    writer: str  # "module:function" taking (motions, options) -> bytes, and its params as keywords
     many_clips: bool  # False: one clip per file
     description: str
+    #: its own settings, a pydantic model (``export.format_params.<name>``), or None: it takes none
+    Params: Any = None
 
     def to_bytes(self, motions: Sequence[Motion], options: ExportOptions) -> bytes:
         module, _, attr = self.writer.partition(":")
-        fn: Callable[[Sequence[Motion], ExportOptions], bytes] = getattr(importlib.import_module(module), attr)
-        return fn(motions, options)
+        fn: Callable[..., bytes] = getattr(importlib.import_module(module), attr)
+        if self.Params is None:
+            return fn(motions, options)
+        params = self.Params.model_validate(dict(options.format_params.get(self.suffix.lstrip("."), {})))
+        return fn(motions, options, **params.model_dump(mode="python"))
 
 
 USDA = Format(".usda", "luxogp.export.usd:usda_bytes", False, "USD, text")

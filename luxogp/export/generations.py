@@ -14,8 +14,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from luxogp.config.export import ExportConfig
 from luxogp.results.folder import GENERATIONS, GENERATIONS_GLB, atomic_write
 
@@ -74,7 +72,7 @@ def kept_generations(run_dir: Path) -> list[tuple[int, Path]]:
 
 def middle_case(goals: Sequence) -> Any:
     """The fitness case the generations are shown on: the middle one of the pool, in order."""
-    ordered = sorted(goals, key=lambda g: tuple(np.atleast_1d(np.asarray(g, dtype=float)).tolist()))
+    ordered = sorted(goals)
     return ordered[len(ordered) // 2]
 
 

@@ -172,20 +172,14 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
                    names: Sequence[str] | None = None) -> list[Motion]:
     """Simulate ``ctx`` (a :class:`luxogp.api.ControllerContext`) for each fitness case and record it.
 
-    A case is a goal distance, or for a task whose cases have several parameters a tuple of them.
+    A case is a :class:`luxogp.tasks.Case`, or what one is made from: a goal distance, or for a task whose
+    cases have several parameters a tuple of them (each checked by the task's rules).
     """
-    from luxogp.tasks.fitness import cases_frame, check_cases
+    from luxogp.tasks.fitness import cases_frame
 
-    goals = [tuple(float(v) for v in g) if isinstance(g, (tuple, list, np.ndarray)) else float(g) for g in goals]
-    if not goals:
+    if not len(goals):
         raise LuxoError("no goal to export (give at least one --goal)")
-    for g in goals:
-        if isinstance(g, tuple):
-            if not all(math.isfinite(v) for v in g):
-                raise LuxoError(f"a fitness case's parameters must be finite numbers, got {g!r}")
-        elif not (math.isfinite(g) and g >= 0):
-            raise LuxoError(f"goal distance must be a finite number >= 0 (m), got {g!r}")
-    goals = check_cases(goals, ctx.layout, ctx.task.name)
+    goals = ctx.cases(list(goals), "--goal")
     dt = ctx.sim.dt
     task_cls = ctx.task_class
     names = list(names) if names is not None else unique_names([task_cls.case_name(g) for g in goals])
@@ -226,7 +220,7 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             summary = {k: _plain(v) for k, v in cases_frame(case, ctx.fitness, ctx.layout).iloc[0].to_dict().items()}
             point = tuple(float(v) for v in task_cls.goal_point(ctx.character, goal))  # where its X lies
             x0, y0, _ = ctx.character.start_position
-            distance = goal if isinstance(goal, float) else math.hypot(point[0] - x0, point[1] - y0)
+            distance = goal.goal if len(goal) == 1 else math.hypot(point[0] - x0, point[1] - y0)
             poses = episode.prop_poses()
             props = tuple(PlacedProp(p, *(tuple(map(float, v)) for v in poses[p.name]))
                           for p in runner.task.props if p.name in poses)

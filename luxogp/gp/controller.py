@@ -11,22 +11,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from luxogp.gp.primitives import IMPLEMENTATIONS
+from luxogp.gp.primitives import call_name, function
 from luxogp.gp.tree import Op, Token, Var, check
 from luxogp.sim.program import ControllerCode, compile_function
 
 Compiled = Callable[..., tuple[float, ...]]
 
 
-_TEMPLATES = {
-    "+": "{0} + {1}",
-    "-": "{0} - {1}",
-    "*": "{0} * {1}",
-    "%": "{0} / {1} if {1} != 0.0 else 1.0",
-    "/": "{0} / {1}",  # division by a non-zero constant, after folding
-    "ifltz": "{1} if {0} < 0.0 else {2}",
-    "sin": "_sin({0})",  # luxogp.core.exact.sin, in the namespace of luxogp.sim.program.compile_function
-}
+_DIVIDE = "{0} / {1}"  # "/": a protected division by a non-zero constant, after folding
 
 
 class _Graph:
@@ -62,7 +54,7 @@ class _Graph:
     def op(self, name: str, args: list[int]) -> int:
         consts = [self.value(a) for a in args]
         if all(c is not None for c in consts):
-            return self.const(float(IMPLEMENTATIONS[name](*consts)))
+            return self.const(float(function(name).impl(*consts)))
         if name == "ifltz":
             if consts[0] is not None:
                 return args[1] if consts[0] < 0.0 else args[2]
@@ -111,8 +103,22 @@ class _Graph:
         """One assignment per live operation, in an order where arguments come first."""
         live = sorted(i for i in self.reachable(outputs) if self.nodes[i][0] == "op")
         # arguments always have smaller ids than their users
-        return [f"{self.node}{i} = {_TEMPLATES[self.nodes[i][1]].format(*(self.atom(a) for a in self.nodes[i][2]))}"
+        return [f"{self.node}{i} = {self.template(self.nodes[i][1]).format(*(self.atom(a) for a in self.nodes[i][2]))}"
                 for i in live]
+
+    @staticmethod
+    def template(name: str) -> str:
+        if name == "/":
+            return _DIVIDE
+        fn = function(name)
+        if fn.template is not None:
+            return fn.template
+        return f"{call_name(name)}({', '.join(f'{{{k}}}' for k in range(fn.arity))})"
+
+    def namespace(self, outputs: list[int]) -> dict[str, Any]:
+        """The implementations the lines call by name (a function registered without a template)."""
+        used = {self.nodes[i][1] for i in self.reachable(outputs) if self.nodes[i][0] == "op"} - {"/"}
+        return {call_name(n): function(n).impl for n in sorted(used) if function(n).template is None}
 
     def used(self, outputs: list[int]) -> list[str]:
         """The terminals the outputs depend on, in terminal order."""
@@ -130,17 +136,24 @@ def generate_source(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) 
     return graph.source([graph.add_tree(tokens) for tokens in trees])
 
 
+def _compiled(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> tuple[str, dict[str, Any]]:
+    graph = _Graph(terminals)
+    outputs = [graph.add_tree(tokens) for tokens in trees]
+    return graph.source(outputs), graph.namespace(outputs)
+
+
 def controller_code(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> ControllerCode:
     """The trees as lines a case program inlines (:mod:`luxogp.sim.program`): only the
     terminals they read become sensors to compute."""
     graph = _Graph(terminals, arg="s", node="e")
     outputs = [graph.add_tree(tokens) for tokens in trees]
     return ControllerCode(tuple(graph.lines(outputs)), tuple(graph.atom(o) for o in outputs),
-                          {t: graph.names[t] for t in graph.used(outputs)})
+                          {t: graph.names[t] for t in graph.used(outputs)}, graph.namespace(outputs))
 
 
 def compile_trees(trees: Sequence[Sequence[Token]], terminals: Sequence[str]) -> Compiled:
-    return compile_function(generate_source(trees, terminals), "controller", filename="<luxogp controller>")
+    source, names = _compiled(trees, terminals)
+    return compile_function(source, "controller", names, filename="<luxogp controller>")
 
 
 @dataclass

@@ -16,7 +16,7 @@ from luxogp._version import __version__
 from luxogp.core.files import FileRefused, read_text_limited
 from luxogp.errors import ControllerFormatError
 from luxogp.gp.controller import Controller
-from luxogp.gp.primitives import FUNCTIONS
+from luxogp.gp.primitives import function, function_names, known_function
 from luxogp.gp.sexpr import SexprError, Symbol, atom_text, data_form, form_data, parse
 from luxogp.gp.tree import Const, Op, Token, Var, check
 
@@ -111,10 +111,10 @@ def parse_tree(form: Any, terminals: set[str]) -> list[Token]:
             if not node:
                 raise ControllerFormatError("empty expression '()'")
             head, args = node[0], node[1:]
-            if not isinstance(head, Symbol) or head.name not in FUNCTIONS:
+            if not isinstance(head, Symbol) or not known_function(head.name):
                 shown = head.name if isinstance(head, Symbol) else repr(head)
-                raise ControllerFormatError(f"unknown function '{shown}' (functions: {' '.join(FUNCTIONS)})")
-            arity = FUNCTIONS[head.name]
+                raise ControllerFormatError(f"unknown function '{shown}' (functions: {' '.join(function_names())})")
+            arity = function(head.name).arity
             if len(args) != arity:
                 raise ControllerFormatError(f"'{head.name}' takes {arity} arguments, got {len(args)}")
             tokens.append(Op(head.name, arity))

@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 from deap import gp
+from pydantic import BaseModel
 
 from luxogp._version import __version__
 from luxogp.config import RunConfig
@@ -64,8 +65,9 @@ class CheckpointError(LuxoError):
     """A checkpoint that is missing, corrupt, or belongs to another config or library version."""
 
 
-#: Settings added after checkpoints were first written, with their defaults: at the default
-#: they hash as if absent, so a run checkpointed before they existed still resumes.
+#: How checkpoints written before the hash left every default out (luxogp 0.1, up to 2026-12) hashed:
+#: the whole config but these settings, added after checkpoints were first written, when at these
+#: defaults.  Frozen: a setting added since needs no entry, :func:`config_hash` leaves it out at its default.
 LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", "goal_sensor"): "allotment",
          ("task", "params"): {}, ("fitness", "phase_clock"): "generations",
          ("gp", "islands"): 1, ("gp", "migration_interval"): 5, ("gp", "migrants"): 2,
@@ -76,13 +78,47 @@ LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", 
          ("sim", "backend_params"): {}, ("cases", "sampling_params"): {}, ("fitness", "phase_params"): {},
          ("gp", "selection_params"): {}}
 
+_ABSENT = object()
+
+
+def hashed_settings(config: RunConfig) -> dict[str, Any]:
+    """What a checkpoint's config hash covers: every setting that is not at its default (a section's
+    settings against that section's defaults), the speed settings (:data:`UNHASHED`) left out.
+
+    So a setting luxogp adds later, at a default that keeps the old behaviour, leaves the hash of a run
+    checkpointed before it unchanged, and nothing has to be listed for it to resume."""
+    data = config.to_dict()
+    out: dict[str, Any] = {}
+    for key, value in data.items():
+        if key in UNHASHED:
+            continue
+        field = type(config).model_fields[key]
+        default = field.get_default(call_default_factory=True)
+        if isinstance(default, BaseModel):
+            default = _plain_dump(default)
+            out[key] = {k: v for k, v in value.items() if default.get(k, _ABSENT) != v}
+        elif value != default:
+            out[key] = value
+    return out
+
 
 def config_hash(config: RunConfig) -> str:
+    return hashlib.sha256(json.dumps(hashed_settings(config), sort_keys=True).encode()).hexdigest()
+
+
+def legacy_config_hash(config: RunConfig) -> str:
+    """The hash a checkpoint written before :func:`hashed_settings` recorded (see :data:`LATER`)."""
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
     for (section, key), default in LATER.items():
         if data.get(section, {}).get(key) == default:
             data[section] = {k: v for k, v in data[section].items() if k != key}
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+
+
+def _plain_dump(model: BaseModel) -> dict[str, Any]:
+    from luxogp.config import _plain
+
+    return _plain(model.model_dump(mode="python"))
 
 
 def library_versions() -> dict[str, str]:
@@ -220,7 +256,7 @@ class Checkpoint:
 
     def check(self, config: RunConfig, character_digest: str) -> None:
         """Refuse, with one line, a checkpoint made with another config, character or library version."""
-        if self.identity.config_sha256 != config_hash(config):
+        if self.identity.config_sha256 not in (config_hash(config), legacy_config_hash(config)):
             raise CheckpointError("was made with a different config (config.yaml was changed?); "
                                   "start a new run instead", self.path)
         if self.identity.character_digest != character_digest:

@@ -65,6 +65,7 @@ from luxogp.search.cache import CaseCache
 from luxogp.search.populations import Islands, islands, structure_for
 from luxogp.search.selection import mad_epsilons, select_proportionate
 from luxogp.search.tune import constants, tune, with_constants
+from luxogp.tasks.case import Case
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.fitness import (
     Cases,
@@ -96,12 +97,16 @@ class Individual(list):
 
     def __init__(self, trees: Sequence[gp.PrimitiveTree] = ()) -> None:
         super().__init__(trees)
-        self.fitness = Fitness()
+        #: its fitness this generation (``fitness.values[0]``, lower is better: the phased sum over its cases)
+        self.fitness: Fitness = Fitness()
+        #: its rows, one per fitness case of the generation, in the columns of the task's layout (None: not judged)
         self.cases: np.ndarray | None = None
-        self.age = 0  # generations since its oldest ancestor was made at random (gp.layers)
+        #: generations since its oldest ancestor was made at random (gp.layers)
+        self.age: int = 0
         self._key: str | None = None
 
     def key(self) -> str:
+        """Its trees' text, one line per joint: what the evaluation cache and the diversity count know it by."""
         if self._key is None:
             self._key = "\n".join(str(t) for t in self)
         return self._key
@@ -113,13 +118,16 @@ class Individual(list):
         del self.fitness.values
 
     def tokens(self):
+        """Its trees as :mod:`luxogp.gp.tree` tokens (what crosses to the workers and is compiled)."""
         return tuple(tuple(from_deap(t)) for t in self)
 
     @property
     def size(self) -> int:
+        """Its nodes, over every tree."""
         return sum(len(t) for t in self)
 
     def clone(self) -> Individual:
+        """A copy to edit (its trees copied; its key, cases, age and fitness kept until :meth:`changed`)."""
         other = Individual([gp.PrimitiveTree(t) for t in self])
         other.cases = self.cases
         other.age = self.age
@@ -302,9 +310,9 @@ class Evolution:
             population.append(ind)
         return population
 
-    def case_rows(self, individuals: Sequence[Individual], goals: tuple[float, ...]) -> list[tuple[np.ndarray, int]]:
+    def case_rows(self, individuals: Sequence[Individual], goals: tuple[Case, ...]) -> list[tuple[np.ndarray, int]]:
         """Each individual's rows for ``goals`` (simulating only unknown ones) and the cases it cost."""
-        todo: dict[str, tuple[Individual, tuple[float, ...]]] = {}
+        todo: dict[str, tuple[Individual, tuple[Case, ...]]] = {}
         for ind in individuals:
             key = ind.key()
             if key not in todo:
@@ -449,7 +457,7 @@ class Evolution:
         step = self.cfg.tune_miss_weight
         objective = self.fitness_cfg if step is None else self.fitness_cfg.model_copy(update={"miss_weight": step})
 
-        def rows_of(individuals: list[Individual], goals: tuple[float, ...]) -> list[Cases]:
+        def rows_of(individuals: list[Individual], goals: tuple[Case, ...]) -> list[Cases]:
             nonlocal spent
             rows = self.case_rows(individuals, goals)
             spent += sum(cost for _, cost in rows)

@@ -29,11 +29,12 @@ from luxogp.config import FitnessConfig, ParallelConfig, SimConfig, TaskConfig
 from luxogp.gp.controller import controller_code
 from luxogp.gp.tree import Token
 from luxogp.sim.program import OutOfTime, clock
+from luxogp.tasks.case import Case
 
 log = logging.getLogger("luxogp.search.parallel")
 
 Trees = tuple[tuple[Token, ...], ...]
-Goals = tuple[float, ...]
+Goals = tuple[Case, ...]
 Item = tuple[Trees, Goals | None]
 
 
@@ -49,7 +50,7 @@ class EvalSpec:
     sim: SimConfig
     task: TaskConfig
     fitness: FitnessConfig
-    goals: tuple[float, ...]
+    goals: tuple[Case, ...]
 
 
 class Evaluator(Protocol):
@@ -101,7 +102,7 @@ class CaseRunner:
             self._fingerprint = hashlib.sha256(cases.tobytes()).hexdigest()[:16]
         return self._fingerprint
 
-    def run(self, trees: Trees, goals: Sequence[float] | None = None, on_step=None,
+    def run(self, trees: Trees, goals: Sequence[Case] | None = None, on_step=None,
             deadline: float = math.inf) -> np.ndarray:
         from luxogp.sim import simulate
         from luxogp.sim.program import build_program
@@ -129,7 +130,7 @@ class CaseRunner:
         self.world.close()
 
 
-def failed_cases(task, character, goals: Sequence[float]) -> np.ndarray:
+def failed_cases(task, character, goals: Sequence[Case]) -> np.ndarray:
     """Every case failed, as the task scores a simulation that blew up."""
     rows = []
     for goal in goals:
@@ -321,12 +322,26 @@ def default_workers() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-def make_evaluator(spec: EvalSpec, workers: int, parallel: ParallelConfig | None = None) -> Evaluator:
-    """The configured engine: serial (1 worker), a local process pool, or Dask."""
-    parallel = parallel or ParallelConfig()
-    if parallel.engine == "dask":
-        return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker,
-                             retries=parallel.retries, time_limit=parallel.time_limit)
+def local_engine(spec: EvalSpec, workers: int, parallel: ParallelConfig) -> Evaluator:
+    """The ``local`` engine: serial in this process for one worker, else a :class:`PoolEvaluator`."""
     if workers <= 1:
         return SerialEvaluator(spec, parallel.time_limit)
     return PoolEvaluator(spec, workers, parallel.batches_per_worker, parallel.time_limit, parallel.retries)
+
+
+def dask_engine(spec: EvalSpec, workers: int, parallel: ParallelConfig) -> Evaluator:
+    """The ``dask`` engine: :class:`DaskEvaluator` on ``parallel.address``, or on a local cluster."""
+    return DaskEvaluator(spec, parallel.address, workers, parallel.batches_per_worker,
+                         retries=parallel.retries, time_limit=parallel.time_limit)
+
+
+def make_evaluator(spec: EvalSpec, workers: int, parallel: ParallelConfig | None = None) -> Evaluator:
+    """The configured engine (:data:`luxogp.registry.engines`: ``local``, ``dask``, or a plugin's).
+
+    An engine is a factory ``(spec, workers, parallel) -> Evaluator`` (``parallel.engine_params`` holds its
+    own settings); whatever it is, it must give each individual the rows :class:`CaseRunner` gives, so that
+    results do not depend on the engine or the number of workers (``luxogp.testing.EngineContract``)."""
+    from luxogp.registry import engines
+
+    parallel = parallel or ParallelConfig()
+    return engines.get(parallel.engine)(spec, workers, parallel)

@@ -13,8 +13,9 @@ in :mod:`luxogp.sim.program`), through the **fast path**: ``case_args()`` before
 ``finish_case(failed, outputs)`` after it.  The fast path is an optional accelerator; the two give
 the same bits for the built-in tasks (``tests/test_program.py``).
 
-A fitness case is a goal distance (a float) or, for a task whose ``layout.params`` name several
-parameters, a tuple of them in that order.
+A fitness case is a :class:`luxogp.tasks.case.Case`: its parameters by the names ``layout.params``
+gives (hop's one, the goal distance; limbo's goal and pole height), built at the boundary by
+:meth:`Task.case` from what a user writes.
 
 Style terms need not come with a task: a :class:`TermSet` (hop_flight's ``chatter`` and
 ``shuffle``, :mod:`luxogp.tasks.flight`) adds its terms to any task that ``hosts_terms`` --
@@ -31,6 +32,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from luxogp.tasks.case import Case
 from luxogp.tasks.fitness import Layout
 
 if TYPE_CHECKING:
@@ -44,8 +46,6 @@ if TYPE_CHECKING:
 
 #: The case a task's simulation fingerprint runs unless it names its own (``Task.probe_case``).
 PROBE_GOAL = 0.3
-
-Case = float | tuple[float, ...]
 
 
 class Task:
@@ -67,8 +67,8 @@ class Task:
     counts: ClassVar[Mapping[str, str]] = {}
     #: a replay with other ``task.params`` that ``luxogp evaluate`` also counts: ``{"params": {...}, "counts": {...}}``
     audit: ClassVar[Mapping[str, Mapping[str, Any]] | None] = None
-    #: the case the simulation fingerprint runs
-    probe_case: ClassVar[Case] = PROBE_GOAL
+    #: the case the simulation fingerprint runs (its parameters, in the layout's order)
+    probe_case: ClassVar[float | tuple[float, ...]] = PROBE_GOAL
     #: a ``task.params`` that a task needing params can be tried with (the contract tests use it)
     example_params: ClassVar[Mapping[str, Any]] = {}
     #: the task's per-step work as source lines (the fast path), or None: episodes are then fed by ``observe``
@@ -116,6 +116,11 @@ class Task:
         """How many of the case code's outputs are the added term sets' (the last ones)."""
         return sum(len(added.step_code().outputs) for added in self.term_sets)
 
+    def case(self, value: Any) -> Case:
+        """A case of this task from what a user, a config or a table gives (``0.3``, ``(0.4, 0.27)``, a
+        :class:`Case`): ValueError, one line, for the wrong number of parameters."""
+        return Case.of(value, self.layout.params)
+
     def episode(self, case: Case) -> Episode:
         """A new episode for one fitness case."""
         raise NotImplementedError(f"task '{self.name}' must say how to make an episode (Task.episode)")
@@ -123,7 +128,7 @@ class Task:
     def check_case(self, case: Case) -> None:
         """Refuse, with ValueError and a one-line reason, a held-out case this task's cases could not be."""
 
-    def fitness_cases(self, cases: CasesConfig, seed: int, stream: str) -> list[Case] | None:
+    def fitness_cases(self, cases: CasesConfig, seed: int, stream: str) -> list[tuple[float, ...]] | None:
         """The cases of ``stream`` ("training" or "validation") for a run's seed, or None: goal distances drawn
         as ``cases`` says (a task whose cases have several parameters draws them itself)."""
         return None
@@ -131,14 +136,14 @@ class Task:
     @classmethod
     def case_name(cls, case: Case) -> str:
         """What a clip of ``case`` is called."""
-        if isinstance(case, (tuple, list)):
-            return f"{cls.name}_" + "_".join(f"{float(v):.3f}" for v in case)
-        return f"{cls.name}_{float(case):.3f}m"
+        if len(case) > 1:
+            return f"{cls.name}_" + "_".join(f"{v:.3f}" for v in case)
+        return f"{cls.name}_{case.goal:.3f}m"
 
     @staticmethod
     def goal_point(character: Character, case: Case) -> tuple[float, float, float]:
         """Where the case's X lies on the floor: its first parameter ahead of the start, along its heading."""
-        ahead = float(case[0] if isinstance(case, (tuple, list)) else case)
+        ahead = case.goal
         x0, y0, _ = character.start_position
         return (x0 + ahead * math.cos(character.start_yaw), y0 + ahead * math.sin(character.start_yaw), 0.0)
 
@@ -165,7 +170,7 @@ class Episode:
 
     def __init__(self, task: Task, case: Case) -> None:
         self.task = task
-        self.case = case
+        self.case = task.case(case)
         #: s the case is simulated: by default the task config's allotment and rest window (a paced task's
         #: episodes set their own); the one definition of a case's duration
         self.case_time: float = task.task.case_time

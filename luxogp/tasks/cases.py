@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from luxogp.tasks.case import Case
+
 
 def poisson_disk_1d(count: int, low: float, high: float, rng: np.random.Generator,
                     min_spacing: float | None = None, max_tries: int = 10_000) -> np.ndarray:
@@ -115,19 +117,24 @@ class CaseSchedule:
     ``validate_top`` best individuals of each generation.
     """
 
-    pool: tuple[float, ...]
+    pool: tuple[Case, ...]
     subset: int | None = None
     resample_every: int = 1
     seed: int = 0
-    validation: tuple[float, ...] = ()
+    validation: tuple[Case, ...] = ()
     validate_top: int = 5
+    names: tuple[str, ...] = ("goal",)  # the cases' parameters (the task's layout.params)
+
+    def __post_init__(self) -> None:  # goals given as numbers (or tuples) become the task's cases
+        object.__setattr__(self, "pool", tuple(Case.of(c, self.names) for c in self.pool))
+        object.__setattr__(self, "validation", tuple(Case.of(c, self.names) for c in self.validation))
 
     @classmethod
-    def fixed(cls, goals: Sequence[float]) -> CaseSchedule:
+    def fixed(cls, goals: Sequence, names: Sequence[str] = ("goal",)) -> CaseSchedule:
         """Every generation judged on the same goals, the best of run chosen on them (GP-97's scheme)."""
-        return cls(tuple(float(g) for g in goals))
+        return cls(tuple(goals), names=tuple(names))
 
-    def training(self, generation: int) -> tuple[float, ...]:
+    def training(self, generation: int) -> tuple[Case, ...]:
         """The goals generation ``generation`` is judged on, sorted."""
         n = len(self.pool)
         if self.subset is None or self.subset >= n:
@@ -144,15 +151,16 @@ def case_schedule(cases, seed: int, task=None) -> CaseSchedule:
     seed, stream)`` gives the training cases (``stream`` "training") or the validation ones
     ("validation"), each a tuple in the order of its ``layout.params``.
     """
+    names = ("goal",) if task is None else task.layout.params
     drawn = None if task is None else task.fitness_cases(cases, seed, "training")
     if drawn is not None:
-        validation = tuple(task.fitness_cases(cases, seed, "validation")) if cases.validation else ()
-        return CaseSchedule(tuple(drawn), cases.subset, cases.resample_every, seed, validation, cases.validate_top)
-    pool = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling,
-                              cases.sampling_params)
-    validation: tuple[float, ...] = ()
-    if cases.validation:
-        rng = np.random.default_rng([seed, 0x7A11D])  # apart from the training goals' stream
-        validation = tuple(stratified_1d(cases.validation, *cases.goal_range, rng).tolist())
-    return CaseSchedule(tuple(pool.tolist()), cases.subset, cases.resample_every, seed, validation,
-                        cases.validate_top)
+        validation = task.fitness_cases(cases, seed, "validation") if cases.validation else ()
+    else:
+        drawn = fitness_case_goals(cases.count, cases.goal_range, seed, cases.min_spacing, cases.sampling,
+                                   cases.sampling_params).tolist()
+        validation = ()
+        if cases.validation:
+            rng = np.random.default_rng([seed, 0x7A11D])  # apart from the training goals' stream
+            validation = stratified_1d(cases.validation, *cases.goal_range, rng).tolist()
+    return CaseSchedule(tuple(drawn), cases.subset, cases.resample_every, seed, tuple(validation), cases.validate_top,
+                        tuple(names))

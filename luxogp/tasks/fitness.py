@@ -23,7 +23,7 @@ import numpy as np
 
 from luxogp.config import FitnessConfig
 from luxogp.core.exact import dot, mean
-from luxogp.errors import LuxoError
+from luxogp.tasks.case import Case
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -204,24 +204,7 @@ def cases_frame(cases: np.ndarray, fitness_cfg: FitnessConfig, layout: Layout | 
     return frame
 
 
-def table_cases(frame: pd.DataFrame, layout: Layout | None = None) -> list:
-    """The fitness cases a per-case table (``best_cases.csv``) was recorded on, as replay takes them.
-
-    A goal each, or for a task whose cases have several parameters a tuple of them.
-    """
-    params = list(layout_of(layout).params)
-    if len(params) == 1:
-        return [float(v) for v in frame[params[0]]]
-    return [tuple(float(v) for v in row) for row in frame[params].itertuples(index=False, name=None)]
-
-
-def check_cases(cases: list, layout: Layout, task: str) -> list:
-    """The held-out cases, checked against what the task's cases are made of (``layout.params``)."""
-    n = len(layout.params)
-    arity = len(cases[0]) if cases and isinstance(cases[0], tuple) else 1
-    if arity != n:
-        form = "@".join(layout.params)
-        raise LuxoError(f"task '{task}' takes cases of {n} parameter{'s' if n > 1 else ''} ({form}); "
-                        f"--goals gave {arity}" + (f": write each as {form}, e.g. "
-                                                   + "@".join(["LOW:HIGH:N"] * n) if n > 1 else ""))
-    return cases
+def table_cases(frame: pd.DataFrame, layout: Layout | None = None) -> list[Case]:
+    """The fitness cases a per-case table (``best_cases.csv``) was recorded on: its first columns."""
+    params = layout_of(layout).params
+    return [Case(row, params) for row in frame[list(params)].itertuples(index=False, name=None)]

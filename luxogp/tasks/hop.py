@@ -28,6 +28,7 @@ from luxogp.core.exact import mean
 from luxogp.sim.backend import State
 from luxogp.sim.program import StepCode, compile_function, kernel_source
 from luxogp.tasks.base import Episode, Task
+from luxogp.tasks.case import Case
 from luxogp.tasks.fitness import Layout
 
 DEG = 180.0 / math.pi
@@ -69,14 +70,14 @@ class HopTask(Task):
         self.step_code = self._step_code()
         self._kernel = None
 
-    def episode(self, goal: float) -> HopEpisode:
-        return HopEpisode(self, goal)
+    def episode(self, case: Case) -> HopEpisode:
+        return HopEpisode(self, case)
 
     def check_case(self, case) -> None:
         """Refuse (ValueError, one line) a held-out case the task's cases could not be: a goal outside
         0–10 m, or one whose allotment (``task.pace``) would exceed the longest a case may last.  A case of
         several parameters is checked by its first, the goal distance (a task of its own checks the rest)."""
-        self.task.check_goal(float(case[0] if isinstance(case, (tuple, list)) else case))
+        self.task.check_goal(self.case(case).goal)
 
     def _step_code(self) -> StepCode:
         """The per-step statistics and the sensors, as lines a case program inlines."""
@@ -140,10 +141,10 @@ class HopEpisode(Episode):
     feeds it states one at a time instead, through the same step code.
     """
 
-    def __init__(self, task: HopTask, goal: float) -> None:
-        super().__init__(task, goal)
+    def __init__(self, task: HopTask, case: Case) -> None:
+        super().__init__(task, case)
         ch = task.character
-        self.goal = goal
+        self.goal = goal = self.case.goal
         self.allotment = task.task.allotment(goal)  # s (task.pace: it grows with the goal)
         self.case_time = self.allotment + task.task.rest_time  # s the case is simulated
         self.unit = task.fitness.distance_unit

@@ -27,6 +27,7 @@ from luxogp.core.exact import fsum, mean
 from luxogp.core.schema import MAX_CASE_TIME, MAX_GOAL, Quantity, Weight, shown
 from luxogp.errors import LuxoError
 from luxogp.sim.program import StepCode
+from luxogp.tasks.case import Case
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
@@ -177,24 +178,24 @@ class KeyframesTask(HopTask):
         return dataclasses.replace(base, init=(*base.init, *init), step=(*base.step, *step),
                                    outputs=(*base.outputs, f"({snaps},)"))
 
-    def episode(self, goal: float) -> KeysEpisode:
-        return KeysEpisode(self, goal)
+    def episode(self, case: Case) -> KeysEpisode:
+        return KeysEpisode(self, case)
 
     @staticmethod
-    def key_report(ctx, goals: Sequence[float]):
+    def key_report(ctx, goals: Sequence[Case]):
         """Each goal's deviation at each key (:func:`key_report`): what ``luxogp evaluate`` prints."""
         return key_report(ctx, goals)
 
     draws_ghosts = True
 
-    def ghost_poses(self, goal: float, states: Sequence, dt: float) -> list[tuple]:
-        """Each key as a pose to draw over the motion of ``goal``: ``(t, label, q, root_pos, root_quat)``.
+    def ghost_poses(self, case: Case, states: Sequence, dt: float) -> list[tuple]:
+        """Each key as a pose to draw over the motion of ``case``: ``(t, label, q, root_pos, root_quat)``.
 
         ``states[k]`` is step k's (:class:`~luxogp.sim.backend.State`, root link pose).  A key's pose
         is the motion's own at the key's step with the keyed joints set to their angles and the
         base moved to its keyed height or position; a key after the motion ended is left out.
         """
-        episode = self.episode(goal)
+        episode = self.episode(case)
         gx, gy = episode.gx, episode.gy
         x0, y0, _ = self.character.start_position
         yaw = self.character.start_yaw
@@ -229,8 +230,8 @@ class KeyframesTask(HopTask):
 class KeysEpisode(HopEpisode):
     """A hop case that also remembers the state at each key time."""
 
-    def __init__(self, task: KeyframesTask, goal: float) -> None:
-        super().__init__(task, goal)
+    def __init__(self, task: KeyframesTask, case: Case) -> None:
+        super().__init__(task, case)
         self.snapshots: tuple = ()
 
     def finish_case(self, failed: bool, outputs: tuple) -> None:
@@ -267,7 +268,7 @@ class KeysEpisode(HopEpisode):
         return np.concatenate([row, [term, mean_of("angle_deg"), mean_of("height_m"), mean_of("position_m")]])
 
 
-def key_report(ctx, goals: Sequence[float]):
+def key_report(ctx, goals: Sequence[Case]):
     """Each goal's deviation at each key, a row per (goal, key): what ``luxogp evaluate`` prints.
 
     The cases are simulated again, as the row's own columns were, and read per key.
@@ -283,11 +284,11 @@ def key_report(ctx, goals: Sequence[float]):
     try:
         task = runner.task
         program = build_program(runner.world, controller_code(ctx.controller.trees, task.terminals), task)
-        for goal in goals:
-            episode = task.episode(goal)
+        for case in goals:
+            episode = task.episode(case)
             simulate(runner.world, program, episode)
             for k, (key, dev) in enumerate(zip(task.keys, episode.deviations(runner.character), strict=True)):
-                rows.append({"goal": goal, "key": k, "t": key.t, "weight": key.weight, **dev})
+                rows.append({"goal": episode.case.goal, "key": k, "t": key.t, "weight": key.weight, **dev})
     finally:
         runner.close()
     return pd.DataFrame(rows)

@@ -206,10 +206,8 @@ class LimboEpisode(HopEpisode):
     """A hop case with the pole at its height; its row names the pole and whether it was touched."""
 
     def __init__(self, task: LimboTask, case) -> None:
-        goal, height = (float(v) for v in case)
-        super().__init__(task, goal)
-        self.case = case
-        self.pole_height = height
+        super().__init__(task, case)
+        self.pole_height = self.case["pole_height"]
         self.touched = False
 
     def prop_poses(self) -> dict:

@@ -147,11 +147,9 @@ class PlaneEpisode(HopEpisode):
     """A hop case whose X lies at a bearing; its row carries the bearing after the distance."""
 
     def __init__(self, task: GoalInPlaneTask, case) -> None:
-        goal, bearing = (float(v) for v in case)
-        super().__init__(task, goal)
-        self.case = case
-        self.bearing = bearing
-        self.gx, self.gy, _ = task.goal_point(task.character, (goal, bearing))
+        super().__init__(task, case)
+        self.bearing = self.case["bearing"]
+        self.gx, self.gy, _ = task.goal_point(task.character, self.case)
 
     def result(self, character) -> np.ndarray:
         return np.insert(super().result(character), 1, self.bearing)

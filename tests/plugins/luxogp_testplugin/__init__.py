@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
+from luxogp.export.formats import Format
+from luxogp.gp.primitives import Function
 from luxogp.sim.program import StepCode
 from luxogp.tasks import Episode, HopTask, Task, TermSet
 from luxogp.tasks.fitness import Layout
@@ -53,9 +55,9 @@ class Reach(Task):
 
 
 class ReachEpisode(Episode):
-    def __init__(self, task, goal):
-        super().__init__(task, goal)
-        self.goal = goal
+    def __init__(self, task, case):
+        super().__init__(task, case)  # self.case: a luxogp.tasks.Case of the task's layout.params
+        self.goal = goal = self.case.goal
         x0, y0, _ = task.character.start_position
         self.gx, self.gy = x0 + goal, y0
         self.neutral = [float(q) for q in task.character.neutral]
@@ -123,13 +125,12 @@ class ReachAside(Reach):
 
 class ReachAsideEpisode(ReachEpisode):
     def __init__(self, task, case):
-        super().__init__(task, case[0])
-        self.case = case
-        self.gx, self.gy = task.goal_point(task.character, case)[:2]
+        super().__init__(task, case)
+        self.gx, self.gy = task.goal_point(task.character, self.case)[:2]
 
     def result(self, character):
         row = super().result(character)
-        return np.concatenate([[self.case[0], self.case[1]], row[1:]])
+        return np.concatenate([[self.case.goal, self.case["side"]], row[1:]])
 
 
 class Lift(TermSet):
@@ -158,6 +159,34 @@ def half(x):
     return 0.5
 
 
+def absolute(a):
+    """|a| by a sign flip: the same bits on every CPU."""
+    return -a if a < 0.0 else a
+
+
+def larger(a, b):
+    return a if a >= b else b
+
+
+class BaseCsvParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    precision: int = Field(6, ge=1, le=17)  # digits after the point
+
+
+def base_csv(motions, options, precision):
+    """An exporter with a setting of its own: the base's path of every clip, as CSV."""
+    lines = ["clip,frame,x,y,z"]
+    for m in motions:
+        lines += [f"{m.name},{f}," + ",".join(f"{v:.{precision}f}" for v in m.world_pos[f, 0])
+                  for f in range(len(m.world_pos))]
+    return ("\n".join(lines) + "\n").encode()
+
+
+BASE_CSV = Format(".basecsv", "luxogp_testplugin:base_csv", True, "the base's path as CSV", BaseCsvParams)
+ABS = Function(1, absolute)  # no template: a compiled controller calls it
+MAX = Function(2, larger, "{0} if {0} >= {1} else {1}")  # inlined, as luxogp's own are
+
+
 def register():
     from luxogp import registry
 
@@ -170,3 +199,6 @@ def register():
     registry.tasks.register("reach_aside", "luxogp_testplugin:ReachAside",
                             "reach, to a goal off the line: a fitness case of two parameters")
     registry.terms.register("lift", "luxogp_testplugin:Lift", "1 - the highest the base rose over 10 cm; any task")
+    registry.functions.register("abs", "luxogp_testplugin:ABS", "|a|")
+    registry.exporters.register("basecsv", "luxogp_testplugin:BASE_CSV", "the base's path as CSV")
+    registry.functions.register("max", "luxogp_testplugin:MAX", "the larger of a and b")
