@@ -40,7 +40,7 @@ class TestTruncation(SelectionContract):
 
 def test_the_example_is_one_short_file_that_touches_nothing_of_luxogp():
     text = EXAMPLE.read_text()
-    assert len(text.splitlines()) <= 85
+    assert len(text.splitlines()) <= 80
     assert "luxogp." not in text.replace("from luxogp.", "").replace("import luxogp", "").replace("luxogp.testing", "")
 
 

@@ -30,14 +30,10 @@ class GlideEpisode(Episode):
     def __init__(self, task, case):
         super().__init__(task, case)  # self.case: a Case, here of one parameter, the goal
         ch = task.character
-        self.gx, self.gy, _ = task.goal_point(ch, self.case)
+        self.goal_xy = self.gx, self.gy = task.goal_point(ch, self.case)[:2]
         self.neutral, self.min_up = [float(q) for q in ch.neutral], math.cos(ch.max_tilt)
         self.hit = self.fell = False
         self.bob, self.z, self.pos, self.speed = 0.0, None, None, math.nan
-
-    @property
-    def goal_xy(self):
-        return self.gx, self.gy
 
     def observe(self, state, t):
         x, y, z = state.base_pos

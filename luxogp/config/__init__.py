@@ -16,7 +16,7 @@ from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_
 
 from luxogp import registry
 from luxogp.config.export import ExportConfig
-from luxogp.core.files import AliasBomb, FileRefused, load_yaml, read_text_limited
+from luxogp.core.files import AliasBomb, load_yaml, read_user_text
 from luxogp.core.schema import (
     MAX_CASE_TIME,
     MAX_GOAL,
@@ -496,14 +496,7 @@ MAX_CONFIG_BYTES = 1_000_000
 def read_yaml(path: str | Path) -> dict[str, Any]:
     """A YAML mapping from a regular file of at most 1 MB, its aliases expanded within a limit."""
     path = Path(path)
-    try:
-        text = read_text_limited(path, MAX_CONFIG_BYTES)
-    except FileNotFoundError:
-        raise ConfigError("no such file", path) from None
-    except FileRefused as exc:
-        raise ConfigError(str(exc), path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"cannot read: {exc}", path) from None
+    text = read_user_text(path, MAX_CONFIG_BYTES, ConfigError)
     try:
         raw = load_yaml(text)
     except AliasBomb as exc:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -60,6 +61,20 @@ def read_limited(path: str | Path, limit: int) -> bytes:
 def read_text_limited(path: str | Path, limit: int) -> str:
     """:func:`read_limited`, decoded as UTF-8 with universal newlines (as ``Path.read_text``)."""
     return read_limited(path, limit).decode("utf-8").replace("\r\n", "\n").replace("\r", "\n")
+
+
+def read_user_text(path: str | Path, limit: int, error: Callable[[str, Path], Exception]) -> str:
+    """:func:`read_text_limited` of a file a user names, every way it can fail as one ``error(message, path)``:
+    missing, refused (a FIFO, a device, too large), unreadable, or not UTF-8."""
+    path = Path(path)
+    try:
+        return read_text_limited(path, limit)
+    except FileNotFoundError:
+        raise error("no such file", path) from None
+    except FileRefused as exc:
+        raise error(str(exc), path) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise error(f"cannot read: {exc}", path) from None
 
 
 def _kind(mode: int) -> str:

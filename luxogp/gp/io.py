@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from luxogp._version import __version__
-from luxogp.core.files import FileRefused, read_text_limited
+from luxogp.core.files import read_user_text
 from luxogp.errors import ControllerFormatError
 from luxogp.gp.controller import Controller
 from luxogp.gp.primitives import function, function_names, known_function
@@ -141,14 +141,7 @@ MAX_CONTROLLER_BYTES = 4_000_000
 def read_controller(path: str | Path) -> Controller:
     """A controller file: a regular file of at most 4 MB, whatever its size claims, parsed strictly."""
     path = Path(path)
-    try:
-        text = read_text_limited(path, MAX_CONTROLLER_BYTES)
-    except FileNotFoundError:
-        raise ControllerFormatError("no such file", path) from None
-    except FileRefused as exc:
-        raise ControllerFormatError(str(exc), path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ControllerFormatError(f"cannot read: {exc}", path) from None
+    text = read_user_text(path, MAX_CONTROLLER_BYTES, ControllerFormatError)
     try:
         return controller_from_text(text)
     except ControllerFormatError as exc:

@@ -168,6 +168,9 @@ class Episode:
     own part to :meth:`finish_case` and :meth:`result` and add the columns of ``task.terms``.
     """
 
+    #: where on the floor the case's X lies, (x, y) in m (the gait figures measure travel towards it), or None
+    goal_xy: tuple[float, float] | None = None
+
     def __init__(self, task: Task, case: Case) -> None:
         self.task = task
         self.case = task.case(case)
@@ -178,11 +181,6 @@ class Episode:
         #: the terminals' values after the last ``observe``, in ``task.terminals`` order
         self.sensors: tuple[float, ...] = ()
         self._term_outputs: tuple | None = None  # the added term sets' outputs, once the case has ended
-
-    @property
-    def goal_xy(self) -> tuple[float, float] | None:
-        """Where on the floor the case's X lies (the gait figures measure travel towards it), or None."""
-        return None
 
     def prop_poses(self) -> dict[str, tuple[tuple[float, float, float], tuple[float, float, float, float]]]:
         """Where this case puts each of the task's props: name -> (position, quaternion xyzw)."""
