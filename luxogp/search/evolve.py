@@ -64,11 +64,10 @@ from luxogp.registry import selections
 from luxogp.search.cache import CaseCache
 from luxogp.search.populations import Islands, islands, structure_for
 from luxogp.search.selection import mad_epsilons, select_proportionate
-from luxogp.search.tune import constants, tune, with_constants
+from luxogp.search.tune import constants, tune_best, with_constants
 from luxogp.tasks.case import Case
 from luxogp.tasks.cases import CaseSchedule
 from luxogp.tasks.fitness import (
-    Cases,
     Layout,
     case_fitness,
     column_mean,
@@ -389,29 +388,13 @@ class Evolution:
         return top
 
     def cull(self, population: list[Individual], final: list[float]) -> tuple[list[Individual], list[float], int]:
-        """The end of the islands' race: the island whose best does best on the validation goals, alone.
+        """The end of the islands' race (:meth:`luxogp.search.populations.Islands.cull`)."""
+        return Islands(self.cfg).cull(self, population, final)
 
-        With ``gp.cull_by`` champion, each island's best at phi = 1 on the training goals is scored
-        on the validation goals (on the training goals when there are none); with best_so_far, the
-        island with the best validation fitness of any generation of the race wins (:meth:`choose_best`
-        kept each island's).  Ties go to the lower island.  Returns the winner's members, their
-        ``final`` fitness and the cases the scoring cost.
-        """
-        blocks = islands(list(range(len(population))), self.cfg.islands)
-        if self.cfg.cull_by == "best_so_far":  # every generation of the race has scored the islands already
-            winner = blocks[self.island_best.index(min(self.island_best))]
-            self.island_best = []
-            return [population[i] for i in winner], [final[i] for i in winner], 0
-        champions = [min(block, key=final.__getitem__) for block in blocks]
-        cost = 0
-        if self.schedule.validation:
-            rows = self.case_rows([population[i] for i in champions], self.schedule.validation)
-            scores = [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in rows]
-            cost = sum(c for _, c in rows)
-        else:
-            scores = [final[i] for i in champions]
-        winner = blocks[scores.index(min(scores))]
-        return [population[i] for i in winner], [final[i] for i in winner], cost
+    def score(self, individuals: Sequence[Individual], goals: tuple[Case, ...]) -> tuple[list[float], int]:
+        """Each one's fitness at phi = 1 on ``goals`` (simulating what the cache lacks), and the cases it cost."""
+        rows = self.case_rows(individuals, goals)
+        return [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in rows], sum(c for _, c in rows)
 
     def examined(self, g: int, size: int) -> int:
         """Individuals examined by the end of generation g, whose population has ``size`` members."""
@@ -434,50 +417,8 @@ class Evolution:
         return Individual([to_deap(tree, self.pset) for tree in trees])
 
     def tune_best(self, population: list[Individual], final: list[float]) -> int:
-        """Tune the constants of the best of run and the next best of the last generation (:mod:`luxogp.search.tune`).
-
-        Each is tuned on every training goal at phi = 1; the best of run is then chosen among
-        them and the untuned best, on the validation goals if there are any, else on the
-        training goals.  With ``gp.tune_miss_weight`` both the tuning and that choice pay its
-        step at the X instead of the run's own; the best of run's value (the log's
-        ``best_of_run``) stays in the run's fitness.  Returns the cases simulated.
-        """
-        assert self.best is not None
-        pool, spent = self.schedule.pool, 0
-        picks, seen = [self.best], {self.best.key()}
-        for i in sorted(range(len(population)), key=final.__getitem__):
-            if len(picks) == self.cfg.tune_top:
-                break
-            if population[i].key() not in seen:
-                seen.add(population[i].key())
-                picks.append(population[i])
-        rng = random.Random(f"luxogp-tune:{self.seed}")
-        per_pick = self.cfg.tune_simulations // (len(picks) * len(pool))
-
-        step = self.cfg.tune_miss_weight
-        objective = self.fitness_cfg if step is None else self.fitness_cfg.model_copy(update={"miss_weight": step})
-
-        def rows_of(individuals: list[Individual], goals: tuple[Case, ...]) -> list[Cases]:
-            nonlocal spent
-            rows = self.case_rows(individuals, goals)
-            spent += sum(cost for _, cost in rows)
-            return [cases for cases, _ in rows]
-
-        def scores(rows: list[Cases]) -> list[float]:
-            return [fitness(cases, objective, 1.0, self.layout) for cases in rows]
-
-        contenders = [self.best]
-        for ind in picks:
-            trees, _ = tune(ind.tokens(), lambda batch: scores(rows_of([self.individual(t) for t in batch], pool)),
-                            per_pick, rng, self.cfg.tune_sigma)
-            contenders.append(self.individual(trees))
-        judge = self.schedule.validation or pool
-        judged = rows_of(contenders, judge)
-        values = scores(judged)
-        i = values.index(min(values))
-        self.best, self.best_final = contenders[i].clone(), fitness(judged[i], self.fitness_cfg, 1.0, self.layout)
-        self.best.cases = judged[i]
-        return spent
+        """Tune the best's constants at the end of the run (:func:`luxogp.search.tune.tune_best`)."""
+        return tune_best(self, population, final)
 
     def record(self, population: list[Individual], final: list[float], g: int, simulated: int, reused: float,
                simulations: int, wall: float) -> Generation:

@@ -3,7 +3,7 @@
 * :class:`Islands` -- the population in ``gp.islands`` consecutive blocks that breed apart, ``gp.migrants``
   of each island's best copied to the next one in a ring every ``gp.migration_interval`` generations;
   one island is GP-97's single population.  After ``gp.cull_after`` the race is over and one island
-  is left (the loop decides which: :meth:`luxogp.search.evolve.Evolution.cull`).
+  is left (:meth:`Islands.cull` decides which).
 * :class:`Layers` -- an age-layered population (ALPS, Hornby 2006), ``gp.layers`` of equal size.
 
 A strategy decides who breeds with whom; the loop's :meth:`~luxogp.search.evolve.Evolution.breed_deme`
@@ -71,6 +71,31 @@ class Islands(Structure):
     def breed(self, run: Evolution, population: list[Individual], g: int) -> list[Individual]:
         demes = self.migrate(islands(population, self.demes(g)), g)
         return [child for deme in demes for child in run.breed_deme(deme)]
+
+    def cull(self, run: Evolution, population: list[Individual],
+             final: list[float]) -> tuple[list[Individual], list[float], int]:
+        """The end of the islands' race (after ``gp.cull_after``): the island whose best does best on the
+        validation goals is left alone.
+
+        With ``gp.cull_by`` champion, each island's best at phi = 1 on the training goals is scored on the
+        validation goals (on the training goals when there are none); with best_so_far, the island with the
+        best validation fitness of any generation of the race wins (the loop's ``choose_best`` kept each
+        island's in ``run.island_best``).  Ties go to the lower island.  Returns the winner's members, their
+        ``final`` fitness and the cases the scoring cost.
+        """
+        blocks = islands(list(range(len(population))), self.cfg.islands)
+        if self.cfg.cull_by == "best_so_far":  # every generation of the race has scored the islands already
+            winner = blocks[run.island_best.index(min(run.island_best))]
+            run.island_best = []
+            return [population[i] for i in winner], [final[i] for i in winner], 0
+        champions = [min(block, key=final.__getitem__) for block in blocks]
+        cost = 0
+        if run.schedule.validation:
+            scores, cost = run.score([population[i] for i in champions], run.schedule.validation)
+        else:
+            scores = [final[i] for i in champions]
+        winner = blocks[scores.index(min(scores))]
+        return [population[i] for i in winner], [final[i] for i in winner], cost
 
 
 class Layers(Structure):

@@ -17,9 +17,13 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from luxogp.core.exact import fsum
 from luxogp.gp.tree import Const, Token
+
+if TYPE_CHECKING:
+    from luxogp.search.evolve import Evolution, Individual
 
 Trees = tuple[tuple[Token, ...], ...]
 
@@ -124,3 +128,52 @@ def tune(trees: Trees, objective: Callable[[list[Trees]], list[float]], candidat
         if values[i] < best_value:
             best, best_value = batch[i], values[i]
     return best, best_value
+
+
+def tune_best(run: Evolution, population: list[Individual], final: list[float]) -> int:
+    """Tune the constants of the best of run and the next best of the last generation (``gp.tune_top``).
+
+    Each is tuned on every training goal at phi = 1; the best of run is then chosen among
+    them and the untuned best, on the validation goals if there are any, else on the
+    training goals.  With ``gp.tune_miss_weight`` both the tuning and that choice pay its
+    step at the X instead of the run's own; the best of run's value (the log's
+    ``best_of_run``) stays in the run's fitness.  Returns the cases simulated.
+    """
+    from luxogp.tasks.fitness import fitness
+
+    assert run.best is not None
+    cfg, pool, spent = run.cfg, run.schedule.pool, 0
+    picks, seen = [run.best], {run.best.key()}
+    for i in sorted(range(len(population)), key=final.__getitem__):
+        if len(picks) == cfg.tune_top:
+            break
+        if population[i].key() not in seen:
+            seen.add(population[i].key())
+            picks.append(population[i])
+    rng = random.Random(f"luxogp-tune:{run.seed}")
+    per_pick = cfg.tune_simulations // (len(picks) * len(pool))
+
+    step = cfg.tune_miss_weight
+    objective = run.fitness_cfg if step is None else run.fitness_cfg.model_copy(update={"miss_weight": step})
+
+    def rows_of(individuals, goals):
+        nonlocal spent
+        rows = run.case_rows(individuals, goals)
+        spent += sum(cost for _, cost in rows)
+        return [cases for cases, _ in rows]
+
+    def scores(rows) -> list[float]:
+        return [fitness(cases, objective, 1.0, run.layout) for cases in rows]
+
+    contenders = [run.best]
+    for ind in picks:
+        trees, _ = tune(ind.tokens(), lambda batch: scores(rows_of([run.individual(t) for t in batch], pool)),
+                        per_pick, rng, cfg.tune_sigma)
+        contenders.append(run.individual(trees))
+    judge = run.schedule.validation or pool
+    judged = rows_of(contenders, judge)
+    values = scores(judged)
+    i = values.index(min(values))
+    run.best, run.best_final = contenders[i].clone(), fitness(judged[i], run.fitness_cfg, 1.0, run.layout)
+    run.best.cases = judged[i]
+    return spent
