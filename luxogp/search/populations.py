@@ -15,11 +15,32 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
     from luxogp.config import GPConfig
-    from luxogp.search.evolve import Evolution, Individual
+
+#: an individual of the loop (:class:`luxogp.search.evolve.Individual`): its ``fitness``, ``age`` and ``clone()``
+Individual = Any
+
+
+class Loop(Protocol):
+    """What a population strategy asks of the GP loop (:class:`luxogp.search.evolve.Evolution` is one)."""
+
+    cfg: GPConfig
+    schedule: Any  # the run's luxogp.tasks.CaseSchedule
+    island_best: list[float]  # gp.cull_by best_so_far: each island's best validation fitness during the race
+
+    def breed_deme(self, population: list[Individual], size: int | None = None,
+                   elite: list[Individual] | None = None) -> list[Individual]:
+        """Offspring of one group: selection, crossover and mutation from the run's own stream."""
+
+    def random_individuals(self, n: int) -> list[Individual]:
+        """n new individuals by ramped half-and-half."""
+
+    def score(self, individuals: Sequence[Individual], goals: tuple) -> tuple[list[float], int]:
+        """Each one's fitness at phi = 1 on ``goals``, and the cases that cost."""
 
 
 def islands(population: list, k: int) -> list[list]:
@@ -35,7 +56,7 @@ class Structure:
     def __init__(self, cfg: GPConfig) -> None:
         self.cfg = cfg
 
-    def breed(self, run: Evolution, population: list[Individual], g: int) -> list[Individual]:
+    def breed(self, run: Loop, population: list[Individual], g: int) -> list[Individual]:
         """The next generation after generation ``g``, bred by ``run`` group by group."""
         raise NotImplementedError
 
@@ -68,11 +89,11 @@ class Islands(Structure):
             moved.append(deme)
         return moved
 
-    def breed(self, run: Evolution, population: list[Individual], g: int) -> list[Individual]:
+    def breed(self, run: Loop, population: list[Individual], g: int) -> list[Individual]:
         demes = self.migrate(islands(population, self.demes(g)), g)
         return [child for deme in demes for child in run.breed_deme(deme)]
 
-    def cull(self, run: Evolution, population: list[Individual],
+    def cull(self, run: Loop, population: list[Individual],
              final: list[float]) -> tuple[list[Individual], list[float], int]:
         """The end of the islands' race (after ``gp.cull_after``): the island whose best does best on the
         validation goals is left alone.
@@ -110,7 +131,7 @@ class Layers(Structure):
         scheme = [1, 2, *(i * i for i in range(2, self.cfg.layers))]
         return [self.cfg.age_gap * f for f in scheme[: self.cfg.layers - 1]] + [math.inf]
 
-    def breed(self, run: Evolution, population: list[Individual], g: int) -> list[Individual]:
+    def breed(self, run: Loop, population: list[Individual], g: int) -> list[Individual]:
         """Top layer first, each layer's members as old as its limit or older move up to the next one, where
         the best of its members and the newcomers keep its places; then each layer is bred from itself and
         the layer below (its elites from itself), every offspring one generation older than its oldest

@@ -17,13 +17,10 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
 from luxogp.core.exact import fsum
 from luxogp.gp.tree import Const, Token
-
-if TYPE_CHECKING:
-    from luxogp.search.evolve import Evolution, Individual
 
 Trees = tuple[tuple[Token, ...], ...]
 
@@ -130,7 +127,23 @@ def tune(trees: Trees, objective: Callable[[list[Trees]], list[float]], candidat
     return best, best_value
 
 
-def tune_best(run: Evolution, population: list[Individual], final: list[float]) -> int:
+class TunedRun(Protocol):
+    """What :func:`tune_best` asks of the GP loop (:class:`luxogp.search.evolve.Evolution` is one)."""
+
+    cfg: Any  # its gp section: tune_top, tune_simulations, tune_sigma, tune_miss_weight
+    fitness_cfg: Any
+    layout: Any
+    schedule: Any
+    seed: int
+    best: Any  # the best of run (an Individual), replaced by the best tuned contender
+    best_final: float
+
+    def case_rows(self, individuals: Sequence[Any], goals: tuple) -> list[tuple[Any, int]]: ...
+
+    def individual(self, trees: Trees) -> Any: ...
+
+
+def tune_best(run: TunedRun, population: list[Any], final: list[float]) -> int:
     """Tune the constants of the best of run and the next best of the last generation (``gp.tune_top``).
 
     Each is tuned on every training goal at phi = 1; the best of run is then chosen among
