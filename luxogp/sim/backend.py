@@ -105,6 +105,14 @@ class World:
     #: how the case programs built for it hold and filter the desired angles (:func:`make_world` sets it)
     actuator: Actuator = EVERY_STEP
 
+    def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
+        """What every world keeps: the character, the step, the sim settings and the props (a backend's own
+        ``__init__`` calls this first, then builds its engine's world)."""
+        self.character = character
+        self.dt = sim.dt
+        self._sim = sim
+        self.props = tuple(props)
+
     def reset(self) -> None:
         """Return to the start state, independent of anything simulated before."""
         raise NotImplementedError

@@ -58,10 +58,7 @@ class MuJoCoWorld(World):
     measures_ground = True
 
     def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
-        self.character = character
-        self.dt = sim.dt
-        self._sim = sim
-        self.props = tuple(props)
+        super().__init__(character, sim, props)
         self.model = self._compile(self._spec())
         self.data = mujoco.MjData(self.model)
         self._addresses()

@@ -54,10 +54,7 @@ class PyBulletWorld(World):
     measures_ground = True
 
     def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
-        self.character = character
-        self.dt = sim.dt
-        self._sim = sim
-        self.props = tuple(props)
+        super().__init__(character, sim, props)
         self.cid = pb.connect(pb.DIRECT)
         self._closed = False
         try:
