@@ -88,3 +88,38 @@ def test_an_exporters_own_settings_are_checked_and_reach_it(test_plugin, tmp_pat
         load_config(overrides=[*base, "export.format_params={glb: {}}"])
     with pytest.raises(ConfigError, match=r"exporter 'usda' takes no params"):
         load_config(overrides=["export.formats=[usda]", "export.format_params={usda: {up: y}}"])
+
+
+# --------------------------------------------------------------------------- a sampler over a task's case space
+
+
+def corners(count, goal_range, rng, min_spacing=None):
+    """Goal distances: the range's ends, in turn."""
+    return [goal_range[i % 2] for i in range(count)]
+
+
+def corners_in_space(count, space, rng, min_spacing=None):
+    """Over a case space: the first stratum's case, again and again (a sampler that is easy to recognise)."""
+    first = space.stratum(0, 1, rng)
+    return [first] * count
+
+
+def test_a_sampler_draws_from_a_tasks_case_space_or_is_refused_for_it(clean_registries):
+    from luxogp.character import load_character
+    from luxogp.config import CasesConfig, FitnessConfig, TaskConfig
+    from luxogp.errors import LuxoError
+    from luxogp.tasks import case_schedule, make_task
+
+    registry.samplers.register("corners", corners, "the range's ends")
+    limbo = make_task(load_character("lamp"), TaskConfig(name="limbo"), FitnessConfig())
+    cases = CasesConfig(count=4, goal_range=(0.35, 0.55), sampling="corners")
+    with pytest.raises(LuxoError, match=r"cases.sampling: sampler 'corners' draws goal distances only, and task "
+                                        r"'limbo' has cases of several parameters"):
+        case_schedule(cases, 1, limbo)
+    corners.in_space = corners_in_space
+    try:
+        pool = case_schedule(cases, 1, limbo).pool
+    finally:
+        del corners.in_space
+    assert len(set(pool)) == 1 and len(pool) == 4 and 0.35 <= pool[0].goal <= 0.55
+    assert 0.24 <= pool[0]["pole_height"] <= 0.32  # limbo's default height range

@@ -31,6 +31,7 @@ CONTRACTS = [
     ("A term set (style terms any task can take)", "luxogp.tasks.base:TermSet"),
     ("A task's row", "luxogp.tasks.fitness:Layout"),
     ("A fitness case", "luxogp.tasks.case:Case"),
+    ("A task's case space (what a sampler's in_space draws from)", "luxogp.tasks.cases:CaseSpace"),
     ("A GP function", "luxogp.gp.primitives:Function"),
     ("An individual (what a selection method picks)", "luxogp.search.evolve:Individual"),
     ("An exporter", "luxogp.export.formats:Format"),

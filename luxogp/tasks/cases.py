@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 import random
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -102,6 +102,62 @@ def stratified_goals(count: int, goal_range: tuple[float, float], rng: np.random
                      min_spacing: float | None = None) -> np.ndarray:
     """The ``stratified`` case sampler (``min_spacing`` does not apply)."""
     return stratified_1d(count, goal_range[0], goal_range[1], rng)
+
+
+# --------------------------------------------------------------------------- cases of several parameters
+
+
+@dataclass(frozen=True)
+class CaseSpace:
+    """Where a task's cases of several parameters lie, as a sampler sees them (limbo's box of goal and pole
+    height, the goal in the plane's annulus sector): what a sampler's ``in_space`` draws from."""
+
+    #: one case, drawn uniformly over the space's measure (its area on the floor, its box)
+    draw: Callable[[np.random.Generator], tuple[float, ...]]
+    #: how far apart two cases are (the measure Poisson-disk spacing is in)
+    distance: Callable[[tuple[float, ...], tuple[float, ...]], float]
+    #: a case drawn within stratum ``i`` of ``count`` strata of equal measure (by the first parameter)
+    stratum: Callable[[int, int, np.random.Generator], tuple[float, ...]]
+    #: the Poisson-disk spacing for ``count`` cases, given ``cases.min_spacing`` (None: the space's default)
+    spacing: Callable[[int, float | None], float]
+
+
+def poisson_in_space(count: int, space: CaseSpace, rng: np.random.Generator,
+                     min_spacing: float | None = None) -> list[tuple[float, ...]]:
+    """The ``poisson`` sampler over a case space: dart throwing at the space's spacing."""
+    return poisson_disk(count, space.draw, space.distance, rng, space.spacing(count, min_spacing))
+
+
+def stratified_in_space(count: int, space: CaseSpace, rng: np.random.Generator,
+                        min_spacing: float | None = None) -> list[tuple[float, ...]]:
+    """The ``stratified`` sampler over a case space: one case in each of ``count`` strata of equal measure."""
+    return [space.stratum(i, count, rng) for i in range(count)]
+
+
+poisson_goals.in_space = poisson_in_space  # type: ignore[attr-defined]
+stratified_goals.in_space = stratified_in_space  # type: ignore[attr-defined]
+
+
+def space_cases(space: CaseSpace, count: int, rng: np.random.Generator, sampling: str = "poisson",
+                min_spacing: float | None = None, params: dict | None = None,
+                task: str = "") -> list[tuple[float, ...]]:
+    """``count`` cases over ``space`` by the sampler ``sampling`` (its ``in_space``), sorted.
+
+    A sampler draws from a task's case space through its ``in_space(count, space, rng, min_spacing,
+    **params)`` attribute; one that has none draws goal distances only, and is refused for such a task.
+    """
+    from luxogp.errors import LuxoError
+    from luxogp.registry import RegistryError, samplers
+
+    try:
+        sampler = samplers.get(sampling)
+    except RegistryError as exc:
+        raise LuxoError(f"cases.sampling: {exc.message}") from None
+    in_space = getattr(sampler, "in_space", None)
+    if in_space is None:
+        raise LuxoError(f"cases.sampling: sampler '{sampling}' draws goal distances only, and task '{task}' has "
+                        f"cases of several parameters (a sampler for it has an in_space function: docs/plugins.md)")
+    return sorted(tuple(float(v) for v in case) for case in in_space(count, space, rng, min_spacing, **(params or {})))
 
 
 @dataclass(frozen=True)

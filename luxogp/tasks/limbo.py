@@ -24,7 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from luxogp.core.schema import Quantity, shown, span
 from luxogp.errors import LuxoError
 from luxogp.sim.backend import Prop
-from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.cases import CaseSpace, space_cases
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
@@ -95,24 +95,28 @@ def _radius(visual) -> float:
     return 0.0
 
 
+def box_space(goal_range: tuple[float, float], height_range: tuple[float, float]) -> CaseSpace:
+    """The (goal, pole height) box as a case space: Poisson-disk spacing in units of the box's sides (half the
+    even spacing, ``cases.min_spacing`` being in metres does not apply), strata along the goal distance."""
+    (g0, g1), (h0, h1) = goal_range, height_range
+    wg, wh = (g1 - g0) or 1.0, (h1 - h0) or 1.0
+
+    def draw(g: np.random.Generator) -> tuple[float, float]:
+        return float(g.uniform(g0, g1)), float(g.uniform(h0, h1))
+
+    def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:  # in units of the box's sides
+        return math.hypot((a[0] - b[0]) / wg, (a[1] - b[1]) / wh)
+
+    def stratum(i: int, count: int, g: np.random.Generator) -> tuple[float, float]:
+        return g0 + (i + float(g.uniform())) * (g1 - g0) / count, float(g.uniform(h0, h1))
+
+    return CaseSpace(draw, apart, stratum, lambda count, _min_spacing: 0.5 / math.sqrt(count))
+
+
 def box_cases(count: int, goal_range: tuple[float, float], height_range: tuple[float, float],
               rng: np.random.Generator, sampling: str = "poisson") -> list[tuple[float, float]]:
     """``count`` (goal, pole height) cases over the box, sorted: Poisson-disk, or one per goal stratum."""
-    (g0, g1), (h0, h1) = goal_range, height_range
-    if sampling == "stratified":
-        cases = [(g0 + (i + float(rng.uniform())) * (g1 - g0) / count, float(rng.uniform(h0, h1)))
-                 for i in range(count)]
-    else:
-        wg, wh = (g1 - g0) or 1.0, (h1 - h0) or 1.0
-
-        def draw(g: np.random.Generator) -> tuple[float, float]:
-            return float(g.uniform(g0, g1)), float(g.uniform(h0, h1))
-
-        def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:  # in units of the box's sides
-            return math.hypot((a[0] - b[0]) / wg, (a[1] - b[1]) / wh)
-
-        cases = poisson_disk(count, draw, apart, rng, 0.5 / math.sqrt(count))
-    return sorted((float(g), float(h)) for g, h in cases)
+    return space_cases(box_space(goal_range, height_range), count, rng, sampling, task="limbo")
 
 
 class LimboTask(HopTask):
@@ -169,19 +173,18 @@ class LimboTask(HopTask):
                                    outputs=(*base.outputs, "touched"))
 
     def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
+        """The training cases (``cases.sampling`` over the box) or the validation ones (stratified, a stream of
+        their own)."""
         params = self.task.params
         if cases.goal_range[0] <= params["pole_distance"]:
             raise LuxoError(f"cases.goal_range: every goal must lie beyond the pole (task.params.pole_distance "
                             f"{params['pole_distance']:g} m), got [{cases.goal_range[0]:g}, {cases.goal_range[1]:g}]")
-        if cases.sampling not in ("poisson", "stratified"):
-            raise LuxoError(f"cases.sampling: task '{self.name}' draws its cases by poisson or stratified, "
-                            f"not {cases.sampling!r}")
-        heights = tuple(params["height_range"])
+        space = box_space(cases.goal_range, tuple(params["height_range"]))
         if stream == "training":
-            return box_cases(cases.count, cases.goal_range, heights, np.random.default_rng([seed, 0x60A1]),
-                             cases.sampling)
-        return box_cases(cases.validation, cases.goal_range, heights, np.random.default_rng([seed, 0x7A11D]),
-                         "stratified")
+            return space_cases(space, cases.count, np.random.default_rng([seed, 0x60A1]), cases.sampling,
+                               cases.min_spacing, cases.sampling_params, self.name)
+        return space_cases(space, cases.validation, np.random.default_rng([seed, 0x7A11D]), "stratified",
+                           task=self.name)
 
     @staticmethod
     def case_name(case) -> str:

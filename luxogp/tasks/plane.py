@@ -18,8 +18,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, model_validator
 
 from luxogp.core.schema import Quantity, shown, span
-from luxogp.errors import LuxoError
-from luxogp.tasks.cases import poisson_disk
+from luxogp.tasks.cases import CaseSpace, space_cases
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
 from luxogp.tasks.hop import HopEpisode, HopTask
@@ -61,6 +60,32 @@ def sector_area(goal_range: tuple[float, float], bearing_range: tuple[float, flo
     return 0.5 * (r1 * r1 - r0 * r0) * math.radians(b1 - b0)
 
 
+def sector_space(goal_range: tuple[float, float], bearing_range: tuple[float, float]) -> CaseSpace:
+    """The annulus sector as a case space: drawn uniformly over its area on the floor, cases apart by their
+    distance on the floor (default spacing half the even one, sqrt(area / count) / 2), strata rings of equal
+    area."""
+    (r0, r1), (b0, b1) = goal_range, bearing_range
+
+    def radius(u: float) -> float:  # area-uniform: r^2 uniform on [r0^2, r1^2]
+        return math.sqrt(r0 * r0 + u * (r1 * r1 - r0 * r0))
+
+    def draw(g: np.random.Generator) -> tuple[float, float]:
+        return radius(float(g.uniform())), float(g.uniform(b0, b1))
+
+    def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+        (ax, ay), (bx, by) = sector_point(*a), sector_point(*b)
+        return math.hypot(ax - bx, ay - by)
+
+    def stratum(i: int, count: int, g: np.random.Generator) -> tuple[float, float]:
+        return radius((i + float(g.uniform())) / count), float(g.uniform(b0, b1))
+
+    def spacing(count: int, min_spacing: float | None) -> float:
+        area = sector_area(goal_range, bearing_range)
+        return 0.5 * math.sqrt(area / count) if min_spacing is None else min_spacing
+
+    return CaseSpace(draw, apart, stratum, spacing)
+
+
 def sector_cases(count: int, goal_range: tuple[float, float], bearing_range: tuple[float, float],
                  rng: np.random.Generator, sampling: str = "poisson",
                  min_spacing: float | None = None) -> list[tuple[float, float]]:
@@ -70,26 +95,8 @@ def sector_cases(count: int, goal_range: tuple[float, float], bearing_range: tup
     on the floor (default: half the even spacing, sqrt(area / count) / 2).  ``stratified``:
     one goal in each of ``count`` rings of equal area, at a uniform bearing.
     """
-    (r0, r1), (b0, b1) = goal_range, bearing_range
-
-    def radius(u: float) -> float:  # area-uniform: r^2 uniform on [r0^2, r1^2]
-        return math.sqrt(r0 * r0 + u * (r1 * r1 - r0 * r0))
-
-    if sampling == "stratified":
-        cases = [(radius((i + float(rng.uniform())) / count), float(rng.uniform(b0, b1))) for i in range(count)]
-    else:
-        area = sector_area(goal_range, bearing_range)
-        spacing = 0.5 * math.sqrt(area / count) if min_spacing is None else min_spacing
-
-        def draw(g: np.random.Generator) -> tuple[float, float]:
-            return radius(float(g.uniform())), float(g.uniform(b0, b1))
-
-        def apart(a: tuple[float, ...], b: tuple[float, ...]) -> float:
-            (ax, ay), (bx, by) = sector_point(*a), sector_point(*b)
-            return math.hypot(ax - bx, ay - by)
-
-        cases = poisson_disk(count, draw, apart, rng, spacing)
-    return sorted((float(r), float(b)) for r, b in cases)
+    return space_cases(sector_space(goal_range, bearing_range), count, rng, sampling, min_spacing,
+                       task="goal_in_plane")
 
 
 class GoalInPlaneTask(HopTask):
@@ -111,16 +118,14 @@ class GoalInPlaneTask(HopTask):
                                              consts={**base.consts, "_atan2": math.atan2})
 
     def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
-        """The training cases (``cases.sampling``) or the validation ones (stratified, a stream of their own)."""
-        bearing_range = tuple(self.task.params["bearing_range"])
-        if cases.sampling not in ("poisson", "stratified"):
-            raise LuxoError(f"cases.sampling: task '{self.name}' draws its goals by poisson or stratified, "
-                             f"not {cases.sampling!r}")
+        """The training cases (``cases.sampling`` over the sector) or the validation ones (stratified, a stream
+        of their own)."""
+        space = sector_space(cases.goal_range, tuple(self.task.params["bearing_range"]))
         if stream == "training":
-            rng = np.random.default_rng([seed, 0x60A1])
-            return sector_cases(cases.count, cases.goal_range, bearing_range, rng, cases.sampling, cases.min_spacing)
-        rng = np.random.default_rng([seed, 0x7A11D])
-        return sector_cases(cases.validation, cases.goal_range, bearing_range, rng, "stratified")
+            return space_cases(space, cases.count, np.random.default_rng([seed, 0x60A1]), cases.sampling,
+                               cases.min_spacing, cases.sampling_params, self.name)
+        return space_cases(space, cases.validation, np.random.default_rng([seed, 0x7A11D]), "stratified",
+                           task=self.name)
 
     def check_case(self, case) -> None:
         """A held-out goal: its distance as hop's, its bearing within -180 to 180 degrees."""
