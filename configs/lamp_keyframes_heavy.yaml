@@ -1,0 +1,43 @@
+# Key poses in hops, the keys weighing twice as much (issue: hops an animator would keep, item 5):
+# configs/lamp_keyframes_flight.yaml kept the clock's own crouch (25 degrees off the 0.4 s key, the target is
+# 10) rather than bend it to the key; here a key missed entirely weighs as 60 cm of final distance, not 30,
+# and the start is the aimed hop recipe's seed 3 (docs/results/hop_aimed_seed3.sexp).
+name: lamp_keyframes_heavy
+seed: 1
+character: lamp
+task:
+  name: keyframes
+  duration: 2.0
+  hit_tolerance: 0.015
+  rest_time: 1.0
+  pace: 0.1               # the hop recipe's: a goal beyond 0.2 m gets goal / 0.1 s
+  terms: [chatter, shuffle]   # hop_flight's flight terms, added to the keys
+  params:
+    keys:
+      - {t: 0.4, joints: {j0: 20, j1: -25, j2: 25}, weight: 2.0}    # crouch: lean in, arms folded, head low
+      - {t: 0.7, min_height: 0.03, weight: 1.0}                        # in the air: base 1.75 cm off the floor
+sim:
+  backend: mujoco
+  dt: 1/240
+cases:
+  count: 6
+  goal_range: [0.10, 0.40]
+  validation: 6
+  validate_top: 3
+gp:
+  population: 250
+  generations: 30
+  max_simulations: 30000
+  selection: tournament
+  tournament_size: 6
+  crossover_rate: 0.8
+  tune_top: 2
+  tune_simulations: 3000
+  functions: ["+", "-", "*", "%", "ifltz", "sin"]
+  start_from: [../docs/results/hop_aimed_seed3.sexp]
+fitness:
+  phase: sqrt
+  # every key missed entirely (30 degrees, 10 cm) weighs as 60 cm of final distance, a fall as 30 cm
+  weights: {keys: 6.0, fall: 3.0}
+export:
+  clips: [0.10, 0.25, 0.40]
