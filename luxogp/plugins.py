@@ -57,6 +57,7 @@ BUILTINS: tuple[tuple[str, str, str, str], ...] = (
     ("exporters", "usdz", "luxogp.export.formats:USDZ", "USD, zip package"),
     ("exporters", "glb", "luxogp.export.formats:GLB", "glTF 2.0, binary"),
     ("exporters", "gltf", "luxogp.export.formats:GLTF", "glTF 2.0, JSON with the buffer embedded"),
+    ("exporters", "bvh", "luxogp.export.formats:BVH", "BVH motion capture: the links as a skeleton, Y-up"),
     ("exporters", "gif", "luxogp.export.formats:GIF", "preview animation rendered on the CPU"),
     ("exporters", "png", "luxogp.export.formats:PNG", "filmstrip of overlaid poses"),
 )

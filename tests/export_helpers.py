@@ -202,3 +202,74 @@ def assert_poses_close(pos, quat, want_pos, want_quat, what: str) -> None:
 def failing_writer(motions, options) -> bytes:
     """An exporter that breaks down half-way (for the atomic-write tests)."""
     raise RuntimeError("writer failed half-way")
+
+
+# --------------------------------------------------------------------------- BVH, read back as an importer does
+
+
+def parse_bvh(text: str) -> tuple[list[dict], np.ndarray, float]:
+    """Joints (name, parent, offset, channels) in file order, the motion's values (F, C), and the frame time."""
+    tokens = text.split()
+    joints: list[dict] = []
+    stack: list[int] = []
+    i = tokens.index("HIERARCHY") + 1
+    while tokens[i] != "MOTION":
+        tok = tokens[i]
+        if tok in ("ROOT", "JOINT"):
+            joints.append({"name": tokens[i + 1], "parent": stack[-1] if stack else -1, "end": None})
+            i += 2
+        elif tok == "End":  # End Site { OFFSET x y z }
+            joints[stack[-1]]["end"] = [float(v) for v in tokens[i + 4:i + 7]]
+            i += 8
+        elif tok == "{":
+            stack.append(len(joints) - 1)
+            i += 1
+        elif tok == "}":
+            stack.pop()
+            i += 1
+        elif tok == "OFFSET":
+            joints[-1]["offset"] = np.array([float(v) for v in tokens[i + 1:i + 4]])
+            i += 4
+        elif tok == "CHANNELS":
+            n = int(tokens[i + 1])
+            joints[-1]["channels"] = tokens[i + 2:i + 2 + n]
+            i += 2 + n
+        else:
+            raise AssertionError(f"unexpected token {tok!r}")
+    frames = int(tokens[i + 2])
+    frame_time = float(tokens[i + 5])
+    values = np.array([float(v) for v in tokens[i + 6:]]).reshape(frames, -1)
+    return joints, values, frame_time
+
+
+def axis_rotation(axis: str, degrees: np.ndarray) -> np.ndarray:
+    a = np.radians(degrees)
+    c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
+    rows = {"X": [[o, z, z], [z, c, -s], [z, s, c]], "Y": [[c, z, s], [z, o, z], [-s, z, c]],
+            "Z": [[c, -s, z], [s, c, z], [z, z, o]]}[axis]
+    return np.moveaxis(np.array(rows), (0, 1), (-2, -1))
+
+
+def forward_kinematics(joints: list[dict], values: np.ndarray) -> np.ndarray:
+    """Every joint's world position at every frame, (F, J, 3), as an importer computes it."""
+    frames = len(values)
+    pos = np.zeros((frames, len(joints), 3))
+    rot = np.zeros((frames, len(joints), 3, 3))
+    column = 0
+    for j, joint in enumerate(joints):
+        local_pos = np.broadcast_to(joint["offset"], (frames, 3)).copy()
+        local_rot = np.broadcast_to(np.eye(3), (frames, 3, 3)).copy()
+        for name in joint["channels"]:
+            v = values[:, column]
+            column += 1
+            if name.endswith("position"):
+                local_pos[:, "XYZ".index(name[0])] = v
+            else:
+                local_rot = local_rot @ axis_rotation(name[0], v)
+        p = joint["parent"]
+        if p < 0:
+            pos[:, j], rot[:, j] = local_pos, local_rot
+        else:
+            pos[:, j] = pos[:, p] + np.einsum("fij,fj->fi", rot[:, p], local_pos)
+            rot[:, j] = rot[:, p] @ local_rot
+    return pos

@@ -154,6 +154,16 @@ def test_an_exporters_files_pass_the_official_validators(name, short_motions, tm
         for report in gltf_reports(paths):
             assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"][:3]
             assert report["info"]["animationCount"] == len(short_motions)
+    elif name == "bvh":  # no official validator: read back as an importer does, every link's path replayed
+        from export_helpers import forward_kinematics, parse_bvh
+
+        from luxogp.export.transforms import y_up_to_z_up_points
+
+        assert len(paths) == len(short_motions)
+        for path, motion in zip(paths, short_motions, strict=True):
+            joints, values, _ = parse_bvh(path.read_text())
+            played = y_up_to_z_up_points(forward_kinematics(joints, values))
+            assert np.abs(played - motion.world_pos).max() < 2e-5, path
     else:
         from PIL import Image
 

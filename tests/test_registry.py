@@ -42,7 +42,7 @@ def test_every_kind_has_its_builtins_with_a_description():
                 "terms": {"early", "still", "fall", "neutral", "keys", "pole", "chatter", "shuffle"},
                 "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet", "mujoco"},
-                "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "gif", "png"}}
+                "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "bvh", "gif", "png"}}
     for kind, names in expected.items():
         entries = registry.task_terms() if kind == "terms" else REGISTRIES[kind].entries()
         builtins = {e.name for e in entries if e.origin == "luxogp"}

@@ -57,6 +57,7 @@ USDC = Format(".usdc", "luxogp.export.usd:usdc_bytes", False, "USD, binary crate
 USDZ = Format(".usdz", "luxogp.export.usd:usdz_bytes", False, "USD, zip package")
 GLB = Format(".glb", "luxogp.export.gltf:glb_bytes", True, "glTF 2.0, binary")
 GLTF = Format(".gltf", "luxogp.export.gltf:gltf_bytes", True, "glTF 2.0, JSON with the buffer embedded")
+BVH = Format(".bvh", "luxogp.export.bvh:bvh_bytes", False, "BVH motion capture: the links as a skeleton, Y-up")
 GIF = Format(".gif", "luxogp.export.preview:gif_bytes", True, "preview animation rendered on the CPU")
 PNG = Format(".png", "luxogp.export.preview:filmstrip_bytes", True, "filmstrip of overlaid poses")
 
