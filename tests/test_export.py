@@ -149,7 +149,7 @@ def test_a_controller_that_fails_holds_its_last_pose(ctx):
 
 
 def test_exporters_are_keyed_by_suffix_and_cover_the_config_formats():
-    assert set(exporters()) == {".usda", ".usdc", ".usdz", ".glb", ".gltf", ".gif", ".png"}
+    assert set(exporters()) == {".usda", ".usdc", ".usdz", ".glb", ".gltf", ".bvh", ".gif", ".png"}
     for fmt in ExportConfig().formats:
         assert f".{fmt}" in exporters()
     assert ExportConfig(formats=["usdz", "gltf"]).formats == ["usdz", "gltf"]
@@ -200,15 +200,21 @@ def test_usd_hierarchy_mirrors_the_link_tree(usd_files):
     from pxr import Usd
 
     stage = Usd.Stage.Open(str(usd_files[(".usda", False)]))
-    for path, kind in [("/lamp/base", "Xform"), ("/lamp/base/visual", "Cylinder"),
-                       ("/lamp/base/lower_arm", "Xform"), ("/lamp/base/lower_arm/visual", "Cube"),
+    for path, kind in [("/lamp/base", "Xform"), ("/lamp/base/base_visual", "Mesh"),
+                       ("/lamp/base/lower_arm", "Xform"), ("/lamp/base/lower_arm/lower_arm_visual", "Mesh"),
                        ("/lamp/base/lower_arm/upper_arm/head", "Xform"),
-                       ("/lamp/base/lower_arm/upper_arm/head/visual", "Cylinder"),
+                       ("/lamp/base/lower_arm/upper_arm/head/head_visual", "Mesh"),
                        ("/Environment/Ground", "Mesh"), ("/Environment/GoalMarker", "Xform")]:
         prim = stage.GetPrimAtPath(path)
         assert prim.IsValid(), path
         assert prim.GetTypeName() == kind, path
     assert not stage.GetPrimAtPath("/lamp/Environment").IsValid(), "environment must be off the character"
+    # every piece of geometry a Mesh (an importer drops a Cube's or Cylinder's material), no Scope to become an
+    # empty object, and every prim's name unique in the file (Blender names its objects after them)
+    kinds = {p.GetTypeName() for p in stage.Traverse()}
+    assert kinds <= {"Xform", "Mesh", "Material", "Shader"}, kinds
+    geometry = [p.GetName() for p in stage.Traverse() if p.GetTypeName() == "Mesh"]
+    assert len(geometry) == len(set(geometry)), geometry
 
 
 @pytest.mark.parametrize("physics", [False, True], ids=["local", "world"])
@@ -263,12 +269,14 @@ def test_usd_geometry_extents_and_materials(usd_files, ctx):
         assert shader.GetIdAttr().Get() == "UsdPreviewSurface"
         colour = shader.GetInput("diffuseColor").Get()
         assert Gf.IsClose(gprim.GetDisplayColorAttr().Get()[0], colour, 1e-6)
-    arm = UsdGeom.Cube(stage.GetPrimAtPath("/lamp/base/lower_arm/visual"))
-    assert arm.GetSizeAttr().Get() == 1.0
-    scale = [op for op in arm.GetOrderedXformOps() if op.GetOpType() == UsdGeom.XformOp.TypeScale][0]
-    assert tuple(scale.Get()) == pytest.approx((0.018, 0.018, 0.2))
-    shade = UsdGeom.Cylinder(stage.GetPrimAtPath("/lamp/base/lower_arm/upper_arm/head/visual"))
-    assert shade.GetAxisAttr().Get() == "Z" and shade.GetRadiusAttr().Get() == pytest.approx(0.05)
+    arm = UsdGeom.Mesh(stage.GetPrimAtPath("/lamp/base/lower_arm/lower_arm_visual"))
+    lo, hi = (np.array(v) for v in arm.GetExtentAttr().Get())
+    assert tuple(hi - lo) == pytest.approx((0.018, 0.018, 0.2), abs=1e-6)  # the box, tessellated at its size
+    assert arm.GetNormalsInterpolation() == "vertex"
+    assert len(arm.GetNormalsAttr().Get()) == len(arm.GetPointsAttr().Get())
+    shade = UsdGeom.Mesh(stage.GetPrimAtPath("/lamp/base/lower_arm/upper_arm/head/head_visual"))
+    points = np.array(shade.GetPointsAttr().Get())
+    assert np.hypot(points[:, 0], points[:, 1]).max() == pytest.approx(0.05, abs=1e-6)  # the shade's radius, about z
     colour = UsdGeom.Gprim(shade.GetPrim()).GetDisplayColorAttr().Get()[0]
     assert tuple(colour) == pytest.approx(ctx.character.links["head"].visuals[0].rgba[:3], abs=1e-6)
 
@@ -429,10 +437,10 @@ def test_meshes_spheres_and_renamed_links_export_cleanly(tmp_path):
             (path,) = export(m, tmp_path / f"odd{int(physics)}{suffix}", ExportOptions(physics=physics))
             stage = Usd.Stage.Open(str(path))
             assert usd_errors(stage) == []
-            assert stage.GetPrimAtPath("/odd/body/visual").GetTypeName() == "Sphere"
+            assert stage.GetPrimAtPath("/odd/body/body_visual").GetTypeName() == "Mesh"
             arm = stage.GetPrimAtPath("/odd/body/arm_2")
             assert arm.GetDisplayName() == "arm 2"
-            mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/odd/body/arm_2/visual"))
+            mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/odd/body/arm_2/arm_2_visual"))
             assert mesh.GetSubdivisionSchemeAttr().Get() == "none"
             for f in range(m.n_frames):
                 p, q = usd_world_poses(stage, ["/odd/body", "/odd/body/arm_2"], f)

@@ -137,8 +137,9 @@ def test_the_pole_is_its_own_prim_and_node_and_the_files_validate(limbo_motions,
     assert pole.IsValid()
     world = UsdGeom.Xformable(pole).ComputeLocalToWorldTransform(0).ExtractTranslation()
     assert tuple(world) == pytest.approx(limbo_motions[0].props[0].position)
-    shape = UsdGeom.Cylinder(stage.GetPrimAtPath(f"/Environment/{POLE}/Shape"))
-    assert shape.GetRadiusAttr().Get() == pytest.approx(0.01)
+    shape = UsdGeom.Mesh(pole)  # the pole itself, a mesh named for what it is
+    points = np.array(shape.GetPointsAttr().Get())
+    assert np.hypot(points[:, 0], points[:, 1]).max() == pytest.approx(0.01, abs=1e-6)
 
     (glb,) = export(limbo_motions, tmp_path / "limbo.glb", ExportOptions())
     (report,) = gltf_reports([glb])

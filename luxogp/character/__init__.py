@@ -44,6 +44,7 @@ class Visual:
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
     rgba: tuple[float, float, float, float] = (0.7, 0.7, 0.7, 1.0)
     material: str = ""
+    name: str = ""  # the URDF's <visual name="...">, if it gives one
 
 
 @dataclass(frozen=True)
@@ -459,7 +460,7 @@ def _visuals(el: Any, name: str, path: Path, materials: dict[str, Any]):
         if mat is not None:
             material_name = mat.get("name", "")
             rgba = _rgba(mat, path) or materials.get(material_name) or rgba
-        common = dict(xyz=xyz, rpy=rpy, rgba=rgba, material=material_name)
+        common = dict(xyz=xyz, rpy=rpy, rgba=rgba, material=material_name, name=vis.get("name", ""))
         where = f"link '{name}' {shape.tag}"
         if shape.tag == "box":
             size = _floats(shape.get("size"), 3, f"{where} size", path)

@@ -5,12 +5,17 @@ Layout (``/lamp`` is the default prim; referencing the file brings only it)::
     /lamp                 Xform, kind=component, doc names the tool
       base                Xform: xformOp:translate (double3) + xformOp:orient (quatd), time-sampled
                           (parent-relative; with physics, world transforms after !resetXformStack!)
-        visual            Cylinder / Cube (+ scale) / Sphere / Mesh, static, with extent
+        base_visual       Mesh (the URDF shape tessellated, as the glTF writer does; normals, extent),
+                          named after its link and the URDF's visual name, bound to its material
         lower_arm         Xform, child link, relative to its parent link ...
-      Looks/<material>    UsdPreviewSurface materials from the URDF colours
+      <material>          UsdPreviewSurface materials from the URDF colours, beside the links (no scope:
+                          an importer makes an empty object of one)
       Physics/<joint>     (optional) UsdPhysics joints
-    /Environment          (optional) ground plane and goal marker
+    /Environment          (optional) ground plane, the task's props (limbo_pole) and goal marker, as meshes
     /PhysicsScene         (optional) gravity
+
+Every piece of geometry is a Mesh: Blender drops the material binding of a Cube or Cylinder gprim, so the
+character would arrive grey with ten-sided cylinders.
 
 Frame f is time code f; ``timeCodesPerSecond`` = ``framesPerSecond`` = fps.
 """
@@ -29,7 +34,7 @@ from luxogp._version import __version__
 from luxogp.character import Visual
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
-from luxogp.export.geometry import load_mesh
+from luxogp.export.geometry import box, cylinder, tessellate
 from luxogp.export.motion import Motion
 from luxogp.export.transforms import quat_between, quat_from_rpy, quat_multiply
 
@@ -101,7 +106,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     prim.SetCustomDataByKey("luxogp:tool", TOOL)
 
     names = _Names()
-    looks = _Materials(stage, root.GetPath().AppendChild(names.take(root.GetPath(), "Looks")))
+    looks = _Materials(stage, root.GetPath(), names)
     link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics)
     if options.physics:
         _define_physics(stage, motion, root.GetPath(), link_paths, names)
@@ -188,46 +193,34 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
             t_attr.Set(Gf.Vec3d(*pos[f]), Usd.TimeCode(f))
             o_attr.Set(_gf_quatd(quat[f]), Usd.TimeCode(f))
         for visual in motion.character.links[link].visuals:
-            _define_visual(stage, path.AppendChild(names.take(path, "visual")), visual, looks)
+            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
+            _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
     return paths
 
 
-def _define_visual(stage: Usd.Stage, path: Sdf.Path, visual: Visual, looks: _Materials) -> UsdGeom.Gprim:
-    scale = None
-    if visual.kind == "box":
-        gprim = UsdGeom.Cube.Define(stage, path)
-        gprim.CreateSizeAttr(1.0)
-        scale = visual.size
-    elif visual.kind == "cylinder":
-        gprim = UsdGeom.Cylinder.Define(stage, path)
-        radius, length = visual.size
-        gprim.CreateRadiusAttr(float(radius))
-        gprim.CreateHeightAttr(float(length))
-        gprim.CreateAxisAttr(UsdGeom.Tokens.z)
-    elif visual.kind == "sphere":
-        gprim = UsdGeom.Sphere.Define(stage, path)
-        gprim.CreateRadiusAttr(float(visual.size[0]))
-    else:
-        assert visual.mesh is not None
-        points, tris = load_mesh(visual.mesh)
-        gprim = _mesh(stage, path, points, tris)
-        scale = visual.scale
+def _define_visual(stage: Usd.Stage, path: Sdf.Path, visual: Visual, looks: _Materials) -> UsdGeom.Mesh:
+    """The visual tessellated (:func:`luxogp.export.geometry.tessellate`: its scale applied), placed by its
+    URDF origin."""
+    tri = tessellate(visual)
+    mesh = _mesh(stage, path, tri.positions, tri.triangles, tri.normals)
     if any(visual.xyz):
-        gprim.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*visual.xyz))
+        mesh.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*visual.xyz))
     if any(visual.rpy):
-        gprim.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(quat_from_rpy(visual.rpy)))
-    if scale is not None and tuple(scale) != (1.0, 1.0, 1.0):
-        gprim.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*scale))
-    _finish_gprim(gprim, visual.rgba, looks.get(visual.material, visual.rgba))
-    return gprim
+        mesh.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(quat_from_rpy(visual.rpy)))
+    _finish_gprim(mesh, visual.rgba, looks.get(visual.material, visual.rgba))
+    return mesh
 
 
-def _mesh(stage: Usd.Stage, path: Sdf.Path, points: np.ndarray, triangles: np.ndarray) -> UsdGeom.Mesh:
+def _mesh(stage: Usd.Stage, path: Sdf.Path, points: np.ndarray, triangles: np.ndarray,
+          normals: np.ndarray | None = None) -> UsdGeom.Mesh:
     mesh = UsdGeom.Mesh.Define(stage, path)
     mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(np.asarray(points, dtype=np.float32)))
     mesh.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(np.full(len(triangles), 3, dtype=np.int32)))
     mesh.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(np.asarray(triangles, dtype=np.int32).ravel()))
     mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)  # polygonal, not a subdivision surface
+    if normals is not None:
+        mesh.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(np.asarray(normals, dtype=np.float32)))
+        mesh.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
     return mesh
 
 
@@ -242,19 +235,17 @@ def _finish_gprim(gprim: UsdGeom.Gprim, rgba, material: UsdShade.Material) -> No
 
 
 class _Materials:
-    """One UsdPreviewSurface material per distinct (URDF material name, colour)."""
+    """One UsdPreviewSurface material per distinct (URDF material name, colour), as children of ``parent``
+    named apart from its other children (``names``)."""
 
-    def __init__(self, stage: Usd.Stage, scope: Sdf.Path) -> None:
-        self.stage, self.scope = stage, scope
-        self.names = _Names()
+    def __init__(self, stage: Usd.Stage, parent: Sdf.Path, names: _Names) -> None:
+        self.stage, self.parent, self.names = stage, parent, names
         self.cache: dict[tuple[str, tuple[float, ...]], UsdShade.Material] = {}
 
     def get(self, name: str, rgba) -> UsdShade.Material:
         key = (name, tuple(float(v) for v in rgba))
         if key not in self.cache:
-            if not self.cache:
-                UsdGeom.Scope.Define(self.stage, self.scope)
-            path = self.scope.AppendChild(self.names.take(self.scope, name or "material"))
+            path = self.parent.AppendChild(self.names.take(self.parent, f"{name or 'material'}_material"))
             self.cache[key] = preview_material(self.stage, path, rgba)
         return self.cache[key]
 
@@ -338,45 +329,39 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
     env = UsdGeom.Xform.Define(stage, f"/{env_name}")
     env.GetPrim().SetDocumentation("Floor and goal for looking at the motion; not part of the character asset.")
     env_path = env.GetPath()
-    looks = _Materials(stage, env_path.AppendChild("Looks"))
+    names = _Names()
+    looks = _Materials(stage, env_path, names)
     if options.ground:
         cx, cy, half = ground_square(motion)
         points = np.array([[cx - half, cy - half, 0], [cx + half, cy - half, 0],
                            [cx + half, cy + half, 0], [cx - half, cy + half, 0]], dtype=float)
-        ground = _mesh(stage, env_path.AppendChild("Ground"), points, np.array([[0, 1, 2], [0, 2, 3]]))
-        ground.CreateNormalsAttr(Vt.Vec3fArray([Gf.Vec3f(0, 0, 1)] * 4))
-        ground.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
+        ground = _mesh(stage, env_path.AppendChild(names.take(env_path, "Ground")), points,
+                       np.array([[0, 1, 2], [0, 2, 3]]), np.array([[0.0, 0.0, 1.0]] * 4))
         _finish_gprim(ground, GROUND_RGBA, looks.get("ground", GROUND_RGBA))
         if options.physics:
             UsdPhysics.CollisionAPI.Apply(ground.GetPrim())
             UsdPhysics.MeshCollisionAPI.Apply(ground.GetPrim()).CreateApproximationAttr(UsdPhysics.Tokens.none)
-    for placed in motion.props:  # the task's props (limbo's pole), where this clip's case put them
+    for placed in motion.props:  # the task's props (limbo's pole), where this clip's case put them: a mesh each
         prop = placed.prop
-        xform = UsdGeom.Xform.Define(stage, env_path.AppendChild(_identifier(prop.name)))
-        xform.GetPrim().SetDocumentation(f"The task's prop {prop.name!r}, as the case placed it; it collides.")
-        xform.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*placed.position))
-        xform.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(placed.quaternion))
-        if prop.shape == "cylinder":
-            shape = UsdGeom.Cylinder.Define(stage, xform.GetPath().AppendChild("Shape"))
-            shape.CreateRadiusAttr(float(prop.size[0]))
-            shape.CreateHeightAttr(float(prop.size[1]))
-            shape.CreateAxisAttr(UsdGeom.Tokens.z)
-        else:
-            shape = UsdGeom.Cube.Define(stage, xform.GetPath().AppendChild("Shape"))
-            shape.CreateSizeAttr(1.0)
-            shape.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*prop.size))
+        tri = cylinder(*prop.size[:2]) if prop.shape == "cylinder" else box(prop.size)
+        shape = _mesh(stage, env_path.AppendChild(names.take(env_path, prop.name)), tri.positions, tri.triangles,
+                      tri.normals)
+        shape.GetPrim().SetDocumentation(f"The task's prop {prop.name!r}, as the case placed it; it collides.")
+        shape.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*placed.position))
+        shape.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(placed.quaternion))
         _finish_gprim(shape, prop.rgba, looks.get(prop.name, prop.rgba))
         if options.physics:
             UsdPhysics.CollisionAPI.Apply(shape.GetPrim())
+            UsdPhysics.MeshCollisionAPI.Apply(shape.GetPrim()).CreateApproximationAttr(UsdPhysics.Tokens.convexHull)
     if options.goal_marker:
-        marker = UsdGeom.Xform.Define(stage, env_path.AppendChild("GoalMarker"))
+        marker = UsdGeom.Xform.Define(stage, env_path.AppendChild(names.take(env_path, "GoalMarker")))
         marker.GetPrim().SetDocumentation(f"The goal, {motion.goal:g} m from the start.")
         marker.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*motion.goal_point))
         material = looks.get("goal", MARKER_RGBA)
+        stroke = box(MARKER_SIZE)
         for k, angle in enumerate((45.0, -45.0)):
-            bar = UsdGeom.Cube.Define(stage, marker.GetPath().AppendChild(f"stroke{k}"))
-            bar.CreateSizeAttr(1.0)
+            bar = _mesh(stage, marker.GetPath().AppendChild(f"GoalMarker_stroke{k}"), stroke.positions,
+                        stroke.triangles, stroke.normals)
             bar.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(0, 0, MARKER_SIZE[2] / 2))
             bar.AddRotateZOp().Set(angle)
-            bar.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*MARKER_SIZE))
             _finish_gprim(bar, MARKER_RGBA, material)
