@@ -587,3 +587,35 @@ def test_run_exports_the_best_motion_into_its_folder(tiny, tmp_path):
     assert {"best_motion.usdc", "best_motion.gltf", "best_controller.sexp"} <= files
     (report,) = gltf_reports([result.run_dir / "best_motion.gltf"])
     assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"]
+
+
+# --------------------------------------------------------------------------- conventions: up axis, start frame
+
+
+@pytest.mark.parametrize("suffix", USD_SUFFIXES)
+def test_a_y_up_usd_starting_at_1001_puts_every_link_where_a_y_up_reader_expects_it(motions, tmp_path, suffix):
+    from pxr import Usd, UsdGeom
+
+    from luxogp.export.transforms import z_up_to_y_up_points
+
+    m = motions[0]
+    (path,) = export(m, tmp_path / f"y{suffix}", ExportOptions(up_axis="y", start_frame=1001))
+    stage = Usd.Stage.Open(str(path))
+    assert usd_errors(stage) == []
+    assert UsdGeom.GetStageUpAxis(stage) == "Y"
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (1001, 1001 + m.n_frames - 1)
+    assert stage.GetDefaultPrim().GetCustomDataByKey("luxogp:start_frame") == 1001
+    links = [p for p in stage.Traverse() if p.GetCustomDataByKey("luxogp:link")]
+    want = z_up_to_y_up_points(m.world_pos)
+    for f in (0, m.n_frames // 2, m.n_frames - 1):
+        got = [UsdGeom.Xformable(p).ComputeLocalToWorldTransform(1001 + f).ExtractTranslation() for p in links]
+        assert np.abs(np.array(got) - want[f]).max() < 1e-6, f
+    ground = UsdGeom.Xformable(stage.GetPrimAtPath("/Environment/Ground"))
+    up = ground.ComputeLocalToWorldTransform(1001).TransformDir((0, 0, 1))
+    assert tuple(up) == pytest.approx((0, 1, 0), abs=1e-12)  # the floor faces up the stage's Y
+
+
+def test_y_up_and_physics_together_are_refused_in_one_line():
+    with pytest.raises(ValueError, match="a USD with physics is Z-up only"):
+        ExportConfig(physics=True, up_axis="y")
+    assert ExportConfig(up_axis="y", start_frame=1).start_frame == 1

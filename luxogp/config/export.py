@@ -32,11 +32,22 @@ class ExportConfig(Section):
     physics: bool = False  # USD: UsdPhysics rigid bodies, masses, joints, articulation root
     ground: bool = True
     goal_marker: bool = True
+    # USD: the stage's up axis ("y": the character and its environment turned -90 degrees about x, as ARKit and
+    # a Y-up Maya or Houdini scene expect) and the time code of a clip's first frame
+    up_axis: Literal["z", "y"] = "z"
+    start_frame: Count(-1_000_000, 1_000_000) = 0
     preview: bool = True  # preview.gif and filmstrip.png
     preview_size: tuple[PreviewSide, PreviewSide] = (480, 320)
     basename: Annotated[str, Field(pattern=r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$", max_length=100)] = "best_motion"
     # an exporter's own settings, by format (a plugin's exporter with a ``Params`` model): {fmt: {key: value}}
     format_params: dict[str, dict[str, Any]] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _physics_z_up(self) -> ExportConfig:
+        if self.physics and self.up_axis != "z":
+            raise ValueError("export.up_axis: a USD with physics is Z-up only (its rigid bodies carry world "
+                             "transforms); leave up_axis at z or physics off")
+        return self
 
     @model_validator(mode="after")
     def _own_format_params(self) -> ExportConfig:

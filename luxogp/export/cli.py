@@ -125,6 +125,10 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                    help=f"frames per second, 1-{MAX_FPS:g} (default {DEFAULT_FPS:g})")
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
+    p.add_argument("--up-axis", choices=("z", "y"), default="z",
+                   help="USD: the stage's up axis (default z; y for ARKit and Y-up scenes; not with --physics)")
+    p.add_argument("--start-frame", type=int, default=0, metavar="N",
+                   help="USD: the time code of the first frame (default 0; studios start at 1 or 1001)")
     p.add_argument("--no-ground", dest="ground", action="store_false", help="leave out the ground plane")
     p.add_argument("--no-goal-marker", dest="goal_marker", action="store_false", help="leave out the goal marker")
     p.add_argument("--preview-size", type=_size, default=(480, 320), metavar="WxH",
@@ -141,8 +145,12 @@ BACKEND_HELP = ("physics backend to simulate on instead of the one the controlle
 
 def cmd_export(args: argparse.Namespace) -> int:
     width, height = args.preview_size
+    if args.physics and args.up_axis != "z":
+        raise LuxoError("--up-axis y: a USD with physics is Z-up only (its rigid bodies carry world transforms)")
+    if abs(args.start_frame) > 1_000_000:
+        raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
-                            width=width, height=height)
+                            width=width, height=height, up_axis=args.up_axis, start_frame=args.start_frame)
     written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
                                 character=args.character, backend=args.backend)
     for path in written:

@@ -24,7 +24,8 @@ def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig
     motions = record_motions(ctx, clips, settings.fps)
     width, height = settings.preview_size
     options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
-                            width=width, height=height, format_params=settings.format_params)
+                            width=width, height=height, format_params=settings.format_params,
+                            up_axis=settings.up_axis, start_frame=settings.start_frame)
     written: list[Path] = []
     for fmt in settings.formats:
         written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)

@@ -17,7 +17,10 @@ Layout (``/lamp`` is the default prim; referencing the file brings only it)::
 Every piece of geometry is a Mesh: Blender drops the material binding of a Cube or Cylinder gprim, so the
 character would arrive grey with ten-sided cylinders.
 
-Frame f is time code f; ``timeCodesPerSecond`` = ``framesPerSecond`` = fps.
+Frame f is time code ``start_frame + f`` (0 by default; studios start shots at 1 or 1001);
+``timeCodesPerSecond`` = ``framesPerSecond`` = fps.  With ``up_axis`` y (ARKit, a Y-up Maya or Houdini scene)
+the stage is Y-up and ``/lamp`` and ``/Environment`` turn luxogp's Z-up world a quarter turn about x
+(``xformOp:rotateX`` -90): every point lands where a Y-up reader expects it, the data below unchanged.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, Vt
 
 from luxogp._version import __version__
 from luxogp.character import Visual
+from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import box, cylinder, tessellate
@@ -84,13 +88,17 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     """An in-memory stage holding the character, its motion and (optionally) its environment."""
     options = options or ExportOptions()
     stage = Usd.Stage.CreateInMemory("motion.usda")
-    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.z)
+    y_up = options.up_axis == "y"
+    if y_up and options.physics:
+        raise LuxoError("a USD with physics is Z-up only (its rigid bodies carry world transforms)")
+    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y if y_up else UsdGeom.Tokens.z)
     UsdGeom.SetStageMetersPerUnit(stage, 1.0)
     UsdPhysics.SetStageKilogramsPerUnit(stage, 1.0)
     stage.SetTimeCodesPerSecond(motion.fps)
     stage.SetFramesPerSecond(motion.fps)
-    stage.SetStartTimeCode(0)
-    stage.SetEndTimeCode(motion.n_frames - 1)
+    first = options.start_frame
+    stage.SetStartTimeCode(first)
+    stage.SetEndTimeCode(first + motion.n_frames - 1)
     stage.GetRootLayer().documentation = _doc(motion)
 
     ch = motion.character
@@ -104,10 +112,13 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     prim.SetCustomDataByKey("luxogp:goal", motion.goal)
     prim.SetCustomDataByKey("luxogp:fps", motion.fps)
     prim.SetCustomDataByKey("luxogp:tool", TOOL)
+    prim.SetCustomDataByKey("luxogp:start_frame", first)
+    if y_up:  # luxogp's Z-up world turned into the stage's Y-up: a quarter turn about x at the top
+        root.AddRotateXOp().Set(-90.0)
 
     names = _Names()
     looks = _Materials(stage, root.GetPath(), names)
-    link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics)
+    link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first)
     if options.physics:
         _define_physics(stage, motion, root.GetPath(), link_paths, names)
     if options.ground or options.goal_marker or motion.props:
@@ -164,7 +175,7 @@ def _gf_quatf(q) -> Gf.Quatf:
 
 
 def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Names,
-                  looks: _Materials, world: bool = False) -> list[Sdf.Path]:
+                  looks: _Materials, world: bool = False, first: int = 0) -> list[Sdf.Path]:
     """One Xform per link, nested as the URDF tree; transforms parent-relative unless ``world``.
 
     UsdPhysics forbids a rigid body under another unless it resets the xform
@@ -190,8 +201,8 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
         orient.Set(_gf_quatd(quat[0]))
         t_attr, o_attr = translate.GetAttr(), orient.GetAttr()
         for f in range(motion.n_frames):
-            t_attr.Set(Gf.Vec3d(*pos[f]), Usd.TimeCode(f))
-            o_attr.Set(_gf_quatd(quat[f]), Usd.TimeCode(f))
+            t_attr.Set(Gf.Vec3d(*pos[f]), Usd.TimeCode(first + f))
+            o_attr.Set(_gf_quatd(quat[f]), Usd.TimeCode(first + f))
         for visual in motion.character.links[link].visuals:
             wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
             _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
@@ -328,6 +339,8 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
     env_name = "Environment" if root_name != "Environment" else "Environment_1"
     env = UsdGeom.Xform.Define(stage, f"/{env_name}")
     env.GetPrim().SetDocumentation("Floor and goal for looking at the motion; not part of the character asset.")
+    if options.up_axis == "y":
+        env.AddRotateXOp().Set(-90.0)
     env_path = env.GetPath()
     names = _Names()
     looks = _Materials(stage, env_path, names)
