@@ -169,7 +169,7 @@ def gltf_world_poses(doc: dict, binary: bytes, animation: int, link_names) -> tu
         keys[(ch["target"]["node"], ch["target"]["path"])] = accessor(doc, binary, sampler["output"]).astype(float)
         if ch["target"]["path"] == "rotation":
             n_frames = len(times)
-    by_name = {n["name"]: i for i, n in enumerate(nodes)}
+    by_name = {n.get("extras", {}).get("luxogp:link", n["name"]): i for i, n in enumerate(nodes)}
     out_pos = np.zeros((n_frames, len(link_names), 3))
     out_quat = np.zeros((n_frames, len(link_names), 4))
 

@@ -354,7 +354,8 @@ def test_gltf_animation_channels(gltf_files, motions):
 
     doc, binary = load_gltf(gltf_files[".glb"])
     assert doc["asset"]["version"] == "2.0" and doc["asset"]["extras"]["fps"] == FPS
-    link_nodes = {i for i, n in enumerate(doc["nodes"]) if n["name"] in motions[0].links}
+    link_nodes = {i for i, n in enumerate(doc["nodes"]) if n.get("extras", {}).get("luxogp:link") in motions[0].links}
+    assert {doc["nodes"][i]["name"] for i in link_nodes} == {f"lamp_{link}" for link in motions[0].links}
     for anim, m in zip(doc["animations"], motions, strict=True):
         targets = {(c["target"]["node"], c["target"]["path"]) for c in anim["channels"]}
         assert {(n, p) for n in link_nodes for p in ("translation", "rotation")} <= targets

@@ -58,6 +58,7 @@ def main() -> int:
 
     from luxogp.api import load_controller
     from luxogp.export import export, record_motions
+    from luxogp.export.gltf import node_name
 
     motions = record_motions(load_controller(args.controller), args.goal)
     with tempfile.TemporaryDirectory() as tmp:
@@ -65,7 +66,7 @@ def main() -> int:
         export(motions, glb)
         ref = Path(tmp) / "reference.json"
         ref.write_text(json.dumps({
-            "fps": motions[0].fps, "links": list(motions[0].links),
+            "fps": motions[0].fps, "links": [node_name(motions[0].character.name, link) for link in motions[0].links],
             "clips": [{"name": m.name, "pos": m.world_pos.tolist(), "quat": m.world_quat.tolist()} for m in motions],
         }))
         script = Path(tmp) / "inside_blender.py"

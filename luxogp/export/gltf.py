@@ -130,6 +130,12 @@ def _primitive(buf: _Buffer, mesh: TriMesh, material: int) -> dict[str, Any]:
     }
 
 
+def node_name(character: str, link: str) -> str:
+    """A link's node (and mesh) name: the character's name before it, so that two characters imported into one
+    scene keep theirs apart (``lamp_base``); the link's own name is in the node's ``extras``."""
+    return f"{character}_{link}"
+
+
 def _check_clips(motions: Sequence[Motion]) -> None:
     if not motions:
         raise LuxoError("nothing to export (no clip)")
@@ -156,12 +162,14 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
     pos0 = z_up_to_y_up_points(first.local_pos[0])
     quat0 = z_up_to_y_up_quats(first.local_quat[0])
     for i, (link, parent) in enumerate(zip(first.links, first.parents, strict=True)):
-        node: dict[str, Any] = {"name": link, "translation": _floats(pos0[i]), "rotation": _floats(quat0[i])}
+        name = node_name(ch.name, link)
+        node: dict[str, Any] = {"name": name, "translation": _floats(pos0[i]), "rotation": _floats(quat0[i]),
+                                "extras": {"luxogp:link": link}}
         visuals = ch.links[link].visuals
         if visuals:
             prims = [_primitive(buf, in_link_frame(v), materials.get(v.material, v.rgba)) for v in visuals]
             node["mesh"] = len(meshes)
-            meshes.append({"name": link, "primitives": prims})
+            meshes.append({"name": name, "primitives": prims})
         link_nodes.append(len(nodes))
         nodes[0 if parent < 0 else link_nodes[parent]].setdefault("children", []).append(len(nodes))
         nodes.append(node)
