@@ -144,7 +144,7 @@ def load_gltf(path: Path) -> tuple[dict, bytes]:
 
 
 _DTYPES = {5126: np.float32, 5123: np.uint16, 5125: np.uint32}
-_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 def accessor(doc: dict, binary: bytes, index: int) -> np.ndarray:

@@ -29,7 +29,7 @@ from luxogp.errors import LuxoError
 from luxogp.export import formats as formats_module
 from luxogp.export.formats import ExportOptions, export, export_bytes, exporters, format_for
 from luxogp.export.motion import Motion, frame_steps, record_motions
-from luxogp.export.transforms import compose, quat_angle, quat_from_rpy
+from luxogp.export.transforms import Z_UP_TO_Y_UP, compose, quat_angle, quat_from_rpy
 from luxogp.gp import controller_from_text
 
 FPS = 24.0
@@ -620,3 +620,44 @@ def test_y_up_and_physics_together_are_refused_in_one_line():
     with pytest.raises(ValueError, match="a USD with physics is Z-up only"):
         ExportConfig(physics=True, up_axis="y")
     assert ExportConfig(up_axis="y", start_frame=1).start_frame == 1
+
+
+# --------------------------------------------------------------------------- a skeleton
+
+
+def test_a_skinned_gltf_validates_and_moves_every_vertex_with_its_link(motions, tmp_path):
+    from export_helpers import accessor
+
+    from luxogp.export.geometry import in_link_frame
+    from luxogp.export.transforms import quat_to_matrix
+
+    (path,) = export(motions, tmp_path / "skin.glb", ExportOptions(skeleton=True))
+    (report,) = gltf_reports([path])
+    assert report["numErrors"] == 0 and report["numWarnings"] == 0, report["messages"][:3]
+    assert report["info"]["hasSkins"] and report["info"]["animationCount"] == len(motions)
+    doc, binary = load_gltf(path)
+    (skin,) = doc["skins"]
+    ch = motions[0].character
+    assert [doc["nodes"][j]["extras"]["luxogp:link"] for j in skin["joints"]] == list(motions[0].links)
+    assert not any("mesh" in doc["nodes"][j] for j in skin["joints"])  # the links carry no mesh of their own
+    body = next(n for n in doc["nodes"] if n.get("skin") == 0)
+    assert body["name"] == "lamp_body" and doc["nodes"].index(body) in doc["scenes"][0]["nodes"]
+    ibm = accessor(doc, binary, skin["inverseBindMatrices"]).reshape(-1, 4, 4).transpose(0, 2, 1)
+    # skinning by hand at a frame of each clip: joint world (the rigid export's reading) x IBM x bind vertex
+    for a, m in enumerate(motions):
+        p, q = gltf_world_poses(doc, binary, a, m.links)
+        f = m.n_frames // 2
+        prims = doc["meshes"][body["mesh"]]["primitives"]
+        visuals = [(i, v) for i, link in enumerate(m.links) for v in ch.links[link].visuals]
+        for prim, (i, visual) in zip(prims, visuals, strict=True):
+            joints = accessor(doc, binary, prim["attributes"]["JOINTS_0"])
+            weights = accessor(doc, binary, prim["attributes"]["WEIGHTS_0"])
+            assert (joints[:, 0] == i).all() and (weights[:, 0] == 1.0).all() and (weights[:, 1:] == 0).all()
+            bind = accessor(doc, binary, prim["attributes"]["POSITION"]).astype(float)
+            world = np.eye(4)
+            world[:3, :3] = Z_UP_TO_Y_UP @ quat_to_matrix(q[f, i]) @ Z_UP_TO_Y_UP.T
+            world[:3, 3] = Z_UP_TO_Y_UP @ p[f, i]
+            skinned = (world @ ibm[i] @ np.c_[bind, np.ones(len(bind))].T).T[:, :3]
+            rigid = in_link_frame(visual).transformed(quat_to_matrix(m.world_quat[f, i]), m.world_pos[f, i])
+            want = (Z_UP_TO_Y_UP @ rigid.positions.T).T
+            assert np.abs(skinned - want).max() < 2e-5, (a, i)

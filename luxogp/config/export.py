@@ -34,6 +34,9 @@ class ExportConfig(Section):
     goal_marker: bool = True
     # USD: the stage's up axis ("y": the character and its environment turned -90 degrees about x, as ARKit and
     # a Y-up Maya or Houdini scene expect) and the time code of a clip's first frame
+    # glTF: the links as the joints of a skin and the visuals one skinned mesh bound rigidly to them (an armature
+    # in Blender, to retarget); off: a node per link carrying its own mesh (what viewers and the report play)
+    skeleton: bool = False
     up_axis: Literal["z", "y"] = "z"
     start_frame: Count(-1_000_000, 1_000_000) = 0
     preview: bool = True  # preview.gif and filmstrip.png

@@ -125,6 +125,8 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                    help=f"frames per second, 1-{MAX_FPS:g} (default {DEFAULT_FPS:g})")
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
+    p.add_argument("--skeleton", action="store_true",
+                   help="glTF: the links as the joints of a skin, the visuals one skinned mesh (a Blender armature)")
     p.add_argument("--up-axis", choices=("z", "y"), default="z",
                    help="USD: the stage's up axis (default z; y for ARKit and Y-up scenes; not with --physics)")
     p.add_argument("--start-frame", type=int, default=0, metavar="N",
@@ -150,7 +152,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     if abs(args.start_frame) > 1_000_000:
         raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
-                            width=width, height=height, up_axis=args.up_axis, start_frame=args.start_frame)
+                            width=width, height=height, up_axis=args.up_axis, start_frame=args.start_frame,
+                            skeleton=args.skeleton)
     written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
                                 character=args.character, backend=args.backend)
     for path in written:

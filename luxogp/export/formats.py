@@ -28,6 +28,7 @@ class ExportOptions:
     goal_marker: bool = True  # an X on the floor at the goal
     width: int = 480  # preview size, pixels
     height: int = 320
+    skeleton: bool = False  # glTF: the links as the joints of a skin, the visuals one skinned mesh
     up_axis: str = "z"  # USD: "z" (luxogp's world) or "y" (ARKit, and a Y-up Maya or Houdini scene)
     start_frame: int = 0  # USD: the time code of a clip's first frame (studios start shots at 1 or 1001)
     #: each exporter's own settings (``export.format_params``), by format name (the suffix without the dot)

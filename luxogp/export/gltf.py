@@ -8,10 +8,16 @@ which is the -90 degree turn about X that glTF importers undo.
 Nodes::
 
     lamp              the character (identity), children: the root link
-      base            translation + rotation animated, mesh = its visuals
-        lower_arm     parent-relative, like the URDF tree ...
+      lamp_base       translation + rotation animated, mesh = its visuals (extras: luxogp:link = base)
+        lamp_lower_arm  parent-relative, like the URDF tree ...
+    lamp_body         (skeleton) the visuals as one skinned mesh, each vertex bound to its link's joint
     Ground            (optional) floor square
     GoalMarker        (optional) an X on the floor; each clip moves it to its goal
+
+With ``skeleton`` the link nodes are the joints of a skin (inverse bind matrices of the first frame's pose,
+which importers take as the rest pose) and carry no mesh; the visuals become one skinned mesh whose every
+vertex has weight 1 on its own link, so the motion is the same rigid motion, but arrives in Blender as one
+armature that can be retargeted.
 """
 
 from __future__ import annotations
@@ -31,7 +37,14 @@ from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, gro
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import TriMesh, box, cylinder, in_link_frame
 from luxogp.export.motion import Motion
-from luxogp.export.transforms import normalize, quat_continuous, z_up_to_y_up_points, z_up_to_y_up_quats
+from luxogp.export.transforms import (
+    Z_UP_TO_Y_UP,
+    normalize,
+    quat_continuous,
+    quat_to_matrix,
+    z_up_to_y_up_points,
+    z_up_to_y_up_quats,
+)
 
 FLOAT, UINT16, UINT32 = 5126, 5123, 5125
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -113,21 +126,57 @@ class _Materials:
         return self.index[key]
 
 
-def _primitive(buf: _Buffer, mesh: TriMesh, material: int) -> dict[str, Any]:
-    """A triangle primitive from a Z-up mesh, converted to Y-up."""
+def _primitive(buf: _Buffer, mesh: TriMesh, material: int, joint: int | None = None) -> dict[str, Any]:
+    """A triangle primitive from a Z-up mesh, converted to Y-up; ``joint``: every vertex bound to that joint
+    of the skin alone (weight 1)."""
     pos = z_up_to_y_up_points(mesh.positions).astype(np.float32)
     nrm = z_up_to_y_up_points(mesh.normals)
     nrm = normalize(nrm).astype(np.float32)
     index_type = np.uint16 if len(pos) < 65535 else np.uint32
+    attributes = {
+        "POSITION": buf.add(pos, "VEC3", target=ARRAY_BUFFER, bounds=True),
+        "NORMAL": buf.add(nrm, "VEC3", target=ARRAY_BUFFER),
+    }
+    if joint is not None:
+        joints = np.zeros((len(pos), 4), dtype=np.uint16)
+        joints[:, 0] = joint
+        weights = np.zeros((len(pos), 4), dtype=np.float32)
+        weights[:, 0] = 1.0
+        attributes["JOINTS_0"] = buf.add(joints, "VEC4", target=ARRAY_BUFFER)
+        attributes["WEIGHTS_0"] = buf.add(weights, "VEC4", target=ARRAY_BUFFER)
     return {
-        "attributes": {
-            "POSITION": buf.add(pos, "VEC3", target=ARRAY_BUFFER, bounds=True),
-            "NORMAL": buf.add(nrm, "VEC3", target=ARRAY_BUFFER),
-        },
+        "attributes": attributes,
         "indices": buf.add(mesh.triangles.astype(index_type).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER),
         "material": material,
         "mode": 4,
     }
+
+
+def _bind_pose(motion: Motion) -> tuple[np.ndarray, np.ndarray]:
+    """Every link's world rotation matrix and position at the first frame, Z-up: the skin's bind pose."""
+    return quat_to_matrix(motion.world_quat[0]), np.asarray(motion.world_pos[0], dtype=float)
+
+
+def _bound(motion: Motion, i: int, visual) -> TriMesh:
+    """A visual of link ``i`` placed where its link stands in the bind pose (Z-up)."""
+    rotation, position = _bind_pose(motion)
+    return in_link_frame(visual).transformed(rotation[i], position[i])
+
+
+def _skin(buf: _Buffer, motion: Motion, link_nodes: list[int]) -> dict[str, Any]:
+    """The links as a skin's joints, with the inverse of each one's bind-pose world matrix (Y-up, column-major)."""
+    rotation, position = _bind_pose(motion)
+    to_y = Z_UP_TO_Y_UP
+    inverse = np.zeros((len(link_nodes), 4, 4))
+    for i in range(len(link_nodes)):
+        world = np.eye(4)
+        world[:3, :3] = to_y @ rotation[i] @ to_y.T
+        world[:3, 3] = to_y @ position[i]
+        inverse[i] = np.linalg.inv(world)
+        inverse[i, 3] = (0.0, 0.0, 0.0, 1.0)  # exactly: glTF requires the last row of an inverse bind matrix
+    column_major = np.transpose(inverse, (0, 2, 1)).reshape(len(link_nodes), 16).astype(np.float32)
+    return {"name": f"{motion.character.name}_skeleton", "joints": list(link_nodes), "skeleton": link_nodes[0],
+            "inverseBindMatrices": buf.add(column_major, "MAT4")}
 
 
 def node_name(character: str, link: str) -> str:
@@ -166,7 +215,7 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
         node: dict[str, Any] = {"name": name, "translation": _floats(pos0[i]), "rotation": _floats(quat0[i]),
                                 "extras": {"luxogp:link": link}}
         visuals = ch.links[link].visuals
-        if visuals:
+        if visuals and not options.skeleton:
             prims = [_primitive(buf, in_link_frame(v), materials.get(v.material, v.rgba)) for v in visuals]
             node["mesh"] = len(meshes)
             meshes.append({"name": name, "primitives": prims})
@@ -174,6 +223,15 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
         nodes[0 if parent < 0 else link_nodes[parent]].setdefault("children", []).append(len(nodes))
         nodes.append(node)
     scene_nodes = [0]
+    skins: list[dict[str, Any]] = []
+    if options.skeleton:
+        skins.append(_skin(buf, first, link_nodes))
+        prims = [_primitive(buf, _bound(first, i, v), materials.get(v.material, v.rgba), joint=i)
+                 for i, link in enumerate(first.links) for v in ch.links[link].visuals]
+        if prims:
+            meshes.append({"name": f"{ch.name}_body", "primitives": prims})
+            scene_nodes.append(len(nodes))  # a root node: a skinned mesh's own transform is ignored
+            nodes.append({"name": f"{ch.name}_body", "mesh": len(meshes) - 1, "skin": 0})
 
     if options.ground:
         cx, cy, half = ground_square(motions)
@@ -215,6 +273,7 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
         "meshes": meshes,
         "materials": materials.items,
         "animations": animations,
+        **({"skins": skins} if skins else {}),
         "accessors": buf.accessors,
         "bufferViews": buf.views,
     }

@@ -25,7 +25,7 @@ def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig
     width, height = settings.preview_size
     options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
                             width=width, height=height, format_params=settings.format_params,
-                            up_axis=settings.up_axis, start_frame=settings.start_frame)
+                            up_axis=settings.up_axis, start_frame=settings.start_frame, skeleton=settings.skeleton)
     written: list[Path] = []
     for fmt in settings.formats:
         written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)
