@@ -661,3 +661,47 @@ def test_a_skinned_gltf_validates_and_moves_every_vertex_with_its_link(motions, 
             rigid = in_link_frame(visual).transformed(quat_to_matrix(m.world_quat[f, i]), m.world_pos[f, i])
             want = (Z_UP_TO_Y_UP @ rigid.positions.T).T
             assert np.abs(skinned - want).max() < 2e-5, (a, i)
+
+
+@pytest.mark.parametrize("suffix", USD_SUFFIXES)
+def test_a_usd_skeleton_validates_and_skins_every_visual_to_its_links_motion(motions, tmp_path, suffix):
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    from luxogp.export.geometry import in_link_frame
+    from luxogp.export.transforms import quat_to_matrix
+
+    m = motions[0]
+    (path,) = export(m, tmp_path / f"skel{suffix}", ExportOptions(skeleton=True, start_frame=1))
+    stage = Usd.Stage.Open(str(path))
+    assert usd_errors(stage) == []
+    root = UsdSkel.Root(stage.GetDefaultPrim())
+    assert root and stage.GetDefaultPrim().GetTypeName() == "SkelRoot"
+    skel = UsdSkel.Skeleton(stage.GetPrimAtPath("/lamp/Skeleton"))
+    assert list(skel.GetJointNamesAttr().Get()) == list(m.links)
+    assert not [p for p in stage.Traverse() if p.GetTypeName() == "Xform" and p.GetPath().HasPrefix("/lamp")]
+    cache = UsdSkel.Cache()
+    cache.Populate(root, Usd.TraverseInstanceProxies())
+    (binding,) = cache.ComputeSkelBindings(root, Usd.TraverseInstanceProxies())
+    query = cache.GetSkelQuery(binding.GetSkeleton())
+    visuals = {f"{link}_visual": (i, v) for i, link in enumerate(m.links) for v in m.character.links[link].visuals}
+    targets = binding.GetSkinningTargets()
+    assert sorted(t.GetPrim().GetName() for t in targets) == sorted(visuals)
+    for f in (0, m.n_frames // 2, m.n_frames - 1):
+        time = Usd.TimeCode(1 + f)
+        joints = query.ComputeJointWorldTransforms(UsdGeom.XformCache(time))
+        got = np.array([tuple(x.ExtractTranslation()) for x in joints])
+        assert np.abs(got - m.world_pos[f]).max() < 1e-6, f
+        skinning = query.ComputeSkinningTransforms(time)
+        for target in targets:
+            i, visual = visuals[target.GetPrim().GetName()]
+            points = UsdGeom.Mesh(target.GetPrim()).GetPointsAttr().Get()
+            assert target.ComputeSkinnedPoints(skinning, points, time)
+            rigid = in_link_frame(visual).transformed(quat_to_matrix(m.world_quat[f, i]), m.world_pos[f, i])
+            assert np.abs(np.array(points) - rigid.positions).max() < 1e-5, (f, i)
+
+
+def test_a_usd_skeleton_and_physics_are_refused_together():
+    with pytest.raises(LuxoError, match="a USD skeleton and physics do not go together"):
+        from luxogp.export.usd import build_stage
+
+        build_stage(None, ExportOptions(skeleton=True, physics=True))  # refused before anything is read

@@ -34,8 +34,9 @@ class ExportConfig(Section):
     goal_marker: bool = True
     # USD: the stage's up axis ("y": the character and its environment turned -90 degrees about x, as ARKit and
     # a Y-up Maya or Houdini scene expect) and the time code of a clip's first frame
-    # glTF: the links as the joints of a skin and the visuals one skinned mesh bound rigidly to them (an armature
-    # in Blender, to retarget); off: a node per link carrying its own mesh (what viewers and the report play)
+    # glTF and USD: the links as a skeleton (a glTF skin, a UsdSkel Skeleton with its SkelAnimation) and the
+    # visuals meshes bound rigidly to its joints (an armature in Blender, to retarget); off: a node or Xform per
+    # link carrying its own meshes (what viewers, physics and the report play)
     skeleton: bool = False
     up_axis: Literal["z", "y"] = "z"
     start_frame: Count(-1_000_000, 1_000_000) = 0
@@ -50,6 +51,9 @@ class ExportConfig(Section):
         if self.physics and self.up_axis != "z":
             raise ValueError("export.up_axis: a USD with physics is Z-up only (its rigid bodies carry world "
                              "transforms); leave up_axis at z or physics off")
+        if self.physics and self.skeleton:
+            raise ValueError("export.skeleton: a USD skeleton and physics do not go together (physics needs a rigid "
+                             "body per link); turn one off")
         return self
 
     @model_validator(mode="after")

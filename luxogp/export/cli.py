@@ -126,7 +126,7 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
     p.add_argument("--skeleton", action="store_true",
-                   help="glTF: the links as the joints of a skin, the visuals one skinned mesh (a Blender armature)")
+                   help="glTF and USD: the links as a skeleton, the visuals bound to its joints (a Blender armature)")
     p.add_argument("--up-axis", choices=("z", "y"), default="z",
                    help="USD: the stage's up axis (default z; y for ARKit and Y-up scenes; not with --physics)")
     p.add_argument("--start-frame", type=int, default=0, metavar="N",
@@ -149,6 +149,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     width, height = args.preview_size
     if args.physics and args.up_axis != "z":
         raise LuxoError("--up-axis y: a USD with physics is Z-up only (its rigid bodies carry world transforms)")
+    if args.physics and args.skeleton:
+        raise LuxoError("--skeleton: a USD skeleton and physics do not go together (physics needs a rigid body per link)")
     if abs(args.start_frame) > 1_000_000:
         raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,

@@ -17,6 +17,12 @@ Layout (``/lamp`` is the default prim; referencing the file brings only it)::
 Every piece of geometry is a Mesh: Blender drops the material binding of a Cube or Cylinder gprim, so the
 character would arrive grey with ten-sided cylinders.
 
+With ``skeleton`` the character is a UsdSkel asset instead: ``/lamp`` a SkelRoot holding a Skeleton (a joint
+per link, ``base/lower_arm/...``, named after the URDF's links; bind and rest pose the first frame's), its
+motion a SkelAnimation (``Skeleton/Motion``, a translation and rotation per joint per frame), and every
+visual a mesh under the root, its points in its link's frame and bound to that link's joint alone
+(``primvars:skel:jointIndices``, weight 1, ``geomBindTransform`` the link's bind pose).
+
 Frame f is time code ``start_frame + f`` (0 by default; studios start shots at 1 or 1001);
 ``timeCodesPerSecond`` = ``framesPerSecond`` = fps.  With ``up_axis`` y (ARKit, a Y-up Maya or Houdini scene)
 the stage is Y-up and ``/lamp`` and ``/Environment`` turn luxogp's Z-up world a quarter turn about x
@@ -31,14 +37,14 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
-from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, Vt
+from pxr import Gf, Kind, Sdf, Tf, Usd, UsdGeom, UsdPhysics, UsdShade, UsdSkel, Vt
 
 from luxogp._version import __version__
 from luxogp.character import Visual
 from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
-from luxogp.export.geometry import box, cylinder, tessellate
+from luxogp.export.geometry import box, cylinder, in_link_frame, tessellate
 from luxogp.export.motion import Motion
 from luxogp.export.transforms import quat_between, quat_from_rpy, quat_multiply
 
@@ -91,6 +97,8 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     y_up = options.up_axis == "y"
     if y_up and options.physics:
         raise LuxoError("a USD with physics is Z-up only (its rigid bodies carry world transforms)")
+    if options.skeleton and options.physics:
+        raise LuxoError("a USD skeleton and physics do not go together (physics needs a rigid body per link)")
     UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y if y_up else UsdGeom.Tokens.z)
     UsdGeom.SetStageMetersPerUnit(stage, 1.0)
     UsdPhysics.SetStageKilogramsPerUnit(stage, 1.0)
@@ -103,7 +111,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
 
     ch = motion.character
     root_name = _identifier(ch.name)
-    root = UsdGeom.Xform.Define(stage, f"/{root_name}")
+    root = (UsdSkel.Root if options.skeleton else UsdGeom.Xform).Define(stage, f"/{root_name}")
     prim = root.GetPrim()
     stage.SetDefaultPrim(prim)
     Usd.ModelAPI(prim).SetKind(Kind.Tokens.component)
@@ -118,7 +126,11 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
 
     names = _Names()
     looks = _Materials(stage, root.GetPath(), names)
-    link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first)
+    if options.skeleton:
+        _define_skeleton(stage, motion, root.GetPath(), names, looks, first)
+        link_paths = []
+    else:
+        link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first)
     if options.physics:
         _define_physics(stage, motion, root.GetPath(), link_paths, names)
     if options.ground or options.goal_marker or motion.props:
@@ -207,6 +219,52 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
             wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
             _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
     return paths
+
+
+def _matrix(pos, quat) -> Gf.Matrix4d:
+    return Gf.Matrix4d(Gf.Rotation(_gf_quatd(quat)), Gf.Vec3d(*(float(v) for v in pos)))
+
+
+def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Names, looks: _Materials,
+                     first: int = 0) -> UsdSkel.Skeleton:
+    """The links as a UsdSkel Skeleton (a joint per link, named after it; bind and rest pose the first frame's),
+    its motion a SkelAnimation, and every visual a mesh under the SkelRoot bound rigidly to its link's joint."""
+    joint_names: list[str] = []
+    taken = _Names()
+    for link, parent in zip(motion.links, motion.parents, strict=True):
+        above = Sdf.Path("/") if parent < 0 else Sdf.Path("/" + joint_names[parent])
+        name = taken.take(above, link)
+        joint_names.append(name if parent < 0 else f"{joint_names[parent]}/{name}")
+    joints = Vt.TokenArray(joint_names)
+    n = len(joint_names)
+    skel = UsdSkel.Skeleton.Define(stage, root.AppendChild(names.take(root, "Skeleton")))
+    skel.CreateJointsAttr(joints)
+    skel.CreateJointNamesAttr(Vt.TokenArray(list(motion.links)))  # the URDF's own names
+    bind = [_matrix(motion.world_pos[0, i], motion.world_quat[0, i]) for i in range(n)]
+    skel.CreateBindTransformsAttr(Vt.Matrix4dArray(bind))
+    skel.CreateRestTransformsAttr(Vt.Matrix4dArray([_matrix(motion.local_pos[0, i], motion.local_quat[0, i])
+                                                    for i in range(n)]))
+    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Motion"))
+    anim.CreateJointsAttr(joints)
+    translations, rotations = anim.CreateTranslationsAttr(), anim.CreateRotationsAttr()
+    anim.CreateScalesAttr(Vt.Vec3hArray([Gf.Vec3h(1.0, 1.0, 1.0)] * n))
+    for f in range(motion.n_frames):
+        time = Usd.TimeCode(first + f)
+        translations.Set(Vt.Vec3fArray([Gf.Vec3f(*(float(v) for v in p)) for p in motion.local_pos[f]]), time)
+        rotations.Set(Vt.QuatfArray([_gf_quatf(q) for q in motion.local_quat[f]]), time)
+    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
+    for i, link in enumerate(motion.links):
+        for visual in motion.character.links[link].visuals:
+            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
+            tri = in_link_frame(visual)
+            mesh = _mesh(stage, root.AppendChild(names.take(root, wanted)), tri.positions, tri.triangles, tri.normals)
+            _finish_gprim(mesh, visual.rgba, looks.get(visual.material, visual.rgba))
+            binding = UsdSkel.BindingAPI.Apply(mesh.GetPrim())
+            binding.CreateSkeletonRel().SetTargets([skel.GetPath()])
+            binding.CreateJointIndicesPrimvar(True, 1).Set(Vt.IntArray([i]))
+            binding.CreateJointWeightsPrimvar(True, 1).Set(Vt.FloatArray([1.0]))
+            binding.CreateGeomBindTransformAttr(bind[i])  # its points are in its link's frame
+    return skel
 
 
 def _define_visual(stage: Usd.Stage, path: Sdf.Path, visual: Visual, looks: _Materials) -> UsdGeom.Mesh:
