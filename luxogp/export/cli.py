@@ -150,7 +150,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     if args.physics and args.up_axis != "z":
         raise LuxoError("--up-axis y: a USD with physics is Z-up only (its rigid bodies carry world transforms)")
     if args.physics and args.skeleton:
-        raise LuxoError("--skeleton: a USD skeleton and physics do not go together (physics needs a rigid body per link)")
+        raise LuxoError("--skeleton: a USD skeleton and physics do not go together (physics needs a body per link)")
     if abs(args.start_frame) > 1_000_000:
         raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
