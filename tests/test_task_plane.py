@@ -134,3 +134,27 @@ def test_the_goal_bearing_sensor_points_from_the_base_to_the_x():
     assert seen[1] == pytest.approx(math.degrees(math.atan2(gy - y0 - 0.3, gx - x0 - 0.3)))  # from elsewhere
     assert LAYOUT.params == ("goal", "bearing") and LAYOUT.columns[2:] == make_task(
         load_character("lamp"), TaskConfig(), FitnessConfig()).layout.columns[1:]
+
+
+def test_every_case_parameter_is_in_the_exports_metadata(tmp_path):
+    import json
+
+    from pxr import Usd
+
+    from luxogp.export.formats import export
+    from luxogp.export.motion import record_motions
+
+    ctx = load_controller_for_plane()
+    motions = record_motions(ctx, [(0.3, 45.0)])
+    (usda,) = export(motions, tmp_path / "p.usda")
+    stage = Usd.Stage.Open(str(usda))  # kept: a prim outlives no stage
+    assert stage.GetDefaultPrim().GetCustomDataByKey("luxogp:case") == {"goal": 0.3, "bearing": 45.0}
+    (gltf,) = export(motions, tmp_path / "p.gltf")
+    doc = json.loads(gltf.read_text())
+    assert doc["animations"][0]["extras"]["case"] == {"goal": 0.3, "bearing": 45.0}
+
+
+def load_controller_for_plane():
+    from luxogp.api import load_controller
+
+    return load_controller(ROOT / "docs" / "results" / "plane_seed1.sexp")

@@ -265,7 +265,7 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": f"luxogp {__version__}",
                   "extras": {"fps": first.fps, "character": ch.name, "up_axis": "Y (converted from Z-up)",
-                             "clips": [{"name": m.name, "goal": m.goal, "frames": m.n_frames,
+                             "clips": [{"name": m.name, "goal": m.goal, "case": dict(m.case), "frames": m.n_frames,
                                         "duration": m.duration} for m in motions]}},
         "scene": 0,
         "scenes": [{"name": ch.name, "nodes": scene_nodes}],
@@ -311,7 +311,7 @@ def _animation(buf: _Buffer, motion: Motion, link_nodes: list[int], marker: int 
         rot = normalize(z_up_to_y_up_quats(np.array([placed.quaternion] * 2)))
         channel(node, "rotation", ends, rot, "VEC4")
     return {"name": motion.name, "samplers": samplers, "channels": channels,
-            "extras": {"goal": motion.goal, "fps": motion.fps, "frames": motion.n_frames}}
+            "extras": {"goal": motion.goal, "case": dict(motion.case), "fps": motion.fps, "frames": motion.n_frames}}
 
 
 def _marker_mesh() -> TriMesh:

@@ -58,6 +58,7 @@ class Motion:
     summary: dict[str, Any] = field(default_factory=dict)
     ghosts: tuple[Ghost, ...] = ()  # poses to draw over the motion: a task's key poses
     props: tuple[PlacedProp, ...] = ()  # the task's static props where this clip's case put them (limbo's pole)
+    case: dict[str, float] = field(default_factory=dict)  # the clip's fitness case, by parameter (goal, bearing...)
 
     @property
     def n_frames(self) -> int:
@@ -230,7 +231,8 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
             motions.append(Motion.from_world(
                 name=name, character=ctx.character, goal=distance, fps=fps, dt=dt, steps=steps,
                 world_pos=pos, world_quat=quat, goal_point=point,
-                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary, ghosts=ghosts, props=props))
+                gravity=ctx.sim.gravity, stopped_at=stopped_at, summary=summary, ghosts=ghosts, props=props,
+                case=goal.as_dict()))
     finally:
         runner.close()
     return motions

@@ -118,6 +118,8 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     prim.SetDocumentation(_doc(motion))
     prim.SetCustomDataByKey("luxogp:clip", motion.name)
     prim.SetCustomDataByKey("luxogp:goal", motion.goal)
+    for key, value in motion.case.items():  # every parameter of the clip's case (the bearing, the pole height...)
+        prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
     prim.SetCustomDataByKey("luxogp:fps", motion.fps)
     prim.SetCustomDataByKey("luxogp:tool", TOOL)
     prim.SetCustomDataByKey("luxogp:start_frame", first)
