@@ -705,3 +705,31 @@ def test_a_usd_skeleton_and_physics_are_refused_together():
         from luxogp.export.usd import build_stage
 
         build_stage(None, ExportOptions(skeleton=True, physics=True))  # refused before anything is read
+
+
+def test_a_usd_motion_set_holds_every_clip_as_a_variant(motions, tmp_path):
+    from pxr import Usd, UsdGeom
+
+    (path,) = export(motions, tmp_path / "set.usda", ExportOptions(motion_set=True, start_frame=1))
+    stage = Usd.Stage.Open(str(path))
+    assert usd_errors(stage) == []
+    prim, env = stage.GetDefaultPrim(), stage.GetPrimAtPath("/Environment")
+    clips, places = (p.GetVariantSets().GetVariantSet("clip") for p in (prim, env))
+    names = [m.name.replace(".", "_") for m in motions]
+    assert clips.GetVariantNames() == sorted(names) and clips.GetVariantSelection() == names[0]
+    assert stage.GetEndTimeCode() == max(m.n_frames for m in motions)
+    links = [p for p in stage.Traverse() if p.GetCustomDataByKey("luxogp:link")]
+    marker = UsdGeom.Xformable(stage.GetPrimAtPath("/Environment/GoalMarker"))
+    for m, name in zip(motions, names, strict=True):
+        clips.SetVariantSelection(name)
+        places.SetVariantSelection(name)
+        assert prim.GetCustomDataByKey("luxogp:clip") == m.name and prim.GetCustomDataByKey("luxogp:goal") == m.goal
+        for f in range(0, m.n_frames, 7):
+            got = [UsdGeom.Xformable(p).ComputeLocalToWorldTransform(1 + f).ExtractTranslation() for p in links]
+            assert np.abs(np.array(got) - m.world_pos[f]).max() < 1e-9, (name, f)
+        assert tuple(marker.ComputeLocalToWorldTransform(1).ExtractTranslation()) == pytest.approx(m.goal_point)
+    assert len(export(motions, tmp_path / "apart.usda")) == len(motions)  # without the set: a file per clip
+    from luxogp.export.formats import export_bytes
+
+    with pytest.raises(LuxoError, match="holds one clip"):
+        export_bytes(motions, ".usda")

@@ -119,6 +119,9 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--goal", type=goal_case, action="append", default=[], metavar="D",
                    help="goal distance in metres, or a case of several parameters joined by @ (0.3@45), one clip each "
                         "(repeatable; default: the run's fitness cases)")
+    p.add_argument("--goals", metavar="GRID",
+                   help="many goals at once, as luxogp evaluate takes them (0.1:0.5:5, 0.3@-45:45:3): a glTF holds "
+                        "them all as clips named by goal, a motion set to pick from")
     p.add_argument("-o", "--output", type=Path, action="append", required=True, metavar="FILE",
                    help="output file; its suffix picks the format (repeatable)")
     p.add_argument("--fps", type=frame_rate, default=DEFAULT_FPS,
@@ -127,6 +130,8 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
     p.add_argument("--skeleton", action="store_true",
                    help="glTF and USD: the links as a skeleton, the visuals bound to its joints (a Blender armature)")
+    p.add_argument("--motion-set", action="store_true",
+                   help="USD: several goals in one file, a variant each of a 'clip' variant set (else a file per goal)")
     p.add_argument("--up-axis", choices=("z", "y"), default="z",
                    help="USD: the stage's up axis (default z; y for ARKit and Y-up scenes; not with --physics)")
     p.add_argument("--start-frame", type=int, default=0, metavar="N",
@@ -155,8 +160,13 @@ def cmd_export(args: argparse.Namespace) -> int:
         raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
                             width=width, height=height, up_axis=args.up_axis, start_frame=args.start_frame,
-                            skeleton=args.skeleton)
-    written = export_controller(args.source, args.output, args.goal, fps=args.fps, options=options,
+                            skeleton=args.skeleton, motion_set=args.motion_set)
+    goals = list(args.goal)
+    if args.goals:
+        from luxogp.analysis.evaluate import parse_goals
+
+        goals += parse_goals(args.goals)
+    written = export_controller(args.source, args.output, goals, fps=args.fps, options=options,
                                 character=args.character, backend=args.backend)
     for path in written:
         print(f"wrote {path} ({path.stat().st_size / 1024:.0f} KiB)")

@@ -28,7 +28,8 @@ class ExportOptions:
     goal_marker: bool = True  # an X on the floor at the goal
     width: int = 480  # preview size, pixels
     height: int = 320
-    skeleton: bool = False  # glTF: the links as the joints of a skin, the visuals one skinned mesh
+    skeleton: bool = False  # glTF and USD: the links as a skeleton, the visuals bound rigidly to its joints
+    motion_set: bool = False  # USD: several clips in one file, a variant each (else a file per clip)
     up_axis: str = "z"  # USD: "z" (luxogp's world) or "y" (ARKit, and a Y-up Maya or Houdini scene)
     start_frame: int = 0  # USD: the time code of a clip's first frame (studios start shots at 1 or 1001)
     #: each exporter's own settings (``export.format_params``), by format name (the suffix without the dot)
@@ -97,11 +98,13 @@ def export_bytes(motions: Motion | Sequence[Motion], suffix: str, options: Expor
     return fmt.to_bytes(motions, options or ExportOptions())
 
 
-def planned_paths(motions: Sequence[Motion], path: str | Path) -> list[tuple[Path, list[Motion]]]:
-    """Which file(s) exporting ``motions`` to ``path`` writes, and the clips in each."""
+def planned_paths(motions: Sequence[Motion], path: str | Path,
+                  options: ExportOptions | None = None) -> list[tuple[Path, list[Motion]]]:
+    """Which file(s) exporting ``motions`` to ``path`` writes, and the clips in each (a motion set: one USD)."""
     path = Path(path)
     fmt = format_for(path)
-    if fmt.many_clips or len(motions) == 1:
+    sets = options is not None and options.motion_set and fmt.suffix in (".usda", ".usdc", ".usdz")
+    if fmt.many_clips or len(motions) == 1 or sets:
         return [(path, list(motions))]
     return [(path.with_name(f"{path.stem}_{m.name}{path.suffix}"), [m]) for m in motions]
 
@@ -132,7 +135,8 @@ def export(motions: Motion | Sequence[Motion], path: str | Path, options: Export
         raise LuxoError("nothing to export (no clip)", path)
     options = options or ExportOptions()
     check_writable(path)
-    payloads = [(target, format_for(target).to_bytes(clips, options)) for target, clips in planned_paths(motions, path)]
+    payloads = [(target, format_for(target).to_bytes(clips, options))
+                for target, clips in planned_paths(motions, path, options)]
     return [write_atomic(target, data) for target, data in payloads]
 
 

@@ -55,31 +55,38 @@ TOOL = f"luxogp {__version__}"
 
 
 def usda_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
-    (motion,) = motions
-    stage = build_stage(motion, options)  # keep the stage alive: layer handles are weak
+    stage = _stage(motions, options)  # keep the stage alive: layer handles are weak
     return stage.GetRootLayer().ExportToString().encode("utf-8")
 
 
 def usdc_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
-    (motion,) = motions
     with tempfile.TemporaryDirectory(prefix="luxogp-usd-") as tmp:
         path = Path(tmp) / "motion.usdc"
-        _export_layer(build_stage(motion, options), path)
+        _export_layer(_stage(motions, options), path)
         return path.read_bytes()
 
 
 def usdz_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
     """A usdz package whose root layer is a binary crate (stored, 64-byte aligned)."""
-    (motion,) = motions
     with tempfile.TemporaryDirectory(prefix="luxogp-usd-") as tmp:
-        crate = Path(tmp) / f"{_identifier(motion.character.name)}.usdc"
+        crate = Path(tmp) / f"{_identifier(motions[0].character.name)}.usdc"
         package = Path(tmp) / "motion.usdz"
-        _export_layer(build_stage(motion, options), crate)
+        _export_layer(_stage(motions, options), crate)
         writer = Sdf.ZipFileWriter.CreateNew(str(package))
         writer.AddFile(str(crate), crate.name)
         if not writer.Save():
             raise RuntimeError("could not write the usdz package")
         return package.read_bytes()
+
+
+def _stage(motions: Sequence[Motion], options: ExportOptions) -> Usd.Stage:
+    """One clip's stage, or with ``options.motion_set`` and several clips a motion set: one stage whose ``clip``
+    variant set (on the character, and on the environment for the goal marker) picks the clip."""
+    if len(motions) == 1:
+        return build_stage(motions[0], options)
+    if not options.motion_set:
+        raise LuxoError(f"a USD file holds one clip; got {len(motions)} (a motion set holds several)")
+    return build_motion_set(motions, options)
 
 
 def _export_layer(stage: Usd.Stage, path: Path) -> None:
@@ -90,8 +97,9 @@ def _export_layer(stage: Usd.Stage, path: Path) -> None:
 # --------------------------------------------------------------------------- the stage
 
 
-def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Stage:
-    """An in-memory stage holding the character, its motion and (optionally) its environment."""
+def build_stage(motion: Motion, options: ExportOptions | None = None, animate: bool = True) -> Usd.Stage:
+    """An in-memory stage holding the character, its motion and (optionally) its environment (``animate``
+    False: the links' transforms left for a motion set's variants to author)."""
     options = options or ExportOptions()
     stage = Usd.Stage.CreateInMemory("motion.usda")
     y_up = options.up_axis == "y"
@@ -116,10 +124,11 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
     stage.SetDefaultPrim(prim)
     Usd.ModelAPI(prim).SetKind(Kind.Tokens.component)
     prim.SetDocumentation(_doc(motion))
-    prim.SetCustomDataByKey("luxogp:clip", motion.name)
-    prim.SetCustomDataByKey("luxogp:goal", motion.goal)
-    for key, value in motion.case.items():  # every parameter of the clip's case (the bearing, the pole height...)
-        prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
+    if animate:  # a motion set's variants say which clip, goal and case
+        prim.SetCustomDataByKey("luxogp:clip", motion.name)
+        prim.SetCustomDataByKey("luxogp:goal", motion.goal)
+        for key, value in motion.case.items():  # every parameter of the clip's case (the bearing, the pole height)
+            prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
     prim.SetCustomDataByKey("luxogp:fps", motion.fps)
     prim.SetCustomDataByKey("luxogp:tool", TOOL)
     prim.SetCustomDataByKey("luxogp:start_frame", first)
@@ -132,11 +141,12 @@ def build_stage(motion: Motion, options: ExportOptions | None = None) -> Usd.Sta
         _define_skeleton(stage, motion, root.GetPath(), names, looks, first)
         link_paths = []
     else:
-        link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first)
+        link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first,
+                                   animate=animate)
     if options.physics:
         _define_physics(stage, motion, root.GetPath(), link_paths, names)
     if options.ground or options.goal_marker or motion.props:
-        _define_environment(stage, motion, options, root_name)
+        _define_environment(stage, motion, options, root_name, place=animate)
     return stage
 
 
@@ -189,14 +199,14 @@ def _gf_quatf(q) -> Gf.Quatf:
 
 
 def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Names,
-                  looks: _Materials, world: bool = False, first: int = 0) -> list[Sdf.Path]:
+                  looks: _Materials, world: bool = False, first: int = 0, animate: bool = True) -> list[Sdf.Path]:
     """One Xform per link, nested as the URDF tree; transforms parent-relative unless ``world``.
 
     UsdPhysics forbids a rigid body under another unless it resets the xform
     stack, so with physics every link resets it and carries its world transform.
     """
     paths: list[Sdf.Path] = []
-    for i, (link, parent) in enumerate(zip(motion.links, motion.parents, strict=True)):
+    for link, parent in zip(motion.links, motion.parents, strict=True):
         parent_path = root if parent < 0 else paths[parent]
         path = parent_path.AppendChild(names.take(parent_path, link))
         paths.append(path)
@@ -204,10 +214,25 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
         if _identifier(link) != link:
             xf.GetPrim().SetDisplayName(link)
         xf.GetPrim().SetCustomDataByKey("luxogp:link", link)
-        translate = xf.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)
-        orient = xf.AddOrientOp(UsdGeom.XformOp.PrecisionDouble)
+        xf.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)
+        xf.AddOrientOp(UsdGeom.XformOp.PrecisionDouble)
         if world:
             xf.SetResetXformStack(True)
+        for visual in motion.character.links[link].visuals:
+            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
+            _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
+    if animate:
+        _animate_links(stage, motion, paths, first, world)
+    return paths
+
+
+def _animate_links(stage: Usd.Stage, motion: Motion, paths: Sequence[Sdf.Path], first: int = 0,
+                   world: bool = False) -> None:
+    """Each link's translate and orient: the first frame as the default value, every frame as a time sample
+    (authored where the stage's edit target is: the layer, or a motion set's variant)."""
+    for i, path in enumerate(paths):
+        translate, orient = UsdGeom.Xformable(stage.GetPrimAtPath(path)).GetOrderedXformOps()
+        if world:
             pos, quat = motion.world_pos[:, i], motion.world_quat[:, i]
         else:
             pos, quat = motion.local_pos[:, i], motion.local_quat[:, i]
@@ -217,10 +242,64 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
         for f in range(motion.n_frames):
             t_attr.Set(Gf.Vec3d(*pos[f]), Usd.TimeCode(first + f))
             o_attr.Set(_gf_quatd(quat[f]), Usd.TimeCode(first + f))
-        for visual in motion.character.links[link].visuals:
-            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
-            _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
-    return paths
+
+
+def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.Stage:
+    """Several clips of one character in one stage, to pick from: the character and its environment defined
+    once, and a variant per clip (named by clip, so by goal) in a ``clip`` variant set on ``/lamp`` that
+    authors the links' motion and the clip's metadata, with the same set on ``/Environment`` placing its
+    goal marker and props.  The first clip is selected; the time range covers the longest."""
+    first = motions[0]
+    if options.skeleton or options.physics:
+        raise LuxoError("a USD motion set holds rigid links only (no skeleton, no physics)")
+    for m in motions[1:]:
+        if m.links != first.links or m.character.name != first.character.name or m.fps != first.fps:
+            raise LuxoError("the clips of a motion set must animate one character at one frame rate")
+    names = [_identifier(m.name) for m in motions]
+    if len(set(names)) != len(names):
+        raise LuxoError("the clips of a motion set must have distinct names")
+    stage = build_stage(first, options, animate=False)
+    start = options.start_frame
+    stage.SetEndTimeCode(start + max(m.n_frames for m in motions) - 1)
+    prim = stage.GetDefaultPrim()
+    paths = [p.GetPath() for p in Usd.PrimRange(prim) if p.GetCustomDataByKey("luxogp:link")]
+    env = next((p for p in stage.GetPseudoRoot().GetChildren() if p.GetName().startswith("Environment")), None)
+    sets = [prim.GetVariantSets().AddVariantSet("clip")]
+    if env is not None:
+        sets.append(env.GetVariantSets().AddVariantSet("clip"))
+    for m, name in zip(motions, names, strict=True):
+        for vset in sets:
+            vset.AddVariant(name)
+            vset.SetVariantSelection(name)
+        with sets[0].GetVariantEditContext():
+            _animate_links(stage, m, paths, start)
+            prim.SetCustomDataByKey("luxogp:clip", m.name)
+            prim.SetCustomDataByKey("luxogp:goal", m.goal)
+            for key, value in m.case.items():
+                prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
+        if env is not None:
+            with sets[1].GetVariantEditContext():
+                _place_environment(stage, env, m)
+    for vset in sets:
+        vset.SetVariantSelection(names[0])
+    prim.SetCustomDataByKey("luxogp:clips", Vt.StringArray(names))
+    prim.SetDocumentation(f"{first.character.name}: a motion set of {len(motions)} clips (the 'clip' variant set: "
+                          f"{', '.join(names)}), {first.fps:g} fps. Exported by {TOOL}.")
+    return stage
+
+
+def _place_environment(stage: Usd.Stage, env: Usd.Prim, motion: Motion) -> None:
+    """A clip's goal marker and props, where its case put them (in a motion set's variant)."""
+    marker = env.GetChild("GoalMarker")
+    if marker:
+        (translate,) = UsdGeom.Xformable(marker).GetOrderedXformOps()
+        translate.Set(Gf.Vec3d(*motion.goal_point))
+    for placed in motion.props:
+        child = env.GetChild(_identifier(placed.prop.name))
+        if child:
+            translate, orient = UsdGeom.Xformable(child).GetOrderedXformOps()
+            translate.Set(Gf.Vec3d(*placed.position))
+            orient.Set(_gf_quatd(placed.quaternion))
 
 
 def _matrix(pos, quat) -> Gf.Matrix4d:
@@ -395,7 +474,10 @@ def _define_physics(stage: Usd.Stage, motion: Motion, root: Sdf.Path, link_paths
 # --------------------------------------------------------------------------- environment
 
 
-def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions, root_name: str) -> None:
+def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions, root_name: str,
+                        place: bool = True) -> None:
+    """The ground, the task's props and the goal marker (``place`` False: the props and the marker left for a
+    motion set's variants to place)."""
     env_name = "Environment" if root_name != "Environment" else "Environment_1"
     env = UsdGeom.Xform.Define(stage, f"/{env_name}")
     env.GetPrim().SetDocumentation("Floor and goal for looking at the motion; not part of the character asset.")
@@ -420,8 +502,11 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
         shape = _mesh(stage, env_path.AppendChild(names.take(env_path, prop.name)), tri.positions, tri.triangles,
                       tri.normals)
         shape.GetPrim().SetDocumentation(f"The task's prop {prop.name!r}, as the case placed it; it collides.")
-        shape.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*placed.position))
-        shape.AddOrientOp(UsdGeom.XformOp.PrecisionDouble).Set(_gf_quatd(placed.quaternion))
+        translate = shape.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)
+        orient = shape.AddOrientOp(UsdGeom.XformOp.PrecisionDouble)
+        if place:
+            translate.Set(Gf.Vec3d(*placed.position))
+            orient.Set(_gf_quatd(placed.quaternion))
         _finish_gprim(shape, prop.rgba, looks.get(prop.name, prop.rgba))
         if options.physics:
             UsdPhysics.CollisionAPI.Apply(shape.GetPrim())
@@ -429,7 +514,9 @@ def _define_environment(stage: Usd.Stage, motion: Motion, options: ExportOptions
     if options.goal_marker:
         marker = UsdGeom.Xform.Define(stage, env_path.AppendChild(names.take(env_path, "GoalMarker")))
         marker.GetPrim().SetDocumentation(f"The goal, {motion.goal:g} m from the start.")
-        marker.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*motion.goal_point))
+        translate = marker.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)
+        if place:
+            translate.Set(Gf.Vec3d(*motion.goal_point))
         material = looks.get("goal", MARKER_RGBA)
         stroke = box(MARKER_SIZE)
         for k, angle in enumerate((45.0, -45.0)):
