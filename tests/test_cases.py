@@ -1,5 +1,6 @@
 import numpy as np
 import pytest
+from helpers import ROOT
 
 from luxogp.tasks.cases import fitness_case_goals, poisson_disk_1d
 
@@ -73,7 +74,14 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     import json
 
     from luxogp.config import RunConfig, TaskConfig, load_config
-    from luxogp.results.checkpoint import LATER, UNHASHED, config_hash, hashed_settings, legacy_config_hash
+    from luxogp.results.checkpoint import (
+        LATER,
+        LEGACY_KEYS,
+        UNHASHED,
+        config_hash,
+        hashed_settings,
+        legacy_config_hash,
+    )
 
     config = load_config()
     assert hashed_settings(config)["task"] == {} and "workers" not in hashed_settings(config)
@@ -92,6 +100,19 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     assert config_hash(LaterRun.model_validate({**config.to_dict(), "task": {"new_knob": 1.0}})) != config_hash(config)
 
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    data = {k: ({kk: vv for kk, vv in v.items() if kk in LEGACY_KEYS[k]} if isinstance(v, dict) else v)
+            for k, v in data.items() if isinstance(v, dict) or k in LEGACY_KEYS[""]}
     for section, key in LATER:
         del data[section][key]  # as the config was before the key existed
     assert legacy_config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+    assert legacy_config_hash(load_config(overrides={"export.skeleton": True})) is None  # no older run had it
+
+
+def test_a_checkpoint_the_older_code_wrote_still_matches_its_config():
+    """The config of a run checkpointed by luxogp before the hash left its defaults out (a hop recipe seed,
+    written 2026-12-22), and the hash that checkpoint recorded."""
+    from luxogp.config import load_config
+    from luxogp.results.checkpoint import legacy_config_hash
+
+    config = load_config(ROOT / "tests" / "fixtures" / "legacy_run_config.yaml")
+    assert legacy_config_hash(config) == "ad9ba7851edc75c2424d8a07347d2a2d172bb6aec037959ec144d2de4fa53715"

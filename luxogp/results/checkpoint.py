@@ -106,9 +106,47 @@ def config_hash(config: RunConfig) -> str:
     return hashlib.sha256(json.dumps(hashed_settings(config), sort_keys=True).encode()).hexdigest()
 
 
-def legacy_config_hash(config: RunConfig) -> str:
-    """The hash a checkpoint written before :func:`hashed_settings` recorded (see :data:`LATER`)."""
+#: Every setting the config had when the older hash was frozen (luxogp 0.1, 2026-12-22), by section: a setting
+#: added since was not in the config an older checkpoint hashed.  Frozen, like :data:`LATER`.
+LEGACY_KEYS: dict[str, tuple[str, ...]] = {
+    "": ("character", "name", "seed", "workers"),
+    "task": ("duration", "end_on_fall", "goal_sensor", "hit_tolerance", "name", "pace", "params", "rest_time",
+             "term_params", "terms"),
+    "sim": ("backend", "backend_params", "control_rate", "dt", "floor_friction", "gravity", "self_collision",
+            "settle_time", "solver_iterations", "target_smoothing"),
+    "cases": ("count", "goal_range", "min_spacing", "resample_every", "sampling", "sampling_params", "subset",
+              "validate_top", "validation"),
+    "gp": ("age_gap", "constant_mutation_rate", "constant_range", "constant_sigma", "crossover_rate", "cull_after",
+           "cull_by", "elitism", "exclude_terminals", "functions", "generations", "init_depth", "islands", "layers",
+           "max_depth", "max_simulations", "migrants", "migration_interval", "mutation_rate", "population",
+           "selection", "selection_params", "start_from", "start_share", "tournament_size", "tune_miss_weight",
+           "tune_sigma", "tune_simulations", "tune_top"),
+    "fitness": ("distance_unit", "failure_penalty", "miss_radius", "miss_weight", "must_stand", "phase",
+                "phase_clock", "phase_params", "rest_speed", "weights"),
+    "parallel": ("address", "batches_per_worker", "engine", "retries", "time_limit"),
+    "output": ("dir", "plots", "report"),
+    "export": ("basename", "clips", "enabled", "formats", "fps", "goal_marker", "ground", "physics", "preview",
+               "preview_size"),
+}
+
+
+def legacy_config_hash(config: RunConfig) -> str | None:
+    """The hash a checkpoint written before :func:`hashed_settings` recorded (see :data:`LATER`), over the
+    settings the config had then (:data:`LEGACY_KEYS`); None when a setting added since is not at its default
+    (no older checkpoint can have been made with it)."""
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    current = hashed_settings(config)  # the settings away from their defaults
+    for section, value in list(data.items()):
+        known = LEGACY_KEYS.get(section if isinstance(value, dict) else "", ())
+        if isinstance(value, dict):
+            newer = [k for k in value if k not in known]
+            if any(k in current.get(section, {}) for k in newer):
+                return None
+            data[section] = {k: v for k, v in value.items() if k in known}
+        elif section not in known:
+            if section in current:
+                return None
+            del data[section]
     for (section, key), default in LATER.items():
         if data.get(section, {}).get(key) == default:
             data[section] = {k: v for k, v in data[section].items() if k != key}
