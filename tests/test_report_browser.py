@@ -54,10 +54,17 @@ class Page:
         self.requests: list[str] = []
         self.page.on("console", lambda m: m.type == "error" and self.problems.append(f"console: {m.text}"))
         self.page.on("pageerror", lambda e: self.problems.append(f"page error: {e}"))
-        self.page.on("requestfailed", lambda r: self.problems.append(f"request failed: {r.url} {r.failure}"))
+        self.page.on("requestfailed", self._failed)
         self.page.on("response", lambda r: r.status >= 400 and self.problems.append(f"HTTP {r.status}: {r.url}"))
         self.page.on("request", lambda r: self.requests.append(r.url))
         self.allowed = allowed_schemes
+
+    def _failed(self, request) -> None:
+        # a live page's poll that the page itself cancels by navigating away (a click to the sweep page while a
+        # poll is in flight) is aborted, not failed; anything else that fails is a problem
+        if "ERR_ABORTED" in (request.failure or "") and "/api/" in request.url:
+            return
+        self.problems.append(f"request failed: {request.url} {request.failure}")
 
     def open(self, url: str) -> None:
         self.page.goto(url)
