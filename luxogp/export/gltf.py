@@ -157,12 +157,6 @@ def _bind_pose(motion: Motion) -> tuple[np.ndarray, np.ndarray]:
     return quat_to_matrix(motion.world_quat[0]), np.asarray(motion.world_pos[0], dtype=float)
 
 
-def _bound(motion: Motion, i: int, visual) -> TriMesh:
-    """A visual of link ``i`` placed where its link stands in the bind pose (Z-up)."""
-    rotation, position = _bind_pose(motion)
-    return in_link_frame(visual).transformed(rotation[i], position[i])
-
-
 def _skin(buf: _Buffer, motion: Motion, link_nodes: list[int]) -> dict[str, Any]:
     """The links as a skin's joints, with the inverse of each one's bind-pose world matrix (Y-up, column-major)."""
     rotation, position = _bind_pose(motion)
@@ -226,7 +220,9 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
     skins: list[dict[str, Any]] = []
     if options.skeleton:
         skins.append(_skin(buf, first, link_nodes))
-        prims = [_primitive(buf, _bound(first, i, v), materials.get(v.material, v.rgba), joint=i)
+        rotation, position = _bind_pose(first)  # each visual placed where its link stands in the bind pose
+        prims = [_primitive(buf, in_link_frame(v).transformed(rotation[i], position[i]),
+                            materials.get(v.material, v.rgba), joint=i)
                  for i, link in enumerate(first.links) for v in ch.links[link].visuals]
         if prims:
             meshes.append({"name": f"{ch.name}_body", "primitives": prims})

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from luxogp.tasks.base import Episode, Task, TermSet
-from luxogp.tasks.case import Case, cases_of
+from luxogp.tasks.case import Case
 from luxogp.tasks.cases import CaseSchedule, case_schedule, fitness_case_goals, poisson_disk_1d
 from luxogp.tasks.hop import HopTask
 
@@ -49,5 +49,5 @@ def make_task(character: Character, task: TaskConfig, fitness: FitnessConfig) ->
     return tasks.get(task.name)(character, task, fitness)  # the registry checks it is a Task
 
 
-__all__ = ["Case", "CaseSchedule", "cases_of", "Episode", "HopTask", "Task", "TermSet", "case_schedule",
+__all__ = ["Case", "CaseSchedule", "Episode", "HopTask", "Task", "TermSet", "case_schedule",
            "held_out_cases", "fitness_case_goals", "make_task", "poisson_disk_1d"]

@@ -117,9 +117,4 @@ class Case:
         return all(math.isfinite(v) for v in self.values)
 
 
-def cases_of(values: Sequence[Any], names: Sequence[str] = ("goal",)) -> list[Case]:
-    """:meth:`Case.of` over a list."""
-    return [Case.of(v, names) for v in values]
-
-
-__all__ = ["Case", "cases_of"]
+__all__ = ["Case"]
