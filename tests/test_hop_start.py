@@ -160,3 +160,38 @@ def test_the_aim_is_chosen_by_its_neighbourhood_the_same_each_time(monkeypatch):
     template = tool.Template("lamp")
     first = tool.aim(x, template, None)
     assert first == tool.aim(x, template, None) and first in {(a, 30.0, c) for a in (0.7, 0.75) for c in (1.0, 1.2)}
+
+
+SWIVEL = ROOT / "docs" / "results" / "clock_hop_swivel_aimed.sexp"
+PLANE_TEMPLATE = ROOT / "docs" / "results" / "plane_flight_seed1.sexp"
+
+
+def test_the_swivel_clock_turns_on_the_bearing_and_hops_at_every_bearing():
+    # The start of configs/swivel_lamp_goal_in_plane_aimed.yaml: the yaw joint held on the goal's bearing, the
+    # pitch joints on one clock; on the plane's held-out grid it hops on every goal of 15 cm or more.
+    from luxogp.gp.io import tree_line
+
+    ctl = read_controller(SWIVEL)
+    assert ctl.joints[0] == "swivel" and tree_line(ctl.trees[0]) == "goal_bearing"
+    assert ctl.meta["origin"]["fixed"] == "swivel=goal_bearing" and ctl.meta["origin"]["bearings"] == "-45 0 45"
+    ev = evaluate(load_controller(SWIVEL), parse_goals("0.10:0.50:5@-60:60:4"))
+    assert ev.summary["hops"], ev.summary
+    assert ev.summary["falls"] <= 2 and ev.summary["mean_final_error_m"] < 0.10
+
+
+def test_clock_hop_holds_a_fixed_joint_and_tries_every_bearing(tmp_path):
+    out = tmp_path / "swivel.sexp"
+    cmd = [sys.executable, str(ROOT / "tools" / "clock_hop.py"), "--out", str(out), "--character", "swivel_lamp",
+           "--template", str(PLANE_TEMPLATE), "--fixed", "swivel=goal_bearing", "--bearings", "-30", "30",
+           "--generations", "1", "1"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    ctx = load_controller(out)
+    assert ctx.controller.joints == ("swivel", "j0", "j1", "j2") and ctx.task.name == "goal_in_plane"
+    cases = __import__("pandas").read_csv(tmp_path / "swivel_cases.csv")
+    assert sorted(set(cases["bearing"])) == [-30.0, 30.0] and len(cases) == 8  # four goals at both bearings
+
+    bad = subprocess.run([*cmd[:-6], "--fixed", "yaw=goal_bearing", "--generations", "1", "1"],
+                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert bad.returncode != 0 and "--fixed: yaw not among swivel_lamp's joints" in bad.stderr
+    assert "Traceback" not in bad.stderr

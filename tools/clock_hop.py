@@ -24,6 +24,13 @@ plateau, not on a lucky cell.
     python tools/clock_hop.py --out docs/results/clock_hop_lamp.sexp
     python tools/clock_hop.py --aim --out docs/results/clock_hop_lamp_aimed.sexp
 
+For a task with a bearing (the goal in the plane), ``--template`` gives the settings, ``--fixed`` holds a joint
+on a tree of its own instead of a clock (the swivel lamp's yaw on ``goal_bearing``: turn, then hop) and
+``--bearings`` the bearings every goal is tried at, in the search and the aim alike:
+
+    python tools/clock_hop.py --aim --character swivel_lamp --template docs/results/plane_flight_seed1.sexp \
+        --fixed swivel=goal_bearing --bearings -45 0 45 --out docs/results/clock_hop_swivel_aimed.sexp
+
 prints each generation's best, writes the controller and its cases on four goals beside it
 (``clock_hop_lamp_cases.csv``, as a run's ``best_cases.csv``), and prints their gait.  The search is
 seeded: the same arguments write the same file.
@@ -38,6 +45,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from luxogp.api import load_controller, replay
 from luxogp.character import load_character, resolve_character
@@ -97,12 +105,12 @@ def aim(x: np.ndarray, template: Template, backend: str | None) -> tuple[float, 
     cells = list(itertools.product(*AIM_GRID.values()))
     score = {}
     for cell in cells:
-        ctx = load_controller(template.controller(aimed_trees(x, *cell)), base_dir=TEMPLATE.parent,
+        ctx = load_controller(template.controller(aimed_trees(x, *cell)), base_dir=template.base_dir,
                               backend=backend)
-        d = replay(ctx, list(AIM_GOALS))
+        d = replay(ctx, template.goals(AIM_GOALS))
         on = int((d.final_distance <= 0.015).sum())
-        score[cell] = on - 3 * int(d.fall.sum())
-        print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {on}/20 within 1.5 cm, "
+        score[cell] = (on - 3 * int(d.fall.sum())) * 20 / len(d)  # per 20 goals, whatever the bearings
+        print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {on}/{len(d)} within 1.5 cm, "
               f"mean {100 * d.final_distance.mean():.2f} cm, {int(d.fall.sum())} falls", flush=True)
     def neighbourhood(cell) -> float:
         near = [cell]
@@ -120,11 +128,19 @@ def aim(x: np.ndarray, template: Template, backend: str | None) -> tuple[float, 
 class Template:
     """The settings a clock is simulated with (the recipe's: MuJoCo, paced, a rest window), for a character."""
 
-    def __init__(self, character: str) -> None:
-        base = read_controller(TEMPLATE)
-        ch = load_character(resolve_character(character, TEMPLATE.parent))
+    def __init__(self, character: str, path: Path = TEMPLATE, fixed: dict[str, str] | None = None,
+                 bearings: tuple[float, ...] = ()) -> None:
+        base = read_controller(path)
+        self.base_dir = path.parent
+        ch = load_character(resolve_character(character, self.base_dir))
         self.character = character
         self.joints = ch.actuated
+        self.fixed = dict(fixed or {})
+        unknown = sorted(set(self.fixed) - set(self.joints))
+        if unknown:
+            raise SystemExit(f"--fixed: {', '.join(unknown)} not among {character}'s joints ({', '.join(self.joints)})")
+        self.clocked = [j for j in self.joints if j not in self.fixed]  # the joints the clock drives
+        self.bearings = tuple(bearings)
         if character == base.meta["character"]:
             self.meta, self.terminals = base.meta, base.terminals
         else:
@@ -132,14 +148,23 @@ class Template:
             task = TaskConfig.model_validate(base.meta["task"])
             self.terminals = make_task(ch, task, FitnessConfig.model_validate(base.meta["fitness"])).terminals
 
+    def goals(self, distances) -> list:
+        """Each distance at every bearing (or alone, for a task without one)."""
+        return [(d, b) for d in distances for b in self.bearings] if self.bearings else list(distances)
+
     def controller(self, trees: list[str]) -> Controller:
+        """The controller of the clocked joints' trees, the fixed joints' own trees in their places."""
+        clocked = iter(trees)
+        trees = [self.fixed[j] if j in self.fixed else next(clocked) for j in self.joints]
         tokens = tuple(tuple(parse_tree(parse(t)[0], set(self.terminals))) for t in trees)
         return Controller(tuple(self.joints), tuple(self.terminals), tokens, dict(self.meta))
 
 
 def gait(trees: list[str], template: Template, goal: float, backend: str | None):
-    ctx = load_controller(template.controller(trees), base_dir=TEMPLATE.parent, backend=backend)
-    return replay(ctx, [goal], gait=True).iloc[0]
+    """The gait on the goal, at its worst bearing: the row of the bearing scored lowest."""
+    ctx = load_controller(template.controller(trees), base_dir=template.base_dir, backend=backend)
+    rows = replay(ctx, template.goals([goal]), gait=True)
+    return rows.iloc[0] if len(rows) == 1 else rows
 
 
 def score_any(r, goal: float) -> float:
@@ -155,14 +180,29 @@ def score_forward(r, goal: float) -> float:
                                    + max(travel, -0.2)) - r.fall - 0.05 * max(0.0, r.take_offs_per_s - 3)
 
 
+def score_all(score, rows, goal: float) -> float:
+    """A score over several bearings: their mean, so a clock that hops at every bearing wins."""
+    if isinstance(rows, pd.DataFrame):
+        return float(np.mean([score(r, goal) for r in rows.itertuples()]))
+    return score(rows, goal)
+
+
+def worst(score, rows, goal: float):
+    """The row to report: the bearing scored lowest."""
+    if isinstance(rows, pd.DataFrame):
+        return min(rows.itertuples(), key=lambda r: score(r, goal))
+    return rows
+
+
 def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4):
-    low, high = bounds(len(template.joints))
+    low, high = bounds(len(template.clocked))
     mean = start
     best = (-math.inf, None, None)
     for g in range(generations):
         xs = np.clip(mean + sigma * (high - low) * rng.standard_normal((lam, len(low))), low, high)
         rows = [gait(clock_trees(x), template, goal, backend) for x in xs]
-        scores = [score(r, goal) for r in rows]
+        scores = [score_all(score, r, goal) for r in rows]
+        rows = [worst(score, r, goal) for r in rows]
         order = np.argsort([-s for s in scores])
         if scores[order[0]] > best[0]:
             best = (scores[order[0]], xs[order[0]], rows[order[0]])
@@ -184,10 +224,19 @@ def main(argv=None) -> int:
     ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
     ap.add_argument("--character", default="lamp", help="a character's name or folder (default: the lamp)")
     ap.add_argument("--aim", action="store_true", help="a third stage: the hops shrink as the X nears")
+    ap.add_argument("--template", type=Path, default=TEMPLATE,
+                    help="a controller file whose settings (task, simulation, fitness) the clock is tried with")
+    ap.add_argument("--fixed", action="append", default=[], metavar="JOINT=TREE",
+                    help="hold a joint on a tree of its own instead of a clock (e.g. swivel=goal_bearing)")
+    ap.add_argument("--bearings", type=float, nargs="+", default=(), metavar="DEG",
+                    help="for a task with a bearing: try every goal at these bearings")
     args = ap.parse_args(argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    template = Template(args.character)
-    low, high = bounds(len(template.joints))
+    fixed = dict(f.split("=", 1) for f in args.fixed if "=" in f)
+    if len(fixed) != len(args.fixed):
+        raise SystemExit("--fixed: give JOINT=TREE")
+    template = Template(args.character, args.template, fixed, tuple(args.bearings))
+    low, high = bounds(len(template.clocked))
     rng = np.random.default_rng(args.seed)
     print("stage 1: a rhythm that leaves the floor")
     x = search(rng, rng.uniform(low, high), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
@@ -196,6 +245,10 @@ def main(argv=None) -> int:
     x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal,
                args.backend)
     origin = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal}
+    if fixed:
+        origin["fixed"] = " ".join(f"{j}={t}" for j, t in fixed.items())
+    if args.bearings:
+        origin["bearings"] = " ".join(f"{b:g}" for b in args.bearings)
     if args.aim:
         print("stage 3: aim, the hops shrinking as the X nears")
         s0, reach, stop = aim(x, template, args.backend)
@@ -208,7 +261,7 @@ def main(argv=None) -> int:
     ctl.meta["origin"] = origin
     write_controller(ctl, args.out)
     # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
-    cases = replay(load_controller(args.out), list(CASE_GOALS), gait=True)
+    cases = replay(load_controller(args.out), template.goals(CASE_GOALS), gait=True)
     table = write_table(cases, args.out.with_name(f"{args.out.stem}_cases.csv"))
     print(f"wrote {args.out} and {table}")
     for r in cases.itertuples():
