@@ -6,7 +6,7 @@
 #   - the best of run chosen on 8 validation goals it never trained on;
 #   - a 1 s rest window after the allotment, the final distance read at its end;
 #   - falls weighing 3 (30 cm of distance), so a lunge that lands on the X loses to a hop that stands;
-#   - an allotment that grows with the goal's distance (task.pace: 0.1 m/s, 6 s at 60 cm), so a far
+#   - an allotment that grows with the goal's distance (task.params.pace: 0.1 m/s, 6 s at 60 cm), so a far
 #     goal asks for no faster a gait than a near one;
 #   - after the last generation, the constants of the 2 best controllers tuned by sep-CMA-ES;
 #   - the MuJoCo backend: the same settings gave 4 robust controllers of seeds 1-5 on MuJoCo against
@@ -22,7 +22,8 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
-  pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
+  params:
+    pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
 sim:
   backend: mujoco         # pip install luxogp brings it; pybullet stays the default
   dt: 1/240

@@ -13,7 +13,8 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
-  pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
+  params:
+    pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
 sim:
   backend: mujoco         # pip install luxogp brings it; pybullet stays the default
   dt: 1/240

@@ -11,7 +11,8 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0
-  pace: 0.1
+  params:
+    pace: 0.1
 sim:
   backend: mujoco
   dt: 1/240

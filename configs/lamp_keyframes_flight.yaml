@@ -10,9 +10,9 @@ task:
   duration: 2.0
   hit_tolerance: 0.015
   rest_time: 1.0
-  pace: 0.1               # the hop recipe's: a goal beyond 0.2 m gets goal / 0.1 s
   terms: [chatter, shuffle]   # hop_flight's flight terms, added to the keys
   params:
+    pace: 0.1               # the hop recipe's: a goal beyond 0.2 m gets goal / 0.1 s
     keys:
       - {t: 0.4, joints: {j0: 20, j1: -25, j2: 25}, weight: 2.0}    # crouch: lean in, arms folded, head low
       - {t: 0.7, min_height: 0.03, weight: 1.0}                        # in the air: base 1.75 cm off the floor

@@ -10,8 +10,8 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0
-  pace: 0.1               # the hop recipe's: a goal beyond 0.3 m gets goal / 0.1 s
   params:
+    pace: 0.1               # the hop recipe's: a goal beyond 0.3 m gets goal / 0.1 s
     pole_distance: 0.18
     height_range: [0.24, 0.32]
     contact_links: [head]

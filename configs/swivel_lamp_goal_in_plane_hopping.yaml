@@ -10,8 +10,8 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
   rest_time: 1.0
-  pace: 0.1               # the hop recipe's
   params:
+    pace: 0.1               # the hop recipe's
     bearing_range: [-60, 60]
 sim:
   backend: mujoco

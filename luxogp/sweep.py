@@ -57,7 +57,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp.analysis.stats import cliffs_delta, computational_effort, fisher_p, holm, rank_sum_p
 from luxogp.analysis.tables import GOOD, finished_runs, read_table
-from luxogp.config import RunConfig, load_config, read_yaml
+from luxogp.config import RunConfig, load_config, moved_key, read_yaml
 from luxogp.core.schema import describe
 from luxogp.errors import ConfigError, LuxoError
 from luxogp.results.folder import BEST, CACHE_JOURNAL, CHECKPOINT, CONFIG, LOG, claim, exclusive, write_table
@@ -146,12 +146,13 @@ def varied_keys(sweep: SweepConfig) -> list[str]:
 
 def check_overrides(sweep: SweepConfig, extra: dict[str, Any] | None, path: str | Path) -> None:
     """Refuse an override of a key the sweep varies: every run would be labelled with a value it did not run."""
-    for key in extra or {}:
-        for varied in varied_keys(sweep):
+    for given in extra or {}:
+        key = moved_key(given)  # task.pace is task.params.pace
+        for varied in map(moved_key, varied_keys(sweep)):
             if key == varied or key.startswith(f"{varied}.") or varied.startswith(f"{key}."):
                 what = ("runs each of its seeds (seeds: in the sweep file)" if varied == "seed"
                         else f"varies {varied} over its values (values: in the sweep file)")
-                raise ConfigError(f"--set {key}: the sweep {what}; change the sweep file, or run one config "
+                raise ConfigError(f"--set {given}: the sweep {what}; change the sweep file, or run one config "
                                   f"with luxogp run", path)
         if key == "export" or key.startswith("export."):
             raise ConfigError(f"--set {key}: a sweep's runs do not export; export a run's best "
@@ -328,7 +329,7 @@ def simulated_seconds(run_dir: Path) -> float | None:
 
     Each distinct (individual, goal) case is simulated once and journalled, training, validation
     and tuning alike, so the journal is the run's whole cost.  A case lasts its allotment and the
-    rest window; with ``task.pace`` the allotment grows with the goal (the case's first parameter),
+    rest window; with hop's ``pace`` the allotment grows with the goal (the case's first parameter),
     so arms with different case lengths are compared in seconds, not in cases.  None without a
     journal (tables written before runs kept one).
     """
@@ -336,16 +337,18 @@ def simulated_seconds(run_dir: Path) -> float | None:
     if not journal.is_file():
         return None
     task = load_config(run_dir / CONFIG).task
+    seconds: dict[float, float] = {}  # a case's length by its goal distance (the task's allotment, once each)
     total = 0.0
     with open(journal, encoding="utf-8") as f:
         for line in f:
             if not line.strip():
                 continue
             _key, cases = json.loads(line)
-            if task.pace is None:
-                total += len(cases) * task.case_time
-            else:
-                total += sum(task.allotment(float(case[0])) + task.rest_time for case in cases)
+            for case in cases:
+                goal = float(case[0])
+                if goal not in seconds:
+                    seconds[goal] = task.allotment(goal) + task.rest_time
+                total += seconds[goal]
     return total
 
 

@@ -77,6 +77,7 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     from luxogp.results.checkpoint import (
         LATER,
         LEGACY_KEYS,
+        MOVED,
         UNHASHED,
         config_hash,
         hashed_settings,
@@ -100,12 +101,29 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     assert config_hash(LaterRun.model_validate({**config.to_dict(), "task": {"new_knob": 1.0}})) != config_hash(config)
 
     data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    params = dict(data["task"]["params"])  # hop's own settings were task.* keys then
+    data["task"] = {**data["task"], **{k: params.pop(k) for k in MOVED}, "params": params}
     data = {k: ({kk: vv for kk, vv in v.items() if kk in LEGACY_KEYS[k]} if isinstance(v, dict) else v)
             for k, v in data.items() if isinstance(v, dict) or k in LEGACY_KEYS[""]}
     for section, key in LATER:
         del data[section][key]  # as the config was before the key existed
     assert legacy_config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
     assert legacy_config_hash(load_config(overrides={"export.skeleton": True})) is None  # no older run had it
+
+
+def test_a_checkpoint_written_before_hops_settings_moved_into_its_params_still_matches():
+    """The config of a run checkpointed with task.pace at the task's level (the hash leaving defaults out), and
+    the hash its checkpoint recorded; the moved keys are read back into task.params."""
+    from luxogp.config import load_config
+    from luxogp.results.checkpoint import config_hash, moved_config_hash
+
+    config = load_config(ROOT / "tests" / "fixtures" / "moved_run_config.yaml")
+    assert config.task.params["pace"] == 0.1 and config.task.params["bearing_range"] == (-60.0, 60.0)
+    assert moved_config_hash(config) == "9419768af4efc35cfa358df0cd062a0b25526712b839d1f81f20f78c7786f4e7"
+    assert config_hash(config) != moved_config_hash(config)  # the new hash sees pace among the params
+    moved_back = load_config(data={**config.to_dict(), "task": {**config.to_dict()["task"], "params": {
+        "bearing_range": [-60.0, 60.0], "pace": 0.1}}})  # written the new way: the same run, the same hashes
+    assert config_hash(moved_back) == config_hash(config) and moved_config_hash(moved_back) == moved_config_hash(config)
 
 
 def test_a_checkpoint_the_older_code_wrote_still_matches_its_config():

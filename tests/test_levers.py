@@ -488,10 +488,11 @@ def test_a_paced_case_gets_distance_over_pace_and_a_near_one_keeps_the_duration(
     from luxogp.api import load_controller, replay
 
     hop = load_controller(ROOT / "docs" / "results" / "gen50_seed1.sexp")
-    assert hop.task.duration == 3.0 and hop.task.pace is None and hop.task.rest_time == 0.0
+    assert hop.task.duration == 3.0 and hop.task.params["pace"] is None and hop.task.rest_time == 0.0
 
-    def with_task(**update):
-        return dataclasses.replace(hop, task=hop.task.model_copy(update=update))
+    def with_task(pace=None, **update):
+        params = {**hop.task.params, "pace": pace}
+        return dataclasses.replace(hop, task=hop.task.model_copy(update={**update, "params": params}))
 
     goals = [0.03125, 0.125, 0.1875]  # at 1/16 m/s: 0.5 s (the duration), 2 s and 3 s, all exact in floats
     published = replay(hop, goals)
@@ -532,7 +533,8 @@ def test_paced_clips_are_as_long_as_their_cases():
     from luxogp.export.motion import record_motions
 
     hop = load_controller(ROOT / "docs" / "results" / "gen50_seed1.sexp")
-    paced = dataclasses.replace(hop, task=hop.task.model_copy(update={"duration": 0.5, "pace": 0.125}))
+    params = {**hop.task.params, "pace": 0.125}
+    paced = dataclasses.replace(hop, task=hop.task.model_copy(update={"duration": 0.5, "params": params}))
     near, far = record_motions(paced, [0.05, 0.125], fps=24.0)
     assert (near.duration, far.duration) == (0.5, 1.0) and (near.n_frames, far.n_frames) == (13, 25)
 
@@ -543,6 +545,7 @@ def test_pace_is_checked():
     assert TaskConfig(duration=3.0, pace=0.125).allotment(0.25) == 3.0
     assert TaskConfig(duration=3.0, pace=0.125).allotment(0.5) == 4.0
     assert TaskConfig(duration=3.0).allotment(5.0) == 3.0
-    with pytest.raises(ConfigError, match="task.pace"):
-        tiny_config(**{"task.pace": 0.0})
-    assert tiny_config(**{"task.name": "goal_in_plane", "task.pace": 0.1}).task.pace == 0.1  # hop's kin honour it
+    with pytest.raises(ConfigError, match="task.params.pace: 0 is outside"):
+        tiny_config(**{"task.params.pace": 0.0})
+    plane = tiny_config(**{"task.name": "goal_in_plane", "task.params.pace": 0.1}).task  # hop's kin read it
+    assert plane.params["pace"] == 0.1 and plane.allotment(0.5) == 5.0

@@ -209,8 +209,12 @@ def test_a_plain_python_task_with_its_own_term_runs_and_is_listed(test_plugin, t
 
 
 def test_a_task_whose_cases_all_take_the_same_time_refuses_a_pace(test_plugin):
-    with pytest.raises(ConfigError, match="task.pace: task 'reach' gives every case the same allotment"):
-        tiny_config(**{"task.name": "reach", "task.pace": 0.1})
+    # pace is hop's own parameter: a task not built on hop says it does not read it, under either spelling
+    for key in ("task.params.pace", "task.pace"):
+        with pytest.raises(ConfigError, match="task.params.pace: task 'reach' does not read it"):
+            tiny_config(**{"task.name": "reach", key: 0.1})
+    reach = tiny_config(**{"task.name": "reach"}).task
+    assert reach.allotment(5.0) == reach.allotment(0.1) == reach.duration  # every case the duration
 
 
 def test_a_task_whose_cases_have_two_parameters_runs_resumes_and_exports(test_plugin, tmp_path):
@@ -250,7 +254,7 @@ def test_a_task_brings_its_own_parameter_model(test_plugin, tmp_path):
         tiny_config(**{"task.name": "reach_aside", "task.params": {"side_rang": 0.02}})
     with pytest.raises(ConfigError, match=r"task\.params\.side_range: Input should be less than or equal to 0\.5"):
         tiny_config(**{"task.name": "reach_aside", "task.params": {"side_range": 2}})
-    with pytest.raises(ConfigError, match=r"task\.params: task 'hop' takes no params \(got side_range\)$"):
+    with pytest.raises(ConfigError, match=r"task\.params\.side_range: unknown key \(task 'hop'\)$"):
         tiny_config(**{"task.params": {"side_range": 0.02}})
 
 
@@ -274,13 +278,16 @@ def test_a_misspelt_plugin_target_is_found_by_check_before_a_run(clean_registrie
 
 
 def test_a_setting_a_task_does_not_read_is_refused(test_plugin):
-    # reach is plain Python: it has no step code that reads goal_sensor or end_on_fall
-    assert tiny_config(**{"task.name": "reach"}).task.goal_sensor == "allotment"  # the defaults pass
-    for key, value in (("task.end_on_fall", True), ("task.goal_sensor", "always")):
-        with pytest.raises(ConfigError, match=f"{key}: task 'reach' does not read it"):
-            tiny_config(**{"task.name": "reach", key: value})
-        assert tiny_config(**{key: value}).task.name == "hop"  # hop (and its subclasses) read both
-    assert tiny_config(**{"task.name": "stick_hop", "task.end_on_fall": True}).task.end_on_fall
+    # reach is plain Python, not built on hop: goal_sensor and end_on_fall are not among its params
+    assert tiny_config(**{"task.name": "reach"}).task.params == {}
+    for key, value in (("end_on_fall", True), ("goal_sensor", "always")):
+        for given in (f"task.params.{key}", f"task.{key}"):  # the old spelling is read as the new one
+            with pytest.raises(ConfigError, match=f"task.params.{key}: task 'reach' does not read it"):
+                tiny_config(**{"task.name": "reach", given: value})
+            assert tiny_config(**{given: value}).task.params[key] == value  # hop (and its kin) read both
+    assert tiny_config(**{"task.name": "stick_hop", "task.end_on_fall": True}).task.params["end_on_fall"]
+    with pytest.raises(ConfigError, match="task.pace and task.params.pace differ"):
+        tiny_config(**{"task.pace": 0.1, "task.params.pace": 0.2})
 
 
 def test_a_task_whose_result_does_not_match_its_layout_is_one_line(clean_registries):

@@ -65,6 +65,13 @@ def test_set_on_a_key_a_variant_sets_is_refused_and_others_are_not(tmp_path):
     with pytest.raises(ConfigError, match="varies gp.population"):
         run_sweep(SMOKE, tmp_path / "out", extra={"gp.population": 30})
 
+    paced = tmp_path / "pace.yaml"  # hop's pace, varied under its new name and overridden under its old one
+    paced.write_text(yaml.safe_dump({"name": "pace", "base": str(ROOT / "configs" / "lamp_hop_quick_scratch.yaml"),
+                                     "vary": "task.params.pace", "values": [0.1, 0.2]}))
+    with pytest.raises(ConfigError, match="--set task.pace: the sweep varies task.params.pace"):
+        run_sweep(paced, tmp_path / "out", extra={"task.pace": 0.3})
+    assert not (tmp_path / "out").exists()
+
 
 def test_a_finished_sweep_asked_for_another_config_says_so_before_running_anything(finished, tmp_path):
     before = snapshot(finished)

@@ -8,7 +8,7 @@
 # simulated cases, gp.generations 60 so that the budget ends the run.
 name: recipe_candidate
 base: ../lamp_hop_tuned.yaml
-set: {task.rest_time: 1.0, task.goal_sensor: always, gp.max_simulations: 25000, gp.generations: 60,
+set: {task.rest_time: 1.0, task.params.goal_sensor: always, gp.max_simulations: 25000, gp.generations: 60,
       cases.count: 16, cases.sampling: stratified, cases.subset: 4, cases.validation: 8, cases.validate_top: 3,
       gp.selection: tournament, gp.tune_top: 3, gp.tune_simulations: 3000, fitness.phase_clock: simulations}
 vary: fitness.weights.fall

@@ -11,7 +11,7 @@ base: ../lamp_hop_tuned.yaml
 set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16,
       cases.sampling: stratified, cases.subset: 4, cases.validation: 8, cases.validate_top: 3,
       gp.selection: tournament, gp.tune_top: 2, gp.tune_simulations: 6700, fitness.weights.fall: 3.0}
-vary: task.pace
+vary: task.params.pace
 values: [0.1]
 seeds: [2, 3, 4, 5, 1]
 heldout: "0.05:0.60:20"  # each finished run scored on the 20 held-out goals at once

@@ -6,7 +6,7 @@
 # distance), so stopping on the X pays. Everything else as recipe_pace.
 name: recipe_pace_miss
 base: ../lamp_hop_tuned.yaml
-set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16, task.pace: 0.1,
+set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16, task.params.pace: 0.1,
       cases.sampling: stratified, cases.subset: 4, cases.validation: 8, cases.validate_top: 3,
       gp.selection: tournament, gp.tune_top: 2, gp.tune_simulations: 6700, fitness.weights.fall: 3.0}
 vary: fitness.miss_weight

@@ -9,7 +9,7 @@
 # in recipe_pace come first.
 name: recipe_pace_race
 base: ../lamp_hop_tuned.yaml
-set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16, task.pace: 0.1,
+set: {task.rest_time: 1.0, gp.max_simulations: 50000, gp.generations: 60, cases.count: 16, task.params.pace: 0.1,
       cases.sampling: stratified, cases.subset: 4, cases.validation: 8, cases.validate_top: 3,
       gp.selection: tournament, gp.tune_top: 2, gp.tune_simulations: 6700, fitness.weights.fall: 3.0,
       gp.population: 750, gp.islands: 3, gp.migrants: 0}

@@ -81,6 +81,10 @@ def own_params(field: str, reg: registry.Registry, owner: str, where: str):
     return model_validator(mode="after")(check)
 
 
+#: hop's settings that were ``task.*`` keys before they became its own (``task.params``): still read there
+MOVED_TO_PARAMS = ("goal_sensor", "end_on_fall", "pace")
+
+
 class TaskConfig(Section):
     name: Annotated[str, registered(registry.tasks)] = "hop"
     duration: Quantity(0.01, MAX_CASE_TIME, "s") = 3.0
@@ -88,22 +92,33 @@ class TaskConfig(Section):
     # s the case runs on after the allotment, the controller still acting: the final distance
     # and pose are read at its end (hits count only within the allotment)
     rest_time: Seconds = 0.0
-    # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
-    # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
-    goal_sensor: Literal["allotment", "always"] = "allotment"
-    # a fall ends the case there and then: the final distance and pose are read at the fall (early
-    # termination), so a crawl cannot slide onto the X while a hop that falls late keeps its distance
-    end_on_fall: bool = False
-    # m/s: the allotment grows with the goal's distance, a case whose goal lies farther than
-    # duration * pace getting distance / pace s, so a far goal asks for no faster a gait than a near
-    # one (null: every case gets duration)
-    pace: Quantity(0.001, 10.0, "m/s") | None = None
     # the task's own parameters, checked against its model (``Task.Params``, a pydantic model)
     params: dict[str, Any] = Field(default_factory=dict)
     # style terms added to the task's own (luxogp.tasks.TermSet: hop_flight's chatter and shuffle can be
     # added to any built-in task), and their term sets' parameters
     terms: list[str] = Field(default_factory=list)
     term_params: dict[str, Any] = Field(default_factory=dict)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _moved_to_params(cls, data: Any) -> Any:
+        """``task.pace``, ``task.goal_sensor`` and ``task.end_on_fall`` as configs and controller files written
+        before they became hop's own parameters give them: read as ``task.params.<key>``."""
+        if not isinstance(data, dict) or not any(k in data for k in MOVED_TO_PARAMS):
+            return data
+        data, params = dict(data), data.get("params")
+        params = dict(params) if isinstance(params, dict) else ({} if params is None else params)
+        if not isinstance(params, dict):
+            return data  # the field's own check says what is wrong with it
+        for key in MOVED_TO_PARAMS:
+            if key in data:
+                value = data.pop(key)
+                if key in params and params[key] != value:
+                    raise ValueError(f"task.{key} and task.params.{key} differ ({value!r}, {params[key]!r}): "
+                                     f"give it once, as task.params.{key}")
+                params[key] = value
+        data["params"] = params
+        return data
 
     @model_validator(mode="after")
     def _task_params(self) -> TaskConfig:
@@ -114,13 +129,11 @@ class TaskConfig(Section):
             task = registry.tasks.get(self.name)  # a luxogp.tasks.Task subclass (the registry checks it)
         except registry.RegistryError as exc:
             raise ValueError(exc.message) from None
-        if self.pace is not None and not task.paced:
-            raise ValueError(f"task.pace: task '{self.name}' gives every case the same allotment "
-                             f"(task.duration); it cannot grow with the goal's distance")
-        for key in ("goal_sensor", "end_on_fall"):  # a setting a task would silently ignore is refused
-            if key not in task.honours and getattr(self, key) != type(self).model_fields[key].default:
-                raise ValueError(f"task.{key}: task '{self.name}' does not read it (leave it at "
-                                 f"{type(self).model_fields[key].default!r})")
+        fields = task.Params.model_fields if task.Params is not None else {}
+        for key in MOVED_TO_PARAMS:  # hop's own settings, on a task not built on hop: say so, not "unknown key"
+            if key in self.params and key not in fields:
+                raise ValueError(f"task.params.{key}: task '{self.name}' does not read it (a setting of hop and "
+                                 f"the tasks built on it)")
         if task.Params is None and self.params:
             raise ValueError(f"task.params: task '{self.name}' takes no params "
                              f"(got {', '.join(map(str, self.params))})")
@@ -174,8 +187,9 @@ class TaskConfig(Section):
         return self.duration + self.rest_time
 
     def allotment(self, distance: float) -> float:
-        """The allotment of a case whose goal lies ``distance`` m from the start (s)."""
-        return self.duration if self.pace is None else max(self.duration, distance / self.pace)
+        """The allotment of a case whose goal lies ``distance`` m from the start (s): the task's to say
+        (:meth:`luxogp.tasks.Task.allotment`; hop's ``pace`` grows it with the goal)."""
+        return registry.tasks.get(self.name).allotment(self, distance)
 
     def check_goal(self, distance: float, what: str = "") -> None:
         """Refuse a goal distance outside 0–MAX_GOAL m, or one whose allotment (``pace``) would be too long."""
@@ -183,7 +197,8 @@ class TaskConfig(Section):
         if not (math.isfinite(distance) and 0.0 <= distance <= MAX_GOAL):
             raise ValueError(f"{what}goal {shown(distance)} m is outside {span(0.0, MAX_GOAL, 'm')}")
         if self.allotment(distance) + self.rest_time > MAX_CASE_TIME:
-            raise ValueError(f"{what}a goal {shown(distance)} m away at task.pace {shown(self.pace)} m/s is "
+            raise ValueError(f"{what}a goal {shown(distance)} m away at task.params.pace "
+                             f"{shown(self.params.get('pace'))} m/s is "
                              f"allotted {shown(self.allotment(distance))} s; a case may last at most "
                              f"{shown(MAX_CASE_TIME)} s (with task.rest_time)")
 
@@ -482,7 +497,7 @@ def load_config(
     if data:
         raw = _merge(raw, data)
     for key, value in parse_overrides(overrides, source):
-        _set_path(raw, key, value, source)
+        _set_path(raw, moved_key(key), value, source)
     config = validate(raw, source)
     if path is not None:
         config._base_dir = Path(path).parent
@@ -520,6 +535,14 @@ def validate(raw: dict[str, Any], source: str = "<config>") -> RunConfig:
         return RunConfig.model_validate(raw)
     except ValidationError as exc:
         raise ConfigError(describe(exc, raw, RunConfig), source) from None
+
+
+def moved_key(key: str) -> str:
+    """An override's key path, ``task.pace`` (and the others of :data:`MOVED_TO_PARAMS`) read as the
+    ``task.params.pace`` it became, so that ``--set task.pace=...`` overrides the config's value."""
+    section, _, rest = key.partition(".")
+    head = rest.split(".", 1)[0]
+    return f"task.params.{rest}" if section == "task" and head in MOVED_TO_PARAMS else key
 
 
 def parse_overrides(overrides: list[str] | dict[str, Any] | None, source: str):

@@ -83,23 +83,77 @@ _ABSENT = object()
 
 def hashed_settings(config: RunConfig) -> dict[str, Any]:
     """What a checkpoint's config hash covers: every setting that is not at its default (a section's
-    settings against that section's defaults), the speed settings (:data:`UNHASHED`) left out.
+    settings against that section's defaults, a plugin's ``*params`` against its model's), the speed
+    settings (:data:`UNHASHED`) left out.
 
-    So a setting luxogp adds later, at a default that keeps the old behaviour, leaves the hash of a run
-    checkpointed before it unchanged, and nothing has to be listed for it to resume."""
-    data = config.to_dict()
+    So a setting luxogp or a plugin adds later, at a default that keeps the old behaviour, leaves the hash
+    of a run checkpointed before it unchanged, and nothing has to be listed for it to resume."""
+    out = _away_from_defaults(config.to_dict(), _section_defaults(config))
+    for section, value in out.items():
+        for key, params in list(value.items()) if isinstance(value, dict) else ():
+            if key.endswith("params") and isinstance(params, dict):
+                filled = _filled_params(getattr(config, section), key)
+                value[key] = {k: v for k, v in params.items() if filled.get(k, _ABSENT) != v}
+                if not value[key]:
+                    del value[key]
+    return out
+
+
+def _section_defaults(config: RunConfig) -> dict[str, Any]:
+    """Each field's default: a section's as plain data, the rest as they are."""
+    out = {}
+    for key, field in type(config).model_fields.items():
+        default = field.get_default(call_default_factory=True)
+        out[key] = _plain_dump(default) if isinstance(default, BaseModel) else default
+    return out
+
+
+def _away_from_defaults(data: dict[str, Any], defaults: dict[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in data.items():
         if key in UNHASHED:
             continue
-        field = type(config).model_fields[key]
-        default = field.get_default(call_default_factory=True)
-        if isinstance(default, BaseModel):
-            default = _plain_dump(default)
+        default = defaults[key]
+        if isinstance(value, dict) and isinstance(default, dict):
             out[key] = {k: v for k, v in value.items() if default.get(k, _ABSENT) != v}
         elif value != default:
             out[key] = value
     return out
+
+
+def _filled_params(section: BaseModel, key: str) -> dict[str, Any]:
+    """What a section's ``key`` (a plugin's params) is when a config gives none: its model's defaults, filled
+    in by the section's validation; {} when the model needs some (key poses' ``keys``)."""
+    from luxogp.config import _plain
+
+    try:
+        empty = type(section).model_validate({**section.model_dump(mode="python"), key: {}})
+    except ValueError:  # pydantic's ValidationError is one
+        return {}
+    return _plain(getattr(empty, key))
+
+
+#: The task settings that became hop's own parameters (``task.params``) on 2026-12-22, with the defaults
+#: they had as ``task.*`` keys.  Frozen, like :data:`LATER`.
+MOVED = {"goal_sensor": "allotment", "end_on_fall": False, "pace": None}
+
+
+def _before_the_move(data: dict[str, Any]) -> dict[str, Any]:
+    """A config's plain data as it was before :data:`MOVED` went into ``task.params``."""
+    task = dict(data["task"])
+    params = dict(task.get("params") or {})
+    for key, default in MOVED.items():
+        task[key] = params.pop(key, default)
+    return {**data, "task": {**task, "params": params}}
+
+
+def moved_config_hash(config: RunConfig) -> str:
+    """The hash a checkpoint written between :func:`hashed_settings` and the move of :data:`MOVED` recorded:
+    every setting away from its section's default, the moved ones at the task's level, params whole."""
+    defaults = _section_defaults(config)
+    defaults["task"] = {**defaults["task"], **MOVED}
+    data = _away_from_defaults(_before_the_move(config.to_dict()), defaults)
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
 
 
 def config_hash(config: RunConfig) -> str:
@@ -134,8 +188,10 @@ def legacy_config_hash(config: RunConfig) -> str | None:
     """The hash a checkpoint written before :func:`hashed_settings` recorded (see :data:`LATER`), over the
     settings the config had then (:data:`LEGACY_KEYS`); None when a setting added since is not at its default
     (no older checkpoint can have been made with it)."""
-    data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
-    current = hashed_settings(config)  # the settings away from their defaults
+    data = {k: v for k, v in _before_the_move(config.to_dict()).items() if k not in UNHASHED}
+    defaults = _section_defaults(config)
+    defaults["task"] = {**defaults["task"], **MOVED}
+    current = _away_from_defaults(data, defaults)  # the settings away from their defaults
     for section, value in list(data.items()):
         known = LEGACY_KEYS.get(section if isinstance(value, dict) else "", ())
         if isinstance(value, dict):
@@ -294,7 +350,8 @@ class Checkpoint:
 
     def check(self, config: RunConfig, character_digest: str) -> None:
         """Refuse, with one line, a checkpoint made with another config, character or library version."""
-        if self.identity.config_sha256 not in (config_hash(config), legacy_config_hash(config)):
+        if self.identity.config_sha256 not in (config_hash(config), moved_config_hash(config),
+                                               legacy_config_hash(config)):
             raise CheckpointError("was made with a different config (config.yaml was changed?); "
                                   "start a new run instead", self.path)
         if self.identity.character_digest != character_digest:

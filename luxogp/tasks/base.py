@@ -59,10 +59,6 @@ class Task:
     Params: ClassVar[type[BaseModel] | None] = None
     #: what ``luxogp list terms`` says of each of the layout's terms
     TERMS_HELP: ClassVar[Mapping[str, str]] = {}
-    #: its episodes take their allotment from ``task.pace`` (a config setting it for any other task is refused)
-    paced: ClassVar[bool] = False
-    #: the ``task.*`` settings among ``goal_sensor`` and ``end_on_fall`` it reads (any other may not be set)
-    honours: ClassVar[frozenset[str]] = frozenset()
     #: layout columns ``luxogp evaluate`` counts over the held-out cases (column -> what a case did), e.g. limbo's pole
     counts: ClassVar[Mapping[str, str]] = {}
     #: a replay with other ``task.params`` that ``luxogp evaluate`` also counts: ``{"params": {...}, "counts": {...}}``
@@ -115,6 +111,12 @@ class Task:
     def term_outputs(self) -> int:
         """How many of the case code's outputs are the added term sets' (the last ones)."""
         return sum(len(added.step_code().outputs) for added in self.term_sets)
+
+    @classmethod
+    def allotment(cls, task: TaskConfig, distance: float) -> float:
+        """The allotment (s) of a case whose goal lies ``distance`` m from the start: ``task.duration`` unless
+        the task grows it with the goal (hop's ``pace``); its episodes run this and ``task.rest_time``."""
+        return task.duration
 
     def case(self, value: Any) -> Case:
         """A case of this task from what a user, a config or a table gives (``0.3``, ``(0.4, 0.27)``, a
@@ -174,8 +176,8 @@ class Episode:
     def __init__(self, task: Task, case: Case) -> None:
         self.task = task
         self.case = task.case(case)
-        #: s the case is simulated: by default the task config's allotment and rest window (a paced task's
-        #: episodes set their own); the one definition of a case's duration
+        #: s the case is simulated: by default the task config's allotment and rest window (a task whose
+        #: allotment grows with the goal, hop with its ``pace``, sets its own); the one definition of a case's duration
         self.case_time: float = task.task.case_time
         self.failed = False
         #: the terminals' values after the last ``observe``, in ``task.terminals`` order

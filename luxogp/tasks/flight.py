@@ -33,7 +33,7 @@ from luxogp.sim.program import StepCode
 from luxogp.tasks.base import Episode, Task, TermSet
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
-from luxogp.tasks.hop import HopTask
+from luxogp.tasks.hop import GoalParams, HopTask
 
 TERMS = {"chatter": 0.5, "shuffle": 0.5}  # with their default weights
 LAYOUT = Layout(
@@ -110,12 +110,16 @@ class FlightTerms(TermSet):
         return [chatter, shuffle]
 
 
+class FlightHopParams(FlightParams, GoalParams):
+    """``task.params`` of hop_flight: hop's and the flight terms'."""
+
+
 class FlightHopTask(HopTask):
     """Hop to the X, and get there in hops: hop with the flight terms built in."""
 
     name = "hop_flight"
     layout = LAYOUT
-    Params = FlightParams
+    Params = FlightHopParams
     TERMS_HELP = {
         **HopTask.TERMS_HELP,
         "chatter": "take-offs a second before arrival over task.params.max_take_offs (1 at that rate or more)",
@@ -124,4 +128,5 @@ class FlightHopTask(HopTask):
 
     def __init__(self, character, task, fitness) -> None:
         super().__init__(character, task, fitness)
-        self.term_sets = (FlightTerms(self, task.params), *self.term_sets)  # its own, before any added
+        own = {k: v for k, v in task.params.items() if k in FlightParams.model_fields}
+        self.term_sets = (FlightTerms(self, own), *self.term_sets)  # its own, before any added

@@ -19,12 +19,15 @@ ephemeral constants ([-30, 30]), as the paper's choice of range suggests.
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict
 
 from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.core.exact import mean
+from luxogp.core.schema import Quantity
 from luxogp.sim.backend import State
 from luxogp.sim.program import StepCode, compile_function, kernel_source
 from luxogp.tasks.base import Episode, Task
@@ -53,29 +56,57 @@ TERMS_HELP = {  # what ``luxogp list terms`` shows
 }
 
 
+class GoalParams(BaseModel):
+    """``task.params`` of hop, and of the tasks built on it (limbo, goal in the plane, key poses, hop_flight),
+    whose models extend this one."""
+
+    model_config = ConfigDict(extra="forbid")
+    # when the goal_met sensor switches on: "allotment" once the goal was reached within the allotment
+    # (as hits count), "always" whenever the base comes within the hit tolerance, rest window included
+    goal_sensor: Literal["allotment", "always"] = "allotment"
+    # a fall ends the case there and then: the final distance and pose are read at the fall (early
+    # termination), so a crawl cannot slide onto the X while a hop that falls late keeps its distance
+    end_on_fall: bool = False
+    # m/s: the allotment grows with the goal's distance, a case whose goal lies farther than
+    # duration * pace getting distance / pace s, so a far goal asks for no faster a gait than a near
+    # one (null: every case gets duration)
+    pace: Quantity(0.001, 10.0, "m/s") | None = None
+
+
+def goal_params(task: TaskConfig) -> GoalParams:
+    """Hop's own settings from a task config (their defaults where the task's model does not have them)."""
+    return GoalParams.model_validate({k: task.params[k] for k in GoalParams.model_fields if k in task.params})
+
+
 class HopTask(Task):
     """GP-97's hop: one episode per fitness case (a goal distance straight ahead)."""
 
     name = "hop"
     layout = LAYOUT
     TERMS_HELP = TERMS_HELP
-    paced = True  # its episodes take their allotment from task.pace (and say how long they run: case_time)
-    honours = frozenset({"goal_sensor", "end_on_fall"})  # the task.* settings its step code reads
+    Params = GoalParams
     hosts_terms = True  # its step code has x y z, force, fall, t, gx gy and t_goal for task.terms' lines
 
     def __init__(self, character: Character, task: TaskConfig, fitness: FitnessConfig) -> None:
         super().__init__(character, task, fitness)
+        self.settings = goal_params(task)
         self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "s0",
                           "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
         self.step_code = self._step_code()
         self._kernel = None
+
+    @classmethod
+    def allotment(cls, task: TaskConfig, distance: float) -> float:
+        """``task.duration``, or with ``pace`` set, distance / pace for a goal farther than duration * pace."""
+        pace = goal_params(task).pace
+        return task.duration if pace is None else max(task.duration, distance / pace)
 
     def episode(self, case: Case) -> HopEpisode:
         return HopEpisode(self, case)
 
     def check_case(self, case) -> None:
         """Refuse (ValueError, one line) a held-out case the task's cases could not be: a goal outside
-        0–10 m, or one whose allotment (``task.pace``) would exceed the longest a case may last.  A case of
+        0–10 m, or one whose allotment (``pace``) would exceed the longest a case may last.  A case of
         several parameters is checked by its first, the goal distance (a task of its own checks the rest)."""
         self.task.check_goal(self.case(case).goal)
 
@@ -88,7 +119,7 @@ class HopTask(Task):
         sensors |= {"s0": "force / weight", "px": f"px * {CM!r}", "py": f"py * {CM!r}", "pz": f"z * {CM!r}",
                     "vx": f"vx * {CM!r}", "vy": f"vy * {CM!r}", "vz": f"vz * {CM!r}",
                     "goal_met": "0.0 if t_goal is None else 1.0", "goal_dist": f"dist * {CM!r}"}
-        always = self.task.goal_sensor == "always"
+        always = self.settings.goal_sensor == "always"
         if always:  # the sensor also sees an arrival in the rest window (hits count only within the allotment)
             sensors["goal_met"] = "met"
         assert tuple(sensors) == self.terminals
@@ -108,7 +139,7 @@ class HopTask(Task):
             "    path += sqrt((x - lx) ** 2 + (y - ly) ** 2 + (z - lz) ** 2)",
             "if fall or up_z < min_up:",
             "    fell = True",
-            *(("    break",) if self.task.end_on_fall else ()),  # the case ends at the fall, not failed
+            *(("    break",) if self.settings.end_on_fall else ()),  # the case ends at the fall, not failed
             "lx = x",
             "ly = y",
             "lz = z",
@@ -145,7 +176,7 @@ class HopEpisode(Episode):
         super().__init__(task, case)
         ch = task.character
         self.goal = goal = self.case.goal
-        self.allotment = task.task.allotment(goal)  # s (task.pace: it grows with the goal)
+        self.allotment = type(task).allotment(task.task, goal)  # s (pace: it grows with the goal)
         self.case_time = self.allotment + task.task.rest_time  # s the case is simulated
         self.unit = task.fitness.distance_unit
         self.penalty = task.fitness.failure_penalty

@@ -30,7 +30,7 @@ from luxogp.sim.program import StepCode
 from luxogp.tasks.case import Case
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
-from luxogp.tasks.hop import HopEpisode, HopTask
+from luxogp.tasks.hop import GoalParams, HopEpisode, HopTask
 
 KEY_COLUMNS = ("keys", "key_angle", "key_height", "key_position")
 LAYOUT = Layout(
@@ -65,8 +65,8 @@ class Key(BaseModel):
         return self
 
 
-class KeysParams(BaseModel):
-    """``task.params`` of keyframes."""
+class KeysParams(GoalParams):
+    """``task.params`` of keyframes: its own, and hop\'s (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     keys: list[Key] = Field(min_length=1, max_length=1000)

@@ -19,7 +19,7 @@ import dataclasses
 import math
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import ConfigDict, Field, field_validator, model_validator
 
 from luxogp.core.schema import Quantity, shown, span
 from luxogp.errors import LuxoError
@@ -27,7 +27,7 @@ from luxogp.sim.backend import Prop
 from luxogp.tasks.cases import CaseSpace, space_cases
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
-from luxogp.tasks.hop import HopEpisode, HopTask
+from luxogp.tasks.hop import GoalParams, HopEpisode, HopTask
 
 POLE = "limbo_pole"
 ALL_LINKS = "all"
@@ -42,8 +42,8 @@ LAYOUT = Layout(
 )
 
 
-class LimboParams(BaseModel):
-    """``task.params`` of limbo."""
+class LimboParams(GoalParams):
+    """``task.params`` of limbo: its own, and hop\'s (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     pole_distance: Quantity(0.01, 5.0, "m") = 0.18  # m from the start along the heading, to the pole's axis

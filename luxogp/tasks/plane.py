@@ -15,13 +15,13 @@ import dataclasses
 import math
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, model_validator
+from pydantic import ConfigDict, model_validator
 
 from luxogp.core.schema import Quantity, shown, span
 from luxogp.tasks.cases import CaseSpace, space_cases
 from luxogp.tasks.fitness import Layout
 from luxogp.tasks.hop import LAYOUT as HOP_LAYOUT
-from luxogp.tasks.hop import HopEpisode, HopTask
+from luxogp.tasks.hop import GoalParams, HopEpisode, HopTask
 
 Bearing = Quantity(-180.0, 180.0, "°")  # degrees from the start heading, counter-clockwise
 
@@ -33,8 +33,8 @@ LAYOUT = Layout(
 )
 
 
-class PlaneParams(BaseModel):
-    """``task.params`` of goal_in_plane."""
+class PlaneParams(GoalParams):
+    """``task.params`` of goal_in_plane: its own, and hop\'s (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     # degrees from the start heading, counter-clockwise: the sector the goals are drawn in
