@@ -195,3 +195,29 @@ def test_clock_hop_holds_a_fixed_joint_and_tries_every_bearing(tmp_path):
                          capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert bad.returncode != 0 and "--fixed: yaw not among swivel_lamp's joints" in bad.stderr
     assert "Traceback" not in bad.stderr
+
+
+KEY_START = ROOT / "docs" / "results" / "key_start_crouch.sexp"
+CROUCH = ROOT / "configs" / "lamp_keyframes_crouch.yaml"
+
+
+def test_the_key_start_is_the_published_tool_output_and_meets_the_keys_in_hops(tmp_path):
+    # tools/key_start.py writes the published start bit for bit; on its own it meets the key-pose target
+    # (<= 10 degrees at the keys, ending within 3 cm) and hops
+    out = tmp_path / "key_start_crouch.sexp"
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "key_start.py"), "--config", str(CROUCH),
+                           "--start", "docs/results/hop_aimed_seed3.sexp", "--out", str(out)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert out.read_text() == KEY_START.read_text()
+    ev = evaluate(load_controller(KEY_START), parse_goals("0.10:0.40:20"))
+    assert ev.summary["robust"] and ev.summary["hops"], ev.summary
+    assert ev.summary["max_final_error_m"] <= 0.03 and ev.keys["angle_deg"].dropna().mean() <= 10.0
+
+
+def test_key_start_refuses_a_config_without_a_joint_key_in_one_line(tmp_path):
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "key_start.py"), "--config",
+                           str(ROOT / "configs" / "lamp_hop_aimed.yaml"), "--start", str(KEY_START),
+                           "--out", str(tmp_path / "x.sexp")], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert proc.returncode == 2 and "gives no joint key" in proc.stderr and "Traceback" not in proc.stderr
+    assert not (tmp_path / "x.sexp").exists()
