@@ -221,3 +221,23 @@ def test_key_start_refuses_a_config_without_a_joint_key_in_one_line(tmp_path):
                            "--out", str(tmp_path / "x.sexp")], capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 2 and "gives no joint key" in proc.stderr and "Traceback" not in proc.stderr
     assert not (tmp_path / "x.sexp").exists()
+
+
+def test_the_heading_clock_is_the_swivel_clock_read_back_and_steered_by_the_heading():
+    # clock_hop.py --clock reads a published clock back from its trees (no search); the heading clock is the
+    # swivel clock's rhythm with its yaw on the goal's bearing relative to where the base faces
+    from luxogp.gp.io import tree_line
+
+    tool = clock_tool()
+    heading = read_controller(ROOT / "docs" / "results" / "clock_hop_swivel_heading.sexp")
+    origin = heading.meta["origin"]
+    assert origin["clock"] == "docs/results/clock_hop_swivel_aimed.sexp"
+    assert tree_line(heading.trees[0]) == "(- goal_bearing heading)" and heading.terminals[-1] == "heading"
+    x = tool.clock_of(SWIVEL, ["j0", "j1", "j2"])
+    assert x[0] == 7.055 and len(x) == 9
+    template = tool.Template("swivel_lamp", ROOT / "configs" / "swivel_lamp_goal_in_plane_heading.yaml",
+                             {"swivel": "(- goal_bearing heading)"})
+    trees = tool.aimed_trees(x, origin["s0"], origin["reach"], origin["stop"])
+    assert [tree_line(t) for t in template.controller(trees).trees] == [tree_line(t) for t in heading.trees]
+    with pytest.raises(SystemExit, match="is not one of this tool's clocks"):
+        tool.clock_of(ROOT / "docs" / "results" / "plane_seed1.sexp", ["j0", "j1", "j2"])

@@ -127,7 +127,8 @@ def test_the_goal_bearing_sensor_points_from_the_base_to_the_x():
     next(kernel)
     x0, y0, z0 = task.character.start_position
     for xy in [(x0, y0), (x0 + 0.3, y0 + 0.3)]:
-        sensors = kernel.send((0.0, (0.0,) * 4, (0.0,) * 4, (*xy, z0), (0.0, 0.0, 0.0), 1.0, 0.0, False, False))
+        sensors = kernel.send((0.0, (0.0,) * 4, (0.0,) * 4, (*xy, z0), (0.0, 0.0, 0.0), 1.0, 0.0, False, False,
+                               (0.0, 0.0, 0.0, 1.0)))
         seen.append(sensors[task.terminals.index("goal_bearing")])
     gx, gy, _ = task.goal_point(task.character, (0.3, 40.0))
     assert seen[0] == pytest.approx(40.0)  # from the start: the case's own bearing
@@ -158,3 +159,66 @@ def load_controller_for_plane():
     from luxogp.api import load_controller
 
     return load_controller(ROOT / "docs" / "results" / "plane_seed1.sexp")
+
+
+# --------------------------------------------------------------------------- the heading sensor
+
+
+def heading_task(backend="pybullet"):
+    from luxogp.config import SimConfig
+
+    cfg = TaskConfig(name="goal_in_plane", duration=1.0, params={"heading_sensor": True})
+    return make_task(load_character("swivel_lamp"), cfg, FitnessConfig()), SimConfig(backend=backend)
+
+
+def turning_trees(terminals):
+    from luxogp.gp.io import parse_tree
+    from luxogp.gp.sexpr import parse
+
+    texts = ("(* 80 (sin (* 9 t)))", "(ifltz (sin (* 7 t)) -20 30)", "(ifltz (sin (* 7 t)) 40 -30)", "heading")
+    return tuple(tuple(parse_tree(parse(t)[0], set(terminals))) for t in texts)
+
+
+def test_the_heading_sensor_is_asked_for_and_old_terminals_stay():
+    assert "heading" not in plane_task().terminals  # controllers written without it still load
+    task, _ = heading_task()
+    assert task.terminals[-2:] == ("goal_bearing", "heading")
+    with pytest.raises(ConfigError, match="task.params.heading_sensor: task 'hop' does not read it|unknown key"):
+        load_config(overrides={"task.params.heading_sensor": True})
+
+
+@pytest.mark.parametrize("backend", ["pybullet", "mujoco"])
+def test_heading_is_the_yaw_of_the_base_and_the_fast_path_is_the_plain_one(backend):
+    from luxogp.gp.controller import compile_trees, controller_code
+    from luxogp.sim import make_world, simulate
+    from luxogp.sim.program import build_program
+    from luxogp.sim.spring import make_spring
+
+    task, sim = heading_task(backend)
+    world = make_world(task.character, sim)
+    try:
+        trees = turning_trees(task.terminals)
+        code = controller_code(trees, task.terminals)
+        fast, plain = build_program(world, code, task), build_program(world, code, task, plain=True)
+        a = simulate(world, fast, task.episode((0.3, 40.0)), 1.0)
+        b = simulate(world, plain, task.episode((0.3, 40.0)), 1.0)
+        assert a.tobytes() == b.tobytes()
+        # one step at a time: the sensor against the base's yaw from its orientation, worked out apart
+        ep, spring, fn = task.episode((0.3, 40.0)), make_spring(world.character), compile_trees(trees, task.terminals)
+        world.reset()
+        seen = []
+        for k in range(240):
+            s = world.read()
+            (px, py, pz, pw), = [world.link_poses()[0][1]]  # the base link's (x, y, z, w), another query
+            assert np.allclose(s.base_orientation, (px, py, pz, pw), atol=1e-9)
+            if not ep.observe(s, k * world.dt):
+                break
+            x, y, z, w = s.base_orientation
+            rot_x = np.array([1 - 2 * (y * y + z * z), 2 * (x * y + w * z)])  # the base's x axis, seen from above
+            yaw = math.degrees(math.atan2(rot_x[1], rot_x[0]))
+            assert ep.sensors[-1] == pytest.approx(yaw, abs=1e-9)
+            seen.append(yaw)
+            world.step(spring(fn(*ep.sensors), s.q, s.dq))
+        assert abs(seen[0]) < 0.05 and max(map(abs, seen)) > 1.0  # starts at the start heading (settled), then turns
+    finally:
+        world.close()

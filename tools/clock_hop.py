@@ -41,6 +41,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -49,10 +50,11 @@ import pandas as pd
 
 from luxogp.api import load_controller, replay
 from luxogp.character import load_character, resolve_character
-from luxogp.config import FitnessConfig, TaskConfig
+from luxogp.config import FitnessConfig, TaskConfig, load_config
 from luxogp.gp.controller import Controller
-from luxogp.gp.io import parse_tree, read_controller, write_controller
+from luxogp.gp.io import parse_tree, read_controller, tree_line, write_controller
 from luxogp.gp.sexpr import parse
+from luxogp.pipeline.problem import controller_meta
 from luxogp.results.folder import write_table
 from luxogp.tasks import make_task
 
@@ -100,6 +102,28 @@ def aimed_trees(x: np.ndarray, s0: float, reach: float, stop: float) -> list[str
     return out
 
 
+def clock_of(path: Path, joints: list[str]) -> np.ndarray:
+    """The clock (w, then each joint's half-swing, centre and, but the first, phase) of a file this tool wrote,
+    read back from the trees of ``joints``: the gated clock's two angles, or the aimed clock's centre and swing."""
+    ctl = read_controller(path)
+    lines = dict(zip(ctl.joints, (tree_line(t) for t in ctl.trees), strict=True))
+    x: list[float] = []
+    for j, joint in enumerate(joints):
+        line = lines[joint]
+        found = re.search(r"\(sin \(\+ ([-\d.e]+) \(\* ([-\d.e]+) t\)\)\)", line)
+        aimed = re.search(r"\(- ([-\d.e]+) \(\* ([-\d.e]+) ", line)
+        if found is None:
+            raise SystemExit(f"--clock: {path}: joint {joint}'s tree is not one of this tool's clocks")
+        phase, w = float(found.group(1)), float(found.group(2))
+        if aimed is not None:
+            b, a = float(aimed.group(1)), float(aimed.group(2))
+        else:
+            low, high = (float(v) for v in line.rstrip(")").split()[-2:])
+            b, a = (low + high) / 2, (high - low) / 2
+        x += ([w] if j == 0 else []) + [a, b] + ([phase] if j else [])
+    return np.array(x)
+
+
 def aim(x: np.ndarray, template: Template, backend: str | None) -> tuple[float, float, float]:
     """Stage 3: the grid cell (s0, reach, stop) whose neighbourhood ends within 1.5 cm of the most goals."""
     cells = list(itertools.product(*AIM_GRID.values()))
@@ -130,18 +154,26 @@ class Template:
 
     def __init__(self, character: str, path: Path = TEMPLATE, fixed: dict[str, str] | None = None,
                  bearings: tuple[float, ...] = ()) -> None:
-        base = read_controller(path)
         self.base_dir = path.parent
         ch = load_character(resolve_character(character, self.base_dir))
         self.character = character
         self.joints = ch.actuated
+        if path.suffix in (".yaml", ".yml"):  # a run config: the settings of the run the clock is to start
+            config = load_config(path)
+            self.meta = controller_meta(config, character, ch, (None, None), str(path))
+            self.terminals = make_task(ch, config.task, config.fitness).terminals
+            base = None
+        else:
+            base = read_controller(path)
         self.fixed = dict(fixed or {})
         unknown = sorted(set(self.fixed) - set(self.joints))
         if unknown:
             raise SystemExit(f"--fixed: {', '.join(unknown)} not among {character}'s joints ({', '.join(self.joints)})")
         self.clocked = [j for j in self.joints if j not in self.fixed]  # the joints the clock drives
         self.bearings = tuple(bearings)
-        if character == base.meta["character"]:
+        if base is None:
+            pass
+        elif character == base.meta["character"]:
             self.meta, self.terminals = base.meta, base.terminals
         else:
             self.meta = {**base.meta, "character": character, "character_digest": ch.digest}
@@ -225,11 +257,14 @@ def main(argv=None) -> int:
     ap.add_argument("--character", default="lamp", help="a character's name or folder (default: the lamp)")
     ap.add_argument("--aim", action="store_true", help="a third stage: the hops shrink as the X nears")
     ap.add_argument("--template", type=Path, default=TEMPLATE,
-                    help="a controller file whose settings (task, simulation, fitness) the clock is tried with")
+                    help="a controller file or a run config whose settings (task, simulation, fitness) the clock "
+                         "is tried with")
     ap.add_argument("--fixed", action="append", default=[], metavar="JOINT=TREE",
                     help="hold a joint on a tree of its own instead of a clock (e.g. swivel=goal_bearing)")
     ap.add_argument("--bearings", type=float, nargs="+", default=(), metavar="DEG",
                     help="for a task with a bearing: try every goal at these bearings")
+    ap.add_argument("--clock", type=Path, default=None,
+                    help="take the clock of a file this tool wrote instead of searching one (stages 1 and 2)")
     args = ap.parse_args(argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     fixed = dict(f.split("=", 1) for f in args.fixed if "=" in f)
@@ -237,14 +272,19 @@ def main(argv=None) -> int:
         raise SystemExit("--fixed: give JOINT=TREE")
     template = Template(args.character, args.template, fixed, tuple(args.bearings))
     low, high = bounds(len(template.clocked))
-    rng = np.random.default_rng(args.seed)
-    print("stage 1: a rhythm that leaves the floor")
-    x = search(rng, rng.uniform(low, high), 0.3, args.generations[0], score_any, template, args.goal, args.backend)
-    print("stage 2: forward, in hops")
-    # stage 2 draws from a stream of its own, seeded alike
-    x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template, args.goal,
-               args.backend)
-    origin = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal}
+    if args.clock is not None:
+        x = clock_of(args.clock, template.clocked)
+        origin = {"run": "tools/clock_hop.py", "clock": str(args.clock)}
+    else:
+        rng = np.random.default_rng(args.seed)
+        print("stage 1: a rhythm that leaves the floor")
+        x = search(rng, rng.uniform(low, high), 0.3, args.generations[0], score_any, template, args.goal,
+                   args.backend)
+        print("stage 2: forward, in hops")
+        # stage 2 draws from a stream of its own, seeded alike
+        x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template,
+                   args.goal, args.backend)
+        origin = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal}
     if fixed:
         origin["fixed"] = " ".join(f"{j}={t}" for j, t in fixed.items())
     if args.bearings:

@@ -12,6 +12,7 @@ lines the case program inlines; both built-in backends do, and that is their fas
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple
@@ -36,6 +37,8 @@ class State(NamedTuple):
     floor_force: float  # normal force of the floor on the base, N
     fall_contact: bool  # a fall link touches the floor
     touch: bool = False  # a prop's touch link touches that prop
+    #: the base's orientation, a quaternion (x, y, z, w), world frame; NaN from a backend that does not say
+    base_orientation: Sequence[float] = (math.nan, math.nan, math.nan, math.nan)
 
 
 @dataclass(frozen=True)

@@ -212,7 +212,7 @@ class MuJoCoWorld(World):
             pos, vel, up_z = self._com_state(pos, o, vel, w)
         return State(tuple(qpos[a] for a in self._qadr), tuple(qvel[a] for a in self._dadr), tuple(pos),
                      tuple(vel), up_z, -sd[self._force_slot], any(sd[a] > 0.0 for a in self._fall_slots),
-                     any(sd[a] > 0.0 for slots in self._touch_slots for a in slots))
+                     any(sd[a] > 0.0 for slots in self._touch_slots for a in slots), (o[1], o[2], o[3], o[0]))
 
     @property
     def _offset(self) -> bool:

@@ -174,7 +174,8 @@ class PyBulletWorld(World):
         # case program: recorders, tests.
         cid, body = self.cid, self.body
         q, dq, _, _ = zip(*_joint_states(body, self.joint_ids, cid))
-        pos, (x, y, _, _) = _base_pose(body, cid)
+        pos, orientation = _base_pose(body, cid)
+        x, y = orientation[0], orientation[1]
         force, fall = 0.0, False
         for contact in _contacts(body, self.floor, -2, -2, cid):  # -2: any link
             if contact[3] == -1:
@@ -182,7 +183,8 @@ class PyBulletWorld(World):
             elif contact[3] in self._fall_ids:
                 fall = True
         touch = any(contact[3] in ids for prop, ids in self._touch for contact in _contacts(body, prop, -2, -1, cid))
-        return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall, touch)
+        return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall, touch,
+                     orientation)
 
     def engine_code(self) -> EngineCode:
         """This world's reads and writes of a step, as lines a case program inlines."""
@@ -191,7 +193,7 @@ class PyBulletWorld(World):
         client = "" if self.cid == 0 else ", physicsClientId=cid"
         read = (
             f"{', '.join(f'(q{i}, dq{i}, _, _)' for i in range(n))}, = _joint_states(body, ids, cid)",
-            "(x, y, z), (ox, oy, _, _) = _base_pose(body, cid)",
+            "(x, y, z), (ox, oy, oz, ow) = _base_pose(body, cid)",
             "up_z = 1.0 - 2.0 * (ox * ox + oy * oy)",
             "(vx, vy, vz), _ = _base_velocity(body, cid)",
             "force = 0.0",

@@ -211,7 +211,7 @@ class HopEpisode(Episode):
             next(self._kernel)
         try:
             self.sensors = self._kernel.send((t, s.q, s.dq, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
-                                              s.fall_contact, s.touch))
+                                              s.fall_contact, s.touch, s.base_orientation))
         except StopIteration as end:
             self._kernel = None
             self.end_case(*end.value)

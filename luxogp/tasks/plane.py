@@ -6,7 +6,8 @@ are spread over the annulus sector ``cases.goal_range`` x ``task.params.bearing_
 Poisson-disk sampling over its area, so that near and far, left and right are all trained.
 The sensors and terms are hop's, ``py`` and ``vy`` now carrying the sideways part of the way,
 and one more sensor: ``goal_bearing``, the direction from the base centre to the X in degrees
-from the start heading (counter-clockwise), which a turning character can steer by.
+from the start heading (counter-clockwise), which a turning character can steer by; with
+``task.params.heading_sensor`` another, ``heading``, where the base faces, in the same degrees.
 """
 
 from __future__ import annotations
@@ -39,6 +40,9 @@ class PlaneParams(GoalParams):
     model_config = ConfigDict(extra="forbid")
     # degrees from the start heading, counter-clockwise: the sector the goals are drawn in
     bearing_range: tuple[Bearing, Bearing] = (-60.0, 60.0)
+    # one more sensor, "heading": where the base faces, degrees from the start heading (counter-clockwise), so
+    # that a character whose base turns under it (the swivel lamp's, counter-rotating in its hops) can aim
+    heading_sensor: bool = False
 
     @model_validator(mode="after")
     def _ordered(self) -> PlaneParams:
@@ -113,8 +117,14 @@ class GoalInPlaneTask(HopTask):
         yaw_deg = math.degrees(character.start_yaw)
         # atan2 of the X's offset from the base, in degrees from the start heading, wrapped to (-180, 180]
         bearing = f"(_atan2(-py, -px) * {180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0"
+        sensors = {"goal_bearing": bearing}
+        if self.task.params.get("heading_sensor"):
+            self.terminals = (*self.terminals, "heading")
+            # the yaw of the base's orientation (x, y, z, w), in degrees from the start heading, wrapped likewise
+            sensors["heading"] = (f"(_atan2(2.0 * (ow * oz + ox * oy), 1.0 - 2.0 * (oy * oy + oz * oz)) * "
+                                  f"{180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0")
         base = self.step_code
-        self.step_code = dataclasses.replace(base, sensors={**base.sensors, "goal_bearing": bearing},
+        self.step_code = dataclasses.replace(base, sensors={**base.sensors, **sensors},
                                              consts={**base.consts, "_atan2": math.atan2})
 
     def fitness_cases(self, cases, seed: int, stream: str) -> list[tuple[float, float]]:
