@@ -1,0 +1,167 @@
+"""The exports as Blender reads them: every character, every format, imported by Blender's own importers.
+
+Blender's ``bpy`` module (the package registry's, Blender 4.5 LTS) pins numpy below 2, so it lives in a
+Python of its own: ``LUXOGP_BPY_PYTHON``, or ``.venv-blender/bin/python`` in the repository (``.ci/run``
+makes it).  Without one these tests are skipped, except in CI (``CI`` set), where they must run.  Each
+file is imported into an empty scene by ``tests/blender_probe.py`` in that Python; what Blender made of it
+-- objects, armatures and bones, actions and their frame ranges, material colours, the base's path -- is
+checked against the character and the simulation, and for USD against pxr's reading of the same file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers import ROOT
+
+BPY_ENV = "LUXOGP_BPY_PYTHON"
+PROBE = Path(__file__).resolve().parent / "blender_probe.py"
+CONTROLLERS = {  # a published controller per shipped character
+    "lamp": "recipe_seed2.sexp", "swivel_lamp": "plane_seed1.sexp", "hopper": "hopper_quick.sexp",
+    "stool": "stool_quick.sexp", "inchworm": "inchworm_quick.sexp",
+}
+GOAL = {"swivel_lamp": (0.3, 30.0)}  # a case per character (the swivel lamp's has a bearing)
+TOLERANCE = 1e-5  # m: single-precision files (glTF, USD's float arrays), text with 6 decimals (BVH)
+
+
+@cache
+def bpy_python() -> str | None:
+    given = os.environ.get(BPY_ENV)
+    if given:
+        return given
+    local = ROOT / ".venv-blender" / "bin" / "python"
+    return str(local) if local.is_file() else None
+
+
+@pytest.fixture(scope="module")
+def blender():
+    exe = bpy_python()
+    if exe is None:
+        message = f"no Python with Blender's bpy ({BPY_ENV}, or .venv-blender/ as .ci/run makes it)"
+        if os.environ.get("CI"):
+            pytest.fail(message + ": CI must run the Blender tests")
+        pytest.skip(message)
+    return exe
+
+
+def probe(exe: str, path: Path, *names: str) -> dict:
+    proc = subprocess.run([exe, str(PROBE), str(path), *names], capture_output=True, text=True, timeout=300)
+    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("PROBE ")]
+    assert proc.returncode == 0 and lines, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return json.loads(lines[-1][len("PROBE "):])
+
+
+@pytest.fixture(scope="module", params=sorted(CONTROLLERS))
+def exported(request, tmp_path_factory):
+    """One clip of a character's published controller, written in every format, and its recorded motion."""
+    from luxogp.api import load_controller
+    from luxogp.export import export, record_motions
+    from luxogp.export.formats import ExportOptions
+
+    name = request.param
+    ctx = load_controller(ROOT / "docs" / "results" / CONTROLLERS[name])
+    assert ctx.character.name == name
+    motion = record_motions(ctx, [GOAL.get(name, 0.2)])[0]
+    out = tmp_path_factory.mktemp(name)
+    files = {"glb": out / "rigid.glb", "usda": out / "rigid.usda", "bvh": out / f"{name}.bvh",
+             "glb_skeleton": out / "skeleton.glb", "usda_skeleton": out / "skeleton.usda"}
+    for key, path in files.items():
+        export([motion], path, ExportOptions(skeleton=key.endswith("skeleton")))
+    return name, motion, files
+
+
+def link_colours(character) -> dict[str, set[tuple[float, ...]]]:
+    return {name: {tuple(round(c, 6) for c in v.rgba) for v in link.visuals}
+            for name, link in character.links.items() if link.visuals}
+
+
+def close(path, expected) -> float:
+    return float(np.max(np.linalg.norm(np.asarray(path) - np.asarray(expected), axis=1)))
+
+
+def test_blender_imports_the_rigid_gltf_with_its_names_colours_clip_and_path(blender, exported):
+    from luxogp.export.gltf import node_name
+
+    name, motion, files = exported
+    base = node_name(name, motion.links[0])
+    seen = probe(blender, files["glb"], base)
+    objects = seen["objects"]
+    for link, parent in zip(motion.links, motion.parents, strict=True):
+        node = node_name(name, link)
+        assert objects[node]["type"] == "MESH"
+        assert objects[node]["parent"] == (name if parent < 0 else node_name(name, motion.links[parent]))
+    assert [a["range"] for a in seen["actions"]] == [[0, motion.n_frames - 1]]  # one clip, every frame
+    for link, rgbas in link_colours(motion.character).items():
+        got = {tuple(seen["materials"][m]) for m in objects[node_name(name, link)]["materials"]}
+        assert got == rgbas, link
+    assert close(seen["paths"][base], motion.world_pos[:, 0]) <= TOLERANCE
+
+
+def test_blender_imports_the_skinned_gltf_as_one_armature_of_the_links(blender, exported):
+    from luxogp.export.gltf import node_name
+
+    name, motion, files = exported
+    seen = probe(blender, files["glb_skeleton"], f"{name}:{node_name(name, motion.links[0])}")
+    assert list(seen["armatures"].values()) == [[node_name(name, link) for link in motion.links]]
+    skinned = [o for o, v in seen["objects"].items() if v["type"] == "MESH" and v["parent"] == name]
+    assert skinned == [f"{name}_body"]  # one skinned mesh, bound to the armature
+    colours = {tuple(seen["materials"][m]) for m in seen["objects"][skinned[0]]["materials"]}
+    assert colours == set().union(*link_colours(motion.character).values())
+    assert [a["range"] for a in seen["actions"]] == [[0, motion.n_frames - 1]]
+    assert close(next(iter(seen["paths"].values())), motion.world_pos[:, 0]) <= TOLERANCE
+
+
+def usd_base_path(path: Path, frames, skeleton: bool):
+    """The base's world position at each time code, as pxr reads the file."""
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    stage = Usd.Stage.Open(str(path))
+    if skeleton:
+        skel = next(UsdSkel.Skeleton(p) for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton))
+        query = UsdSkel.Cache().GetSkelQuery(skel)
+        return [list(query.ComputeJointWorldTransforms(UsdGeom.XformCache(float(f)))[0].ExtractTranslation())
+                for f in frames]
+    root = stage.GetDefaultPrim()
+    base = next(p for p in Usd.PrimRange(root) if p.GetParent() == root and p.IsA(UsdGeom.Xformable)
+                and p.GetName() != "Environment")
+    xf = UsdGeom.Xformable(base)
+    return [list(xf.ComputeLocalToWorldTransform(float(f)).ExtractTranslation()) for f in frames]
+
+
+@pytest.mark.parametrize("skeleton", [False, True], ids=["rigid", "skeleton"])
+def test_blender_imports_the_usd_with_its_colours_range_and_the_path_pxr_reads(blender, exported, skeleton):
+    name, motion, files = exported
+    base = motion.links[0]
+    seen = probe(blender, files["usda_skeleton" if skeleton else "usda"], f"Skeleton:{base}" if skeleton else base)
+    assert seen["scene_frames"] == [0, motion.n_frames - 1] and seen["fps"] == motion.fps
+    meshes = {o: v for o, v in seen["objects"].items() if v["type"] == "MESH"}
+    for link, rgbas in link_colours(motion.character).items():
+        got = {tuple(seen["materials"][m]) for o, v in meshes.items() if o.startswith(f"{link}_")
+               for m in v["materials"]}
+        assert got == rgbas, link  # every visual a coloured mesh, named after its link
+    if skeleton:
+        assert list(seen["armatures"].values()) == [list(motion.links)]
+        assert [a["range"] for a in seen["actions"]] == [[0, motion.n_frames - 1]]
+    else:
+        assert seen["armatures"] == {}
+    assert not [o for o, v in seen["objects"].items() if o.startswith("Looks")]  # no empty scopes
+    frames = seen["frames"]
+    assert close(seen["paths"][next(iter(seen["paths"]))], usd_base_path(files["usda_skeleton" if skeleton
+                                                                              else "usda"], frames, skeleton)) <= TOLERANCE
+
+
+def test_blender_imports_the_bvh_as_one_armature_following_the_base(blender, exported):
+    name, motion, files = exported
+    seen = probe(blender, files["bvh"], f"{name}:{motion.links[0]}")
+    assert list(seen["armatures"].values()) == [list(motion.links)]
+    (action,) = seen["actions"]
+    assert action["range"][1] - action["range"][0] + 1 == motion.n_frames
+    path = seen["paths"][f"{name}:{motion.links[0]}"]
+    first = seen["frames"].index(action["range"][0])
+    assert close(path[first:first + motion.n_frames], motion.world_pos[:, 0]) <= TOLERANCE
