@@ -137,8 +137,8 @@ def usd_base_path(path: Path, frames, skeleton: bool):
 @pytest.mark.parametrize("skeleton", [False, True], ids=["rigid", "skeleton"])
 def test_blender_imports_the_usd_with_its_colours_range_and_the_path_pxr_reads(blender, exported, skeleton):
     name, motion, files = exported
-    base = motion.links[0]
-    seen = probe(blender, files["usda_skeleton" if skeleton else "usda"], f"Skeleton:{base}" if skeleton else base)
+    base, usd = motion.links[0], files["usda_skeleton" if skeleton else "usda"]
+    seen = probe(blender, usd, f"Skeleton:{base}" if skeleton else base)
     assert seen["scene_frames"] == [0, motion.n_frames - 1] and seen["fps"] == motion.fps
     meshes = {o: v for o, v in seen["objects"].items() if v["type"] == "MESH"}
     for link, rgbas in link_colours(motion.character).items():
@@ -151,9 +151,8 @@ def test_blender_imports_the_usd_with_its_colours_range_and_the_path_pxr_reads(b
     else:
         assert seen["armatures"] == {}
     assert not [o for o, v in seen["objects"].items() if o.startswith("Looks")]  # no empty scopes
-    frames = seen["frames"]
-    assert close(seen["paths"][next(iter(seen["paths"]))], usd_base_path(files["usda_skeleton" if skeleton
-                                                                              else "usda"], frames, skeleton)) <= TOLERANCE
+    pxr_path = usd_base_path(usd, seen["frames"], skeleton)
+    assert close(next(iter(seen["paths"].values())), pxr_path) <= TOLERANCE
 
 
 def test_blender_imports_the_bvh_as_one_armature_following_the_base(blender, exported):
