@@ -19,7 +19,7 @@ import luxogp
 from luxogp import registry
 from luxogp.api import resume_run
 from luxogp.character import available_characters, load_character, resolve_character
-from luxogp.config import TaskConfig
+from luxogp.config import TaskConfig, load_config
 from luxogp.errors import CharacterError, ConfigError, Interrupted
 from luxogp.registry import REGISTRIES, RegistryError
 from luxogp.tasks.fitness import Layout
@@ -286,8 +286,9 @@ def test_a_setting_a_task_does_not_read_is_refused(test_plugin):
                 tiny_config(**{"task.name": "reach", given: value})
             assert tiny_config(**{given: value}).task.params[key] == value  # hop (and its kin) read both
     assert tiny_config(**{"task.name": "stick_hop", "task.end_on_fall": True}).task.params["end_on_fall"]
-    with pytest.raises(ConfigError, match="task.pace and task.params.pace differ"):
-        tiny_config(**{"task.pace": 0.1, "task.params.pace": 0.2})
+    with pytest.raises(ConfigError, match="task.pace and task.params.pace differ"):  # a file that gives both
+        load_config(data={"task": {"pace": 0.1, "params": {"pace": 0.2}}})
+    assert tiny_config(**{"task.params.pace": 0.2, "task.pace": 0.1}).task.params["pace"] == 0.1  # --set: the last
 
 
 def test_a_task_whose_result_does_not_match_its_layout_is_one_line(clean_registries):

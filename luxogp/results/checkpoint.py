@@ -138,12 +138,25 @@ def _filled_params(section: BaseModel, key: str) -> dict[str, Any]:
 MOVED = {"goal_sensor": "allotment", "end_on_fall": False, "pace": None}
 
 
+#: The parameters each built-in task had at the move (besides :data:`MOVED`); one added since, at its default, was
+#: not in the params an older checkpoint hashed.  Frozen, like :data:`LATER`.
+PARAMS_AT_THE_MOVE = {
+    "hop": (), "hop_flight": ("min_flight", "max_take_offs", "lift"),
+    "limbo": ("pole_distance", "height_range", "pole_radius", "pole_length", "contact_links"),
+    "goal_in_plane": ("bearing_range",), "keyframes": ("keys", "angle_scale", "distance_scale"),
+}
+
+
 def _before_the_move(data: dict[str, Any]) -> dict[str, Any]:
-    """A config's plain data as it was before :data:`MOVED` went into ``task.params``."""
+    """A config's plain data as it was before :data:`MOVED` went into ``task.params`` (a built-in task's
+    parameters added since left out, :data:`PARAMS_AT_THE_MOVE`)."""
     task = dict(data["task"])
     params = dict(task.get("params") or {})
     for key, default in MOVED.items():
         task[key] = params.pop(key, default)
+    known = PARAMS_AT_THE_MOVE.get(task.get("name"))
+    if known is not None:
+        params = {k: v for k, v in params.items() if k in known}
     return {**data, "task": {**task, "params": params}}
 
 
