@@ -9,6 +9,7 @@ these tests are skipped, except under CI (`CI` set), where `.ci/run` installs De
 from __future__ import annotations
 
 import io
+import math
 import os
 import re
 import shutil
@@ -523,5 +524,49 @@ def test_the_pages_work_under_a_strict_content_security_policy(browser, runs_roo
         assert violations == []
         page.check_clean()
         assert {url, url + "solo/"} <= set(policed), "the pages came without the policy"
+    finally:
+        page.close()
+
+
+def test_the_viewer_plays_a_skinned_gltf(browser, tmp_path):
+    # a run whose exports carry the skeleton (export.skeleton): the report's three.js viewer plays the skin, its
+    # bones moving the one skinned mesh through the clip, as it plays the rigid links
+    import subprocess
+    import sys
+
+    from conftest import DEMO_SETTINGS
+    from helpers import ROOT
+
+    out = tmp_path / "skinned"
+    proc = subprocess.run([sys.executable, "-m", "luxogp", "run", str(ROOT / "configs" / "lamp_hop_quick.yaml"),
+                           "--out", str(out), "--set", "export.skeleton=true", *DEMO_SETTINGS],
+                          capture_output=True, text=True, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr
+    page = Page(browser, ("file:", "data:", "blob:"))
+    try:
+        page.open((out / "report.html").as_uri())
+        p = page.page
+        check_viewer(p, 3)
+        skinned = "window.luxogp.viewer.skins"
+        # the one skinned mesh lamp_body: three.js makes a SkinnedMesh of each of its primitives (a material each)
+        assert p.evaluate(f"{skinned}.length") >= 1
+        assert p.evaluate(f"{skinned}.every(s => (s.name === 'lamp_body' || s.parent.name === 'lamp_body') "
+                          f"&& s.skeleton === {skinned}[0].skeleton)")
+        bone = f"{skinned}[0].skeleton.bones[0]"
+        assert p.evaluate(f"{skinned}[0].skeleton.bones.length") == 4
+        if viewer(p, "playing"):
+            p.click("#play")  # pause
+        positions, centres = [], []
+        center = "window.luxogp.viewer.characterBox().getCenter(window.luxogp.viewer.camera.position.clone()).x"
+        for t in (0.0, 1.0, 2.0):
+            p.evaluate(f"window.luxogp.viewer.seek({t})")
+            next_frames(p)
+            positions.append(p.evaluate(f"{bone}.getWorldPosition({bone}.position.clone()).toArray()"))
+            centres.append(p.evaluate(center))
+        assert max(abs(a - b) for a, b in zip(positions[0], positions[2])) > 0.02, "the base bone does not move"
+        # the box the camera follows and the shadow sits under is the skin's where its bones are, frame by frame
+        assert abs(centres[2] - centres[0]) > 0.02 and all(map(math.isfinite, centres))
+        assert canvas_variance(p) > 20.0
+        page.check_clean()
     finally:
         page.close()

@@ -73,6 +73,12 @@ export class MotionViewer {
     this.root = gltf.scene;
     this.scene.add(this.root);
     this.character = this.root.children[0];  // luxogp's export: the character first, then ground, goal, props
+    // a skeleton export (export.skeleton): the character node holds the joints, its one skinned mesh is a root
+    // node of its own (as glTF asks), moved by those joints
+    this.skins = [];
+    this.root.traverse((node) => {
+      if (node.isSkinnedMesh && this.character.getObjectById(node.skeleton.bones[0]?.id)) this.skins.push(node);
+    });
     this.fps = Number(gltf.asset?.extras?.fps) || 24;
     this.mixer = new AnimationMixer(this.root);
     this.mixer.timeScale = this.speed;
@@ -107,7 +113,12 @@ export class MotionViewer {
   }
 
   characterBox() {
-    return new Box3().setFromObject(this.character || this.root);
+    const box = new Box3().setFromObject(this.character || this.root);
+    for (const skin of this.skins || []) {  // where the bones put the skin this frame (three.js caches its box)
+      skin.computeBoundingBox();
+      box.union(skin.boundingBox.clone().applyMatrix4(skin.matrixWorld));
+    }
+    return box;
   }
 
   /** Point the camera at the character and the goal, seen from the side, as it stands now. */
