@@ -707,6 +707,33 @@ def test_a_usd_skeleton_and_physics_are_refused_together():
         build_stage(None, ExportOptions(skeleton=True, physics=True))  # refused before anything is read
 
 
+def test_a_usd_motion_set_of_a_skeleton_holds_each_clip_on_its_skel_animation(motions, tmp_path):
+    # with --skeleton, each clip's variant authors the joint samples of the one SkelAnimation: picking a
+    # variant poses the skeleton as that clip, and the joints' world frames are the simulation's links
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    (path,) = export(motions, tmp_path / "set.usda", ExportOptions(motion_set=True, skeleton=True, start_frame=1))
+    stage = Usd.Stage.Open(str(path))
+    assert usd_errors(stage) == []
+    prim = stage.GetDefaultPrim()
+    assert prim.IsA(UsdSkel.Root)
+    clips = prim.GetVariantSets().GetVariantSet("clip")
+    names = [m.name.replace(".", "_") for m in motions]
+    assert clips.GetVariantNames() == sorted(names)
+    skels = [p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)]
+    assert len(skels) == 1 and len([p for p in stage.Traverse() if p.IsA(UsdSkel.Animation)]) == 1
+    for m, name in zip(motions, names, strict=True):
+        clips.SetVariantSelection(name)
+        query = UsdSkel.Cache().GetSkelQuery(UsdSkel.Skeleton(skels[0]))
+        for f in range(0, m.n_frames, 7):
+            world = query.ComputeJointWorldTransforms(UsdGeom.XformCache(1 + f))
+            got = np.array([list(x.ExtractTranslation()) for x in world])
+            assert np.abs(got - m.world_pos[f]).max() < 1e-5, (name, f)  # float samples
+        assert prim.GetCustomDataByKey("luxogp:clip") == m.name
+    with pytest.raises(LuxoError, match="holds no physics"):
+        export(motions, tmp_path / "phys.usda", ExportOptions(motion_set=True, physics=True))
+
+
 def test_a_usd_motion_set_holds_every_clip_as_a_variant(motions, tmp_path):
     from pxr import Usd, UsdGeom
 

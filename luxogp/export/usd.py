@@ -138,7 +138,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None, animate: b
     names = _Names()
     looks = _Materials(stage, root.GetPath(), names)
     if options.skeleton:
-        _define_skeleton(stage, motion, root.GetPath(), names, looks, first)
+        _define_skeleton(stage, motion, root.GetPath(), names, looks, first, animate=animate)
         link_paths = []
     else:
         link_paths = _define_links(stage, motion, root.GetPath(), names, looks, world=options.physics, first=first,
@@ -247,11 +247,11 @@ def _animate_links(stage: Usd.Stage, motion: Motion, paths: Sequence[Sdf.Path], 
 def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.Stage:
     """Several clips of one character in one stage, to pick from: the character and its environment defined
     once, and a variant per clip (named by clip, so by goal) in a ``clip`` variant set on ``/lamp`` that
-    authors the links' motion and the clip's metadata, with the same set on ``/Environment`` placing its
+    authors the links' motion (with ``skeleton``, the SkelAnimation's samples) and the clip's metadata, with the same set on ``/Environment`` placing its
     goal marker and props.  The first clip is selected; the time range covers the longest."""
     first = motions[0]
-    if options.skeleton or options.physics:
-        raise LuxoError("a USD motion set holds rigid links only (no skeleton, no physics)")
+    if options.physics:
+        raise LuxoError("a USD motion set holds no physics (its rigid bodies would need a clip each)")
     for m in motions[1:]:
         if m.links != first.links or m.character.name != first.character.name or m.fps != first.fps:
             raise LuxoError("the clips of a motion set must animate one character at one frame rate")
@@ -263,6 +263,7 @@ def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.S
     stage.SetEndTimeCode(start + max(m.n_frames for m in motions) - 1)
     prim = stage.GetDefaultPrim()
     paths = [p.GetPath() for p in Usd.PrimRange(prim) if p.GetCustomDataByKey("luxogp:link")]
+    anim = next((UsdSkel.Animation(p) for p in Usd.PrimRange(prim) if p.IsA(UsdSkel.Animation)), None)
     env = next((p for p in stage.GetPseudoRoot().GetChildren() if p.GetName().startswith("Environment")), None)
     sets = [prim.GetVariantSets().AddVariantSet("clip")]
     if env is not None:
@@ -272,7 +273,10 @@ def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.S
             vset.AddVariant(name)
             vset.SetVariantSelection(name)
         with sets[0].GetVariantEditContext():
-            _animate_links(stage, m, paths, start)
+            if anim is not None:  # a skeleton: the clip's samples on its one SkelAnimation
+                _animate_skeleton(anim, m, start)
+            else:
+                _animate_links(stage, m, paths, start)
             prim.SetCustomDataByKey("luxogp:clip", m.name)
             prim.SetCustomDataByKey("luxogp:goal", m.goal)
             for key, value in m.case.items():
@@ -307,7 +311,7 @@ def _matrix(pos, quat) -> Gf.Matrix4d:
 
 
 def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Names, looks: _Materials,
-                     first: int = 0) -> UsdSkel.Skeleton:
+                     first: int = 0, animate: bool = True) -> UsdSkel.Skeleton:
     """The links as a UsdSkel Skeleton (a joint per link, named after it; bind and rest pose the first frame's),
     its motion a SkelAnimation, and every visual a mesh under the SkelRoot bound rigidly to its link's joint."""
     joint_names: list[str] = []
@@ -327,12 +331,11 @@ def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _N
                                                     for i in range(n)]))
     anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Motion"))
     anim.CreateJointsAttr(joints)
-    translations, rotations = anim.CreateTranslationsAttr(), anim.CreateRotationsAttr()
+    anim.CreateTranslationsAttr()
+    anim.CreateRotationsAttr()
     anim.CreateScalesAttr(Vt.Vec3hArray([Gf.Vec3h(1.0, 1.0, 1.0)] * n))
-    for f in range(motion.n_frames):
-        time = Usd.TimeCode(first + f)
-        translations.Set(Vt.Vec3fArray([Gf.Vec3f(*(float(v) for v in p)) for p in motion.local_pos[f]]), time)
-        rotations.Set(Vt.QuatfArray([_gf_quatf(q) for q in motion.local_quat[f]]), time)
+    if animate:  # else a motion set's variants author each clip's samples
+        _animate_skeleton(anim, motion, first)
     UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
     for i, link in enumerate(motion.links):
         for visual in motion.character.links[link].visuals:
@@ -346,6 +349,15 @@ def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _N
             binding.CreateJointWeightsPrimvar(True, 1).Set(Vt.FloatArray([1.0]))
             binding.CreateGeomBindTransformAttr(bind[i])  # its points are in its link's frame
     return skel
+
+
+def _animate_skeleton(anim: UsdSkel.Animation, motion: Motion, first: int = 0) -> None:
+    """A clip's joint translations and rotations on a SkelAnimation, a time sample per frame from ``first``."""
+    translations, rotations = anim.GetTranslationsAttr(), anim.GetRotationsAttr()
+    for f in range(motion.n_frames):
+        time = Usd.TimeCode(first + f)
+        translations.Set(Vt.Vec3fArray([Gf.Vec3f(*(float(v) for v in p)) for p in motion.local_pos[f]]), time)
+        rotations.Set(Vt.QuatfArray([_gf_quatf(q) for q in motion.local_quat[f]]), time)
 
 
 def _define_visual(stage: Usd.Stage, path: Sdf.Path, visual: Visual, looks: _Materials) -> UsdGeom.Mesh:
