@@ -247,8 +247,9 @@ def _animate_links(stage: Usd.Stage, motion: Motion, paths: Sequence[Sdf.Path], 
 def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.Stage:
     """Several clips of one character in one stage, to pick from: the character and its environment defined
     once, and a variant per clip (named by clip, so by goal) in a ``clip`` variant set on ``/lamp`` that
-    authors the links' motion (with ``skeleton``, the SkelAnimation's samples) and the clip's metadata, with the same set on ``/Environment`` placing its
-    goal marker and props.  The first clip is selected; the time range covers the longest."""
+    authors the links' motion (with ``skeleton``, the SkelAnimation's samples) and the clip's metadata, with
+    the same set on ``/Environment`` placing its goal marker and props.  The first clip is selected; the time
+    range covers the longest."""
     first = motions[0]
     if options.physics:
         raise LuxoError("a USD motion set holds no physics (its rigid bodies would need a clip each)")
