@@ -162,23 +162,19 @@ class Template:
             config = load_config(path)
             self.meta = controller_meta(config, character, ch, (None, None), str(path))
             self.terminals = make_task(ch, config.task, config.fitness).terminals
-            base = None
-        else:
+        else:  # a controller file's settings, for its own character or another
             base = read_controller(path)
+            self.meta, self.terminals = base.meta, base.terminals
+            if character != base.meta["character"]:
+                self.meta = {**base.meta, "character": character, "character_digest": ch.digest}
+                task = TaskConfig.model_validate(base.meta["task"])
+                self.terminals = make_task(ch, task, FitnessConfig.model_validate(base.meta["fitness"])).terminals
         self.fixed = dict(fixed or {})
         unknown = sorted(set(self.fixed) - set(self.joints))
         if unknown:
             raise SystemExit(f"--fixed: {', '.join(unknown)} not among {character}'s joints ({', '.join(self.joints)})")
         self.clocked = [j for j in self.joints if j not in self.fixed]  # the joints the clock drives
         self.bearings = tuple(bearings)
-        if base is None:
-            pass
-        elif character == base.meta["character"]:
-            self.meta, self.terminals = base.meta, base.terminals
-        else:
-            self.meta = {**base.meta, "character": character, "character_digest": ch.digest}
-            task = TaskConfig.model_validate(base.meta["task"])
-            self.terminals = make_task(ch, task, FitnessConfig.model_validate(base.meta["fitness"])).terminals
 
     def goals(self, distances) -> list:
         """Each distance at every bearing (or alone, for a task without one)."""
@@ -192,11 +188,10 @@ class Template:
         return Controller(tuple(self.joints), tuple(self.terminals), tokens, dict(self.meta))
 
 
-def gait(trees: list[str], template: Template, goal: float, backend: str | None):
-    """The gait on the goal, at its worst bearing: the row of the bearing scored lowest."""
+def gait(trees: list[str], template: Template, goal: float, backend: str | None) -> pd.DataFrame:
+    """The gait on the goal, a row per bearing (one row for a task without one)."""
     ctx = load_controller(template.controller(trees), base_dir=template.base_dir, backend=backend)
-    rows = replay(ctx, template.goals([goal]), gait=True)
-    return rows.iloc[0] if len(rows) == 1 else rows
+    return replay(ctx, template.goals([goal]), gait=True)
 
 
 def score_any(r, goal: float) -> float:
@@ -212,18 +207,14 @@ def score_forward(r, goal: float) -> float:
                                    + max(travel, -0.2)) - r.fall - 0.05 * max(0.0, r.take_offs_per_s - 3)
 
 
-def score_all(score, rows, goal: float) -> float:
-    """A score over several bearings: their mean, so a clock that hops at every bearing wins."""
-    if isinstance(rows, pd.DataFrame):
-        return float(np.mean([score(r, goal) for r in rows.itertuples()]))
-    return score(rows, goal)
+def score_all(score, rows: pd.DataFrame, goal: float) -> float:
+    """A score over the bearings: their mean, so a clock that hops at every bearing wins."""
+    return float(np.mean([score(r, goal) for r in rows.itertuples()]))
 
 
-def worst(score, rows, goal: float):
+def worst(score, rows: pd.DataFrame, goal: float):
     """The row to report: the bearing scored lowest."""
-    if isinstance(rows, pd.DataFrame):
-        return min(rows.itertuples(), key=lambda r: score(r, goal))
-    return rows
+    return min(rows.itertuples(), key=lambda r: score(r, goal))
 
 
 def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4):

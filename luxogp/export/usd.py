@@ -125,10 +125,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None, animate: b
     Usd.ModelAPI(prim).SetKind(Kind.Tokens.component)
     prim.SetDocumentation(_doc(motion))
     if animate:  # a motion set's variants say which clip, goal and case
-        prim.SetCustomDataByKey("luxogp:clip", motion.name)
-        prim.SetCustomDataByKey("luxogp:goal", motion.goal)
-        for key, value in motion.case.items():  # every parameter of the clip's case (the bearing, the pole height)
-            prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
+        _clip_metadata(prim, motion)
     prim.SetCustomDataByKey("luxogp:fps", motion.fps)
     prim.SetCustomDataByKey("luxogp:tool", TOOL)
     prim.SetCustomDataByKey("luxogp:start_frame", first)
@@ -278,10 +275,7 @@ def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.S
                 _animate_skeleton(anim, m, start)
             else:
                 _animate_links(stage, m, paths, start)
-            prim.SetCustomDataByKey("luxogp:clip", m.name)
-            prim.SetCustomDataByKey("luxogp:goal", m.goal)
-            for key, value in m.case.items():
-                prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
+            _clip_metadata(prim, m)
         if env is not None:
             with sets[1].GetVariantEditContext():
                 _place_environment(stage, env, m)
@@ -291,6 +285,15 @@ def build_motion_set(motions: Sequence[Motion], options: ExportOptions) -> Usd.S
     prim.SetDocumentation(f"{first.character.name}: a motion set of {len(motions)} clips (the 'clip' variant set: "
                           f"{', '.join(names)}), {first.fps:g} fps. Exported by {TOOL}.")
     return stage
+
+
+def _clip_metadata(prim: Usd.Prim, motion: Motion) -> None:
+    """Which clip the character's prim plays: its name, goal and every parameter of its case (the bearing, the
+    pole height), as customData (authored where the edit target is: the layer, or a motion set's variant)."""
+    prim.SetCustomDataByKey("luxogp:clip", motion.name)
+    prim.SetCustomDataByKey("luxogp:goal", motion.goal)
+    for key, value in motion.case.items():
+        prim.SetCustomDataByKey(f"luxogp:case:{key}", float(value))
 
 
 def _place_environment(stage: Usd.Stage, env: Usd.Prim, motion: Motion) -> None:

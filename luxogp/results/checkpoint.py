@@ -160,12 +160,16 @@ def _before_the_move(data: dict[str, Any]) -> dict[str, Any]:
     return {**data, "task": {**task, "params": params}}
 
 
+def _defaults_before_the_move(config: RunConfig) -> dict[str, Any]:
+    """:func:`_section_defaults` as they were before the move: :data:`MOVED` among the task's."""
+    defaults = _section_defaults(config)
+    return {**defaults, "task": {**defaults["task"], **MOVED}}
+
+
 def moved_config_hash(config: RunConfig) -> str:
     """The hash a checkpoint written between :func:`hashed_settings` and the move of :data:`MOVED` recorded:
     every setting away from its section's default, the moved ones at the task's level, params whole."""
-    defaults = _section_defaults(config)
-    defaults["task"] = {**defaults["task"], **MOVED}
-    data = _away_from_defaults(_before_the_move(config.to_dict()), defaults)
+    data = _away_from_defaults(_before_the_move(config.to_dict()), _defaults_before_the_move(config))
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
 
 
@@ -202,9 +206,7 @@ def legacy_config_hash(config: RunConfig) -> str | None:
     settings the config had then (:data:`LEGACY_KEYS`); None when a setting added since is not at its default
     (no older checkpoint can have been made with it)."""
     data = {k: v for k, v in _before_the_move(config.to_dict()).items() if k not in UNHASHED}
-    defaults = _section_defaults(config)
-    defaults["task"] = {**defaults["task"], **MOVED}
-    current = _away_from_defaults(data, defaults)  # the settings away from their defaults
+    current = _away_from_defaults(data, _defaults_before_the_move(config))  # the settings away from their defaults
     for section, value in list(data.items()):
         known = LEGACY_KEYS.get(section if isinstance(value, dict) else "", ())
         if isinstance(value, dict):

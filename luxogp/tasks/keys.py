@@ -66,7 +66,7 @@ class Key(BaseModel):
 
 
 class KeysParams(GoalParams):
-    """``task.params`` of keyframes: its own, and hop\'s (:class:`GoalParams`)."""
+    """``task.params`` of keyframes: its own, and hop's (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     keys: list[Key] = Field(min_length=1, max_length=1000)

@@ -43,7 +43,7 @@ LAYOUT = Layout(
 
 
 class LimboParams(GoalParams):
-    """``task.params`` of limbo: its own, and hop\'s (:class:`GoalParams`)."""
+    """``task.params`` of limbo: its own, and hop's (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     pole_distance: Quantity(0.01, 5.0, "m") = 0.18  # m from the start along the heading, to the pole's axis

@@ -35,7 +35,7 @@ LAYOUT = Layout(
 
 
 class PlaneParams(GoalParams):
-    """``task.params`` of goal_in_plane: its own, and hop\'s (:class:`GoalParams`)."""
+    """``task.params`` of goal_in_plane: its own, and hop's (:class:`GoalParams`)."""
 
     model_config = ConfigDict(extra="forbid")
     # degrees from the start heading, counter-clockwise: the sector the goals are drawn in
@@ -115,14 +115,15 @@ class GoalInPlaneTask(HopTask):
         super().__init__(character, task, fitness)
         self.terminals = (*self.terminals, "goal_bearing")
         yaw_deg = math.degrees(character.start_yaw)
-        # atan2 of the X's offset from the base, in degrees from the start heading, wrapped to (-180, 180]
-        bearing = f"(_atan2(-py, -px) * {180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0"
-        sensors = {"goal_bearing": bearing}
+
+        def from_start(angle: str) -> str:  # an angle (rad, world) in degrees from the start heading, in (-180, 180]
+            return f"({angle} * {180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0"
+
+        sensors = {"goal_bearing": from_start("_atan2(-py, -px)")}  # from the base to the X
         if self.task.params.get("heading_sensor"):
             self.terminals = (*self.terminals, "heading")
-            # the yaw of the base's orientation (x, y, z, w), in degrees from the start heading, wrapped likewise
-            sensors["heading"] = (f"(_atan2(2.0 * (ow * oz + ox * oy), 1.0 - 2.0 * (oy * oy + oz * oz)) * "
-                                  f"{180.0 / math.pi!r} - {yaw_deg!r} + 180.0) % 360.0 - 180.0")
+            # where the base faces: the yaw of its orientation (x, y, z, w)
+            sensors["heading"] = from_start("_atan2(2.0 * (ow * oz + ox * oy), 1.0 - 2.0 * (oy * oy + oz * oz))")
         base = self.step_code
         self.step_code = dataclasses.replace(base, sensors={**base.sensors, **sensors},
                                              consts={**base.consts, "_atan2": math.atan2})
