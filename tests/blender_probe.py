@@ -1,11 +1,12 @@
 """Run by a Python that has Blender's ``bpy`` (tests/test_blender.py): import one exported file into an empty
 scene and print what Blender made of it, as one ``PROBE {json}`` line.
 
-    python-with-bpy tests/blender_probe.py FILE [NAME ...]
+    python-with-bpy tests/blender_probe.py FILE [+FILE ...] [NAME ...]
 
-FILE is a ``.glb``, ``.usda``/``.usdc``/``.usdz`` or ``.bvh``; each NAME an object or a bone (``armature:bone``)
-whose world position is reported at every frame of the scene's range (or, for a file that leaves the scene's
-range alone, of its first action's).
+FILE is a ``.glb``, ``.usda``/``.usdc``/``.usdz`` or ``.bvh``; each ``+FILE`` is imported after it into the
+same scene (two characters side by side); each NAME an object or a bone (``armature:bone``) whose world
+position is reported at every frame of the scene's range (or, for a file that leaves the scene's range
+alone, of its first action's).
 """
 
 import json
@@ -15,7 +16,6 @@ import bpy
 
 
 def import_file(path: str) -> None:
-    bpy.ops.wm.read_factory_settings(use_empty=True)
     if path.endswith(".glb") or path.endswith(".gltf"):
         bpy.ops.import_scene.gltf(filepath=path)
     elif path.endswith(".bvh"):
@@ -41,8 +41,11 @@ def world_position(name: str):
 
 
 def main() -> None:
-    path, names = sys.argv[1], sys.argv[2:]
-    import_file(path)
+    path, rest = sys.argv[1], sys.argv[2:]
+    also, names = [a[1:] for a in rest if a.startswith("+")], [a for a in rest if not a.startswith("+")]
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    for each in (path, *also):
+        import_file(each)
     scene = bpy.context.scene
     actions = [{"name": a.name, "range": [int(round(v)) for v in a.frame_range]} for a in bpy.data.actions]
     frames = (range(scene.frame_start, scene.frame_end + 1) if not actions or path.endswith((".usda", ".usdc", ".usdz",

@@ -138,13 +138,13 @@ def usd_base_path(path: Path, frames, skeleton: bool):
 def test_blender_imports_the_usd_with_its_colours_range_and_the_path_pxr_reads(blender, exported, skeleton):
     name, motion, files = exported
     base, usd = motion.links[0], files["usda_skeleton" if skeleton else "usda"]
-    seen = probe(blender, usd, f"Skeleton:{base}" if skeleton else base)
+    seen = probe(blender, usd, f"{name}_skeleton:{base}" if skeleton else f"{name}_{base}")
     assert seen["scene_frames"] == [0, motion.n_frames - 1] and seen["fps"] == motion.fps
     meshes = {o: v for o, v in seen["objects"].items() if v["type"] == "MESH"}
     for link, rgbas in link_colours(motion.character).items():
-        got = {tuple(seen["materials"][m]) for o, v in meshes.items() if o.startswith(f"{link}_")
+        got = {tuple(seen["materials"][m]) for o, v in meshes.items() if o.startswith(f"{name}_{link}_")
                for m in v["materials"]}
-        assert got == rgbas, link  # every visual a coloured mesh, named after its link
+        assert got == rgbas, link  # every visual a coloured mesh, named after its character and link
     if skeleton:
         assert list(seen["armatures"].values()) == [list(motion.links)]
         assert [a["range"] for a in seen["actions"]] == [[0, motion.n_frames - 1]]
@@ -164,3 +164,44 @@ def test_blender_imports_the_bvh_as_one_armature_following_the_base(blender, exp
     path = seen["paths"][f"{name}:{motion.links[0]}"]
     first = seen["frames"].index(action["range"][0])
     assert close(path[first:first + motion.n_frames], motion.world_pos[:, 0]) <= TOLERANCE
+
+
+def test_the_readme_export_gives_one_armature_and_coloured_meshes_in_every_format(blender, tmp_path):
+    # the export a studio runs first, with no option: every file arrives in Blender as one armature of the
+    # links, its meshes in the URDF's colours
+    from luxogp.cli import main
+
+    source = ROOT / "docs" / "results" / "recipe_seed2.sexp"
+    files = [tmp_path / f"lamp{suffix}" for suffix in (".usda", ".glb", ".bvh")]
+    assert main(["export", str(source), "--goal", "0.3", *(a for f in files for a in ("-o", str(f)))]) == 0
+    from luxogp.api import load_controller
+
+    character = load_controller(source).character
+    links, colours = list(character.links), set().union(*link_colours(character).values())
+    for path in files:
+        seen = probe(blender, path)
+        (bones,) = seen["armatures"].values()
+        assert sorted(bones) == sorted(links) or sorted(bones) == sorted(f"lamp_{link}" for link in links), path
+        meshes = [v for v in seen["objects"].values() if v["type"] == "MESH" and v["materials"]]
+        got = {tuple(seen["materials"][m]) for v in meshes for m in v["materials"]}
+        assert path.suffix == ".bvh" or colours <= got, (path, got)
+
+
+@pytest.mark.parametrize("suffix", [".usda", ".glb"])
+def test_two_characters_in_one_scene_keep_their_names(blender, tmp_path, suffix):
+    # every object Blender makes is named after its character first, so a lamp and a hopper imported into
+    # one scene keep their own names (no 'base.001')
+    from luxogp.api import load_controller
+    from luxogp.export import export, record_motions
+
+    paths = []
+    for name in ("lamp", "hopper"):
+        ctx = load_controller(ROOT / "docs" / "results" / CONTROLLERS[name])
+        paths += export(record_motions(ctx, [0.2]), tmp_path / f"{name}{suffix}")
+    seen = probe(blender, paths[0], f"+{paths[1]}")
+    # the props are the scene's, and the glTF importer's bone shapes (Icosphere) its own
+    characters = [o for o in seen["objects"] if not o.startswith(("Ground", "GoalMarker", "Environment", "Icosphere"))]
+    assert not [o for o in characters if "." in o], characters  # Blender renames a clash 'name.001'
+    assert len(seen["armatures"]) == 2
+    for name in ("lamp", "hopper"):
+        assert any(o.startswith(f"{name}_") and seen["objects"][o]["type"] == "MESH" for o in characters), name

@@ -109,6 +109,10 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
         del data[section][key]  # as the config was before the key existed
     assert legacy_config_hash(config) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
     assert legacy_config_hash(load_config(overrides={"export.skeleton": True})) is None  # no older run had it
+    # export.skeleton's default went from false to unset: a resolved config that spells false out (every run
+    # folder's before the change) hashes as the default, and only true is hashed, as before
+    hashes = {v: config_hash(load_config(overrides={"export.skeleton": v})) for v in (None, False, True)}
+    assert hashes[None] == hashes[False] == config_hash(load_config()) != hashes[True]
 
 
 def test_a_checkpoint_written_before_hops_settings_moved_into_its_params_still_matches():

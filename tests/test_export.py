@@ -39,6 +39,11 @@ USD_SUFFIXES = (".usda", ".usdc", ".usdz")
 GLTF_SUFFIXES = (".glb", ".gltf")
 
 
+def rigid(*names: str) -> str:
+    """A prim's path in a rigid USD export of the lamp: each link an Xform named after the character first."""
+    return "/lamp/" + "/".join(f"lamp_{n}" for n in names)
+
+
 @pytest.fixture(scope="module")
 def ctx():
     return load_controller(controller_from_text(controller_text(DURATION)), character="lamp")
@@ -56,7 +61,8 @@ def usd_files(motions, tmp_path_factory) -> dict[tuple[str, bool], Path]:
     files = {}
     for physics in (False, True):
         for suffix in USD_SUFFIXES:
-            (path,) = export(motions[0], out / f"lamp_{int(physics)}{suffix}", ExportOptions(physics=physics))
+            (path,) = export(motions[0], out / f"lamp_{int(physics)}{suffix}",
+                             ExportOptions(physics=physics, skeleton=False))
             files[(suffix, physics)] = path
     return files
 
@@ -200,10 +206,10 @@ def test_usd_hierarchy_mirrors_the_link_tree(usd_files):
     from pxr import Usd
 
     stage = Usd.Stage.Open(str(usd_files[(".usda", False)]))
-    for path, kind in [("/lamp/base", "Xform"), ("/lamp/base/base_visual", "Mesh"),
-                       ("/lamp/base/lower_arm", "Xform"), ("/lamp/base/lower_arm/lower_arm_visual", "Mesh"),
-                       ("/lamp/base/lower_arm/upper_arm/head", "Xform"),
-                       ("/lamp/base/lower_arm/upper_arm/head/head_visual", "Mesh"),
+    for path, kind in [(rigid("base"), "Xform"), (rigid("base", "base_visual"), "Mesh"),
+                       (rigid("base", "lower_arm"), "Xform"), (rigid("base", "lower_arm", "lower_arm_visual"), "Mesh"),
+                       (rigid("base", "lower_arm", "upper_arm", "head"), "Xform"),
+                       (rigid("base", "lower_arm", "upper_arm", "head", "head_visual"), "Mesh"),
                        ("/Environment/Ground", "Mesh"), ("/Environment/GoalMarker", "Xform")]:
         prim = stage.GetPrimAtPath(path)
         assert prim.IsValid(), path
@@ -224,8 +230,8 @@ def test_usd_reads_back_to_the_simulation_at_every_frame(usd_files, motions, suf
 
     m = motions[0]
     stage = Usd.Stage.Open(str(usd_files[(suffix, physics)]))
-    paths = ["/lamp/base", "/lamp/base/lower_arm", "/lamp/base/lower_arm/upper_arm",
-             "/lamp/base/lower_arm/upper_arm/head"]
+    paths = [rigid("base"), rigid("base", "lower_arm"), rigid("base", "lower_arm", "upper_arm"),
+             rigid("base", "lower_arm", "upper_arm", "head")]
     for f in range(m.n_frames):
         pos, quat = usd_world_poses(stage, paths, f)
         assert_poses_close(pos, quat, m.world_pos[f], m.world_quat[f], f"frame {f}")
@@ -236,7 +242,7 @@ def test_usd_animation_is_translate_double3_and_orient_quat_time_samples(usd_fil
 
     m = motions[0]
     stage = Usd.Stage.Open(str(usd_files[(".usdc", False)]))
-    xf = UsdGeom.Xformable(stage.GetPrimAtPath("/lamp/base/lower_arm"))
+    xf = UsdGeom.Xformable(stage.GetPrimAtPath(rigid("base", "lower_arm")))
     ops = xf.GetOrderedXformOps()
     assert [op.GetOpType() for op in ops] == [UsdGeom.XformOp.TypeTranslate, UsdGeom.XformOp.TypeOrient]
     assert ops[0].GetTypeName() == Sdf.ValueTypeNames.Double3
@@ -269,12 +275,12 @@ def test_usd_geometry_extents_and_materials(usd_files, ctx):
         assert shader.GetIdAttr().Get() == "UsdPreviewSurface"
         colour = shader.GetInput("diffuseColor").Get()
         assert Gf.IsClose(gprim.GetDisplayColorAttr().Get()[0], colour, 1e-6)
-    arm = UsdGeom.Mesh(stage.GetPrimAtPath("/lamp/base/lower_arm/lower_arm_visual"))
+    arm = UsdGeom.Mesh(stage.GetPrimAtPath(rigid("base", "lower_arm", "lower_arm_visual")))
     lo, hi = (np.array(v) for v in arm.GetExtentAttr().Get())
     assert tuple(hi - lo) == pytest.approx((0.018, 0.018, 0.2), abs=1e-6)  # the box, tessellated at its size
     assert arm.GetNormalsInterpolation() == "vertex"
     assert len(arm.GetNormalsAttr().Get()) == len(arm.GetPointsAttr().Get())
-    shade = UsdGeom.Mesh(stage.GetPrimAtPath("/lamp/base/lower_arm/upper_arm/head/head_visual"))
+    shade = UsdGeom.Mesh(stage.GetPrimAtPath(rigid("base", "lower_arm", "upper_arm", "head", "head_visual")))
     points = np.array(shade.GetPointsAttr().Get())
     assert np.hypot(points[:, 0], points[:, 1]).max() == pytest.approx(0.05, abs=1e-6)  # the shade's radius, about z
     colour = UsdGeom.Gprim(shade.GetPrim()).GetDisplayColorAttr().Get()[0]
@@ -293,8 +299,8 @@ def test_usd_physics_describes_an_articulation(usd_files, ctx):
     joints = dict(zip((str(p) for p in parsed["RevoluteJoint"][0]), parsed["RevoluteJoint"][1], strict=True))
     j1 = joints["/lamp/Physics/j1"]
     assert j1.limit.lower == pytest.approx(math.degrees(ctx.character.joints["j1"].lower), abs=1e-3)
-    assert str(j1.body0) == "/lamp/base/lower_arm" and str(j1.body1) == "/lamp/base/lower_arm/upper_arm"
-    mass = UsdPhysics.MassAPI(stage.GetPrimAtPath("/lamp/base")).GetMassAttr().Get()
+    assert str(j1.body0) == rigid("base", "lower_arm") and str(j1.body1) == rigid("base", "lower_arm", "upper_arm")
+    mass = UsdPhysics.MassAPI(stage.GetPrimAtPath(rigid("base"))).GetMassAttr().Get()
     assert mass == pytest.approx(ctx.character.links["base"].mass)
     assert stage.GetPrimAtPath("/PhysicsScene").IsA(UsdPhysics.Scene)
 
@@ -435,16 +441,16 @@ def test_meshes_spheres_and_renamed_links_export_cleanly(tmp_path):
     m = _synthetic_motion(_odd_character(tmp_path))
     for physics in (False, True):
         for suffix in USD_SUFFIXES:
-            (path,) = export(m, tmp_path / f"odd{int(physics)}{suffix}", ExportOptions(physics=physics))
+            (path,) = export(m, tmp_path / f"odd{int(physics)}{suffix}", ExportOptions(physics=physics, skeleton=False))
             stage = Usd.Stage.Open(str(path))
             assert usd_errors(stage) == []
-            assert stage.GetPrimAtPath("/odd/body/body_visual").GetTypeName() == "Mesh"
-            arm = stage.GetPrimAtPath("/odd/body/arm_2")
+            assert stage.GetPrimAtPath("/odd/odd_body/odd_body_visual").GetTypeName() == "Mesh"
+            arm = stage.GetPrimAtPath("/odd/odd_body/odd_arm_2")
             assert arm.GetDisplayName() == "arm 2"
-            mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/odd/body/arm_2/arm_2_visual"))
+            mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/odd/odd_body/odd_arm_2/odd_arm_2_visual"))
             assert mesh.GetSubdivisionSchemeAttr().Get() == "none"
             for f in range(m.n_frames):
-                p, q = usd_world_poses(stage, ["/odd/body", "/odd/body/arm_2"], f)
+                p, q = usd_world_poses(stage, ["/odd/odd_body", "/odd/odd_body/odd_arm_2"], f)
                 assert_poses_close(p, q, m.world_pos[f], m.world_quat[f], f"{suffix} frame {f}")
     paths = [export(m, tmp_path / f"odd{s}")[0] for s in GLTF_SUFFIXES]
     for report in gltf_reports(paths):
@@ -528,6 +534,34 @@ def test_cli_exports_several_formats_and_clips(controller_file, tmp_path, capsys
     assert stage.GetTimeCodesPerSecond() == 30.0 and stage.GetEndTimeCode() == 15
 
 
+@pytest.mark.parametrize("flags, skeleton", [([], True), (["--no-skeleton"], False), (["--physics"], False),
+                                             (["--skeleton"], True)], ids=["default", "no-skeleton", "physics", "on"])
+def test_cli_exports_a_skeleton_unless_told_otherwise_or_physics_needs_bodies(controller_file, tmp_path, flags,
+                                                                             skeleton):
+    # the default is what a studio retargets: one armature (a UsdSkel Skeleton, a glTF skin); --no-skeleton
+    # and --physics (a rigid body per link) give an Xform / node per link carrying its own meshes
+    from pxr import Usd, UsdSkel
+
+    out = tmp_path / "out"
+    assert main(["export", str(controller_file), "--goal", "0.2", "-o", str(out / "m.usda"), "-o",
+                 str(out / "m.glb"), *flags]) == 0
+    stage = Usd.Stage.Open(str(out / "m.usda"))
+    assert stage.GetDefaultPrim().IsA(UsdSkel.Root) == skeleton
+    assert sum(p.IsA(UsdSkel.Skeleton) for p in stage.Traverse()) == int(skeleton)
+    doc, _ = load_gltf(out / "m.glb")
+    assert len(doc.get("skins", [])) == int(skeleton)
+    assert ExportOptions().skeleton is True and ExportOptions(physics=True).skeleton is False
+    assert ExportConfig().skeleton is None and ExportConfig(physics=True).physics
+
+
+def test_cli_refuses_a_skeleton_with_physics_in_one_line(controller_file, tmp_path, capsys):
+    assert main(["export", str(controller_file), "--goal", "0.2", "-o", str(tmp_path / "m.usda"), "--physics",
+                 "--skeleton"]) == 2
+    err = capsys.readouterr().err
+    assert "a USD skeleton and physics do not go together" in err and err.count("\n") == 1
+    assert not (tmp_path / "m.usda").exists()
+
+
 def test_cli_takes_a_run_folder_and_its_fitness_cases(controller_file, tmp_path):
     run = tmp_path / "run"
     run.mkdir()
@@ -593,23 +627,32 @@ def test_run_exports_the_best_motion_into_its_folder(tiny, tmp_path):
 # --------------------------------------------------------------------------- conventions: up axis, start frame
 
 
+@pytest.mark.parametrize("skeleton", [False, True], ids=["rigid", "skeleton"])
 @pytest.mark.parametrize("suffix", USD_SUFFIXES)
-def test_a_y_up_usd_starting_at_1001_puts_every_link_where_a_y_up_reader_expects_it(motions, tmp_path, suffix):
-    from pxr import Usd, UsdGeom
+def test_a_y_up_usd_starting_at_1001_puts_every_link_where_a_y_up_reader_expects_it(motions, tmp_path, suffix,
+                                                                                   skeleton):
+    from pxr import Usd, UsdGeom, UsdSkel
 
     from luxogp.export.transforms import z_up_to_y_up_points
 
     m = motions[0]
-    (path,) = export(m, tmp_path / f"y{suffix}", ExportOptions(up_axis="y", start_frame=1001))
+    (path,) = export(m, tmp_path / f"y{suffix}", ExportOptions(up_axis="y", start_frame=1001, skeleton=skeleton))
     stage = Usd.Stage.Open(str(path))
     assert usd_errors(stage) == []
     assert UsdGeom.GetStageUpAxis(stage) == "Y"
     assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (1001, 1001 + m.n_frames - 1)
     assert stage.GetDefaultPrim().GetCustomDataByKey("luxogp:start_frame") == 1001
     links = [p for p in stage.Traverse() if p.GetCustomDataByKey("luxogp:link")]
+    skel = next((UsdSkel.Skeleton(p) for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)), None)
+    assert (skel is not None, len(links)) == ((True, 0) if skeleton else (False, len(m.links)))
     want = z_up_to_y_up_points(m.world_pos)
     for f in (0, m.n_frames // 2, m.n_frames - 1):
-        got = [UsdGeom.Xformable(p).ComputeLocalToWorldTransform(1001 + f).ExtractTranslation() for p in links]
+        if skeleton:
+            query = UsdSkel.Cache().GetSkelQuery(skel)
+            joints = query.ComputeJointWorldTransforms(UsdGeom.XformCache(1001 + f))
+            got = [x.ExtractTranslation() for x in joints]
+        else:
+            got = [UsdGeom.Xformable(p).ComputeLocalToWorldTransform(1001 + f).ExtractTranslation() for p in links]
         assert np.abs(np.array(got) - want[f]).max() < 1e-6, f
     ground = UsdGeom.Xformable(stage.GetPrimAtPath("/Environment/Ground"))
     up = ground.ComputeLocalToWorldTransform(1001).TransformDir((0, 0, 1))
@@ -676,14 +719,14 @@ def test_a_usd_skeleton_validates_and_skins_every_visual_to_its_links_motion(mot
     assert usd_errors(stage) == []
     root = UsdSkel.Root(stage.GetDefaultPrim())
     assert root and stage.GetDefaultPrim().GetTypeName() == "SkelRoot"
-    skel = UsdSkel.Skeleton(stage.GetPrimAtPath("/lamp/Skeleton"))
+    skel = UsdSkel.Skeleton(stage.GetPrimAtPath("/lamp/lamp_skeleton"))
     assert list(skel.GetJointNamesAttr().Get()) == list(m.links)
     assert not [p for p in stage.Traverse() if p.GetTypeName() == "Xform" and p.GetPath().HasPrefix("/lamp")]
     cache = UsdSkel.Cache()
     cache.Populate(root, Usd.TraverseInstanceProxies())
     (binding,) = cache.ComputeSkelBindings(root, Usd.TraverseInstanceProxies())
     query = cache.GetSkelQuery(binding.GetSkeleton())
-    visuals = {f"{link}_visual": (i, v) for i, link in enumerate(m.links) for v in m.character.links[link].visuals}
+    visuals = {f"lamp_{link}_visual": (i, v) for i, link in enumerate(m.links) for v in m.character.links[link].visuals}
     targets = binding.GetSkinningTargets()
     assert sorted(t.GetPrim().GetName() for t in targets) == sorted(visuals)
     for f in (0, m.n_frames // 2, m.n_frames - 1):
@@ -737,7 +780,7 @@ def test_a_usd_motion_set_of_a_skeleton_holds_each_clip_on_its_skel_animation(mo
 def test_a_usd_motion_set_holds_every_clip_as_a_variant(motions, tmp_path):
     from pxr import Usd, UsdGeom
 
-    (path,) = export(motions, tmp_path / "set.usda", ExportOptions(motion_set=True, start_frame=1))
+    (path,) = export(motions, tmp_path / "set.usda", ExportOptions(motion_set=True, skeleton=False, start_frame=1))
     stage = Usd.Stage.Open(str(path))
     assert usd_errors(stage) == []
     prim, env = stage.GetDefaultPrim(), stage.GetPrimAtPath("/Environment")

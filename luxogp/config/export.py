@@ -35,9 +35,9 @@ class ExportConfig(Section):
     # USD: the stage's up axis ("y": the character and its environment turned -90 degrees about x, as ARKit and
     # a Y-up Maya or Houdini scene expect) and the time code of a clip's first frame
     # glTF and USD: the links as a skeleton (a glTF skin, a UsdSkel Skeleton with its SkelAnimation) and the
-    # visuals meshes bound rigidly to its joints (an armature in Blender, to retarget); off: a node or Xform per
-    # link carrying its own meshes (what viewers, physics and the report play)
-    skeleton: bool = False
+    # visuals meshes bound rigidly to its joints (an armature in Blender, to retarget); false: a node or Xform
+    # per link carrying its own meshes (what physics needs). Unset (null): a skeleton, unless physics is on
+    skeleton: bool | None = None
     up_axis: Literal["z", "y"] = "z"
     start_frame: Count(-1_000_000, 1_000_000) = 0
     preview: bool = True  # preview.gif and filmstrip.png

@@ -128,8 +128,10 @@ def add_export_command(subparsers) -> argparse.ArgumentParser:
                    help=f"frames per second, 1-{MAX_FPS:g} (default {DEFAULT_FPS:g})")
     p.add_argument("--physics", action="store_true",
                    help="USD: add UsdPhysics rigid bodies, masses, joints and an articulation root")
-    p.add_argument("--skeleton", action="store_true",
-                   help="glTF and USD: the links as a skeleton, the visuals bound to its joints (a Blender armature)")
+    p.add_argument("--skeleton", action=argparse.BooleanOptionalAction, default=None,
+                   help="glTF and USD: the links as a skeleton, the visuals bound to its joints (one armature in "
+                        "Blender, to retarget); --no-skeleton: a node or Xform per link carrying its own meshes "
+                        "(default: a skeleton, unless --physics)")
     p.add_argument("--motion-set", action="store_true",
                    help="USD: several goals in one file, a variant each of a 'clip' variant set (else a file per goal)")
     p.add_argument("--up-axis", choices=("z", "y"), default="z",

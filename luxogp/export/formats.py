@@ -28,12 +28,19 @@ class ExportOptions:
     goal_marker: bool = True  # an X on the floor at the goal
     width: int = 480  # preview size, pixels
     height: int = 320
-    skeleton: bool = False  # glTF and USD: the links as a skeleton, the visuals bound rigidly to its joints
+    #: glTF and USD: the links as a skeleton, the visuals bound rigidly to its joints (a Blender armature, to
+    #: retarget) or, False, a node / Xform per link carrying its own meshes (what physics needs). None: a
+    #: skeleton unless ``physics``
+    skeleton: bool | None = None
     motion_set: bool = False  # USD: several clips in one file, a variant each (else a file per clip)
     up_axis: str = "z"  # USD: "z" (luxogp's world) or "y" (ARKit, and a Y-up Maya or Houdini scene)
     start_frame: int = 0  # USD: the time code of a clip's first frame (studios start shots at 1 or 1001)
     #: each exporter's own settings (``export.format_params``), by format name (the suffix without the dot)
     format_params: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.skeleton is None:
+            object.__setattr__(self, "skeleton", not self.physics)
 
 
 @dataclass(frozen=True)

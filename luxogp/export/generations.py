@@ -97,5 +97,6 @@ def export_generations(run_dir: str | Path, load: Callable[[Path], Any], goals: 
     for generation, path in kept:
         ctx = load(path)
         motions += record_motions(ctx, [goal], settings.fps, names=[f"generation {generation}"])
-    options = ExportOptions(physics=False, ground=settings.ground, goal_marker=settings.goal_marker)
+    options = ExportOptions(physics=False, ground=settings.ground, goal_marker=settings.goal_marker,
+                            skeleton=settings.skeleton)
     return export(motions, run_dir / GENERATIONS_GLB, options)

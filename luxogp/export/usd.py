@@ -1,27 +1,34 @@
 """USD writer: one clip per stage, Z-up, metres, kilograms, time codes = frames.
 
-Layout (``/lamp`` is the default prim; referencing the file brings only it)::
+Layout (``/lamp`` is the default prim; referencing the file brings only it).  By default the character is a
+UsdSkel asset, one armature in Blender that can be retargeted::
 
-    /lamp                 Xform, kind=component, doc names the tool
-      base                Xform: xformOp:translate (double3) + xformOp:orient (quatd), time-sampled
-                          (parent-relative; with physics, world transforms after !resetXformStack!)
-        base_visual       Mesh (the URDF shape tessellated, as the glTF writer does; normals, extent),
-                          named after its link and the URDF's visual name, bound to its material
-        lower_arm         Xform, child link, relative to its parent link ...
-      <material>          UsdPreviewSurface materials from the URDF colours, beside the links (no scope:
-                          an importer makes an empty object of one)
-      Physics/<joint>     (optional) UsdPhysics joints
-    /Environment          (optional) ground plane, the task's props (limbo_pole) and goal marker, as meshes
-    /PhysicsScene         (optional) gravity
+    /lamp                   SkelRoot, kind=component, doc names the tool
+      lamp_skeleton         Skeleton: a joint per link (``base/lower_arm/...``, named after the URDF's links),
+                            bind and rest pose the first frame's
+        lamp_motion         SkelAnimation: a translation and rotation per joint per frame
+      lamp_base_visual      Mesh (the URDF shape tessellated, as the glTF writer does; normals, extent), its
+                            points in its link's frame, bound to that link's joint alone
+                            (``primvars:skel:jointIndices``, weight 1, ``geomBindTransform`` the bind pose)
+      lamp_<m>_material     UsdPreviewSurface materials from the URDF colours, beside the meshes (no scope:
+                            an importer makes an empty object of one)
+    /Environment            (optional) ground plane, the task's props (limbo_pole) and goal marker, as meshes
 
-Every piece of geometry is a Mesh: Blender drops the material binding of a Cube or Cylinder gprim, so the
-character would arrive grey with ten-sided cylinders.
+Without ``skeleton`` (and always with ``physics``) each link is an Xform carrying its own meshes::
 
-With ``skeleton`` the character is a UsdSkel asset instead: ``/lamp`` a SkelRoot holding a Skeleton (a joint
-per link, ``base/lower_arm/...``, named after the URDF's links; bind and rest pose the first frame's), its
-motion a SkelAnimation (``Skeleton/Motion``, a translation and rotation per joint per frame), and every
-visual a mesh under the root, its points in its link's frame and bound to that link's joint alone
-(``primvars:skel:jointIndices``, weight 1, ``geomBindTransform`` the link's bind pose).
+    /lamp                   Xform
+      lamp_base             Xform: xformOp:translate (double3) + xformOp:orient (quatd), time-sampled
+                            (parent-relative; with physics, world transforms after !resetXformStack!)
+        lamp_base_visual    Mesh, bound to its material
+        lamp_lower_arm      Xform, child link, relative to its parent link ...
+      Physics/<joint>       (optional) UsdPhysics joints
+    /PhysicsScene           (optional) gravity
+
+Every prim an importer makes an object of is named after the character first, as the glTF writer's nodes
+are, so that two characters imported into one scene keep their names apart; the link's own name is its
+``luxogp:link`` custom data (rigid) or its joint's name (skeleton).  Every piece of geometry is a Mesh:
+Blender drops the material binding of a Cube or Cylinder gprim, so the character would arrive grey with
+ten-sided cylinders.
 
 Frame f is time code ``start_frame + f`` (0 by default; studios start shots at 1 or 1001);
 ``timeCodesPerSecond`` = ``framesPerSecond`` = fps.  With ``up_axis`` y (ARKit, a Y-up Maya or Houdini scene)
@@ -133,7 +140,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None, animate: b
         root.AddRotateXOp().Set(-90.0)
 
     names = _Names()
-    looks = _Materials(stage, root.GetPath(), names)
+    looks = _Materials(stage, root.GetPath(), names, prefix=f"{ch.name}_")
     if options.skeleton:
         _define_skeleton(stage, motion, root.GetPath(), names, looks, first, animate=animate)
         link_paths = []
@@ -177,6 +184,16 @@ class _Names:
         return name
 
 
+def _prefixed(motion: Motion, name: str) -> str:
+    """A prim an importer makes an object of, named after the character first (``lamp_base``), so that two
+    characters imported into one scene keep their names apart (as the glTF writer's nodes)."""
+    return f"{motion.character.name}_{name}"
+
+
+def _visual_name(motion: Motion, link: str, visual: Visual) -> str:
+    return _prefixed(motion, f"{link}_{visual.name or 'visual'}")
+
+
 def _identifier(text: str) -> str:
     name = Tf.MakeValidIdentifier(text or "_")
     return name if Sdf.Path.IsValidIdentifier(name) else "_" + name
@@ -205,7 +222,7 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
     paths: list[Sdf.Path] = []
     for link, parent in zip(motion.links, motion.parents, strict=True):
         parent_path = root if parent < 0 else paths[parent]
-        path = parent_path.AppendChild(names.take(parent_path, link))
+        path = parent_path.AppendChild(names.take(parent_path, _prefixed(motion, link)))
         paths.append(path)
         xf = UsdGeom.Xform.Define(stage, path)
         if _identifier(link) != link:
@@ -216,8 +233,8 @@ def _define_links(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _Name
         if world:
             xf.SetResetXformStack(True)
         for visual in motion.character.links[link].visuals:
-            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
-            _define_visual(stage, path.AppendChild(names.take(path, wanted)), visual, looks)
+            _define_visual(stage, path.AppendChild(names.take(path, _visual_name(motion, link, visual))), visual,
+                           looks)
     if animate:
         _animate_links(stage, motion, paths, first, world)
     return paths
@@ -326,14 +343,14 @@ def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _N
         joint_names.append(name if parent < 0 else f"{joint_names[parent]}/{name}")
     joints = Vt.TokenArray(joint_names)
     n = len(joint_names)
-    skel = UsdSkel.Skeleton.Define(stage, root.AppendChild(names.take(root, "Skeleton")))
+    skel = UsdSkel.Skeleton.Define(stage, root.AppendChild(names.take(root, _prefixed(motion, "skeleton"))))
     skel.CreateJointsAttr(joints)
     skel.CreateJointNamesAttr(Vt.TokenArray(list(motion.links)))  # the URDF's own names
     bind = [_matrix(motion.world_pos[0, i], motion.world_quat[0, i]) for i in range(n)]
     skel.CreateBindTransformsAttr(Vt.Matrix4dArray(bind))
     skel.CreateRestTransformsAttr(Vt.Matrix4dArray([_matrix(motion.local_pos[0, i], motion.local_quat[0, i])
                                                     for i in range(n)]))
-    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild("Motion"))
+    anim = UsdSkel.Animation.Define(stage, skel.GetPath().AppendChild(_identifier(_prefixed(motion, "motion"))))
     anim.CreateJointsAttr(joints)
     anim.CreateTranslationsAttr()
     anim.CreateRotationsAttr()
@@ -343,9 +360,9 @@ def _define_skeleton(stage: Usd.Stage, motion: Motion, root: Sdf.Path, names: _N
     UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim.GetPath()])
     for i, link in enumerate(motion.links):
         for visual in motion.character.links[link].visuals:
-            wanted = f"{link}_{visual.name}" if visual.name else f"{link}_visual"
             tri = in_link_frame(visual)
-            mesh = _mesh(stage, root.AppendChild(names.take(root, wanted)), tri.positions, tri.triangles, tri.normals)
+            mesh = _mesh(stage, root.AppendChild(names.take(root, _visual_name(motion, link, visual))),
+                         tri.positions, tri.triangles, tri.normals)
             _finish_gprim(mesh, visual.rgba, looks.get(visual.material, visual.rgba))
             binding = UsdSkel.BindingAPI.Apply(mesh.GetPrim())
             binding.CreateSkeletonRel().SetTargets([skel.GetPath()])
@@ -404,14 +421,14 @@ class _Materials:
     """One UsdPreviewSurface material per distinct (URDF material name, colour), as children of ``parent``
     named apart from its other children (``names``)."""
 
-    def __init__(self, stage: Usd.Stage, parent: Sdf.Path, names: _Names) -> None:
-        self.stage, self.parent, self.names = stage, parent, names
+    def __init__(self, stage: Usd.Stage, parent: Sdf.Path, names: _Names, prefix: str = "") -> None:
+        self.stage, self.parent, self.names, self.prefix = stage, parent, names, prefix
         self.cache: dict[tuple[str, tuple[float, ...]], UsdShade.Material] = {}
 
     def get(self, name: str, rgba) -> UsdShade.Material:
         key = (name, tuple(float(v) for v in rgba))
         if key not in self.cache:
-            path = self.parent.AppendChild(self.names.take(self.parent, f"{name or 'material'}_material"))
+            path = self.parent.AppendChild(self.names.take(self.parent, f"{self.prefix}{name or 'material'}_material"))
             self.cache[key] = preview_material(self.stage, path, rgba)
         return self.cache[key]
 

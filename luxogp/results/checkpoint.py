@@ -78,7 +78,22 @@ LATER = {("cases", "sampling"): "poisson", ("task", "rest_time"): 0.0, ("task", 
          ("sim", "backend_params"): {}, ("cases", "sampling_params"): {}, ("fitness", "phase_params"): {},
          ("gp", "selection_params"): {}}
 
+#: Settings whose default changed, with the default they had before: the hash compares them against that one
+#: and takes the new default for it, so that a checkpoint whose resolved config spelled the old default out
+#: still matches (``export.skeleton``: false until 2026-12-22, now unset, meaning a skeleton unless physics;
+#: only an explicit ``true`` is hashed, as before).  Frozen, like :data:`LATER`.
+DEFAULT_WAS = {("export", "skeleton"): (False, None)}
+
 _ABSENT = object()
+
+
+def _config_data(config: RunConfig) -> dict[str, Any]:
+    """The config as plain data, a setting of :data:`DEFAULT_WAS` at its new default given its old one."""
+    data = config.to_dict()
+    for (section, key), (was, now) in DEFAULT_WAS.items():
+        if data[section].get(key, _ABSENT) == now:
+            data[section] = {**data[section], key: was}
+    return data
 
 
 def hashed_settings(config: RunConfig) -> dict[str, Any]:
@@ -88,7 +103,7 @@ def hashed_settings(config: RunConfig) -> dict[str, Any]:
 
     So a setting luxogp or a plugin adds later, at a default that keeps the old behaviour, leaves the hash
     of a run checkpointed before it unchanged, and nothing has to be listed for it to resume."""
-    out = _away_from_defaults(config.to_dict(), _section_defaults(config))
+    out = _away_from_defaults(_config_data(config), _section_defaults(config))
     for section, value in out.items():
         for key, params in list(value.items()) if isinstance(value, dict) else ():
             if key.endswith("params") and isinstance(params, dict):
@@ -105,6 +120,8 @@ def _section_defaults(config: RunConfig) -> dict[str, Any]:
     for key, field in type(config).model_fields.items():
         default = field.get_default(call_default_factory=True)
         out[key] = _plain_dump(default) if isinstance(default, BaseModel) else default
+    for (section, key), (was, _) in DEFAULT_WAS.items():
+        out[section] = {**out[section], key: was}
     return out
 
 
@@ -169,7 +186,7 @@ def _defaults_before_the_move(config: RunConfig) -> dict[str, Any]:
 def moved_config_hash(config: RunConfig) -> str:
     """The hash a checkpoint written between :func:`hashed_settings` and the move of :data:`MOVED` recorded:
     every setting away from its section's default, the moved ones at the task's level, params whole."""
-    data = _away_from_defaults(_before_the_move(config.to_dict()), _defaults_before_the_move(config))
+    data = _away_from_defaults(_before_the_move(_config_data(config)), _defaults_before_the_move(config))
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
 
 
@@ -205,7 +222,7 @@ def legacy_config_hash(config: RunConfig) -> str | None:
     """The hash a checkpoint written before :func:`hashed_settings` recorded (see :data:`LATER`), over the
     settings the config had then (:data:`LEGACY_KEYS`); None when a setting added since is not at its default
     (no older checkpoint can have been made with it)."""
-    data = {k: v for k, v in _before_the_move(config.to_dict()).items() if k not in UNHASHED}
+    data = {k: v for k, v in _before_the_move(_config_data(config)).items() if k not in UNHASHED}
     current = _away_from_defaults(data, _defaults_before_the_move(config))  # the settings away from their defaults
     for section, value in list(data.items()):
         known = LEGACY_KEYS.get(section if isinstance(value, dict) else "", ())
