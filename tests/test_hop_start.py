@@ -154,8 +154,10 @@ def test_the_aim_is_chosen_by_its_neighbourhood_the_same_each_time(monkeypatch):
     import numpy as np
 
     tool = clock_tool()
+    assert tool.aim_goals(*tool.RANGE)[::19] == (0.0625, 0.5875) and tool.case_goals(0.6) == (0.15, 0.3, 0.45, 0.6)
+    assert tool.aim_grid(0.3)["reach"] == (15.0, 20.0, 25.0, 30.0)  # a range half the lamp's: half its reach
     monkeypatch.setattr(tool, "AIM_GRID", {"s0": (0.7, 0.75), "reach": (30.0,), "stop": (1.0, 1.2)})
-    monkeypatch.setattr(tool, "AIM_GOALS", (0.1, 0.3))
+    monkeypatch.setattr(tool, "aim_goals", lambda near, far: (0.1, 0.3))
     x = np.array([6.085, 20.35, 18.05, 0.0, -34.402, 0.54, 56.88, 8.77, 0.337])  # the published clock
     template = tool.Template("lamp")
     first = tool.aim(x, template, None)

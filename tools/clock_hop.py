@@ -18,8 +18,9 @@ of the X on 8 to 13 of 20 goals, whatever the gate.  With ``--aim`` a third stag
 shrink as the X nears -- every joint's swing times ``k = min(1, s0 + goal_dist / reach)``, neutral
 within ``stop`` cm -- the settle of an animator's last hops.  It chooses ``s0``, ``reach`` and
 ``stop`` on a grid (:data:`AIM_GRID`) by their ending within 1.5 cm of 20 goals set apart from the
-held-out grid (:data:`AIM_GOALS`), each cell scored with its neighbours so that the choice sits on a
-plateau, not on a lucky cell.
+held-out grid (:func:`aim_goals`), each cell scored with its neighbours so that the choice sits on a
+plateau, not on a lucky cell.  ``--range`` makes the hop for another character's goals (the hopper's
+0.10-0.40 m): the aim's goals, its reach and the written cases follow the range.
 
     python tools/clock_hop.py --out docs/results/clock_hop_lamp.sexp
     python tools/clock_hop.py --aim --out docs/results/clock_hop_lamp_aimed.sexp
@@ -60,21 +61,42 @@ from luxogp.tasks import make_task
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE = ROOT / "docs" / "results" / "recipe_seed3.sexp"  # the recipe's settings (MuJoCo, paced, a rest)
-CASE_GOALS = (0.15, 0.3, 0.45, 0.6)  # the written controller's cases
-#: the goals the aim is chosen on: 20 across the range, between the held-out grid's (0.05:0.60:20)
-AIM_GOALS = tuple(float(g) for g in np.round(np.linspace(0.0625, 0.5875, 20), 4))
-#: the aim's grid: the least share of the swing (s0), the distance (cm) over which the swing grows back to
-#: full (reach), and the distance (cm) within which the joints go neutral (stop)
+#: the goal range the hop is made for (m): the lamp's held-out grid, 0.05:0.60:20; ``--range`` for another
+RANGE = (0.05, 0.6)
+#: the written controller's cases, as shares of the range's far end
+CASE_SHARES = (0.25, 0.5, 0.75, 1.0)
+#: the aim's grid: the least share of the swing (s0), the distance (cm, for the lamp's range: it scales with
+#: the far end) over which the swing grows back to full (reach), and the distance (cm) within which the joints
+#: go neutral (stop)
 AIM_GRID = {"s0": (0.65, 0.7, 0.75, 0.8), "reach": (30.0, 40.0, 50.0, 60.0), "stop": (1.0, 1.2, 1.4)}
 
 
-def bounds(n_joints: int) -> tuple[np.ndarray, np.ndarray]:
+def case_goals(far: float) -> tuple[float, ...]:
+    """The written controller's cases: 0.15, 0.3, 0.45 and 0.6 m for the lamp."""
+    return tuple(round(far * k, 4) for k in CASE_SHARES)
+
+
+def aim_goals(near: float, far: float) -> tuple[float, ...]:
+    """The goals the aim is chosen on: 20 across the range, set apart from its held-out grid's (for the lamp
+    0.0625 ... 0.5875 m against 0.05 ... 0.60)."""
+    inset = 0.0125 * (far - near) / (RANGE[1] - RANGE[0])
+    return tuple(float(g) for g in np.round(np.linspace(near + inset, far - inset, 20), 4))
+
+
+def aim_grid(far: float) -> dict[str, tuple[float, ...]]:
+    """:data:`AIM_GRID` for a range ending at ``far``: the reach scaled with it."""
+    scale = far / RANGE[1]
+    return {**AIM_GRID, "reach": tuple(round(r * scale, 2) for r in AIM_GRID["reach"])}
+
+
+def bounds(n_joints: int, share: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """The search box: w (rad/s), then the first joint's half-swing A and centre B (degrees), then each other
-    joint's A, B and phase (radians); the second joint swings up to 60 degrees, the later ones up to 70."""
-    low, high = [5.0, 0.0, -30.0], [14.0, 40.0, 30.0]
+    joint's A, B and phase (radians); the second joint swings up to 60 degrees, the later ones up to 70.
+    ``share`` scales the angles (``--box``: a lighter character that every full swing throws over)."""
+    low, high = [5.0, 0.0, -30.0 * share], [14.0, 40.0 * share, 30.0 * share]
     for j in range(1, n_joints):
-        low += [0.0, -40.0, 0.0]
-        high += [60.0 if j == 1 else 70.0, 40.0, 6.28]
+        low += [0.0, -40.0 * share, 0.0]
+        high += [(60.0 if j == 1 else 70.0) * share, 40.0 * share, 6.28]
     return np.array(low), np.array(high)
 
 
@@ -124,21 +146,23 @@ def clock_of(path: Path, joints: list[str]) -> np.ndarray:
     return np.array(x)
 
 
-def aim(x: np.ndarray, template: Template, backend: str | None) -> tuple[float, float, float]:
+def aim(x: np.ndarray, template: Template, backend: str | None,
+        goal_range: tuple[float, float] = RANGE) -> tuple[float, float, float]:
     """Stage 3: the grid cell (s0, reach, stop) whose neighbourhood ends within 1.5 cm of the most goals."""
-    cells = list(itertools.product(*AIM_GRID.values()))
+    grid = aim_grid(goal_range[1])
+    cells = list(itertools.product(*grid.values()))
     score = {}
     for cell in cells:
         ctx = load_controller(template.controller(aimed_trees(x, *cell)), base_dir=template.base_dir,
                               backend=backend)
-        d = replay(ctx, template.goals(AIM_GOALS))
+        d = replay(ctx, template.goals(aim_goals(*goal_range)))
         on = int((d.final_distance <= 0.015).sum())
         score[cell] = (on - 3 * int(d.fall.sum())) * 20 / len(d)  # per 20 goals, whatever the bearings
         print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {on}/{len(d)} within 1.5 cm, "
               f"mean {100 * d.final_distance.mean():.2f} cm, {int(d.fall.sum())} falls", flush=True)
     def neighbourhood(cell) -> float:
         near = [cell]
-        for i, values in enumerate(AIM_GRID.values()):
+        for i, values in enumerate(grid.values()):
             j = values.index(cell[i])
             near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
         return sum(score[c] for c in near) / len(near)
@@ -217,8 +241,8 @@ def worst(score, rows: pd.DataFrame, goal: float):
     return min(rows.itertuples(), key=lambda r: score(r, goal))
 
 
-def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4):
-    low, high = bounds(len(template.clocked))
+def search(rng, start, sigma, generations, score, template, goal, backend, lam=12, mu=4, box=1.0):
+    low, high = bounds(len(template.clocked), box)
     mean = start
     best = (-math.inf, None, None)
     for g in range(generations):
@@ -241,7 +265,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, required=True, help="controller file to write")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--goal", type=float, default=0.6, help="the long goal the search hops to (m)")
+    ap.add_argument("--range", type=float, nargs=2, default=RANGE, metavar=("NEAR", "FAR"),
+                    help="the goals the hop is made for, in metres (default: the lamp's, 0.05 0.6): the aim is "
+                         "chosen on 20 of them and the cases written at four")
+    ap.add_argument("--goal", type=float, default=None,
+                    help="the long goal the search hops to (m; default: the range's far end)")
     ap.add_argument("--gate", type=float, default=5.0, help="cm from the goal where the hops stop")
     ap.add_argument("--generations", type=int, nargs=2, default=(30, 40), metavar=("FIRST", "SECOND"))
     ap.add_argument("--backend", default=None, help="physics backend (default: the template's, MuJoCo)")
@@ -254,15 +282,24 @@ def main(argv=None) -> int:
                     help="hold a joint on a tree of its own instead of a clock (e.g. swivel=goal_bearing)")
     ap.add_argument("--bearings", type=float, nargs="+", default=(), metavar="DEG",
                     help="for a task with a bearing: try every goal at these bearings")
+    ap.add_argument("--box", type=float, default=1.0, metavar="SHARE",
+                    help="scale the search box's angles (default 1: the lamp's; less for a character that "
+                         "full swings throw over)")
     ap.add_argument("--clock", type=Path, default=None,
                     help="take the clock of a file this tool wrote instead of searching one (stages 1 and 2)")
     args = ap.parse_args(argv)
+    goal_range = tuple(args.range)
+    if not 0 < goal_range[0] < goal_range[1] <= 10:
+        raise SystemExit("--range: give NEAR < FAR, in metres (0-10)")
+    args.goal = goal_range[1] if args.goal is None else args.goal
     args.out.parent.mkdir(parents=True, exist_ok=True)
     fixed = dict(f.split("=", 1) for f in args.fixed if "=" in f)
     if len(fixed) != len(args.fixed):
         raise SystemExit("--fixed: give JOINT=TREE")
     template = Template(args.character, args.template, fixed, tuple(args.bearings))
-    low, high = bounds(len(template.clocked))
+    if not 0 < args.box <= 2:
+        raise SystemExit("--box: give a share of the lamp's box, 0-2")
+    low, high = bounds(len(template.clocked), args.box)
     if args.clock is not None:
         x = clock_of(args.clock, template.clocked)
         origin = {"run": "tools/clock_hop.py", "clock": str(args.clock)}
@@ -270,19 +307,23 @@ def main(argv=None) -> int:
         rng = np.random.default_rng(args.seed)
         print("stage 1: a rhythm that leaves the floor")
         x = search(rng, rng.uniform(low, high), 0.3, args.generations[0], score_any, template, args.goal,
-                   args.backend)
+                   args.backend, box=args.box)
         print("stage 2: forward, in hops")
         # stage 2 draws from a stream of its own, seeded alike
         x = search(np.random.default_rng(args.seed), x, 0.2, args.generations[1], score_forward, template,
-                   args.goal, args.backend)
+                   args.goal, args.backend, box=args.box)
         origin = {"run": "tools/clock_hop.py", "seed": args.seed, "goal": args.goal}
+        if args.box != 1.0:
+            origin["box"] = args.box
+    if goal_range != RANGE:
+        origin["range"] = " ".join(f"{g:g}" for g in goal_range)
     if fixed:
         origin["fixed"] = " ".join(f"{j}={t}" for j, t in fixed.items())
     if args.bearings:
         origin["bearings"] = " ".join(f"{b:g}" for b in args.bearings)
     if args.aim:
         print("stage 3: aim, the hops shrinking as the X nears")
-        s0, reach, stop = aim(x, template, args.backend)
+        s0, reach, stop = aim(x, template, args.backend, goal_range)
         trees = aimed_trees(x, s0, reach, stop)
         origin |= {"s0": s0, "reach": reach, "stop": stop}
     else:
@@ -292,7 +333,7 @@ def main(argv=None) -> int:
     ctl.meta["origin"] = origin
     write_controller(ctl, args.out)
     # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
-    cases = replay(load_controller(args.out), template.goals(CASE_GOALS), gait=True)
+    cases = replay(load_controller(args.out), template.goals(case_goals(goal_range[1])), gait=True)
     table = write_table(cases, args.out.with_name(f"{args.out.stem}_cases.csv"))
     print(f"wrote {args.out} and {table}")
     for r in cases.itertuples():
