@@ -223,7 +223,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     from luxogp.analysis.sidecar import stands
     from luxogp.api import check_config
-    from luxogp.character import resolve_character
+    from luxogp.character import load_character, resolve_character
     from luxogp.config import dump_config
 
     config = _load(args)
@@ -234,6 +234,10 @@ def cmd_check(args: argparse.Namespace) -> int:
     if not standing.stands:
         raise LuxoError(standing.sentence(), sidecar)
     print(f"# {standing.sentence()}", file=sys.stderr)
+    passive = load_character(sidecar).passive
+    if passive:
+        print(f"# not actuated, so swinging freely: {', '.join(passive)} (list a joint in actuated_joints to drive "
+              "it)", file=sys.stderr)
     return 0
 
 

@@ -196,3 +196,38 @@ def test_the_shipped_characters_are_found_from_any_working_directory(tmp_path, m
     monkeypatch.chdir(tmp_path)  # no ./characters here: the bundled or the repository's ones
     assert resolve_character("lamp").name == "character.yaml"
     assert {"lamp", "hopper", "stool", "inchworm", "swivel_lamp"} <= set(available_characters())
+
+
+def test_a_joint_the_sidecar_does_not_actuate_swings_freely_on_every_backend(tmp_path, capsys):
+    # pybullet gives every joint a velocity motor that holds it like a brake, MuJoCo none: a joint left out of
+    # actuated_joints must be passive on both, or one character moves two ways
+    from luxogp.api import load_controller
+    from luxogp.cli import main
+    from luxogp.export import record_motions
+
+    folder = copy_lamp(tmp_path)
+    sidecar = folder / "character.yaml"
+    text = sidecar.read_text()
+    assert "actuated_joints: [j0, j1, j2]" in text
+    sidecar.write_text(text.replace("actuated_joints: [j0, j1, j2]", "actuated_joints: [j0, j1]")
+                       .replace(", j2: 100.0", "").replace(",j2: 100.0", ""))
+    character = load_character(folder)
+    assert character.actuated == ("j0", "j1") and character.passive == ("j2",)
+    controller = tmp_path / "swing.sexp"
+    controller.write_text(f"""(luxogp-controller (format 1) (character "{folder}")
+  (terminals t a0 a1 s0 px py pz vx vy vz goal_met goal_dist)
+  (task (name "hop") (duration 2.0))
+  (joint j0 (* 20 (sin (* 8 t))))
+  (joint j1 0))
+""")
+    swings = {}
+    for backend in ("pybullet", "mujoco"):
+        (motion,) = record_motions(load_controller(controller, backend=backend), [0.2], 24.0)
+        w = np.abs(motion.local_quat[:, motion.links.index("head"), 3]).clip(0, 1)
+        angle = np.degrees(2 * np.arccos(w))
+        swings[backend] = float(angle.max() - angle.min())
+    assert min(swings.values()) > 30.0, swings  # a brake would hold it within a degree
+    config = tmp_path / "run.yaml"
+    config.write_text(f"character: {folder}\ntask: {{name: hop}}\n")
+    assert main(["check", str(config)]) == 0
+    assert "not actuated, so swinging freely: j2" in capsys.readouterr().err

@@ -103,6 +103,11 @@ class Character:
     def total_mass(self) -> float:
         return sum(link.mass for link in self.links.values())
 
+    @property
+    def passive(self) -> tuple[str, ...]:
+        """The joints that move but the sidecar does not actuate: they swing freely on every backend."""
+        return tuple(n for n, j in self.joints.items() if j.type != "fixed" and n not in self.actuated)
+
     def children(self, link: str) -> list[Joint]:
         return [j for j in self.joints.values() if j.parent == link]
 
