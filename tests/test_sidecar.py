@@ -102,3 +102,16 @@ def test_init_refuses_in_one_line(tmp_path, case):
         words = "no such file"
     with pytest.raises(LuxoError, match=words):
         init_character(urdf, out)
+
+
+def test_an_effort_that_is_a_placeholder_gives_a_limit_from_the_masses(tmp_path):
+    # robotics URDFs often say effort="1000" for every joint (Solo's do): a 2.5 kg quadruped with 1000 N m
+    # motors would fling itself away, so the draft takes 3 x what gravity needs, and says so
+    urdf = bare(tmp_path, "lamp")
+    urdf.write_text(urdf.read_text().replace('effort="6"', 'effort="1000"'))
+    sidecar, notes = draft(urdf)
+    limits = sidecar["pd"]["torque_limit"]
+    assert all(0 < v < 10 for v in limits.values()), limits
+    assert any("effort (1000 N m)" in n and "placeholder" in n for n in notes)
+    (tmp_path / "b").mkdir()
+    assert draft(bare(tmp_path / "b", "lamp"))[0]["pd"]["torque_limit"] == {"j0": 6.0, "j1": 6.0, "j2": 6.0}

@@ -12,7 +12,8 @@
   stretch, or to hold up the body's share on a foot below it, whichever is more; ``kp`` lets gravity
   bend it by at most 0.2 rad and gives at least a 4 Hz swing, ``kd`` damps it (damping ratio 0.7)
   within what an explicit spring stands at ``sim.dt`` = 1/240 s (kd dt / I at most 0.5), the torque
-  limit is the URDF's ``effort`` (or 3 x gravity's need without one);
+  limit is the URDF's ``effort`` (or 3 x gravity's need without one, or for an effort that is a placeholder:
+  100 N m or more and over 100 x the need, as xacro files' 1000);
 * fall links: the root, unless it is a foot, and every link that is not on the way from it to a foot
   (the feet are the links on the floor in the neutral pose): a lamp's arms and head, a quadruped's trunk.
 
@@ -45,6 +46,9 @@ MIN_SWING_HZ = 4.0
 DAMPING_RATIO = 0.7
 DT = 1 / 240  # the default sim.dt, for the explicit spring's limit kd dt / I < 0.5
 FOOT = 0.005  # m: a link whose lowest point is this close to the floor stands on it
+#: an effort at least this (N m) and this many times what gravity needs is a URDF's placeholder (xacro files
+#: often say 1000), not a motor's
+PLACEHOLDER_EFFORT, PLACEHOLDER_RATIO = 100.0, 100.0
 
 
 @dataclass(frozen=True)
@@ -198,7 +202,12 @@ def gains(pose: Pose, joints: dict[str, Joint], actuated: Sequence[str],
         k = max(need / MAX_SAG, felt * (2 * math.pi * MIN_SWING_HZ) ** 2)
         d = min(2 * DAMPING_RATIO * math.sqrt(k * felt), 0.5 * felt / DT)
         effort = joints[name].effort
-        tau = effort if effort > 0 else 3 * need
+        placeholder = effort >= PLACEHOLDER_EFFORT and effort > PLACEHOLDER_RATIO * need
+        tau = effort if effort > 0 and not placeholder else 3 * need
+        if placeholder:
+            notes.append(f"joint {name}: the URDF's effort ({effort:g} N m) is {effort / max(need, 1e-9):.0f} x the "
+                         f"{need:.3g} N m gravity needs at full stretch, a placeholder most likely: the torque limit "
+                         "is 3 x that need (set the motor's)")
         if effort > 0 and effort < 1.2 * need:
             notes.append(f"joint {name}: the URDF's effort ({effort:g} N m) is below 1.2 x the {need:.3g} N m "
                          "gravity needs at full stretch")
