@@ -24,7 +24,7 @@ BPY_ENV = "LUXOGP_BPY_PYTHON"
 PROBE = Path(__file__).resolve().parent / "blender_probe.py"
 CONTROLLERS = {  # a published controller per shipped character
     "lamp": "recipe_seed2.sexp", "swivel_lamp": "plane_seed1.sexp", "hopper": "hopper_quick.sexp",
-    "stool": "stool_quick.sexp", "inchworm": "inchworm_quick.sexp",
+    "stool": "stool_quick.sexp", "inchworm": "inchworm_quick.sexp", "solo": "solo_quick.sexp",
 }
 GOAL = {"swivel_lamp": (0.3, 30.0)}  # a case per character (the swivel lamp's has a bearing)
 TOLERANCE = 1e-5  # m: single-precision files (glTF, USD's float arrays), text with 6 decimals (BVH)
@@ -205,3 +205,9 @@ def test_two_characters_in_one_scene_keep_their_names(blender, tmp_path, suffix)
     assert len(seen["armatures"]) == 2
     for name in ("lamp", "hopper"):
         assert any(o.startswith(f"{name}_") and seen["objects"][o]["type"] == "MESH" for o in characters), name
+
+
+def test_every_shipped_character_has_a_controller_here():
+    # the Blender tests are for every character: one shipped without a published controller here is not tested
+    shipped = {p.name for p in (ROOT / "characters").iterdir() if (p / "character.yaml").is_file()}
+    assert set(CONTROLLERS) == shipped
