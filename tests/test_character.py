@@ -231,3 +231,32 @@ def test_a_joint_the_sidecar_does_not_actuate_swings_freely_on_every_backend(tmp
     config.write_text(f"character: {folder}\ntask: {{name: hop}}\n")
     assert main(["check", str(config)]) == 0
     assert "not actuated, so swinging freely: j2" in capsys.readouterr().err
+
+
+def test_a_link_without_inertial_is_a_massless_frame_on_a_fixed_joint_and_refused_where_it_moves(tmp_path):
+    # pybullet gives a link without <inertial> 1 kg (a robot's camera and IMU frames: 4 kg on a Unitree G1),
+    # MuJoCo none: on a fixed joint it is a frame of no mass on both; where a joint moves it, it is refused
+    from luxogp.config import SimConfig
+    from luxogp.sim.backend import make_world
+
+    frame = ('<link name="lens"/>\n  <joint name="lens_mount" type="fixed">\n    <parent link="head"/>'
+             '<child link="lens"/><origin xyz="0.1 0 0"/>\n  </joint>\n</robot>')
+    folder = broken(tmp_path, "</robot>", frame)
+    lamp = load_character(folder)
+    assert lamp.links["lens"].mass == 0 and lamp.total_mass == pytest.approx(load_character(LAMP).total_mass)
+    world = make_world(lamp, SimConfig(backend="pybullet"))
+    try:
+        import pybullet as pb
+
+        masses = [pb.getDynamicsInfo(world.body, i, physicsClientId=world.cid)[0]
+                  for i in range(-1, pb.getNumJoints(world.body, physicsClientId=world.cid))]
+    finally:
+        world.close()
+    assert sum(masses) == pytest.approx(lamp.total_mass)
+    moving = broken(tmp_path / "m", '<mass value="0.19792"/>', "")
+    text = (moving / "lamp.urdf").read_text()
+    start = text.index('<link name="head">')
+    inertial = text[text.index("<inertial>", start):text.index("</inertial>", start) + len("</inertial>")]
+    (moving / "lamp.urdf").write_text(text.replace(inertial, "", 1))
+    with pytest.raises(CharacterError, match="link 'head' has no <inertial> but moves \\(revolute joint 'j2'\\)"):
+        load_character(moving)

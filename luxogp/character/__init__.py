@@ -385,6 +385,15 @@ def parse_urdf(path: Path) -> tuple[dict[str, Link], dict[str, Joint], str]:
     roots = [n for n in links if n not in children]
     if len(roots) != 1:
         raise CharacterError(f"links must form one tree; found roots {roots or 'none (a cycle)'}", path)
+    # A link without <inertial> is a frame (a sensor's, a tool's) only where nothing moves it: pybullet would
+    # give it 1 kg, MuJoCo nothing, and the two would simulate two different figures.
+    if links[roots[0]].mass == 0:
+        raise CharacterError(f"root link '{roots[0]}' has no <inertial>: a floating base needs its mass and inertia",
+                             path)
+    for joint in joints.values():
+        if joint.type != "fixed" and links[joint.child].mass == 0:
+            raise CharacterError(f"link '{joint.child}' has no <inertial> but moves ({joint.type} joint "
+                                 f"'{joint.name}'): give it its mass and inertia", path)
     return links, joints, roots[0]
 
 
@@ -428,7 +437,7 @@ def _rgba(material: Any, path: Path) -> tuple[float, float, float, float] | None
 def _mass(el: Any, name: str, path: Path) -> float:
     inertial = el.find("inertial")
     if inertial is None:
-        return 0.0  # a massless frame link; pybullet treats it as fixed
+        return 0.0  # a frame link, allowed on a fixed joint only (parse_urdf); the backends give it no mass
     mass_el = inertial.find("mass")
     mass = _floats(mass_el.get("value") if mass_el is not None else None, 1, f"link '{name}' mass", path)[0]
     if mass <= 0:

@@ -110,6 +110,9 @@ class PyBulletWorld(World):
                     raise ValueError(f"{ch.name} has no link {', '.join(missing)} (touch_links of {prop.name})")
                 self._touch.append((body, frozenset(link_index[n] for n in prop.touch_links)))
 
+        for name, link in link_index.items():  # pybullet gives a link without <inertial> 1 kg; the URDF none
+            if link >= 0 and ch.links[name].mass == 0:
+                pb.changeDynamics(self.body, link, mass=0.0, physicsClientId=cid)
         for link in [-1, *range(pb.getNumJoints(self.body, physicsClientId=cid))]:
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
                               lateralFriction=sim.floor_friction,
