@@ -93,11 +93,11 @@ def machine_fingerprint(problem: Problem, resume: Checkpoint | None) -> str:
     return fingerprint
 
 
-def check_config(config: RunConfig, base_dir: Path | None = None, source: str | None = None) -> None:
+def check_config(config: RunConfig, base_dir: Path | None = None, source: str | None = None) -> Problem:
     """Everything :func:`run` checks before it evolves, without running anything (``luxogp check``): the
     character, the task and its parameters against it, the cases by the task's rules, the export clips,
     ``gp.start_from`` and ``gp.exclude_terminals``, and that the controller file can record the settings."""
-    Problem.pose(config, base_dir if base_dir is not None else config.base_dir, source)
+    return Problem.pose(config, base_dir if base_dir is not None else config.base_dir, source)
 
 
 @contextlib.contextmanager

@@ -223,18 +223,18 @@ def cmd_replay(args: argparse.Namespace) -> int:
 def cmd_check(args: argparse.Namespace) -> int:
     from luxogp.analysis.sidecar import stands
     from luxogp.api import check_config
-    from luxogp.character import load_character, resolve_character
+    from luxogp.character import resolve_character
     from luxogp.config import dump_config
 
     config = _load(args)
-    check_config(config, args.config.parent, str(args.config))
+    problem = check_config(config, args.config.parent, str(args.config))
     print(dump_config(config), end="", flush=True)
     sidecar = resolve_character(config.character, args.config.parent)
     standing = stands(sidecar, config.sim.backend)
     if not standing.stands:
         raise LuxoError(standing.sentence(), sidecar)
     print(f"# {standing.sentence()}", file=sys.stderr)
-    passive = load_character(sidecar).passive
+    passive = problem.character.passive
     if passive:
         print(f"# not actuated, so swinging freely: {', '.join(passive)} (list a joint in actuated_joints to drive "
               "it)", file=sys.stderr)

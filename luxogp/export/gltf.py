@@ -36,7 +36,7 @@ from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import TriMesh, box, cylinder, in_link_frame
-from luxogp.export.motion import Motion
+from luxogp.export.motion import Motion, scene_name
 from luxogp.export.transforms import (
     Z_UP_TO_Y_UP,
     normalize,
@@ -169,14 +169,12 @@ def _skin(buf: _Buffer, motion: Motion, link_nodes: list[int]) -> dict[str, Any]
         inverse[i] = np.linalg.inv(world)
         inverse[i, 3] = (0.0, 0.0, 0.0, 1.0)  # exactly: glTF requires the last row of an inverse bind matrix
     column_major = np.transpose(inverse, (0, 2, 1)).reshape(len(link_nodes), 16).astype(np.float32)
-    return {"name": f"{motion.character.name}_skeleton", "joints": list(link_nodes), "skeleton": link_nodes[0],
-            "inverseBindMatrices": buf.add(column_major, "MAT4")}
+    return {"name": scene_name(motion.character.name, "skeleton"), "joints": list(link_nodes),
+            "skeleton": link_nodes[0], "inverseBindMatrices": buf.add(column_major, "MAT4")}
 
 
-def node_name(character: str, link: str) -> str:
-    """A link's node (and mesh) name: the character's name before it, so that two characters imported into one
-    scene keep theirs apart (``lamp_base``); the link's own name is in the node's ``extras``."""
-    return f"{character}_{link}"
+#: a link's node (and mesh) name, ``lamp_base``; the link's own name is in the node's ``extras``
+node_name = scene_name
 
 
 def _check_clips(motions: Sequence[Motion]) -> None:
@@ -225,9 +223,9 @@ def build_gltf(motions: Sequence[Motion], options: ExportOptions) -> tuple[dict[
                             materials.get(v.material, v.rgba), joint=i)
                  for i, link in enumerate(first.links) for v in ch.links[link].visuals]
         if prims:
-            meshes.append({"name": f"{ch.name}_body", "primitives": prims})
+            meshes.append({"name": scene_name(ch.name, "body"), "primitives": prims})
             scene_nodes.append(len(nodes))  # a root node: a skinned mesh's own transform is ignored
-            nodes.append({"name": f"{ch.name}_body", "mesh": len(meshes) - 1, "skin": 0})
+            nodes.append({"name": scene_name(ch.name, "body"), "mesh": len(meshes) - 1, "skin": 0})
 
     if options.ground:
         cx, cy, half = ground_square(motions)

@@ -240,6 +240,12 @@ def record_motions(ctx, goals: Sequence, fps: float = DEFAULT_FPS,
 
 
 
+def scene_name(character: str, name: str) -> str:
+    """The name of something an importer makes an object of (a link's node, a visual's mesh, the skeleton): the
+    character's name before it (``lamp_base``), so that two characters imported into one scene keep theirs apart."""
+    return f"{character}_{name}"
+
+
 def unique_names(names: Sequence[str]) -> list[str]:
     """The names, a suffix ``_2``, ``_3``... added to repeats."""
     used: set[str] = set()

@@ -52,7 +52,7 @@ from luxogp.errors import LuxoError
 from luxogp.export.environment import GROUND_RGBA, MARKER_RGBA, MARKER_SIZE, ground_square
 from luxogp.export.formats import ExportOptions
 from luxogp.export.geometry import box, cylinder, in_link_frame, tessellate
-from luxogp.export.motion import Motion
+from luxogp.export.motion import Motion, scene_name
 from luxogp.export.transforms import quat_between, quat_from_rpy, quat_multiply
 
 TOOL = f"luxogp {__version__}"
@@ -140,7 +140,7 @@ def build_stage(motion: Motion, options: ExportOptions | None = None, animate: b
         root.AddRotateXOp().Set(-90.0)
 
     names = _Names()
-    looks = _Materials(stage, root.GetPath(), names, prefix=f"{ch.name}_")
+    looks = _Materials(stage, root.GetPath(), names, owner=ch.name)
     if options.skeleton:
         _define_skeleton(stage, motion, root.GetPath(), names, looks, first, animate=animate)
         link_paths = []
@@ -185,9 +185,7 @@ class _Names:
 
 
 def _prefixed(motion: Motion, name: str) -> str:
-    """A prim an importer makes an object of, named after the character first (``lamp_base``), so that two
-    characters imported into one scene keep their names apart (as the glTF writer's nodes)."""
-    return f"{motion.character.name}_{name}"
+    return scene_name(motion.character.name, name)
 
 
 def _visual_name(motion: Motion, link: str, visual: Visual) -> str:
@@ -421,14 +419,16 @@ class _Materials:
     """One UsdPreviewSurface material per distinct (URDF material name, colour), as children of ``parent``
     named apart from its other children (``names``)."""
 
-    def __init__(self, stage: Usd.Stage, parent: Sdf.Path, names: _Names, prefix: str = "") -> None:
-        self.stage, self.parent, self.names, self.prefix = stage, parent, names, prefix
+    def __init__(self, stage: Usd.Stage, parent: Sdf.Path, names: _Names, owner: str = "") -> None:
+        self.stage, self.parent, self.names, self.owner = stage, parent, names, owner  # owner: the character
         self.cache: dict[tuple[str, tuple[float, ...]], UsdShade.Material] = {}
 
     def get(self, name: str, rgba) -> UsdShade.Material:
         key = (name, tuple(float(v) for v in rgba))
         if key not in self.cache:
-            path = self.parent.AppendChild(self.names.take(self.parent, f"{self.prefix}{name or 'material'}_material"))
+            wanted = f"{name or 'material'}_material"
+            path = self.parent.AppendChild(self.names.take(self.parent, scene_name(self.owner, wanted)
+                                                           if self.owner else wanted))
             self.cache[key] = preview_material(self.stage, path, rgba)
         return self.cache[key]
 

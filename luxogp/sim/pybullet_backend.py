@@ -88,15 +88,11 @@ class PyBulletWorld(World):
 
         names = {}
         link_index = {ch.root: -1}
-        movable = []
         for i in range(pb.getNumJoints(self.body, physicsClientId=cid)):
             info = pb.getJointInfo(self.body, i, physicsClientId=cid)
             names[info[1].decode()] = i
             link_index[info[12].decode()] = i
-            if info[2] in (pb.JOINT_REVOLUTE, pb.JOINT_PRISMATIC):
-                movable.append(i)
         self.joint_ids = [names[n] for n in ch.actuated]
-        passive = [i for i in movable if i not in self.joint_ids]
         self._link_ids = [link_index[n] for n in ch.link_order()]
         self._fall_ids = frozenset(link_index[n] for n in ch.fall_links)
         self._props: dict[str, int] = {}
@@ -117,13 +113,11 @@ class PyBulletWorld(World):
             pb.changeDynamics(self.body, link, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0,
                               lateralFriction=sim.floor_friction,
                               activationState=pb.ACTIVATION_STATE_DISABLE_SLEEPING, physicsClientId=cid)
-        # The default velocity motors would fight the PD springs: switch them off.  A joint the sidecar does not
-        # actuate swings freely, as MuJoCo's does (its default motor would hold it as by a brake).
-        pb.setJointMotorControlArray(self.body, self.joint_ids, pb.VELOCITY_CONTROL,
-                                     forces=[0.0] * len(self.joint_ids), physicsClientId=cid)
-        if passive:
-            pb.setJointMotorControlArray(self.body, passive, pb.VELOCITY_CONTROL, forces=[0.0] * len(passive),
-                                         physicsClientId=cid)
+        # The default velocity motors would fight the PD springs: switch them off, and those of the joints the
+        # sidecar does not actuate, which swing freely as MuJoCo's do (the motor would hold them like a brake).
+        motors = self.joint_ids + [names[n] for n in ch.passive]
+        pb.setJointMotorControlArray(self.body, motors, pb.VELOCITY_CONTROL, forces=[0.0] * len(motors),
+                                     physicsClientId=cid)
         for jid, q in zip(self.joint_ids, ch.neutral, strict=True):
             pb.resetJointState(self.body, jid, float(q), 0.0, physicsClientId=cid)
         # Saved before any step, so it holds no contacts: the complete reset starts from it.
