@@ -115,3 +115,92 @@ def test_an_effort_that_is_a_placeholder_gives_a_limit_from_the_masses(tmp_path)
     assert any("effort (1000 N m)" in n and "placeholder" in n for n in notes)
     (tmp_path / "b").mkdir()
     assert draft(bare(tmp_path / "b", "lamp"))[0]["pd"]["torque_limit"] == {"j0": 6.0, "j1": 6.0, "j2": 6.0}
+
+
+def _box(name: str, mass: float, size: tuple[float, float, float], z: float) -> str:
+    x, y, h = size
+    ixx, iyy, izz = (mass * (y * y + h * h) / 12, mass * (x * x + h * h) / 12, mass * (x * x + y * y) / 12)
+    return (f'<link name="{name}"><inertial><origin xyz="0 0 {z}"/><mass value="{mass}"/>'
+            f'<inertia ixx="{ixx:.6g}" iyy="{iyy:.6g}" izz="{izz:.6g}" ixy="0" ixz="0" iyz="0"/></inertial>'
+            f'<collision><origin xyz="0 0 {z}"/><geometry><box size="{x} {y} {h}"/></geometry></collision></link>')
+
+
+def _joint(name: str, parent: str, child: str, xyz: str, axis: str) -> str:
+    return (f'<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="{xyz}"/><axis xyz="{axis}"/><limit lower="-1" upper="1" effort="200" velocity="20"/>'
+            '</joint>')
+
+
+def biped_urdf(folder: Path) -> Path:
+    """A 30 kg biped whose ankles are a humanoid's (a Unitree G1's): a pitch and a roll joint with a 70 g link
+    between them, and a flat 0.6 kg foot that turns about its roll axis with a tenth of its largest moment."""
+    parts = [_box("trunk", 20.0, (0.2, 0.3, 0.4), 0.2)]
+    for side, y in (("l", 0.1), ("r", -0.1)):
+        parts += [_box(f"{side}_thigh", 3.0, (0.08, 0.08, 0.35), -0.175),
+                  _box(f"{side}_shin", 2.0, (0.07, 0.07, 0.35), -0.175),
+                  _box(f"{side}_ankle", 0.07, (0.03, 0.03, 0.03), 0.0),
+                  _box(f"{side}_foot", 0.6, (0.2, 0.08, 0.03), -0.03),
+                  _joint(f"{side}_hip", "trunk", f"{side}_thigh", f"0 {y} 0", "0 1 0"),
+                  _joint(f"{side}_knee", f"{side}_thigh", f"{side}_shin", "0 0 -0.35", "0 1 0"),
+                  _joint(f"{side}_ankle_pitch", f"{side}_shin", f"{side}_ankle", "0 0 -0.35", "0 1 0"),
+                  _joint(f"{side}_ankle_roll", f"{side}_ankle", f"{side}_foot", "0 0 0", "1 0 0")]
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / "biped.urdf"
+    path.write_text('<?xml version="1.0"?><robot name="biped">' + "".join(parts) + "</robot>")
+    return path
+
+
+def test_the_drafted_springs_are_stable_on_a_humanoids_light_ankles(tmp_path):
+    # The draft once bounded kd by the largest principal moment of what each joint carries, as if the joints
+    # below were rigid: a G1's ankle roll got 5 x the damping its foot stands at 240 Hz, and its legs shook
+    # apart within 0.1 s. Now the bound is the inertia a joint turns when the others give, and the figure's
+    # springs are checked together (the step's spectral radius).
+    import numpy as np
+
+    from luxogp.analysis.sidecar import Pose, explicit_radius, measure_pose
+    from luxogp.character import parse_urdf
+    from luxogp.config import SimConfig
+    from luxogp.sim.mujoco_backend import MuJoCoWorld
+    from luxogp.sim.spring import make_spring
+
+    urdf = biped_urdf(tmp_path / "biped")
+    sidecar, notes = draft(urdf)
+    actuated, pd = sidecar["actuated_joints"], sidecar["pd"]
+    pose: Pose = measure_pose(urdf, parse_urdf(urdf)[1], {n: 0.0 for n in actuated})
+    # legs stiff enough to hold the trunk up (the next test) on 0.6 kg feet: stable at a shorter step only,
+    # which the sidecar says (max_dt), and which a world at a longer one refuses in one line
+    assert sidecar["max_dt"] == "1/480" and any("max_dt 1/480 s" in n for n in notes)
+    dt = 1 / 480
+    assert explicit_radius(pose, actuated, pd["kp"], pd["kd"], dt) <= 1 + 1e-6
+    assert explicit_radius(pose, actuated, pd["kp"], pd["kd"], 2 * dt) > 1.01
+    # the foot turns about its roll axis with a small share of its largest moment: the bound is that one
+    assert pd["kd"]["l_ankle_roll"] <= 0.5 * pose.free_inertia("l_ankle_roll") / dt * 1.01
+    (urdf.parent / "character.yaml").write_text(yaml.safe_dump({**sidecar, "urdf": urdf.name}))
+    ch = load_character(urdf.parent / "character.yaml")
+    assert ch.max_dt == pytest.approx(dt)
+    with pytest.raises(LuxoError, match=r"character.yaml: its springs are unstable at sim.dt = 0.00416667 s: it "
+                                        r"needs sim.dt at most 1/480 s \(max_dt in its sidecar\)"):
+        MuJoCoWorld(ch, SimConfig(backend="mujoco"))
+    # and in the air, kicked at the ankles, the legs settle instead of shaking apart (MuJoCo, no gravity)
+    world = MuJoCoWorld(ch, SimConfig(backend="mujoco", gravity=0.0, settle_time=0.0, dt=dt))
+    world.data.qpos[2] = 2.0
+    for name in ("l_ankle_roll", "r_ankle_pitch"):
+        world.data.qvel[world._dadr[ch.actuated.index(name)]] = 2.0
+    spring, hold = make_spring(ch), (0.0,) * ch.n_joints
+    for _ in range(480):
+        s = world.read()
+        world.step(list(spring(hold, s.q, s.dq)))
+    speeds = np.abs(world.data.qvel[world._dadr])
+    world.close()
+    assert speeds.max() < 0.5, dict(zip(ch.actuated, speeds.round(2)))
+
+
+def test_a_leg_is_stiffer_than_the_body_toppling_over_it(tmp_path):
+    # A humanoid on PD alone stands only if each leg's spring is stiffer than gravity tipping the body over
+    # it (m g h per foot): the G1's drafted ankles were 60 N m/rad under a 215 N m/rad topple, and it fell.
+    urdf = biped_urdf(tmp_path / "biped")
+    sidecar, _ = draft(urdf)
+    kp = sidecar["pd"]["kp"]
+    weight = 9.81 * (20 + 2 * (3 + 2 + 0.07 + 0.6)) / 2  # N on each foot
+    assert kp["l_ankle_pitch"] >= 2 * weight * 0.65  # the body's centre of mass about 0.65 m over the ankle
+    assert kp["l_ankle_roll"] >= 2 * weight * 0.65

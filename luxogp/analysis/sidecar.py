@@ -10,8 +10,12 @@
 * PD gains and torque limits from the masses: for each joint, the inertia it turns (the reduced
   inertia of what it carries and of the rest, about its axis) and the torque gravity needs at full
   stretch, or to hold up the body's share on a foot below it, whichever is more; ``kp`` lets gravity
-  bend it by at most 0.2 rad and gives at least a 4 Hz swing, ``kd`` damps it (damping ratio 0.7)
-  within what an explicit spring stands at ``sim.dt`` = 1/240 s (kd dt / I at most 0.5), the torque
+  bend it by at most 0.2 rad, gives at least a 4 Hz swing and, on a leg, is twice the stiffness with
+  which the body standing on it topples; ``kd`` damps it (damping ratio 0.7) within what an explicit
+  spring stands at ``sim.dt`` = 1/240 s (kd dt / I at most 0.5, ``I`` the inertia the joint turns when
+  every other joint gives, from the floating figure's mass matrix), less until every spring together is
+  stable over a step (:func:`explicit_radius`), and at a shorter step (the sidecar's ``max_dt``) where
+  no damping will do; the torque
   limit is the URDF's ``effort`` (or 3 x gravity's need without one, or for an effort that is a placeholder:
   100 N m or more and over 100 x the need, as xacro files' 1000);
 * fall links: the root, unless it is a foot, and every link that is not on the way from it to a foot
@@ -29,13 +33,14 @@ import math
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
-from luxogp.character import CHARACTER_FILE, Joint, parse_urdf
+from luxogp.character import CHARACTER_FILE, Joint, load_character, parse_urdf
 from luxogp.errors import CharacterError, LuxoError
 from luxogp.results.folder import atomic_write
 
@@ -49,6 +54,14 @@ FOOT = 0.005  # m: a link whose lowest point is this close to the floor stands o
 #: an effort at least this (N m) and this many times what gravity needs is a URDF's placeholder (xacro files
 #: often say 1000), not a motor's
 PLACEHOLDER_EFFORT, PLACEHOLDER_RATIO = 100.0, 100.0
+#: kd dt / I, I the inertia a joint turns when the others give: the most tried first, then less until the
+#: figure's springs are stable together (:func:`explicit_radius`)
+KD_CAPS = (0.5, 0.35, 0.25, 0.18, 0.12, 0.08)
+#: a leg's spring at least this many times the toppling stiffness of the body standing on it
+TOPPLE_MARGIN = 2.0
+STABLE_SLACK = 1e-6
+#: the steps a draft tries, longest first: the first at which its springs are stable is its max_dt
+STEPS = (DT, DT / 2, DT / 4, DT / 8)  # the free body's modes sit at 1 up to rounding
 
 
 @dataclass(frozen=True)
@@ -85,8 +98,9 @@ def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAN
     from luxogp.tasks.fitness import cases_frame
 
     goal = 0.1
-    spec = EvalSpec(str(Path(sidecar)), SimConfig(backend=backend), TaskConfig(duration=seconds), FitnessConfig(),
-                    (goal,))
+    max_dt = load_character(Path(sidecar)).max_dt
+    sim = SimConfig(backend=backend, dt=min(SimConfig().dt, max_dt or math.inf))
+    spec = EvalSpec(str(Path(sidecar)), sim, TaskConfig(duration=seconds), FitnessConfig(), (goal,))
     runner = CaseRunner(spec)
     ch = runner.character
     try:
@@ -112,9 +126,18 @@ class Pose:
     low_point: dict[str, np.ndarray]  # where each link comes lowest, world
     com: dict[str, np.ndarray]  # centre of mass, world
     mass: dict[str, float]
-    inertia: dict[str, float]  # the largest principal moment, kg m^2
+    inertia: dict[str, np.ndarray]  # the inertia tensor about the centre of mass, world axes, kg m^2
     joint_origin: dict[str, np.ndarray]
     joint_axis: dict[str, np.ndarray]
+    #: the floating figure's joint-space mass matrix, the base's 6 coordinates first, then the moving joints
+    mass_matrix: np.ndarray
+    dof: dict[str, int]  # each moving joint's row in it
+
+    def free_inertia(self, joint: str) -> float:
+        """The inertia a joint turns when every other joint gives, the base included: 1 / (M^-1)_jj, the
+        most a torque at it meets at the highest frequencies, where an explicit spring goes unstable first."""
+        k = self.dof[joint]
+        return float(1.0 / np.linalg.inv(self.mass_matrix)[k, k])
 
 
 def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float]) -> Pose:
@@ -123,21 +146,29 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
 
     cid = pb.connect(pb.DIRECT)
     try:
-        body = pb.loadURDF(str(urdf), (0, 0, 0), useFixedBase=True, flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                           physicsClientId=cid)
+        body = pb.loadURDF(str(urdf), (0, 0, 0), useFixedBase=False, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                           physicsClientId=cid)  # floating, as the figure is (nothing is stepped)
         if body < 0:
             raise CharacterError("pybullet cannot load it", urdf)
+        link_mass = {link.name: link.mass for link in parse_urdf(urdf)[0].values()}
         floor = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid),
                                    basePosition=(0, 0, -10.0), physicsClientId=cid)
         index, links = {}, {}
         root = pb.getBodyInfo(body, physicsClientId=cid)[0].decode()
         links[-1] = root
+        moving = []  # the joints with a coordinate, in pybullet's order
         for i in range(pb.getNumJoints(body, physicsClientId=cid)):
             info = pb.getJointInfo(body, i, physicsClientId=cid)
             index[info[1].decode()] = i
             links[i] = info[12].decode()
+            if info[2] != pb.JOINT_FIXED:
+                moving.append(info[1].decode())
+            if link_mass.get(links[i]) == 0:  # pybullet gives a link without <inertial> 1 kg, the backends none
+                pb.changeDynamics(body, i, mass=0.0, physicsClientId=cid)
         for name, q in angles.items():
             pb.resetJointState(body, index[name], q, 0.0, physicsClientId=cid)
+        dof = {name: 6 + k for k, name in enumerate(moving)}
+        matrix = np.array(pb.calculateMassMatrix(body, [angles.get(n, 0.0) for n in moving], physicsClientId=cid))
         pb.performCollisionDetection(physicsClientId=cid)
         lowest, low_point, com, mass, inertia, origin, axis = {}, {}, {}, {}, {}, {}, {}
         for i, link in links.items():
@@ -146,13 +177,14 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
             lowest[link] = math.inf if nearest is None else nearest[8] - 10.0
             low_point[link] = np.array(nearest[5] if nearest is not None else (0.0, 0.0, math.inf))
             dyn = pb.getDynamicsInfo(body, i, physicsClientId=cid)
-            mass[link], inertia[link] = float(dyn[0]), float(max(dyn[2]))
             if i < 0:
                 pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
-                com[link] = np.array(pb.multiplyTransforms(pos, orn, dyn[3], dyn[4])[0])
+                at, frame = pb.multiplyTransforms(pos, orn, dyn[3], dyn[4])
             else:
-                state = pb.getLinkState(body, i, computeForwardKinematics=1, physicsClientId=cid)
-                com[link] = np.array(state[0])
+                at, frame = pb.getLinkState(body, i, computeForwardKinematics=1, physicsClientId=cid)[:2]
+            rot = np.array(pb.getMatrixFromQuaternion(frame)).reshape(3, 3)  # the principal axes, world
+            mass[link], com[link] = float(dyn[0]), np.array(at)
+            inertia[link] = rot @ np.diag(dyn[2]) @ rot.T
         for name, i in index.items():
             info = pb.getJointInfo(body, i, physicsClientId=cid)
             state = pb.getLinkState(body, i, computeForwardKinematics=1, physicsClientId=cid)
@@ -160,7 +192,7 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
             rot = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
             a = rot @ np.array(info[13])
             axis[name] = a / max(np.linalg.norm(a), 1e-12)
-        return Pose(lowest, low_point, com, mass, inertia, origin, axis)
+        return Pose(lowest, low_point, com, mass, inertia, origin, axis, matrix, dof)
     finally:
         pb.disconnect(cid)
 
@@ -178,7 +210,8 @@ def subtree(joints: dict[str, Joint], joint: str) -> list[str]:
 def gains(pose: Pose, joints: dict[str, Joint], actuated: Sequence[str],
           feet: Sequence[str]) -> tuple[dict, dict, dict, list[str]]:
     """kp, kd and torque limit per joint (see the module docstring), and what is worth saying about them."""
-    kp, kd, limit, notes = {}, {}, {}, []
+    kp, limit, notes = {}, {}, []
+    free, ideal = {}, {}  # per joint: the inertia it turns when the others give; the damping ratio's kd
     share = sum(pose.mass.values()) * GRAVITY / max(len(feet), 1)  # N each foot bears, standing
     for name in actuated:
         carried = set(subtree(joints, name))
@@ -192,15 +225,22 @@ def gains(pose: Pose, joints: dict[str, Joint], actuated: Sequence[str],
         for link in pose.mass:
             if link in carried:
                 need += pose.mass[link] * GRAVITY * lever(pose.com[link])
-            inertia[link in carried] += pose.mass[link] * lever(pose.com[link]) ** 2 + pose.inertia[link]
+            inertia[link in carried] += pose.mass[link] * lever(pose.com[link]) ** 2 + a @ pose.inertia[link] @ a
+        topple = 0.0  # N m / rad: how fast gravity's torque grows as the body standing on the joint leans
         for foot in carried.intersection(feet):  # a leg's joint also holds up the body standing on that foot
             need = max(need, share * lever(pose.low_point[foot]))
+            rest = [link for link in pose.mass if link not in carried]
+            mass = sum(pose.mass[link] for link in rest)
+            if mass > 0:  # the rest on the joint is an inverted pendulum: the spring must be stiffer than it
+                height = sum(pose.mass[link] * pose.com[link][2] for link in rest) / mass - o[2]
+                topple = max(topple, share * max(height, 0.0) * math.sqrt(max(0.0, 1 - a[2] ** 2)))
         # A free-floating figure: the spring turns both sides against each other, so what it sees is the
         # reduced inertia of the two, at most the lighter side's.
         both = inertia[True] + inertia[False]
         felt = max(inertia[True] * inertia[False] / both if both > 0 else 0.0, 1e-7)
-        k = max(need / MAX_SAG, felt * (2 * math.pi * MIN_SWING_HZ) ** 2)
-        d = min(2 * DAMPING_RATIO * math.sqrt(k * felt), 0.5 * felt / DT)
+        k = max(need / MAX_SAG, TOPPLE_MARGIN * topple, felt * (2 * math.pi * MIN_SWING_HZ) ** 2)
+        free[name] = max(pose.free_inertia(name), 1e-9)
+        ideal[name] = 2 * DAMPING_RATIO * math.sqrt(k * felt)
         effort = joints[name].effort
         placeholder = effort >= PLACEHOLDER_EFFORT and effort > PLACEHOLDER_RATIO * need
         tau = effort if effort > 0 and not placeholder else 3 * need
@@ -211,8 +251,45 @@ def gains(pose: Pose, joints: dict[str, Joint], actuated: Sequence[str],
         if effort > 0 and effort < 1.2 * need:
             notes.append(f"joint {name}: the URDF's effort ({effort:g} N m) is below 1.2 x the {need:.3g} N m "
                          "gravity needs at full stretch")
-        kp[name], kd[name], limit[name] = _round(k), _round(d), _round(max(tau, 1e-3))
-    return kp, kd, limit, notes
+        kp[name], limit[name] = _round(k), _round(max(tau, 1e-3))
+    # The damping the explicit spring stands: kd dt / I at most 0.5 for the inertia the joint turns when the
+    # others give; less where the joints together still go unstable (a leg's chain of light links); and a
+    # shorter step where no damping will do (light feet on legs stiff enough to hold a humanoid up).
+    for dt in STEPS:
+        for cap in KD_CAPS:
+            kd = {n: _round(min(ideal[n], cap * free[n] / dt)) for n in actuated}
+            if explicit_radius(pose, actuated, kp, kd, dt) <= 1 + STABLE_SLACK:
+                break
+        else:
+            continue
+        break
+    else:
+        notes.append(f"the springs are unstable even at sim.dt = 1/{1 / dt:g} s: lower kp (the joints of the "
+                     "lightest links first)")
+    if dt < DT:
+        notes.append(f"max_dt 1/{1 / dt:g} s: the springs are stable at that step, not at 1/{1 / DT:g} s (the "
+                     f"lightest links on the stiffest joints); give configs sim.dt: 1/{1 / dt:g} or less")
+    weak = [n for n in actuated if kd[n] < 0.5 * ideal[n]]
+    if weak:
+        notes.append(f"damped less than critically, as the explicit spring needs at sim.dt: {', '.join(weak)}")
+    return kp, kd, limit, notes, dt
+
+
+def explicit_radius(pose: Pose, actuated: Sequence[str], kp: dict[str, float], kd: dict[str, float],
+                    dt: float = DT) -> float:
+    """The spectral radius of one step of the springs on the floating figure, linearised about ``pose`` (no
+    gravity, no floor): semi-implicit Euler, as both engines step, with the torques of the step before.
+    At most 1 (the free body's own modes are 1) is stable; more, and the joints' velocities grow each step."""
+    minv = np.linalg.inv(pose.mass_matrix)
+    n = len(minv)
+    stiff, damp = np.zeros((n, n)), np.zeros((n, n))
+    for name in actuated:
+        k = pose.dof[name]
+        stiff[k, k], damp[k, k] = kp[name], kd[name]
+    eye = np.eye(n)
+    dv_q, dv_v = -dt * minv @ stiff, eye - dt * minv @ damp  # v' = dv_q q + dv_v v; q' = q + dt v'
+    step = np.block([[eye + dt * dv_q, dt * dv_v], [dv_q, dv_v]])
+    return float(np.abs(np.linalg.eigvals(step)).max())
 
 
 def _round(x: float) -> float:
@@ -221,6 +298,11 @@ def _round(x: float) -> float:
 
 def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[dict[str, Any], list[str]]:
     """A sidecar (as a mapping) for ``urdf``, and the notes on what was guessed; ``neutral``: "zero" or "middle"."""
+    sidecar, notes, _ = _draft(urdf, name, neutral)
+    return sidecar, notes
+
+
+def _draft(urdf: Path, name: str | None, neutral: str) -> tuple[dict[str, Any], list[str], Pose]:
     links, joints, root = parse_urdf(urdf)
     order = [root]
     for link in order:
@@ -250,7 +332,7 @@ def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[d
             legs.add(link)
             link = parent[link]
     fall = [link for link in order if link not in feet and link not in legs]
-    kp, kd, limit, notes = gains(pose, joints, actuated, feet)
+    kp, kd, limit, notes, dt = gains(pose, joints, actuated, feet)
     skipped = [f"{j.name} ({j.type})" for j in joints.values() if j.name not in actuated]
     sidecar = {
         "name": name or urdf.stem,
@@ -264,6 +346,8 @@ def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[d
         "max_tilt_deg": 60.0,
         "start": {"base_position": [0.0, 0.0, _round(-bottom + 0.001)], "base_yaw_deg": 0.0},
     }
+    if dt < DT:
+        sidecar["max_dt"] = f"1/{1 / dt:g}"
     notes = [f"actuated joints: {', '.join(actuated)} (every revolute and continuous joint)"
              + (f"; left alone: {', '.join(skipped)}" if skipped else ""),
              f"neutral pose: {'the middle of each joint range' if neutral == 'middle' else 'every joint at 0'}",
@@ -271,9 +355,11 @@ def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[d
              f"{', '.join(fall) or 'none'}",
              f"start height: {100 * (-bottom + 0.001):.2f} cm (the lowest collision point 1 mm above the floor)",
              "PD gains from the masses: gravity bends a joint at most 0.2 rad, a swing of at least 4 Hz, "
-             "damping ratio 0.7 (kd dt / I <= 0.5 at dt = 1/240 s), torque limits from the URDF's effort",
+             "a leg twice as stiff as the body toppling over it, damping ratio 0.7 within what the explicit "
+             "spring stands (kd dt / I <= 0.5, I what a joint turns when the others give; all the springs "
+             "checked stable together), torque limits from the URDF's effort",
              *notes]
-    return sidecar, notes
+    return sidecar, notes, pose
 
 
 @dataclass
@@ -304,12 +390,16 @@ def init_character(urdf: str | Path, out: str | Path | None = None, name: str | 
                         out)
     tried: list[Standing] = []
     for neutral in ("zero", "middle"):
-        sidecar, notes = draft(urdf, name, neutral)
+        sidecar, notes, pose = _draft(urdf, name, neutral)
         sidecar["urdf"] = Path(rel).as_posix()
+        pd = sidecar["pd"]
         for stiffer in (1, 2, 4):
             if stiffer > 1:  # kd stays: more would break the explicit spring's limit
-                for key in ("kp", "torque_limit"):
-                    sidecar["pd"][key] = {j: _round(v * 2) for j, v in sidecar["pd"][key].items()}
+                kp = {j: _round(v * 2) for j, v in pd["kp"].items()}
+                step = float(Fraction(sidecar["max_dt"])) if "max_dt" in sidecar else DT
+                if explicit_radius(pose, sidecar["actuated_joints"], kp, pd["kd"], step) > 1 + STABLE_SLACK:
+                    break  # stiffer springs would go unstable at sim.dt
+                pd["kp"], pd["torque_limit"] = kp, {j: _round(v * 2) for j, v in pd["torque_limit"].items()}
             write_sidecar(out, sidecar, notes)
             tried = [stands(out, b) for b in backends]
             if all(s.stands for s in tried):

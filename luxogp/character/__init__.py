@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from luxogp import registry
 from luxogp.core.files import FileRefused, load_yaml, read_limited, read_text_limited
-from luxogp.core.schema import describe
+from luxogp.core.schema import Quantity, describe
 from luxogp.errors import CharacterError
 from luxogp.registry import Entry
 
@@ -94,6 +94,8 @@ class Character:
     start_yaw: float  # rad, the heading it starts with (a goal lies ahead along it)
     digest: str = field(default="")  # of the URDF and the sidecar: a checkpoint and a controller file match it
     mujoco: dict[str, Any] = field(default_factory=dict)  # the sidecar's optional mujoco: settings
+    #: s: the longest sim.dt its springs are stable at (the sidecar's max_dt; None: any up to the config's limit)
+    max_dt: float | None = None
 
     @property
     def n_joints(self) -> int:
@@ -161,6 +163,8 @@ class _Sidecar(BaseModel):
     max_tilt_deg: float = Field(default=60.0, gt=0, le=180)
     start: _Start = _Start()
     mujoco: _MuJoCo = _MuJoCo()
+    #: the longest sim.dt its explicit springs stand (light feet on stiff legs need a short step), e.g. 1/960
+    max_dt: Quantity(0.0001, 0.05, "s") | None = None
 
 
 # --------------------------------------------------------------------------- resolution
@@ -328,7 +332,7 @@ def _assemble(side: _Sidecar, sidecar_path: Path, folder: Path, urdf_path: Path,
         lower=lower, upper=upper, kp=kp, kd=kd, torque_limit=tau,
         fall_links=tuple(side.fall_links), max_tilt=math.radians(side.max_tilt_deg),
         start_position=side.start.base_position, start_yaw=math.radians(side.start.base_yaw_deg),
-        digest=digest, mujoco=side.mujoco.model_dump(exclude_none=True),
+        digest=digest, mujoco=side.mujoco.model_dump(exclude_none=True), max_dt=side.max_dt,
     )
 
 

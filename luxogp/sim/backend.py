@@ -17,6 +17,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, NamedTuple
 
+from luxogp.errors import CharacterError
+
 if TYPE_CHECKING:
     from luxogp.character import Character
     from luxogp.config import SimConfig
@@ -111,6 +113,10 @@ class World:
     def __init__(self, character: Character, sim: SimConfig, props: Sequence[Prop] = ()) -> None:
         """What every world keeps: the character, the step, the sim settings and the props (a backend's own
         ``__init__`` calls this first, then builds its engine's world)."""
+        if character.max_dt is not None and sim.dt > character.max_dt * (1 + 1e-9):
+            raise CharacterError(f"its springs are unstable at sim.dt = {sim.dt:.6g} s: it needs sim.dt at most "
+                                 f"1/{1 / character.max_dt:.4g} s (max_dt in its sidecar)",
+                                 character.folder / "character.yaml")
         self.character = character
         self.dt = sim.dt
         self._sim = sim
