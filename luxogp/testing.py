@@ -50,11 +50,13 @@ def random_trees(terminals: Sequence[str], n_trees: int, seed: int) -> tuple:
 
 def simulate(character: str, task, backend: str, cases: Sequence, seed: int = 7, plain: bool = False) -> np.ndarray:
     """The rows of ``cases`` for a seeded random controller, a fresh world for the call."""
-    from luxogp.character import resolve_character
-    from luxogp.config import FitnessConfig, SimConfig
+    from luxogp.character import load_character, resolve_character
+    from luxogp.config import FitnessConfig
     from luxogp.search.parallel import CaseRunner, EvalSpec
+    from luxogp.sim import sim_for
 
-    spec = EvalSpec(str(resolve_character(character)), SimConfig(backend=backend), task, FitnessConfig(),
+    sidecar = resolve_character(character)
+    spec = EvalSpec(str(sidecar), sim_for(load_character(sidecar), backend=backend), task, FitnessConfig(),
                     tuple(cases))
     runner = CaseRunner(spec)
     try:
@@ -293,15 +295,16 @@ class CharacterContract:
 
     def test_its_gains_hold_the_neutral_pose(self):
         from luxogp.character import load_character, resolve_character
-        from luxogp.config import FitnessConfig, SimConfig, TaskConfig
+        from luxogp.config import FitnessConfig, TaskConfig
         from luxogp.gp.tree import Const
         from luxogp.search.parallel import CaseRunner, EvalSpec
+        from luxogp.sim import sim_for
         from luxogp.tasks.fitness import cases_frame
 
         sidecar = resolve_character(self.character)
         ch = load_character(sidecar)
         for backend in self.backends:
-            runner = CaseRunner(EvalSpec(str(sidecar), SimConfig(backend=backend), TaskConfig(duration=2.0),
+            runner = CaseRunner(EvalSpec(str(sidecar), sim_for(ch, backend=backend), TaskConfig(duration=2.0),
                                          FitnessConfig(), (0.1,)))
             try:
                 rows = runner.run(tuple((Const(0.0),) for _ in range(ch.n_joints)), (0.1,))
@@ -339,11 +342,10 @@ class BackendContract(CharacterContract):
 
     def test_it_is_a_world_that_reads_a_state(self):
         from luxogp.character import load_character
-        from luxogp.config import SimConfig
-        from luxogp.sim import World, make_world
+        from luxogp.sim import World, make_world, sim_for
 
         ch = load_character(self.character)
-        world = make_world(ch, SimConfig(backend=self.backend))
+        world = make_world(ch, sim_for(ch, backend=self.backend))
         try:
             assert isinstance(world, World)
             world.reset()

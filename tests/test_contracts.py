@@ -26,6 +26,7 @@ from luxogp.gp.controller import Controller
 from luxogp.gp.rng import stream
 from luxogp.gp.tree import from_deap
 from luxogp.search.parallel import CaseRunner, EvalSpec
+from luxogp.sim import sim_for
 from luxogp.tasks import make_task
 from luxogp.tasks.hop import CASE_COLUMNS
 from luxogp.testing import (
@@ -59,7 +60,7 @@ def random_trees(terminals, n_trees: int, seed: int):
 def simulate(character: str, task: TaskConfig, backend: str, goals, seed: int = 7) -> np.ndarray:
     sidecar = resolve_character(character)
     ch = load_character(sidecar)
-    spec = EvalSpec(str(sidecar), SimConfig(backend=backend), task, FitnessConfig(), tuple(goals))
+    spec = EvalSpec(str(sidecar), sim_for(ch, backend=backend), task, FitnessConfig(), tuple(goals))
     runner = CaseRunner(spec)
     try:
         trees = random_trees(runner.task.terminals, ch.n_joints, seed)
@@ -181,7 +182,8 @@ def test_every_characters_motion_exports_cleanly_to_usd_and_gltf(character, tmp_
     cfg = tiny_config()
     terminals = make_task(ch, cfg.task, cfg.fitness).terminals
     ctl = Controller(ch.actuated, terminals, random_trees(terminals, ch.n_joints, 5), {})
-    motions = record_motions(ControllerContext(ctl, ch, sidecar, cfg.sim, TaskConfig(duration=0.5), cfg.fitness),
+    sim = sim_for(ch, **cfg.sim.model_dump())
+    motions = record_motions(ControllerContext(ctl, ch, sidecar, sim, TaskConfig(duration=0.5), cfg.fitness),
                              [0.2], 24)
     (usd,) = export(motions, tmp_path / f"{character}.usda")
     assert usd_errors(Usd.Stage.Open(str(usd))) == []

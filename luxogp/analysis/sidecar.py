@@ -29,6 +29,7 @@ runs the same stand for a config's character.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 from collections.abc import Sequence
@@ -60,6 +61,7 @@ KD_CAPS = (0.5, 0.35, 0.25, 0.18, 0.12, 0.08)
 #: a leg's spring at least this many times the toppling stiffness of the body standing on it
 TOPPLE_MARGIN = 2.0
 STABLE_SLACK = 1e-6
+SAMPLED_POSES = 16  # poses within the limits the springs are checked stable in, besides the neutral one
 #: the steps a draft tries, longest first: the first at which its springs are stable is its max_dt
 STEPS = (DT, DT / 2, DT / 4, DT / 8)  # the free body's modes sit at 1 up to rounding
 
@@ -92,14 +94,14 @@ class Standing:
 def stands(sidecar: str | Path, backend: str = "pybullet", seconds: float = STAND_TIME) -> Standing:
     """Hold the neutral pose for ``seconds``: no fall, the base within 1 cm of its start, the joints within
     5 % of their ranges of neutral, the base at rest at the end."""
-    from luxogp.config import FitnessConfig, SimConfig, TaskConfig
+    from luxogp.config import FitnessConfig, TaskConfig
     from luxogp.gp.tree import Const
     from luxogp.search.parallel import CaseRunner, EvalSpec
+    from luxogp.sim import sim_for
     from luxogp.tasks.fitness import cases_frame
 
     goal = 0.1
-    max_dt = load_character(Path(sidecar)).max_dt
-    sim = SimConfig(backend=backend, dt=min(SimConfig().dt, max_dt or math.inf))
+    sim = sim_for(load_character(Path(sidecar)), backend=backend)
     spec = EvalSpec(str(Path(sidecar)), sim, TaskConfig(duration=seconds), FitnessConfig(), (goal,))
     runner = CaseRunner(spec)
     ch = runner.character
@@ -129,28 +131,32 @@ class Pose:
     inertia: dict[str, np.ndarray]  # the inertia tensor about the centre of mass, world axes, kg m^2
     joint_origin: dict[str, np.ndarray]
     joint_axis: dict[str, np.ndarray]
-    #: the floating figure's joint-space mass matrix, the base's 6 coordinates first, then the moving joints
-    mass_matrix: np.ndarray
-    dof: dict[str, int]  # each moving joint's row in it
+    #: the floating figure's joint-space mass matrices, the base's 6 coordinates first, then the moving joints:
+    #: in this pose, then in :data:`SAMPLED_POSES` others drawn within the joint limits (a controller moves it)
+    mass_matrices: tuple[np.ndarray, ...]
+    dof: dict[str, int]  # each moving joint's row in them
 
     def free_inertia(self, joint: str) -> float:
         """The inertia a joint turns when every other joint gives, the base included: 1 / (M^-1)_jj, the
-        most a torque at it meets at the highest frequencies, where an explicit spring goes unstable first."""
+        most a torque at it meets at the highest frequencies, where an explicit spring goes unstable first;
+        the least over the poses."""
         k = self.dof[joint]
-        return float(1.0 / np.linalg.inv(self.mass_matrix)[k, k])
+        return float(min(1.0 / np.linalg.inv(m)[k, k] for m in self.mass_matrices))
 
 
 def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float]) -> Pose:
     """The figure at ``angles`` (rad), from pybullet's own reading of the URDF (meshes included)."""
-    from luxogp.sim.bullet import pb
+    from luxogp.sim.bullet import pb, quiet
 
     cid = pb.connect(pb.DIRECT)
     try:
-        body = pb.loadURDF(str(urdf), (0, 0, 0), useFixedBase=False, flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                           physicsClientId=cid)  # floating, as the figure is (nothing is stepped)
+        link_mass = {link.name: link.mass for link in parse_urdf(urdf)[0].values()}
+        # its "No inertial data" warning for each massless frame is answered below (no mass, not 1 kg)
+        with quiet() if 0 in link_mass.values() else contextlib.nullcontext():
+            body = pb.loadURDF(str(urdf), (0, 0, 0), useFixedBase=False, flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                               physicsClientId=cid)  # floating, as the figure is (nothing is stepped)
         if body < 0:
             raise CharacterError("pybullet cannot load it", urdf)
-        link_mass = {link.name: link.mass for link in parse_urdf(urdf)[0].values()}
         floor = pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid),
                                    basePosition=(0, 0, -10.0), physicsClientId=cid)
         index, links = {}, {}
@@ -168,7 +174,11 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
         for name, q in angles.items():
             pb.resetJointState(body, index[name], q, 0.0, physicsClientId=cid)
         dof = {name: 6 + k for k, name in enumerate(moving)}
-        matrix = np.array(pb.calculateMassMatrix(body, [angles.get(n, 0.0) for n in moving], physicsClientId=cid))
+        poses = [[angles.get(n, 0.0) for n in moving]]
+        rng = np.random.default_rng(0)  # the same poses every time: a draft is reproducible
+        for _ in range(SAMPLED_POSES):
+            poses.append([float(rng.uniform(*_span(joints[n]))) for n in moving])
+        matrices = tuple(np.array(pb.calculateMassMatrix(body, q, physicsClientId=cid)) for q in poses)
         pb.performCollisionDetection(physicsClientId=cid)
         lowest, low_point, com, mass, inertia, origin, axis = {}, {}, {}, {}, {}, {}, {}
         for i, link in links.items():
@@ -192,7 +202,7 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
             rot = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
             a = rot @ np.array(info[13])
             axis[name] = a / max(np.linalg.norm(a), 1e-12)
-        return Pose(lowest, low_point, com, mass, inertia, origin, axis, matrix, dof)
+        return Pose(lowest, low_point, com, mass, inertia, origin, axis, matrices, dof)
     finally:
         pb.disconnect(cid)
 
@@ -279,17 +289,28 @@ def explicit_radius(pose: Pose, actuated: Sequence[str], kp: dict[str, float], k
                     dt: float = DT) -> float:
     """The spectral radius of one step of the springs on the floating figure, linearised about ``pose`` (no
     gravity, no floor): semi-implicit Euler, as both engines step, with the torques of the step before.
-    At most 1 (the free body's own modes are 1) is stable; more, and the joints' velocities grow each step."""
-    minv = np.linalg.inv(pose.mass_matrix)
-    n = len(minv)
+    At most 1 (the free body's own modes are 1) is stable; more, and the joints' velocities grow each step.
+    The largest over the pose's mass matrices (:attr:`Pose.mass_matrices`)."""
+    n = len(pose.mass_matrices[0])
     stiff, damp = np.zeros((n, n)), np.zeros((n, n))
     for name in actuated:
         k = pose.dof[name]
         stiff[k, k], damp[k, k] = kp[name], kd[name]
     eye = np.eye(n)
-    dv_q, dv_v = -dt * minv @ stiff, eye - dt * minv @ damp  # v' = dv_q q + dv_v v; q' = q + dt v'
-    step = np.block([[eye + dt * dv_q, dt * dv_v], [dv_q, dv_v]])
-    return float(np.abs(np.linalg.eigvals(step)).max())
+    worst = 0.0
+    for matrix in pose.mass_matrices:
+        minv = np.linalg.inv(matrix)
+        dv_q, dv_v = -dt * minv @ stiff, eye - dt * minv @ damp  # v' = dv_q q + dv_v v; q' = q + dt v'
+        step = np.block([[eye + dt * dv_q, dt * dv_v], [dv_q, dv_v]])
+        worst = max(worst, float(np.abs(np.linalg.eigvals(step)).max()))
+    return worst
+
+
+def _span(joint: Joint) -> tuple[float, float]:
+    """Where a joint's angle may be: its limits, or a turn for a continuous one."""
+    if math.isfinite(joint.lower) and math.isfinite(joint.upper) and joint.type != "continuous":
+        return joint.lower, joint.upper
+    return -math.pi, math.pi
 
 
 def _round(x: float) -> float:

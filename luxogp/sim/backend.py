@@ -28,6 +28,17 @@ if TYPE_CHECKING:
 GROUND_RANGE = 1.0
 
 
+def sim_for(character: Character, **settings: Any) -> SimConfig:
+    """Simulation settings (the defaults, and ``settings``) at a step the character's springs stand: ``sim.dt``
+    at most its sidecar's ``max_dt`` (a humanoid's light feet on stiff legs need a shorter step than 1/240 s)."""
+    from luxogp.config import SimConfig
+
+    sim = SimConfig(**settings)
+    if character.max_dt is not None and sim.dt > character.max_dt:
+        sim = sim.model_copy(update={"dt": character.max_dt})
+    return sim
+
+
 class State(NamedTuple):
     """What the world reports after a step (SI units, world frame); a tuple, cheap to make."""
 

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 from luxogp.character import Character
 from luxogp.config import SimConfig
 from luxogp.sim.backend import GROUND_RANGE, EngineCode, Prop, State, World
-from luxogp.sim.bullet import pb
+from luxogp.sim.bullet import pb, quiet
 from luxogp.sim.spring import make_spring
 
 _joint_states = pb.getJointStates
@@ -81,8 +81,11 @@ class PyBulletWorld(World):
         if sim.self_collision:
             flags |= pb.URDF_USE_SELF_COLLISION | pb.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
         orn = pb.getQuaternionFromEuler((0, 0, ch.start_yaw))
-        self.body = pb.loadURDF(str(ch.urdf), ch.start_position, orn, useFixedBase=False,
-                                flags=flags, physicsClientId=cid)
+        # its "No inertial data" warning for each massless frame is answered below (no mass, not 1 kg)
+        frames = any(link.mass == 0 for name, link in ch.links.items() if name != ch.root)
+        with quiet() if frames else contextlib.nullcontext():
+            self.body = pb.loadURDF(str(ch.urdf), ch.start_position, orn, useFixedBase=False,
+                                    flags=flags, physicsClientId=cid)
         if self.body < 0:
             raise RuntimeError(f"pybullet could not load {ch.urdf}")
 
