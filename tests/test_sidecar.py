@@ -204,3 +204,38 @@ def test_a_leg_is_stiffer_than_the_body_toppling_over_it(tmp_path):
     weight = 9.81 * (20 + 2 * (3 + 2 + 0.07 + 0.6)) / 2  # N on each foot
     assert kp["l_ankle_pitch"] >= 2 * weight * 0.65  # the body's centre of mass about 0.65 m over the ankle
     assert kp["l_ankle_roll"] >= 2 * weight * 0.65
+
+
+def test_a_velocity_limit_is_a_motors_torque_speed_line(tmp_path):
+    # A G1's 25 N m wrist motor on a 0.3 kg link spins it past 500 rad/s where nothing limits its speed (no
+    # rotor inertia in the model), and every case of a random controller blew up. The URDF's <limit velocity>
+    # now bounds it: the torque along the motion falls linearly to nothing at that speed, braking keeps it all.
+    import dataclasses
+
+    import numpy as np
+
+    from luxogp.sim.spring import make_spring
+
+    urdf = biped_urdf(tmp_path / "biped")
+    sidecar, notes = draft(urdf)
+    assert sidecar["pd"]["velocity_limit"] == {n: 20.0 for n in sidecar["actuated_joints"]}
+    assert any("velocity limits from the URDF" in n for n in notes)
+    (urdf.parent / "character.yaml").write_text(yaml.safe_dump({**sidecar, "urdf": urdf.name}))
+    ch = load_character(urdf.parent / "character.yaml")
+    n, lim = ch.n_joints, ch.torque_limit
+    spring = make_spring(ch)
+    far = (1e3,) * n  # a target far ahead (clamped to the upper limit), from the lower limit
+    at = tuple(ch.lower)
+    asked = ch.kp * (ch.upper - ch.lower)  # what the spring asks for at rest, more than every limit here
+    assert np.all(asked > lim)
+    for speed, share in [(0.0, 1.0), (10.0, 0.5), (15.0, 0.25), (20.0, 0.0), (40.0, 0.0), (-10.0, 1.0)]:
+        tau = np.array(spring(far, at, (speed,) * n))
+        wanted = np.minimum(asked - ch.kd * speed, share * lim)
+        np.testing.assert_allclose(tau, wanted, rtol=1e-12, atol=1e-12, err_msg=f"at {speed} rad/s")
+    back = np.array(spring((-1e3,) * n, tuple(ch.upper), (10.0,) * n))  # braking against the motion: all of it
+    np.testing.assert_allclose(back, -lim)
+    # without the sidecar's limit the spring is what it always was (every shipped character's)
+    plain = make_spring(dataclasses.replace(ch, velocity_limit=None))
+    np.testing.assert_allclose(plain(far, at, (40.0,) * n), np.minimum(asked - ch.kd * 40.0, lim))
+    urdf.write_text(urdf.read_text().replace('velocity="20"', 'velocity="1000"'))
+    assert "velocity_limit" not in draft(urdf)[0]["pd"]  # a placeholder, as effort="1000" is

@@ -55,6 +55,8 @@ FOOT = 0.005  # m: a link whose lowest point is this close to the floor stands o
 #: an effort at least this (N m) and this many times what gravity needs is a URDF's placeholder (xacro files
 #: often say 1000), not a motor's
 PLACEHOLDER_EFFORT, PLACEHOLDER_RATIO = 100.0, 100.0
+#: rad/s: a URDF velocity limit at least this is a placeholder (xacro files say 1000 as they do for effort)
+PLACEHOLDER_SPEED = 100.0
 #: kd dt / I, I the inertia a joint turns when the others give: the most tried first, then less until the
 #: figure's springs are stable together (:func:`explicit_radius`)
 KD_CAPS = (0.5, 0.35, 0.25, 0.18, 0.12, 0.08)
@@ -369,6 +371,11 @@ def _draft(urdf: Path, name: str | None, neutral: str) -> tuple[dict[str, Any], 
     }
     if dt < DT:
         sidecar["max_dt"] = f"1/{1 / dt:g}"
+    speeds = {n: joints[n].velocity for n in actuated}
+    if all(0 < v < PLACEHOLDER_SPEED for v in speeds.values()):
+        sidecar["pd"]["velocity_limit"] = {n: _round(v) for n, v in speeds.items()}
+        notes.append("velocity limits from the URDF: each motor's torque falls to nothing at its joint's "
+                     "<limit velocity> (a light link on a strong motor would otherwise spin up to hundreds of rad/s)")
     notes = [f"actuated joints: {', '.join(actuated)} (every revolute and continuous joint)"
              + (f"; left alone: {', '.join(skipped)}" if skipped else ""),
              f"neutral pose: {'the middle of each joint range' if neutral == 'middle' else 'every joint at 0'}",

@@ -68,6 +68,7 @@ class Joint:
     lower: float
     upper: float
     effort: float
+    velocity: float = 0.0  # rad/s, the URDF's <limit velocity> (0: none given)
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,8 @@ class Character:
     start_yaw: float  # rad, the heading it starts with (a goal lies ahead along it)
     digest: str = field(default="")  # of the URDF and the sidecar: a checkpoint and a controller file match it
     mujoco: dict[str, Any] = field(default_factory=dict)  # the sidecar's optional mujoco: settings
+    #: rad/s per actuated joint: its motor's torque falls linearly to nothing at this speed (inf: no limit)
+    velocity_limit: np.ndarray | None = None
     #: s: the longest sim.dt its springs are stable at (the sidecar's max_dt; None: any up to the config's limit)
     max_dt: float | None = None
 
@@ -131,6 +134,8 @@ class _PD(BaseModel):
     kp: float | dict[str, float] = Field(...)
     kd: float | dict[str, float] = Field(...)
     torque_limit: float | dict[str, float] = Field(...)
+    #: rad/s: a motor's torque falls to nothing at this speed (a torque-speed line); none: full torque at any
+    velocity_limit: float | dict[str, float] | None = None
 
 
 class _Start(BaseModel):
@@ -325,11 +330,16 @@ def _assemble(side: _Sidecar, sidecar_path: Path, folder: Path, urdf_path: Path,
     kp = per_joint(side.pd.kp, "kp")
     kd = per_joint(side.pd.kd, "kd")
     tau = per_joint(side.pd.torque_limit, "torque_limit")
+    speed = np.full(len(act), math.inf)
+    if side.pd.velocity_limit is not None:
+        speed = per_joint(side.pd.velocity_limit, "velocity_limit")
+        if np.any(speed <= 0):
+            raise fail("pd.velocity_limit must be positive")
     digest = hashlib.sha256(urdf_path.read_bytes() + sidecar_path.read_bytes()).hexdigest()[:16]
     return Character(
         name=side.name, folder=folder, urdf=urdf_path, links=links, joints=joints, root=root,
         base_link=side.base_link, actuated=tuple(side.actuated_joints), neutral=neutral,
-        lower=lower, upper=upper, kp=kp, kd=kd, torque_limit=tau,
+        lower=lower, upper=upper, kp=kp, kd=kd, torque_limit=tau, velocity_limit=speed,
         fall_links=tuple(side.fall_links), max_tilt=math.radians(side.max_tilt_deg),
         start_position=side.start.base_position, start_yaw=math.radians(side.start.base_yaw_deg),
         digest=digest, mujoco=side.mujoco.model_dump(exclude_none=True), max_dt=side.max_dt,
@@ -533,6 +543,8 @@ def _joint(el: Any, path: Path, links: dict[str, Link]) -> Joint:
         if upper <= lower:
             raise CharacterError(f"joint '{name}' limits are reversed or empty "
                                  f"(lower {lower:g} >= upper {upper:g})", path)
+    velocity = 0.0
     if limit is not None:
         effort = _floats(limit.get("effort", "0"), 1, f"joint '{name}' effort", path)[0]
-    return Joint(name, jtype, p, c, xyz, rpy, axis, lower, upper, effort)
+        velocity = _floats(limit.get("velocity", "0"), 1, f"joint '{name}' velocity", path)[0]
+    return Joint(name, jtype, p, c, xyz, rpy, axis, lower, upper, effort, velocity)

@@ -1,7 +1,9 @@
 """The damped angular spring at every actuated joint, generated once per character.
 
 ``torque = kp (desired - angle) - kd velocity``, the desired angle clamped to the
-joint limits and the torque to the torque limit.  The joints are unrolled (this
+joint limits and the torque to the torque limit; where the sidecar gives a velocity
+limit, the torque that drives the joint along its motion falls linearly to nothing at
+that speed (a motor's torque-speed line; braking keeps the full limit).  The joints are unrolled (this
 runs every physics step) and the source contains only numbers taken from the
 validated character.  :func:`spring_lines` is the body that case programs
 (:mod:`luxogp.sim.program`) inline; :func:`make_spring` wraps it as a function.
@@ -33,8 +35,17 @@ def spring_lines(character: Character, fail: Sequence[str]) -> list[str]:
             f"u = {neutral!r} + d{i} * {scale!r}",
             f"u = {lo!r} if u < {lo!r} else {hi!r} if u > {hi!r} else u",
             f"tau{i} = {kp!r} * (u - q{i}) - {kd!r} * dq{i}",
-            f"tau{i} = {-lim!r} if tau{i} < {-lim!r} else {lim!r} if tau{i} > {lim!r} else tau{i}",
         ]
+        speed = math.inf if character.velocity_limit is None else float(character.velocity_limit[i])
+        if math.isfinite(speed):  # the torque along the motion: lim (1 - |dq| / speed), none beyond it
+            slope = lim / speed
+            lines += [
+                f"cap_hi = {lim!r} if dq{i} <= 0.0 else {lim!r} - {slope!r} * dq{i} if dq{i} < {speed!r} else 0.0",
+                f"cap_lo = {-lim!r} if dq{i} >= 0.0 else {-lim!r} - {slope!r} * dq{i} if dq{i} > {-speed!r} else 0.0",
+                f"tau{i} = cap_lo if tau{i} < cap_lo else cap_hi if tau{i} > cap_hi else tau{i}",
+            ]
+        else:
+            lines.append(f"tau{i} = {-lim!r} if tau{i} < {-lim!r} else {lim!r} if tau{i} > {lim!r} else tau{i}")
     return lines
 
 
