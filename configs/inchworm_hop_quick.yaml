@@ -7,7 +7,7 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
 sim:
-  dt: 1/240
+  dt: 1/960   # its springs' step (max_dt in characters/inchworm/character.yaml)
 cases:
   count: 3
   goal_range: [0.04, 0.16]

@@ -8,7 +8,7 @@ task:
   duration: 3.0
   hit_tolerance: 0.015
 sim:
-  dt: 1/240
+  dt: 1/480   # its springs' step (max_dt in characters/stool/character.yaml)
 cases:
   count: 3
   goal_range: [0.05, 0.25]

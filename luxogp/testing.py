@@ -315,6 +315,21 @@ class CharacterContract:
             assert abs(case["final_distance"] - 0.1) < 0.005, (backend, "the base drifted")
             assert case["neutral"] < 0.02 and case["end_speed"] < 0.01, (backend, "the pose was not kept")
 
+    def test_its_springs_are_stable_at_its_step(self):
+        # an explicit spring too stiff or too damped for its lightest link grows a little each step: the stool
+        # and the inchworm did at 1/240 s, so the stool tumbled and the inchworm chattered (sidecar max_dt)
+        from luxogp.analysis.sidecar import explicit_radius, measure_pose
+        from luxogp.character import load_character, parse_urdf, resolve_character
+        from luxogp.sim import sim_for
+
+        ch = load_character(resolve_character(self.character))
+        pose = measure_pose(ch.urdf, parse_urdf(ch.urdf)[1], dict(zip(ch.actuated, ch.neutral, strict=True)))
+        dt = sim_for(ch).dt
+        radius = explicit_radius(pose, ch.actuated, dict(zip(ch.actuated, ch.kp, strict=True)),
+                                 dict(zip(ch.actuated, ch.kd, strict=True)), dt)
+        assert radius <= 1 + 1e-6, (f"one step at sim.dt = {dt:.6g} s grows the springs' motion {radius:.3g}-fold: "
+                                    "lower kd (or kp), or give the sidecar a shorter max_dt")
+
     def test_a_case_gives_the_same_bits_alone_in_order_and_reversed(self):
         from luxogp.config import TaskConfig
 

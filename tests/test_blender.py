@@ -25,6 +25,7 @@ PROBE = Path(__file__).resolve().parent / "blender_probe.py"
 CONTROLLERS = {  # a published controller per shipped character
     "lamp": "recipe_seed2.sexp", "swivel_lamp": "plane_seed1.sexp", "hopper": "hopper_quick.sexp",
     "stool": "stool_quick.sexp", "inchworm": "inchworm_quick.sexp", "solo": "solo_quick.sexp",
+    "g1": "g1_quick.sexp",
 }
 GOAL = {"swivel_lamp": (0.3, 30.0)}  # a case per character (the swivel lamp's has a bearing)
 TOLERANCE = 1e-5  # m: single-precision files (glTF, USD's float arrays), text with 6 decimals (BVH)
@@ -94,7 +95,8 @@ def test_blender_imports_the_rigid_gltf_with_its_names_colours_clip_and_path(ble
     objects = seen["objects"]
     for link, parent in zip(motion.links, motion.parents, strict=True):
         node = node_name(name, link)
-        assert objects[node]["type"] == "MESH"
+        # a link with a visual is a mesh; a frame without one (a G1's IMU) an empty that still moves its children
+        assert objects[node]["type"] == ("MESH" if motion.character.links[link].visuals else "EMPTY"), node
         assert objects[node]["parent"] == (name if parent < 0 else node_name(name, motion.links[parent]))
     assert [a["range"] for a in seen["actions"]] == [[0, motion.n_frames - 1]]  # one clip, every frame
     for link, rgbas in link_colours(motion.character).items():
@@ -141,9 +143,12 @@ def test_blender_imports_the_usd_with_its_colours_range_and_the_path_pxr_reads(b
     seen = probe(blender, usd, f"{name}_skeleton:{base}" if skeleton else f"{name}_{base}")
     assert seen["scene_frames"] == [0, motion.n_frames - 1] and seen["fps"] == motion.fps
     meshes = {o: v for o, v in seen["objects"].items() if v["type"] == "MESH"}
+
+    def owner(mesh: str) -> str | None:  # the link a visual is named after (a G1's pelvis_contour_link is not pelvis)
+        return max((link for link in motion.links if mesh.startswith(f"{name}_{link}_")), key=len, default=None)
+
     for link, rgbas in link_colours(motion.character).items():
-        got = {tuple(seen["materials"][m]) for o, v in meshes.items() if o.startswith(f"{name}_{link}_")
-               for m in v["materials"]}
+        got = {tuple(seen["materials"][m]) for o, v in meshes.items() if owner(o) == link for m in v["materials"]}
         assert got == rgbas, link  # every visual a coloured mesh, named after its character and link
     if skeleton:
         assert list(seen["armatures"].values()) == [list(motion.links)]

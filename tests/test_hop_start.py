@@ -243,3 +243,61 @@ def test_the_heading_clock_is_the_swivel_clock_read_back_and_steered_by_the_head
     assert [tree_line(t) for t in template.controller(trees).trees] == [tree_line(t) for t in heading.trees]
     with pytest.raises(SystemExit, match="is not one of this tool's clocks"):
         tool.clock_of(ROOT / "docs" / "results" / "plane_seed1.sexp", ["j0", "j1", "j2"])
+
+
+def test_a_clock_for_a_character_runs_at_its_springs_step():
+    # the stool's springs are stable at 1/480 s only (its sidecar's max_dt): a clock searched at 1/240 s tipped
+    # it over on every seed, and the controller it wrote would now be refused
+    tool = clock_tool()
+    assert tool.Template("stool").meta["sim"]["dt"] == pytest.approx(1 / 480)
+    assert tool.Template("lamp").meta["sim"]["dt"] == pytest.approx(1 / 240)
+
+
+@pytest.mark.parametrize(("name", "goals"), [("gait_hopper", "0.10:0.40:20"), ("gait_stool", "0.05:0.25:20"),
+                                             ("gait_inchworm", "0.04:0.16:20")])
+def test_each_small_characters_own_gait_is_robust_and_hops(name, goals):
+    # tools/gait_search.py's gaits, judged as every published controller is: the starts of their hop recipes
+    ctx = load_controller(ROOT / "docs" / "results" / f"{name}.sexp")
+    assert ctx.controller.meta["origin"]["run"].startswith("tools/gait_search.py")
+    ev = evaluate(ctx, parse_goals(goals))
+    assert ev.summary["robust"] and ev.summary["hops"] and ev.summary["falls"] == 0, ev.summary
+
+
+def gait_tool():
+    import importlib.util
+
+    sys.path.insert(0, str(ROOT / "tools"))
+    spec = importlib.util.spec_from_file_location("gait_search", ROOT / "tools" / "gait_search.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_gait_search_grades_a_fall_by_how_long_it_stood_and_counts_only_real_hops():
+    import numpy as np
+
+    tool = gait_tool()
+    dt, n = 0.01, 300
+    a = np.zeros((n, 6))
+    a[:, 0] = np.linspace(0.0, 0.3, n)  # 30 cm forward
+    a[100:120, 5] = 0.02  # a flight of 0.2 s, 2 cm up: a hop
+    a[200:203, 5] = 0.02  # 0.03 s: a take-off, not a hop
+    take_offs, hops, travel = tool.flights({"a": a, "dt": dt, "fall_step": None})
+    assert (take_offs, hops) == (2, 1) and travel == pytest.approx(a[120, 0] - a[99, 0])
+    # the signed stop holds every joint once within STOP cm of the X or past it; the distance gate only near it
+    signed, gated = (tool.aimed(["(ifltz (sin (* 6.0 t))) -10.0 10.0)"], 0.5, 20.0, 1.5, signed=s)[0]
+                     for s in (True, False))
+    assert signed.startswith("(ifltz (+ px 1.5) ") and signed.endswith(" 0)")
+    assert gated.startswith("(ifltz (- goal_dist 1.5) 0 ")
+
+
+def test_the_gait_search_writes_the_same_clocks_for_the_same_seed(tmp_path):
+    outs = []
+    for name in ("a.json", "b.json"):
+        proc = subprocess.run([sys.executable, str(ROOT / "tools" / "gait_search.py"), "search", "--character",
+                               "hopper", "--goal", "0.2", "--box", "0.4", "--hops", "--generations", "1",
+                               "--seeds", "2", "--out", str(tmp_path / name)], capture_output=True, text=True,
+                              cwd=ROOT, timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        outs.append((tmp_path / name).read_text())
+    assert outs[0] == outs[1]

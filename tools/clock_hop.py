@@ -44,6 +44,7 @@ import itertools
 import math
 import re
 import sys
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -193,6 +194,9 @@ class Template:
                 self.meta = {**base.meta, "character": character, "character_digest": ch.digest}
                 task = TaskConfig.model_validate(base.meta["task"])
                 self.terminals = make_task(ch, task, FitnessConfig.model_validate(base.meta["fitness"])).terminals
+        dt = float(Fraction(str(self.meta["sim"]["dt"])))
+        if ch.max_dt is not None and dt > ch.max_dt:  # the character's springs need a shorter step
+            self.meta = {**self.meta, "sim": {**self.meta["sim"], "dt": ch.max_dt}}
         self.fixed = dict(fixed or {})
         unknown = sorted(set(self.fixed) - set(self.joints))
         if unknown:

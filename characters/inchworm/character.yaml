@@ -6,6 +6,9 @@ base_link: seg2   # the middle segment: its centre is the worm's position
 # Actuated joints, in order: front two, then back two (terminals a0 .. a3).
 actuated_joints: [seg2_seg3, seg3_seg4, seg2_seg1, seg1_seg0]
 neutral_deg: {}   # lying straight
+# Its springs are stable at a step of 1/960 s, not at 1/240 s (where one step's spectral radius is 6.8: the
+# light segments' damping, kd dt / I, is over 2 once the other joints give); configs give sim.dt: 1/960.
+max_dt: 1/960
 pd:
   kp: 0.6
   kd: 0.01

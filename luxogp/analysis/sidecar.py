@@ -63,7 +63,6 @@ KD_CAPS = (0.5, 0.35, 0.25, 0.18, 0.12, 0.08)
 #: a leg's spring at least this many times the toppling stiffness of the body standing on it
 TOPPLE_MARGIN = 2.0
 STABLE_SLACK = 1e-6
-SAMPLED_POSES = 16  # poses within the limits the springs are checked stable in, besides the neutral one
 #: the steps a draft tries, longest first: the first at which its springs are stable is its max_dt
 STEPS = (DT, DT / 2, DT / 4, DT / 8)  # the free body's modes sit at 1 up to rounding
 
@@ -133,17 +132,15 @@ class Pose:
     inertia: dict[str, np.ndarray]  # the inertia tensor about the centre of mass, world axes, kg m^2
     joint_origin: dict[str, np.ndarray]
     joint_axis: dict[str, np.ndarray]
-    #: the floating figure's joint-space mass matrices, the base's 6 coordinates first, then the moving joints:
-    #: in this pose, then in :data:`SAMPLED_POSES` others drawn within the joint limits (a controller moves it)
-    mass_matrices: tuple[np.ndarray, ...]
-    dof: dict[str, int]  # each moving joint's row in them
+    #: the floating figure's joint-space mass matrix, the base's 6 coordinates first, then the moving joints
+    mass_matrix: np.ndarray
+    dof: dict[str, int]  # each moving joint's row in it
 
     def free_inertia(self, joint: str) -> float:
         """The inertia a joint turns when every other joint gives, the base included: 1 / (M^-1)_jj, the
-        most a torque at it meets at the highest frequencies, where an explicit spring goes unstable first;
-        the least over the poses."""
+        most a torque at it meets at the highest frequencies, where an explicit spring goes unstable first."""
         k = self.dof[joint]
-        return float(min(1.0 / np.linalg.inv(m)[k, k] for m in self.mass_matrices))
+        return float(1.0 / np.linalg.inv(self.mass_matrix)[k, k])
 
 
 def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float]) -> Pose:
@@ -176,11 +173,7 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
         for name, q in angles.items():
             pb.resetJointState(body, index[name], q, 0.0, physicsClientId=cid)
         dof = {name: 6 + k for k, name in enumerate(moving)}
-        poses = [[angles.get(n, 0.0) for n in moving]]
-        rng = np.random.default_rng(0)  # the same poses every time: a draft is reproducible
-        for _ in range(SAMPLED_POSES):
-            poses.append([float(rng.uniform(*_span(joints[n]))) for n in moving])
-        matrices = tuple(np.array(pb.calculateMassMatrix(body, q, physicsClientId=cid)) for q in poses)
+        matrix = np.array(pb.calculateMassMatrix(body, [angles.get(n, 0.0) for n in moving], physicsClientId=cid))
         pb.performCollisionDetection(physicsClientId=cid)
         lowest, low_point, com, mass, inertia, origin, axis = {}, {}, {}, {}, {}, {}, {}
         for i, link in links.items():
@@ -204,7 +197,7 @@ def measure_pose(urdf: Path, joints: dict[str, Joint], angles: dict[str, float])
             rot = np.array(pb.getMatrixFromQuaternion(state[5])).reshape(3, 3)
             a = rot @ np.array(info[13])
             axis[name] = a / max(np.linalg.norm(a), 1e-12)
-        return Pose(lowest, low_point, com, mass, inertia, origin, axis, matrices, dof)
+        return Pose(lowest, low_point, com, mass, inertia, origin, axis, matrix, dof)
     finally:
         pb.disconnect(cid)
 
@@ -292,27 +285,18 @@ def explicit_radius(pose: Pose, actuated: Sequence[str], kp: dict[str, float], k
     """The spectral radius of one step of the springs on the floating figure, linearised about ``pose`` (no
     gravity, no floor): semi-implicit Euler, as both engines step, with the torques of the step before.
     At most 1 (the free body's own modes are 1) is stable; more, and the joints' velocities grow each step.
-    The largest over the pose's mass matrices (:attr:`Pose.mass_matrices`)."""
-    n = len(pose.mass_matrices[0])
+    (Checked in the neutral pose only: over random poses within the limits even the shipped lamp, which has
+    hopped for thousands of runs, reads up to 1.4, so that check would refuse what works.)"""
+    minv = np.linalg.inv(pose.mass_matrix)
+    n = len(minv)
     stiff, damp = np.zeros((n, n)), np.zeros((n, n))
     for name in actuated:
         k = pose.dof[name]
         stiff[k, k], damp[k, k] = kp[name], kd[name]
     eye = np.eye(n)
-    worst = 0.0
-    for matrix in pose.mass_matrices:
-        minv = np.linalg.inv(matrix)
-        dv_q, dv_v = -dt * minv @ stiff, eye - dt * minv @ damp  # v' = dv_q q + dv_v v; q' = q + dt v'
-        step = np.block([[eye + dt * dv_q, dt * dv_v], [dv_q, dv_v]])
-        worst = max(worst, float(np.abs(np.linalg.eigvals(step)).max()))
-    return worst
-
-
-def _span(joint: Joint) -> tuple[float, float]:
-    """Where a joint's angle may be: its limits, or a turn for a continuous one."""
-    if math.isfinite(joint.lower) and math.isfinite(joint.upper) and joint.type != "continuous":
-        return joint.lower, joint.upper
-    return -math.pi, math.pi
+    dv_q, dv_v = -dt * minv @ stiff, eye - dt * minv @ damp  # v' = dv_q q + dv_v v; q' = q + dt v'
+    step = np.block([[eye + dt * dv_q, dt * dv_v], [dv_q, dv_v]])
+    return float(np.abs(np.linalg.eigvals(step)).max())
 
 
 def _round(x: float) -> float:

@@ -5,7 +5,7 @@ urdf: strider.urdf
 base_link: base
 actuated_joints: [front_hinge, back_hinge]
 neutral_deg: {front_hinge: 0.0, back_hinge: 0.0}
-pd: {kp: 3.0, kd: 0.05, torque_limit: 3.0}
+pd: {kp: 3.0, kd: 0.03, torque_limit: 3.0}   # kd 0.05 grew each step 1.92-fold (springs' stability contract)
 fall_links: [base]
 max_tilt_deg: 60.0
 start:

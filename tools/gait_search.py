@@ -1,0 +1,320 @@
+"""A hand-made gait for a character the lamp's clock search cannot serve: the hopper, the stool, the inchworm.
+
+``tools/clock_hop.py`` searches square-wave clocks with a score that is flat for every candidate that falls, so
+a character whose clocks all fall at first (the hopper somersaults forward, the stool tips over) never climbs
+out.  This tool keeps its family of clocks, ``(ifltz (sin (+ phase (* w t))) low high)`` per joint on one
+frequency, and changes what the search sees:
+
+* **a graded fall**: a candidate that falls at ``t_fall`` of ``T`` seconds scores ``-1 + 0.5 t_fall / T`` plus
+  0.2 x the distance it had made (at most 0.3 m), read from a trace of every step, so surviving longer is
+  progress; one that stands scores its travel up to ``speed x T``, less an overshoot and any sideways drift, and
+  with ``--hops`` the travel made in hops (flights of 0.1 s, 1.5 cm up) on top;
+* **tied joints** (``--tie 0 0 1 1``: the stool's left and right hips on one clock each), so a bound does not
+  drift sideways;
+* **a signed stop**: the aimed gait holds every joint neutral once the character is within ``stop`` cm of the
+  goal *or past it*, ``(ifltz (+ px stop) GAIT 0)``, where the distance gate of ``clock_hop.py`` would start
+  again after an overshoot;
+* **an aim grid scored on the whole verdict**: goals ending within 1.5 cm, less 3 a fall, less one a goal of
+  15 cm or more that does not hop, less half the mean error beyond 2.5 cm; the cell chosen with its neighbours;
+* **a refinement** of the clock and the aim together on the aim's goals (``refine``).
+
+Three steps, each seeded and repeatable::
+
+    python tools/gait_search.py search --character hopper --goal 0.4 --box 0.4 --hops --speed 0.12 \\
+        --seeds 1 4 5 6 7 --generations 60 --out runs/gaits/hopper.json
+    python tools/gait_search.py aim --character hopper --clock runs/gaits/hopper.json:0 --range 0.10 0.40 \\
+        --out docs/results/gait_hopper.sexp
+    python tools/gait_search.py refine --character stool --tie 0 0 1 1 --clock runs/gaits/stool.json:2 \\
+        --aim 1.0 12.5 2.5 --range 0.05 0.25 --generations 14 --out docs/results/gait_stool.sexp
+
+The simulation settings are the recipe's (``clock_hop.TEMPLATE``) at the character's step (its sidecar's
+``max_dt``).  ``luxogp evaluate FILE --goals NEAR:FAR:20`` judges what it writes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from clock_hop import Template, aim_goals, case_goals  # noqa: E402
+
+from luxogp.analysis.gait import hopping_goals  # noqa: E402
+from luxogp.api import load_controller, replay  # noqa: E402
+from luxogp.gp.controller import controller_code  # noqa: E402
+from luxogp.gp.io import write_controller  # noqa: E402
+from luxogp.results.folder import write_table  # noqa: E402
+from luxogp.sim import simulate  # noqa: E402
+from luxogp.sim.program import build_program  # noqa: E402
+
+AIR = 0.001  # m: the lowest point this far above the floor is a flight
+HOP_TIME, HOP_HEIGHT = 0.1, 0.015  # s, m: a flight that long and that high is a hop
+
+
+class Lab:
+    """One character's clocks: trees from parameters, simulated with a trace of every step."""
+
+    def __init__(self, character: str, tie: list[int] | None = None) -> None:
+        self.character = character
+        self.template = Template(character)
+        n = len(self.template.clocked)
+        self.tie = list(range(n)) if tie is None else list(tie)
+        if len(self.tie) != n or sorted(set(self.tie)) != list(range(max(self.tie) + 1)):
+            raise SystemExit(f"--tie: give a group 0, 1, ... for each of {character}'s {n} joints")
+        self.groups = max(self.tie) + 1
+
+    def bounds(self, box: float, w: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """w (rad/s), then the first group's half-swing and centre (degrees), then each other group's half-swing,
+        centre and phase (rad): clock_hop's box, ``box`` scaling the angles."""
+        low, high = [w[0], 0.0, -30.0 * box], [w[1], 40.0 * box, 30.0 * box]
+        for j in range(1, self.groups):
+            low += [0.0, -40.0 * box, 0.0]
+            high += [(60.0 if j == 1 else 70.0) * box, 40.0 * box, 6.28]
+        return np.array(low), np.array(high)
+
+    def trees(self, x: np.ndarray) -> list[str]:
+        w, v = float(x[0]), [float(u) for u in x[1:]]
+
+        def tree(a: float, b: float, p: float) -> str:
+            return f"(ifltz (sin (+ {p:.3f} (* {w:.3f} t))) {b - a:.3f} {b + a:.3f})"
+
+        groups = [tree(v[0], v[1], 0.0)] + [tree(*v[j:j + 3]) for j in range(2, len(v), 3)]
+        return [groups[k] for k in self.tie]
+
+    def context(self, trees: list[str]):
+        return load_controller(self.template.controller(trees), base_dir=self.template.base_dir)
+
+    def trace(self, trees: list[str], goal: float) -> dict:
+        """Every step of one case: base x, y, z, up_z, fall contact, the lowest point's height."""
+        ctx = self.context(trees)
+        runner = ctx.runner([goal])
+        try:
+            world, task = runner.world, runner.task
+            steps = []
+
+            def on_step(_k, w):
+                s = w.read()
+                steps.append((*s.base_pos[:3], s.base_up_z, float(s.fall_contact), w.ground()))
+
+            episode = task.episode(ctx.cases([goal], "goal")[0])
+            program = build_program(world, controller_code(ctx.controller.trees, task.terminals), task)
+            simulate(world, program, episode, episode.case_time, on_step)
+        finally:
+            runner.close()
+        a = np.array(steps)
+        fallen = np.flatnonzero((a[:, 4] > 0) | (a[:, 3] < math.cos(ctx.character.max_tilt)))
+        return {"a": a, "dt": world.dt, "fall_step": int(fallen[0]) if len(fallen) else None}
+
+    def save(self, trees: list[str], out: Path, origin: dict) -> None:
+        ctl = self.template.controller(trees)
+        ctl.meta["origin"] = origin
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_controller(ctl, out)
+
+
+def flights(trace: dict) -> tuple[int, int, float]:
+    """Take-offs, hops, and the travel (m) made in hops."""
+    a, dt = trace["a"], trace["dt"]
+    low, x = a[:, 5], a[:, 0] - a[0, 0]
+    air = low > AIR
+    n, k, count, hops, travel = len(a), 1, 0, 0, 0.0
+    while k < n:
+        if air[k] and not air[k - 1]:
+            end = k
+            while end < n and air[end]:
+                end += 1
+            count += 1
+            if (end - k) * dt >= HOP_TIME and low[k:end].max() >= HOP_HEIGHT:
+                hops += 1
+                travel += x[min(end, n - 1)] - x[k - 1]
+            k = end
+        k += 1
+    return count, hops, travel
+
+
+def score(lab: Lab, x: np.ndarray, goal: float, hops: bool, speed: float) -> float:
+    """The graded score of one clock on one goal (see the module docstring)."""
+    tr = lab.trace(lab.trees(x), goal)
+    a, dt = tr["a"], tr["dt"]
+    span = len(a) * dt
+    xs = a[:, 0] - a[0, 0]
+    if tr["fall_step"] is not None:
+        k = tr["fall_step"]
+        return -1.0 + 0.5 * k * dt / span + 0.2 * max(0.0, min(xs[k], 0.3))
+    travel, sideways = xs[-1], abs(a[-1, 1] - a[0, 1])
+    take_offs, n_hops, in_hops = flights(tr)
+    s = min(travel, speed * span) - 0.5 * max(0.0, travel - speed * span) - sideways
+    if hops:
+        s += 0.5 * max(0.0, min(in_hops, speed * span)) + 0.02 * min(n_hops, 10) - 0.03 * max(0.0, take_offs / span - 4)
+    else:
+        s -= 0.01 * max(0.0, take_offs / span - 5)
+    return s
+
+
+def search(lab: Lab, seed: int, args) -> tuple[float, np.ndarray]:
+    """A (4, 12) evolution strategy from a random clock in the box; the best clock seen and its score."""
+    rng = np.random.default_rng(seed)
+    low, high = lab.bounds(args.box, tuple(args.w))
+    mean, sigma, best = rng.uniform(low, high), 0.3, (-math.inf, None)
+    for g in range(args.generations):
+        xs = np.clip(mean + sigma * (high - low) * rng.standard_normal((12, len(low))), low, high)
+        scores = [score(lab, x, args.goal, args.hops, args.speed) for x in xs]
+        order = np.argsort(scores)[::-1]
+        if scores[order[0]] > best[0]:
+            best = (scores[order[0]], xs[order[0]].copy())
+        mean, sigma = xs[order[:4]].mean(axis=0), sigma * 0.95
+        if g % 5 == 0 or g == args.generations - 1:
+            print(f"  seed {seed}, generation {g:2d}: best {best[0]:.3f}", flush=True)
+    return best
+
+
+def aimed(trees: list[str], s0: float, reach: float, stop: float, signed: bool = True) -> list[str]:
+    """Every swing times ``k = min(1, s0 + goal_dist / reach)``; neutral once within ``stop`` cm or past the X
+    (``signed``), or within ``stop`` cm either side (clock_hop's gate, which starts again after an overshoot)."""
+    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
+    out = []
+    for tree in trees:
+        clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
+        b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
+        gait = f"(ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))"
+        out.append(f"(ifltz (+ px {stop:g}) {gait} 0)" if signed else f"(ifltz (- goal_dist {stop:g}) 0 {gait})")
+    return out
+
+
+def verdict(lab: Lab, trees: list[str], goals: list[float], hop_weight: float) -> float:
+    """Goals within 1.5 cm, less 3 a fall, ``hop_weight`` a goal of 15 cm or more that does not hop, and half the
+    mean error (cm) beyond 2.5."""
+    d = replay(lab.context(trees), goals, gait=hop_weight > 0)
+    value = int((d.final_distance <= 0.015).sum()) - 3 * int(d.fall.sum())
+    if hop_weight > 0:
+        value -= hop_weight * int((~hopping_goals(d[d.goal >= 0.15])).sum())
+    return value - 0.5 * max(0.0, 100 * float(d.final_distance.mean()) - 2.5)
+
+
+def read_clock(spec: str) -> np.ndarray:
+    """``FILE:INDEX`` of a ``search`` result (best first), or a JSON list."""
+    if spec.startswith("["):
+        return np.array(json.loads(spec))
+    path, _, index = spec.rpartition(":")
+    return np.array(json.loads(Path(path).read_text())[int(index)]["clock"])
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="step", required=True)
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--character", required=True)
+    common.add_argument("--tie", type=int, nargs="+", default=None, metavar="GROUP",
+                        help="a clock group per joint (default: one each)")
+    common.add_argument("--box", type=float, default=1.0, help="scale of the search box's angles")
+    common.add_argument("--w", type=float, nargs=2, default=(5.0, 14.0), metavar=("LOW", "HIGH"),
+                        help="the clock's frequency range, rad/s")
+    common.add_argument("--seed", type=int, default=1)
+    s = sub.add_parser("search", parents=[common], help="clocks that travel (and hop) without falling")
+    s.add_argument("--goal", type=float, required=True, help="m: the long goal searched on")
+    s.add_argument("--hops", action="store_true", help="reward the travel made in hops")
+    s.add_argument("--speed", type=float, default=0.1, help="m/s the travel is scored up to")
+    s.add_argument("--seeds", type=int, nargs="+", default=[1])
+    s.add_argument("--generations", type=int, default=40)
+    s.add_argument("--out", type=Path, required=True, help="JSON: the clocks found, best first")
+    for name, helptext in (("aim", "choose s0, reach and stop on a grid"),
+                           ("refine", "tune the clock and the aim together")):
+        p = sub.add_parser(name, parents=[common], help=helptext)
+        p.add_argument("--clock", required=True, help="FILE:INDEX of a search's JSON, or a JSON list")
+        p.add_argument("--range", type=float, nargs=2, required=True, metavar=("NEAR", "FAR"))
+        p.add_argument("--hop-weight", type=float, default=1.0)
+        p.add_argument("--out", type=Path, required=True, help="the controller file to write")
+    a = sub.choices["aim"]
+    a.add_argument("--s0", type=float, nargs="+", default=[0.3, 0.45, 0.6, 0.75, 0.9])
+    a.add_argument("--reach", type=float, nargs="+", default=None, help="cm (default: 25-100 %% of FAR)")
+    a.add_argument("--stop", type=float, nargs="+", default=[0.5, 1.0, 1.5, 2.5, 4.0], help="cm")
+    a.add_argument("--distance-gate", action="store_true",
+                   help="stop within STOP cm of the X either side (clock_hop's gate), not once within or past it")
+    r = sub.choices["refine"]
+    r.add_argument("--aim", type=float, nargs=3, required=True, metavar=("S0", "REACH", "STOP"))
+    r.add_argument("--generations", type=int, default=15)
+    r.add_argument("--sigma", type=float, default=0.05)
+    args = ap.parse_args(argv)
+    lab = Lab(args.character, args.tie)
+    origin = {"run": f"tools/gait_search.py {args.step}", "character": args.character}
+    if args.tie is not None:
+        origin["tie"] = " ".join(map(str, args.tie))
+
+    if args.step == "search":
+        found = []
+        for seed in args.seeds:
+            best, x = search(lab, seed, args)
+            print(f"seed {seed}: score {best:.3f}", flush=True)
+            found.append({"score": best, "seed": seed, "clock": x.tolist()})
+        found.sort(key=lambda f: -f["score"])
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(found, indent=1))
+        print(f"wrote {args.out}")
+        return 0
+
+    goals = list(aim_goals(*args.range))
+    base = lab.trees(read_clock(args.clock))
+    if args.step == "aim":
+        reach = args.reach or [round(100 * args.range[1] * k, 1) for k in (0.25, 0.5, 0.75, 1.0)]
+        grid = [args.s0, reach, args.stop]
+        value = {}
+        for cell in itertools.product(*grid):
+            value[cell] = verdict(lab, aimed(base, *cell, signed=not args.distance_gate), goals, args.hop_weight)
+            print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {value[cell]:.2f}", flush=True)
+
+        def neighbourhood(cell) -> float:
+            near = [cell]
+            for i, values in enumerate(grid):
+                j = values.index(cell[i])
+                near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
+            return sum(value[c] for c in near) / len(near)
+
+        s0, reach_cm, stop = max(value, key=lambda c: (neighbourhood(c), value[c]))
+        trees = aimed(base, s0, reach_cm, stop, signed=not args.distance_gate)
+        if args.distance_gate:
+            origin["gate"] = "distance"
+    else:
+        low, high = lab.bounds(args.box, tuple(args.w))
+        low = np.r_[low, 0.3, 5.0, 0.2]
+        high = np.r_[high, 1.0, 100 * args.range[1], 5.0]
+
+        def make(x):
+            return aimed(lab.trees(x[:-3]), float(x[-3]), float(x[-2]), float(x[-1]))
+
+        rng = np.random.default_rng(args.seed)
+        mean = np.r_[read_clock(args.clock), args.aim]
+        best = (verdict(lab, make(mean), goals, args.hop_weight), mean.copy())
+        sigma = args.sigma
+        for g in range(args.generations):
+            xs = np.clip(mean + sigma * (high - low) * rng.standard_normal((10, len(low))), low, high)
+            xs[0] = best[1]  # the best so far competes again
+            values = [verdict(lab, make(x), goals, args.hop_weight) for x in xs]
+            order = np.argsort([-v for v in values])
+            if values[order[0]] > best[0]:
+                best = (values[order[0]], xs[order[0]].copy())
+            mean, sigma = xs[order[:3]].mean(axis=0), sigma * 0.93
+            print(f"  generation {g:2d}: best {best[0]:.2f}", flush=True)
+        s0, reach_cm, stop = (float(v) for v in best[1][-3:])
+        trees = make(best[1])
+    clock = read_clock(args.clock) if args.step == "aim" else best[1][:-3]
+    origin |= {"clock": json.dumps([round(float(v), 6) for v in clock]),  # the numbers: --clock takes them back
+               "range": " ".join(f"{g:g}" for g in args.range),
+               "s0": round(s0, 4), "reach": round(reach_cm, 3), "stop": round(stop, 3)}
+    lab.save(trees, args.out, origin)
+    # its cases beside it, as a run's best_cases.csv (the published controllers replay theirs bit for bit)
+    cases = replay(load_controller(args.out), list(case_goals(args.range[1])), gait=True)
+    table = write_table(cases, args.out.with_name(f"{args.out.stem}_cases.csv"))
+    print(f"chose s0 {s0:.3g}, reach {reach_cm:.3g} cm, stop {stop:.3g} cm; wrote {args.out} and {table}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
