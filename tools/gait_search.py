@@ -18,14 +18,26 @@ frequency, and changes what the search sees:
   15 cm or more that does not hop, less half the mean error beyond 2.5 cm; the cell chosen with its neighbours;
 * **a refinement** of the clock and the aim together on the aim's goals (``refine``).
 
-Three steps, each seeded and repeatable::
+Each step is seeded and repeatable. The three published gaits (``docs/results/gait_*.sexp``; the best of
+seeds 1, 4-7 for the hopper, 1-4 for the stool and 11-13 for the inchworm, searched as below)::
 
-    python tools/gait_search.py search --character hopper --goal 0.4 --box 0.4 --hops --speed 0.12 \\
-        --seeds 1 4 5 6 7 --generations 60 --out runs/gaits/hopper.json
-    python tools/gait_search.py aim --character hopper --clock runs/gaits/hopper.json:0 --range 0.10 0.40 \\
-        --out docs/results/gait_hopper.sexp
-    python tools/gait_search.py refine --character stool --tie 0 0 1 1 --clock runs/gaits/stool.json:2 \\
+    python tools/gait_search.py search --character hopper --goal 0.4 --box 0.4 --hops --speed 0.12 \
+        --seeds 6 --generations 60 --out runs/gaits/hopper.json
+    python tools/gait_search.py aim --character hopper --clock runs/gaits/hopper.json:0 --range 0.10 0.40 \
+        --distance-gate --hop-weight 0 --out docs/results/gait_hopper.sexp
+
+    python tools/gait_search.py search --character stool --tie 0 0 1 1 --goal 0.25 --hops --speed 0.1 \
+        --seeds 3 --generations 40 --out runs/gaits/stool.json
+    python tools/gait_search.py aim --character stool --tie 0 0 1 1 --clock runs/gaits/stool.json:0 \
+        --range 0.05 0.25 --s0 0.5 0.6 0.7 0.85 1.0 --reach 12.5 25 --stop 0.5 1 1.5 2 2.5 3 \
+        --out runs/gaits/stool_aim.sexp        # chooses s0 1, reach 12.5 cm, stop 2.5 cm
+    python tools/gait_search.py refine --character stool --tie 0 0 1 1 --clock runs/gaits/stool.json:0 \
         --aim 1.0 12.5 2.5 --range 0.05 0.25 --generations 14 --out docs/results/gait_stool.sexp
+
+    python tools/gait_search.py search --character inchworm --goal 0.16 --w 3 12 --hops --speed 0.05 \
+        --seeds 13 --generations 30 --out runs/gaits/inchworm.json
+    python tools/gait_search.py aim --character inchworm --clock runs/gaits/inchworm.json:0 --range 0.04 0.16 \
+        --s0 0.6 0.8 1.0 --reach 8 16 --stop 0.5 1 2 3 --out docs/results/gait_inchworm.sexp
 
 The simulation settings are the recipe's (``clock_hop.TEMPLATE``) at the character's step (its sidecar's
 ``max_dt``).  ``luxogp evaluate FILE --goals NEAR:FAR:20`` judges what it writes.

@@ -62,9 +62,9 @@ PLACEHOLDER_SPEED = 100.0
 KD_CAPS = (0.5, 0.35, 0.25, 0.18, 0.12, 0.08)
 #: a leg's spring at least this many times the toppling stiffness of the body standing on it
 TOPPLE_MARGIN = 2.0
-STABLE_SLACK = 1e-6
+STABLE_SLACK = 1e-6  # the free body's modes sit at 1 up to rounding
 #: the steps a draft tries, longest first: the first at which its springs are stable is its max_dt
-STEPS = (DT, DT / 2, DT / 4, DT / 8)  # the free body's modes sit at 1 up to rounding
+STEPS = (DT, DT / 2, DT / 4, DT / 8)
 
 
 @dataclass(frozen=True)
