@@ -165,7 +165,7 @@ def test_a_plugin_that_fails_is_one_line_naming_it(clean_registries, tmp_path, m
 def test_characters_are_found_on_the_character_path(tmp_path, monkeypatch):
     shelf = tmp_path / "shelf"
     shutil.copytree(ROOT / "characters" / "lamp", shelf / "lamp2")
-    with pytest.raises(CharacterError, match=r"no character 'lamp2' \(known: [a-z_, ]*\blamp\b"):
+    with pytest.raises(CharacterError, match=r"no character 'lamp2' \(known: [a-z0-9_, ]*\blamp\b"):
         resolve_character("lamp2")
     monkeypatch.setenv("LUXOGP_CHARACTER_PATH", os.pathsep.join([str(tmp_path / "nowhere"), str(shelf)]))
     assert resolve_character("lamp2") == shelf / "lamp2" / "character.yaml"
