@@ -90,11 +90,11 @@ def aim_grid(far: float) -> dict[str, tuple[float, ...]]:
     return {**AIM_GRID, "reach": tuple(round(r * scale, 2) for r in AIM_GRID["reach"])}
 
 
-def bounds(n_joints: int, share: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+def bounds(n_joints: int, share: float = 1.0, w: tuple[float, float] = (5.0, 14.0)) -> tuple[np.ndarray, np.ndarray]:
     """The search box: w (rad/s), then the first joint's half-swing A and centre B (degrees), then each other
     joint's A, B and phase (radians); the second joint swings up to 60 degrees, the later ones up to 70.
     ``share`` scales the angles (``--box``: a lighter character that every full swing throws over)."""
-    low, high = [5.0, 0.0, -30.0 * share], [14.0, 40.0 * share, 30.0 * share]
+    low, high = [w[0], 0.0, -30.0 * share], [w[1], 40.0 * share, 30.0 * share]
     for j in range(1, n_joints):
         low += [0.0, -40.0 * share, 0.0]
         high += [(60.0 if j == 1 else 70.0) * share, 40.0 * share, 6.28]
@@ -113,16 +113,34 @@ def clock_trees(x: np.ndarray) -> list[str]:
     return trees
 
 
+def aimed_tree(tree: str, s0: float, reach: float, stop: float, signed: bool = False) -> str:
+    """One clock tree with its swing scaled by ``k = min(1, s0 + goal_dist / reach)`` and neutral within ``stop``
+    cm of the X; ``signed``: neutral once within ``stop`` cm *or past the X* (the distance gate starts the clock
+    again after an overshoot)."""
+    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
+    clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
+    b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
+    gait = f"(ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))"
+    return f"(ifltz (+ px {stop:g}) {gait} 0)" if signed else f"(ifltz (- goal_dist {stop:g}) 0 {gait})"
+
+
 def aimed_trees(x: np.ndarray, s0: float, reach: float, stop: float) -> list[str]:
     """The clock with every swing scaled by ``k = min(1, s0 + goal_dist / reach)``, neutral within ``stop`` cm."""
-    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
-    out = []
-    for tree in clock_trees(x):
-        clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
-        b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
-        out.append(f"(ifltz (- goal_dist {stop:g}) 0 (ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) "
-                   f"(+ {b:.3f} (* {a:.3f} {k}))))")
-    return out
+    return [aimed_tree(tree, s0, reach, stop) for tree in clock_trees(x)]
+
+
+def plateau(score: dict, grid: list) -> tuple:
+    """The grid cell whose neighbourhood (itself and the cells one step away on each axis) scores best on
+    average, itself breaking a tie, then grid order: a choice on a plateau, not on a lucky cell."""
+    def neighbourhood(cell) -> float:
+        near = [cell]
+        for i, values in enumerate(grid):
+            j = values.index(cell[i])
+            near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
+        return sum(score[c] for c in near) / len(near)
+
+    best = max(score, key=lambda c: (neighbourhood(c), score[c]))
+    return best, neighbourhood(best)
 
 
 def clock_of(path: Path, joints: list[str]) -> np.ndarray:
@@ -161,16 +179,9 @@ def aim(x: np.ndarray, template: Template, backend: str | None,
         score[cell] = (on - 3 * int(d.fall.sum())) * 20 / len(d)  # per 20 goals, whatever the bearings
         print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {on}/{len(d)} within 1.5 cm, "
               f"mean {100 * d.final_distance.mean():.2f} cm, {int(d.fall.sum())} falls", flush=True)
-    def neighbourhood(cell) -> float:
-        near = [cell]
-        for i, values in enumerate(grid.values()):
-            j = values.index(cell[i])
-            near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
-        return sum(score[c] for c in near) / len(near)
-
-    best = max(cells, key=lambda c: (neighbourhood(c), score[c]))  # ties: the first in grid order
+    best, near = plateau(score, list(grid.values()))
     print(f"  chosen: s0 {best[0]:g}, reach {best[1]:g} cm, stop {best[2]:g} cm "
-          f"(neighbourhood {neighbourhood(best):.2f}, itself {score[best]})")
+          f"(neighbourhood {near:.2f}, itself {score[best]})")
     return best
 
 

@@ -57,7 +57,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from clock_hop import Template, aim_goals, case_goals  # noqa: E402
+from clock_hop import Template, aim_goals, aimed_tree, bounds, case_goals, clock_trees, plateau  # noqa: E402
 
 from luxogp.analysis.gait import hopping_goals  # noqa: E402
 from luxogp.api import load_controller, replay  # noqa: E402
@@ -84,21 +84,12 @@ class Lab:
         self.groups = max(self.tie) + 1
 
     def bounds(self, box: float, w: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
-        """w (rad/s), then the first group's half-swing and centre (degrees), then each other group's half-swing,
-        centre and phase (rad): clock_hop's box, ``box`` scaling the angles."""
-        low, high = [w[0], 0.0, -30.0 * box], [w[1], 40.0 * box, 30.0 * box]
-        for j in range(1, self.groups):
-            low += [0.0, -40.0 * box, 0.0]
-            high += [(60.0 if j == 1 else 70.0) * box, 40.0 * box, 6.28]
-        return np.array(low), np.array(high)
+        """clock_hop's box for one clock a group, ``box`` scaling the angles, ``w`` the frequency range."""
+        return bounds(self.groups, box, w)
 
     def trees(self, x: np.ndarray) -> list[str]:
-        w, v = float(x[0]), [float(u) for u in x[1:]]
-
-        def tree(a: float, b: float, p: float) -> str:
-            return f"(ifltz (sin (+ {p:.3f} (* {w:.3f} t))) {b - a:.3f} {b + a:.3f})"
-
-        groups = [tree(v[0], v[1], 0.0)] + [tree(*v[j:j + 3]) for j in range(2, len(v), 3)]
+        """Each joint's tree: its group's clock."""
+        groups = clock_trees(x)
         return [groups[k] for k in self.tie]
 
     def context(self, trees: list[str]):
@@ -189,16 +180,8 @@ def search(lab: Lab, seed: int, args) -> tuple[float, np.ndarray]:
 
 
 def aimed(trees: list[str], s0: float, reach: float, stop: float, signed: bool = True) -> list[str]:
-    """Every swing times ``k = min(1, s0 + goal_dist / reach)``; neutral once within ``stop`` cm or past the X
-    (``signed``), or within ``stop`` cm either side (clock_hop's gate, which starts again after an overshoot)."""
-    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
-    out = []
-    for tree in trees:
-        clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
-        b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
-        gait = f"(ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))"
-        out.append(f"(ifltz (+ px {stop:g}) {gait} 0)" if signed else f"(ifltz (- goal_dist {stop:g}) 0 {gait})")
-    return out
+    """clock_hop's aim on every tree, the stop signed by default (see :func:`clock_hop.aimed_tree`)."""
+    return [aimed_tree(tree, s0, reach, stop, signed) for tree in trees]
 
 
 def verdict(lab: Lab, trees: list[str], goals: list[float], hop_weight: float) -> float:
@@ -282,14 +265,7 @@ def main(argv=None) -> int:
             value[cell] = verdict(lab, aimed(base, *cell, signed=not args.distance_gate), goals, args.hop_weight)
             print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {value[cell]:.2f}", flush=True)
 
-        def neighbourhood(cell) -> float:
-            near = [cell]
-            for i, values in enumerate(grid):
-                j = values.index(cell[i])
-                near += [cell[:i] + (values[k],) + cell[i + 1:] for k in (j - 1, j + 1) if 0 <= k < len(values)]
-            return sum(value[c] for c in near) / len(near)
-
-        s0, reach_cm, stop = max(value, key=lambda c: (neighbourhood(c), value[c]))
+        (s0, reach_cm, stop), _ = plateau(value, grid)
         trees = aimed(base, s0, reach_cm, stop, signed=not args.distance_gate)
         if args.distance_gate:
             origin["gate"] = "distance"

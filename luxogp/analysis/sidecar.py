@@ -34,7 +34,6 @@ import math
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
-from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -305,11 +304,12 @@ def _round(x: float) -> float:
 
 def draft(urdf: Path, name: str | None = None, neutral: str = "zero") -> tuple[dict[str, Any], list[str]]:
     """A sidecar (as a mapping) for ``urdf``, and the notes on what was guessed; ``neutral``: "zero" or "middle"."""
-    sidecar, notes, _ = _draft(urdf, name, neutral)
+    sidecar, notes, _, _ = _draft(urdf, name, neutral)
     return sidecar, notes
 
 
-def _draft(urdf: Path, name: str | None, neutral: str) -> tuple[dict[str, Any], list[str], Pose]:
+def _draft(urdf: Path, name: str | None, neutral: str) -> tuple[dict[str, Any], list[str], Pose, float]:
+    """The draft, its notes, the pose it was measured in and the step its springs are stable at."""
     links, joints, root = parse_urdf(urdf)
     order = [root]
     for link in order:
@@ -371,7 +371,7 @@ def _draft(urdf: Path, name: str | None, neutral: str) -> tuple[dict[str, Any], 
              "spring stands (kd dt / I <= 0.5, I what a joint turns when the others give; all the springs "
              "checked stable together), torque limits from the URDF's effort",
              *notes]
-    return sidecar, notes, pose
+    return sidecar, notes, pose, dt
 
 
 @dataclass
@@ -402,13 +402,12 @@ def init_character(urdf: str | Path, out: str | Path | None = None, name: str | 
                         out)
     tried: list[Standing] = []
     for neutral in ("zero", "middle"):
-        sidecar, notes, pose = _draft(urdf, name, neutral)
+        sidecar, notes, pose, step = _draft(urdf, name, neutral)
         sidecar["urdf"] = Path(rel).as_posix()
         pd = sidecar["pd"]
         for stiffer in (1, 2, 4):
             if stiffer > 1:  # kd stays: more would break the explicit spring's limit
                 kp = {j: _round(v * 2) for j, v in pd["kp"].items()}
-                step = float(Fraction(sidecar["max_dt"])) if "max_dt" in sidecar else DT
                 if explicit_radius(pose, sidecar["actuated_joints"], kp, pd["kd"], step) > 1 + STABLE_SLACK:
                     break  # stiffer springs would go unstable at sim.dt
                 pd["kp"], pd["torque_limit"] = kp, {j: _round(v * 2) for j, v in pd["torque_limit"].items()}

@@ -16,24 +16,6 @@ import os
 import sys
 
 
-def _import_quietly():
-    if "pybullet" in sys.modules:
-        return sys.modules["pybullet"]
-    sys.stderr.flush()
-    saved = os.dup(2)
-    try:
-        null = os.open(os.devnull, os.O_WRONLY)
-        try:
-            os.dup2(null, 2)
-        finally:
-            os.close(null)
-        import pybullet
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-    return pybullet
-
-
 @contextlib.contextmanager
 def quiet():
     """Send what pybullet's C code writes to file descriptors 1 and 2 to the null device for the block."""
@@ -52,6 +34,14 @@ def quiet():
         for fd, copy in zip((1, 2), saved, strict=True):
             os.dup2(copy, fd)
             os.close(copy)
+
+
+def _import_quietly():
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
+    with quiet():
+        import pybullet
+    return pybullet
 
 
 pb = _import_quietly()
