@@ -1,7 +1,8 @@
 # The stool's hop recipe: the lamp's (configs/lamp_hop_aimed.yaml) on the stool's goals (5-25 cm), started
 # from docs/results/gait_stool.sexp, its own aimed hop (tools/gait_search.py): a bound, the front hips on one
 # clock, the back hips on another, in antiphase. A tenth of the first generation. The swivel lamp's budget (at
-# most 15,000 simulated cases): the start already hops to the X; evolution keeps that and aims it. Held out:
+# most 15,000 simulated cases): the start already hops to the X; evolution keeps that and aims it. With a step
+# in the main goal at the X (fitness.miss_weight), so that evolution cannot trade the stop for style. Held out:
 # 0.05:0.25:20.
 name: stool_hop_aimed
 seed: 1
@@ -38,5 +39,7 @@ fitness:
   phase: sqrt
   weights:
     fall: 3.0              # a fall costs what 30 cm of distance does
+  miss_weight: 1.0         # the step at the X: ending within 1.5 cm is worth 10 cm of distance (without it, 2 of
+                           # seeds 1-5 are robust: configs/sweeps/stool_hop_nostep_seeds.yaml)
 export:
   clips: [0.05, 0.15, 0.25]

@@ -254,8 +254,8 @@ def test_a_clock_for_a_character_runs_at_its_springs_step():
 
 
 @pytest.mark.parametrize(("name", "goals"), [("gait_hopper", "0.10:0.40:20"), ("gait_stool", "0.05:0.25:20"),
-                                             ("gait_inchworm", "0.04:0.16:20")])
-def test_each_small_characters_own_gait_is_robust_and_hops(name, goals):
+                                             ("gait_inchworm", "0.04:0.16:20"), ("gait_solo", "0.10:0.50:20")])
+def test_each_characters_own_gait_is_robust_and_hops(name, goals):
     # tools/gait_search.py's gaits, judged as every published controller is: the starts of their hop recipes
     ctx = load_controller(ROOT / "docs" / "results" / f"{name}.sexp")
     assert ctx.controller.meta["origin"]["run"].startswith("tools/gait_search.py")

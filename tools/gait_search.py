@@ -1,4 +1,4 @@
-"""A hand-made gait for a character the lamp's clock search cannot serve: the hopper, the stool, the inchworm.
+"""A hand-made gait for a character the lamp's clock search cannot serve: the hopper, the stool, the inchworm, Solo.
 
 ``tools/clock_hop.py`` searches square-wave clocks with a score that is flat for every candidate that falls, so
 a character whose clocks all fall at first (the hopper somersaults forward, the stool tips over) never climbs
@@ -18,8 +18,8 @@ frequency, and changes what the search sees:
   15 cm or more that does not hop, less half the mean error beyond 2.5 cm; the cell chosen with its neighbours;
 * **a refinement** of the clock and the aim together on the aim's goals (``refine``).
 
-Each step is seeded and repeatable. The three published gaits (``docs/results/gait_*.sexp``; the best of
-seeds 1, 4-7 for the hopper, 1-4 for the stool and 11-13 for the inchworm, searched as below)::
+Each step is seeded and repeatable. The four published gaits (``docs/results/gait_*.sexp``; the best of
+seeds 1, 4-7 for the hopper, 1-4 for the stool, 11-13 for the inchworm and 1-5 for Solo, searched as below)::
 
     python tools/gait_search.py search --character hopper --goal 0.4 --box 0.4 --hops --speed 0.12 \
         --seeds 6 --generations 60 --out runs/gaits/hopper.json
@@ -38,6 +38,11 @@ seeds 1, 4-7 for the hopper, 1-4 for the stool and 11-13 for the inchworm, searc
         --seeds 13 --generations 30 --out runs/gaits/inchworm.json
     python tools/gait_search.py aim --character inchworm --clock runs/gaits/inchworm.json:0 --range 0.04 0.16 \
         --s0 0.6 0.8 1.0 --reach 8 16 --stop 0.5 1 2 3 --out docs/results/gait_inchworm.sexp
+
+    python tools/gait_search.py search --character solo --tie 0 0 1 1 2 2 3 3 --goal 0.5 --hops --speed 0.12 \
+        --seeds 1 2 3 4 5 --generations 40 --out runs/gaits/solo.json
+    python tools/gait_search.py aim --character solo --tie 0 0 1 1 2 2 3 3 --clock runs/gaits/solo.json:0 \
+        --range 0.10 0.50 --s0 0.5 0.7 0.85 1.0 --stop 0.5 1 1.5 2.5 4 --out docs/results/gait_solo.sexp
 
 The simulation settings are the recipe's (``clock_hop.TEMPLATE``) at the character's step (its sidecar's
 ``max_dt``).  ``luxogp evaluate FILE --goals NEAR:FAR:20`` judges what it writes.
