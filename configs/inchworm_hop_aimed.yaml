@@ -1,7 +1,9 @@
 # The inchworm's hop recipe: the lamp's (configs/lamp_hop_aimed.yaml) on the inchworm's goals (4-16 cm),
 # started from docs/results/gait_inchworm.sexp, its own aimed hop (tools/gait_search.py): the whole body hops,
 # flights up to 6 cm. A tenth of the first generation. The swivel lamp's budget (at most 15,000 simulated
-# cases): the start already hops to the X; evolution keeps that and aims it. Held out: 0.04:0.16:20.
+# cases): the start already hops to the X; evolution keeps that and aims it. Its flights are judged by the floor
+# (task.params.air: floor): by the base test, an inchworm that arches its body a millimetre up is in the air, and
+# evolution made it slide so (seed 1: no hop, 100 % of its travel in flights by that test). Held out: 0.04:0.16:20.
 name: inchworm_hop_aimed
 seed: 1
 character: inchworm
@@ -12,6 +14,7 @@ task:
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
   params:
     pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
+    air: floor               # in the air: no link on the floor (the base test counts standing tall as flight)
 sim:
   backend: mujoco
   dt: 1/960   # its springs' step (max_dt in characters/inchworm/character.yaml)

@@ -1,8 +1,9 @@
 # Solo's hop recipe: the lamp's (configs/lamp_hop_aimed.yaml) on Solo's goals (10-50 cm), started from
 # docs/results/gait_solo.sexp -- its own aimed bound (tools/gait_search.py: the front legs on one clock, the
 # hind legs on another), a tenth of the first generation -- with the stool's step at the X
-# (fitness.miss_weight: a goal that does not end within 1.5 cm pays 1 more, the cost of 10 cm). The swivel
-# lamp's budget (at most 15,000 simulated cases). Held out: 0.10:0.50:20.
+# (fitness.miss_weight: a goal that does not end within 1.5 cm pays 1 more, the cost of 10 cm), its flights
+# judged by the floor (task.params.air: floor: by the base test, standing a millimetre taller than at the start
+# is flight). The swivel lamp's budget (at most 15,000 simulated cases). Held out: 0.10:0.50:20.
 name: solo_hop_aimed
 seed: 1
 character: solo
@@ -13,6 +14,7 @@ task:
   rest_time: 1.0           # s after the allotment: the final distance is read at rest
   params:
     pace: 0.1                # m/s: a goal beyond 0.3 m gets goal / 0.1 s of allotment
+    air: floor               # in the air: no link on the floor (the base test counts standing tall as flight)
 sim:
   backend: mujoco
   dt: 1/240

@@ -52,6 +52,14 @@ class State(NamedTuple):
     touch: bool = False  # a prop's touch link touches that prop
     #: the base's orientation, a quaternion (x, y, z, w), world frame; NaN from a backend that does not say
     base_orientation: Sequence[float] = (math.nan, math.nan, math.nan, math.nan)
+    #: any link of the character touches the floor; None from a backend that does not say (then taken as the
+    #: floor pushing on the base or a fall link touching it, :func:`grounded`)
+    grounded: bool | None = None
+
+
+def grounded(s: State) -> bool:
+    """Whether the character touches the floor: the backend's word, or the base and fall contacts it gives."""
+    return s.grounded if s.grounded is not None else bool(s.floor_force > 0.0 or s.fall_contact)
 
 
 @dataclass(frozen=True)

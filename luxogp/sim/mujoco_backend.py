@@ -119,6 +119,10 @@ class MuJoCoWorld(World):
             for link in prop.touch_links:
                 spec.add_sensor(name=f"touch_{prop.name}_{link}", type=_CONTACT, objtype=mujoco.mjtObj.mjOBJ_BODY,
                                 objname=link, reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=prop.name, intprm=_FOUND)
+        # the last sensor, so that every other keeps its slot: any body of the character (the subtree of its
+        # root) on the floor
+        spec.add_sensor(name="grounded", type=_CONTACT, objtype=mujoco.mjtObj.mjOBJ_XBODY, objname=ch.root,
+                        reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=FLOOR, intprm=_FOUND)
         return spec
 
     def _surface(self, geom, mu: float) -> None:
@@ -170,6 +174,7 @@ class MuJoCoWorld(World):
         self._fall_slots = [int(m.sensor(f"fall_{n}").adr[0]) for n in ch.fall_links]
         # the sensor gives the contacts found, then the net force of the base on the floor, x y z (world)
         self._force_slot = int(m.sensor("floor_force").adr[0]) + 3
+        self._grounded_slot = int(m.sensor("grounded").adr[0])
 
     def _pose_neutral(self) -> None:
         for adr, q in zip(self._qadr, self.character.neutral, strict=True):
@@ -212,7 +217,8 @@ class MuJoCoWorld(World):
             pos, vel, up_z = self._com_state(pos, o, vel, w)
         return State(tuple(qpos[a] for a in self._qadr), tuple(qvel[a] for a in self._dadr), tuple(pos),
                      tuple(vel), up_z, -sd[self._force_slot], any(sd[a] > 0.0 for a in self._fall_slots),
-                     any(sd[a] > 0.0 for slots in self._touch_slots for a in slots), (o[1], o[2], o[3], o[0]))
+                     any(sd[a] > 0.0 for slots in self._touch_slots for a in slots), (o[1], o[2], o[3], o[0]),
+                     sd[self._grounded_slot] > 0.0)
 
     @property
     def _offset(self) -> bool:
@@ -238,7 +244,8 @@ class MuJoCoWorld(World):
                 "_sd = _sensors.tolist()", "up_z = 1.0 - 2.0 * (ox * ox + oy * oy)",
                 f"force = -_sd[{self._force_slot}]",
                 f"fall = {' or '.join(f'_sd[{a}] > 0.0' for a in self._fall_slots) or 'False'}",
-                f"touch = {' or '.join(f'_sd[{a}] > 0.0' for slots in self._touch_slots for a in slots) or 'False'}"]
+                f"touch = {' or '.join(f'_sd[{a}] > 0.0' for slots in self._touch_slots for a in slots) or 'False'}",
+                f"grounded = _sd[{self._grounded_slot}] > 0.0"]
         if self._offset:  # one call a step, for a character whose base frame is not its inertial frame
             read.append("(x, y, z), (vx, vy, vz), up_z = _com_state((x, y, z), (ow, ox, oy, oz), (vx, vy, vz), "
                         "(wx, wy, wz))")

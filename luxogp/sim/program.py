@@ -10,8 +10,8 @@ hands over its per-step work as source lines over agreed local names, and
 * the backend (:class:`EngineCode`) reads the world into ``q0.. dq0..`` (joint
   angles and velocities, rad), ``x y z`` (base centre, m), ``vx vy vz`` (its
   velocity, m/s), ``ox oy oz ow`` (its orientation quaternion), ``up_z``, ``force``
-  (floor on the base, N), ``fall`` and ``touch`` (a prop's touch link touches it), and
-  applies the torques ``tau0..``;
+  (floor on the base, N), ``fall`` and ``touch`` (a prop's touch link touches it),
+  ``grounded`` (any link on the floor), and applies the torques ``tau0..``;
 * the task (:class:`StepCode`) updates its statistics from those and ``t`` (s),
   and gives each sensor as an expression;
 * the controller (:class:`ControllerCode`) maps the sensors it reads to the
@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from luxogp.core.exact import sin
-from luxogp.sim.backend import EVERY_STEP, Actuator, EngineCode, State
+from luxogp.sim.backend import EVERY_STEP, Actuator, EngineCode, State, grounded
 from luxogp.sim.spring import spring_lines
 
 #: How often (in steps) a case looks at the clock when it has a deadline.
@@ -135,7 +135,7 @@ def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, 
 def kernel_source(task: StepCode, n_joints: int) -> str:
     """Source of a generator ``kernel(<task args>)`` fed one raw state per step.
 
-    It is sent ``(t, q, dq, base_pos, base_vel, up_z, force, fall, touch, base_orientation)`` and yields
+    It is sent ``(t, q, dq, base_pos, base_vel, up_z, force, fall, touch, base_orientation, grounded)`` and yields
     every sensor in the order of ``task.sensors``; sending ``None`` ends the
     case, and the generator returns ``(failed, outputs)`` as :func:`case_source` does.
     """
@@ -143,7 +143,8 @@ def kernel_source(task: StepCode, n_joints: int) -> str:
     dqs = ", ".join(f"dq{j}" for j in range(n_joints))
     lines = [f"def kernel({', '.join(task.args)}):", *_indent(task.init, 1), "    failed = False",
              "    raw = yield", "    while raw is not None:",
-             f"        t, ({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall, touch, (ox, oy, oz, ow) = raw",
+             f"        t, ({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall, touch, (ox, oy, oz, ow), "
+             "grounded = raw",
              *_indent(task.step, 2), f"        raw = yield ({', '.join(task.sensors.values())},)",
              f"    return failed, ({', '.join(task.outputs)},)"]
     return "\n".join(lines) + "\n"
@@ -203,9 +204,9 @@ def plain_engine_code(world) -> EngineCode:
     qs, dqs = ", ".join(f"q{i}" for i in range(n)), ", ".join(f"dq{i}" for i in range(n))
     read = ("_s = _read()", f"({qs},) = _s.q", f"({dqs},) = _s.dq", "(x, y, z) = _s.base_pos",
             "(vx, vy, vz) = _s.base_vel", "(ox, oy, oz, ow) = _s.base_orientation", "up_z = _s.base_up_z",
-            "force = _s.floor_force", "fall = _s.fall_contact", "touch = _s.touch")
+            "force = _s.floor_force", "fall = _s.fall_contact", "touch = _s.touch", "grounded = _grounded(_s)")
     apply = (f"_apply(({', '.join(f'tau{i}' for i in range(n))},))",)
-    return EngineCode(read, apply, {"_read": world.read, "_apply": world.step})
+    return EngineCode(read, apply, {"_read": world.read, "_apply": world.step, "_grounded": grounded})
 
 
 def plain_step_code(task) -> StepCode:
@@ -219,7 +220,7 @@ def plain_step_code(task) -> StepCode:
     n = task.character.n_joints
     qs, dqs = ", ".join(f"q{i}" for i in range(n)), ", ".join(f"dq{i}" for i in range(n))
     step = (f"if not _observe(_State(({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall, touch, "
-            f"(ox, oy, oz, ow)), t):",
+            f"(ox, oy, oz, ow), grounded), t):",
             "    failed = True", "    break", "_sv = _ep.sensors")
     return StepCode(args=("_ep",), consts={"_State": State}, init=("_observe = _ep.observe",), step=step,
                     sensors={name: f"_sv[{i}]" for i, name in enumerate(task.terminals)}, outputs=("None",))

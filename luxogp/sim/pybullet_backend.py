@@ -184,15 +184,16 @@ class PyBulletWorld(World):
         q, dq, _, _ = zip(*_joint_states(body, self.joint_ids, cid))
         pos, orientation = _base_pose(body, cid)
         x, y = orientation[0], orientation[1]
-        force, fall = 0.0, False
+        force, fall, grounded = 0.0, False, False
         for contact in _contacts(body, self.floor, -2, -2, cid):  # -2: any link
+            grounded = True
             if contact[3] == -1:
                 force += contact[9]
             elif contact[3] in self._fall_ids:
                 fall = True
         touch = any(contact[3] in ids for prop, ids in self._touch for contact in _contacts(body, prop, -2, -1, cid))
         return State(q, dq, pos, _base_velocity(body, cid)[0], 1.0 - 2.0 * (x * x + y * y), force, fall, touch,
-                     orientation)
+                     orientation, grounded)
 
     def engine_code(self) -> EngineCode:
         """This world's reads and writes of a step, as lines a case program inlines."""
@@ -205,8 +206,9 @@ class PyBulletWorld(World):
             "up_z = 1.0 - 2.0 * (ox * ox + oy * oy)",
             "(vx, vy, vz), _ = _base_velocity(body, cid)",
             "force = 0.0",
-            "fall = False",
+            "fall = grounded = False",
             "for contact in _contacts(body, floor, -2, -2, cid):  # -2: any link",
+            "    grounded = True",
             "    if contact[3] == -1:",
             "        force += contact[9]",
             "    elif contact[3] in fall_ids:",

@@ -236,8 +236,9 @@ class TermSet:
     """Style terms any task that ``hosts_terms`` can take (``task.terms``), with their per-step lines.
 
     Its lines read the host's step-code names listed in ``needs`` (the built-in tasks define ``x y z``,
-    ``force``, ``fall``, ``t``, the goal point ``gx gy`` and ``t_goal``, the first time the base came
-    within the hit tolerance, or None) and must name their own locals apart (a prefix).
+    ``force``, ``fall``, ``grounded`` (any link on the floor), ``t``, the goal point ``gx gy`` and ``t_goal``,
+    the first time the base came within the hit tolerance, or None) and must name their own locals apart (a
+    prefix).
     """
 
     #: the columns it adds to every row, the style terms among them with their default weights, and those

@@ -28,7 +28,7 @@ from luxogp.character import Character
 from luxogp.config import FitnessConfig, TaskConfig
 from luxogp.core.exact import mean
 from luxogp.core.schema import Quantity
-from luxogp.sim.backend import State
+from luxogp.sim.backend import State, grounded
 from luxogp.sim.program import StepCode, compile_function, kernel_source
 from luxogp.tasks.base import Episode, Task
 from luxogp.tasks.case import Case
@@ -211,7 +211,7 @@ class HopEpisode(Episode):
             next(self._kernel)
         try:
             self.sensors = self._kernel.send((t, s.q, s.dq, s.base_pos, s.base_vel, s.base_up_z, s.floor_force,
-                                              s.fall_contact, s.touch, s.base_orientation))
+                                              s.fall_contact, s.touch, s.base_orientation, grounded(s)))
         except StopIteration as end:
             self._kernel = None
             self.end_case(*end.value)
