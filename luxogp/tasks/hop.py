@@ -71,6 +71,9 @@ class GoalParams(BaseModel):
     # duration * pace getting distance / pace s, so a far goal asks for no faster a gait than a near
     # one (null: every case gets duration)
     pace: Quantity(0.001, 10.0, "m/s") | None = None
+    # the base's tilt as two more terminals, pitch (leaning forward) and roll (leaning left), degrees in the frame
+    # of the start heading: what a controller needs to balance a character that can fall over its feet
+    attitude: bool = False
 
 
 def goal_params(task: TaskConfig) -> GoalParams:
@@ -91,7 +94,8 @@ class HopTask(Task):
         super().__init__(character, task, fitness)
         self.settings = goal_params(task)
         self.terminals = ("t", *(f"a{i}" for i in range(character.n_joints)), "s0",
-                          "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist")
+                          "px", "py", "pz", "vx", "vy", "vz", "goal_met", "goal_dist",
+                          *(("pitch", "roll") if self.settings.attitude else ()))
         self.step_code = self._step_code()
         self._kernel = None
 
@@ -122,6 +126,11 @@ class HopTask(Task):
         always = self.settings.goal_sensor == "always"
         if always:  # the sensor also sees an arrival in the rest window (hits count only within the allotment)
             sensors["goal_met"] = "met"
+        if self.settings.attitude:  # the base's up axis (from its quaternion x y z w) on the start heading's axes
+            c, s = math.cos(ch.start_yaw), math.sin(ch.start_yaw)
+            ux, uy = "2.0 * (ox * oz + ow * oy)", "2.0 * (oy * oz - ow * ox)"
+            sensors["pitch"] = f"_asin(min(1.0, max(-1.0, {c!r} * {ux} + {s!r} * {uy}))) * {DEG!r}"
+            sensors["roll"] = f"_asin(min(1.0, max(-1.0, {-s!r} * {ux} + {c!r} * {uy}))) * {DEG!r}"
         assert tuple(sensors) == self.terminals
         step = (
             # a base faster than MAX_SPEED, or a non-finite position, means the simulation blew up
@@ -148,7 +157,8 @@ class HopTask(Task):
         return StepCode(
             args=("gx", "gy", "hit_until"),  # hits count within the case's allotment
             consts={"tol": self.task.hit_tolerance, "weight": ch.total_mass * 9.81,
-                    "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt},
+                    "min_up": math.cos(ch.max_tilt), "max_speed": MAX_SPEED, "sqrt": math.sqrt,
+                    **({"_asin": math.asin} if self.settings.attitude else {})},
             init=("t_goal = None", "path = 0.0", "fell = False", "lx = ly = lz = 0.0",
                   *(("met = 0.0",) if always else ())),
             step=step, sensors=sensors,
