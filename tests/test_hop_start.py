@@ -301,3 +301,24 @@ def test_the_gait_search_writes_the_same_clocks_for_the_same_seed(tmp_path):
         assert proc.returncode == 0, proc.stderr
         outs.append((tmp_path / name).read_text())
     assert outs[0] == outs[1]
+
+
+def test_the_biped_family_balances_both_legs_on_the_base_tilt_and_holds_the_rest():
+    import numpy as np
+
+    tool = gait_tool()
+    lab = tool.Lab("g1", template=ROOT / "configs" / "g1_hop_balance.yaml", family="biped")
+    low, high = lab.bounds(1.0, (5.0, 14.0))
+    assert len(low) == len(high) == 13 and (low < high).all() and (low[0], high[0]) == (5.0, 14.0)
+    trees = dict(zip(lab.template.clocked, lab.trees((low + high) / 2), strict=True))
+    assert trees["left_knee_joint"] == trees["right_knee_joint"] and "pitch" in trees["left_ankle_pitch_joint"]
+    assert "roll" in trees["right_hip_roll_joint"] and trees["left_shoulder_pitch_joint"] == "0"
+    assert lab.context(lab.trees(low)).controller.terminals[-2:] == ("pitch", "roll")
+    # it needs the attitude terminals, and the legs it names; one line each, no traceback
+    for argv, message in ((["--character", "g1"], "attitude terminals"),
+                          (["--character", "stool", "--template", "configs/g1_hop_balance.yaml"], "no joint")):
+        proc = subprocess.run([sys.executable, str(ROOT / "tools" / "gait_search.py"), "search", *argv,
+                               "--family", "biped", "--goal", "0.2", "--out", "unused.json"],
+                              capture_output=True, text=True, cwd=ROOT, timeout=300)
+        assert proc.returncode != 0 and message in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    np.testing.assert_array_equal(low, lab.bounds(0.5, (5.0, 14.0))[0])  # the biped's box is its own

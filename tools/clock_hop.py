@@ -117,10 +117,19 @@ def aimed_tree(tree: str, s0: float, reach: float, stop: float, signed: bool = F
     """One clock tree with its swing scaled by ``k = min(1, s0 + goal_dist / reach)`` and neutral within ``stop``
     cm of the X; ``signed``: neutral once within ``stop`` cm *or past the X* (the distance gate starts the clock
     again after an overshoot)."""
-    k = f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
+    k = swing_scale(s0, reach)
     clock, low, high = tree.removeprefix("(ifltz ").removesuffix(")").rsplit(" ", 2)
     b, a = (float(low) + float(high)) / 2, (float(high) - float(low)) / 2
-    gait = f"(ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))"
+    return stopped(f"(ifltz {clock} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))", stop, signed)
+
+
+def swing_scale(s0: float, reach: float) -> str:
+    """The aim's share of the swing, ``k = min(1, s0 + goal_dist / reach)``, as a tree."""
+    return f"(ifltz (- goal_dist {reach * (1 - s0):g}) (+ {s0:g} (% goal_dist {reach:g})) 1)"
+
+
+def stopped(gait: str, stop: float, signed: bool = False) -> str:
+    """A joint's tree held neutral within ``stop`` cm of the X (``signed``: or past it)."""
     return f"(ifltz (+ px {stop:g}) {gait} 0)" if signed else f"(ifltz (- goal_dist {stop:g}) 0 {gait})"
 
 

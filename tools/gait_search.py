@@ -44,8 +44,16 @@ seeds 1, 4-7 for the hopper, 1-4 for the stool, 11-13 for the inchworm and 1-5 f
     python tools/gait_search.py aim --character solo --tie 0 0 1 1 2 2 3 3 --clock runs/gaits/solo.json:0 \
         --range 0.10 0.50 --s0 0.5 0.7 0.85 1.0 --stop 0.5 1 1.5 2.5 4 --out docs/results/gait_solo.sexp
 
-The simulation settings are the recipe's (``clock_hop.TEMPLATE``) at the character's step (its sidecar's
-``max_dt``).  ``luxogp evaluate FILE --goals NEAR:FAR:20`` judges what it writes.
+A humanoid needs balance: ``--family biped`` searches a two-footed hop whose ankles and hips also follow the
+base's tilt (the attitude terminals, so ``--template`` must give them). For the G1 it finds bounces that stand
+for the whole case, the first G1 motion that does not fall, but that travel mostly with the feet on the floor
+(a quarter of the travel in hops at most), and that fall when stopped or swung smaller::
+
+    python tools/gait_search.py search --character g1 --family biped --template configs/g1_hop_balance.yaml \
+        --goal 0.3 --hops --speed 0.1 --seeds 1 2 3 4 --generations 40 --out runs/gaits/g1.json
+
+The simulation settings are the recipe's (``clock_hop.TEMPLATE``, or ``--template``) at the character's step
+(its sidecar's ``max_dt``).  ``luxogp evaluate FILE --goals NEAR:FAR:20`` judges what it writes.
 """
 
 from __future__ import annotations
@@ -62,7 +70,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from clock_hop import Template, aim_goals, aimed_tree, bounds, case_goals, clock_trees, plateau  # noqa: E402
+from clock_hop import Template, aim_goals, aimed_tree, bounds, case_goals, clock_trees, plateau, stopped, swing_scale  # noqa: E402
 
 from luxogp.analysis.gait import hopping_goals  # noqa: E402
 from luxogp.api import load_controller, replay  # noqa: E402
@@ -76,26 +84,88 @@ AIR = 0.001  # m: the lowest point this far above the floor is a flight
 HOP_TIME, HOP_HEIGHT = 0.1, 0.015  # s, m: a flight that long and that high is a hop
 
 
-class Lab:
-    """One character's clocks: trees from parameters, simulated with a trace of every step."""
+#: the biped family's joints, by role: both legs in phase (a two-footed hop), every other joint neutral
+BIPED = {"hip": "{side}_hip_pitch_joint", "knee": "{side}_knee_joint", "ankle": "{side}_ankle_pitch_joint",
+         "ankle_roll": "{side}_ankle_roll_joint", "hip_roll": "{side}_hip_roll_joint"}
+#: its box after w: the hip's half-swing and centre, the knee's and the ankle's half-swing, centre and phase
+#: (degrees, radians), then the gains (degrees a degree) of the pitch on the ankles and the hips and of the
+#: roll on the ankles' and the hips' roll
+BIPED_BOX = ((0.0, 15.0), (-15.0, 10.0), (0.0, 25.0), (-10.0, 15.0), (-0.5, 0.5), (0.0, 15.0), (-15.0, 10.0),
+             (-0.5, 0.5), (-5.0, 5.0), (-5.0, 5.0), (-5.0, 5.0), (-5.0, 5.0))
 
-    def __init__(self, character: str, tie: list[int] | None = None) -> None:
-        self.character = character
-        self.template = Template(character)
+
+class Lab:
+    """One character's clocks: trees from parameters, simulated with a trace of every step.
+
+    ``family`` "clock": clock_hop's square wave per joint (or per ``tie`` group).  "biped": a humanoid's two-footed
+    hop with balance, for a template whose task gives the attitude terminals (``task.params.attitude``): the
+    hips, knees and ankles on one square clock (the hips and ankles swinging against the knees), the ankles and
+    the hips also following the base's pitch, their roll joints its roll, every other joint neutral.
+    """
+
+    def __init__(self, character: str, tie: list[int] | None = None, template: Path | None = None,
+                 family: str = "clock") -> None:
+        self.character, self.family = character, family
+        self.template = Template(character) if template is None else Template(character, template)
         n = len(self.template.clocked)
+        if family == "biped":
+            if tie is not None:
+                raise SystemExit("--tie: the biped family ties the legs itself")
+            if not {"pitch", "roll"} <= set(self.template.terminals):
+                raise SystemExit("--family biped: the template's task must give the attitude terminals "
+                                 "(task.params.attitude: true)")
+            names = [role.format(side=side) for role in BIPED.values() for side in ("left", "right")]
+            missing = [name for name in names if name not in self.template.joints]
+            if missing:
+                raise SystemExit(f"--family biped: {character} has no joint {', '.join(missing)}")
+            self.tie, self.groups = None, 0
+            return
         self.tie = list(range(n)) if tie is None else list(tie)
         if len(self.tie) != n or sorted(set(self.tie)) != list(range(max(self.tie) + 1)):
             raise SystemExit(f"--tie: give a group 0, 1, ... for each of {character}'s {n} joints")
         self.groups = max(self.tie) + 1
 
     def bounds(self, box: float, w: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
-        """clock_hop's box for one clock a group, ``box`` scaling the angles, ``w`` the frequency range."""
+        """clock_hop's box for one clock a group, ``box`` scaling the angles, ``w`` the frequency range (the biped's:
+        :data:`BIPED_BOX`)."""
+        if self.family == "biped":
+            return np.array([w[0]] + [lo for lo, _ in BIPED_BOX]), np.array([w[1]] + [hi for _, hi in BIPED_BOX])
         return bounds(self.groups, box, w)
 
     def trees(self, x: np.ndarray) -> list[str]:
-        """Each joint's tree: its group's clock."""
+        """Each joint's tree: its group's clock (the biped's: see the class)."""
+        if self.family == "biped":
+            return self._biped(x)
         groups = clock_trees(x)
         return [groups[k] for k in self.tie]
+
+    def aimed(self, x: np.ndarray, s0: float, reach: float, stop: float, signed: bool = True) -> list[str]:
+        """The trees of clock ``x`` aimed: every swing scaled by clock_hop's ``k``, every joint neutral within
+        ``stop`` cm of the X (or past it, ``signed``); the biped's balance terms stay on (a humanoid whose joints
+        all go slack in mid-bounce falls)."""
+        if self.family == "biped":
+            return self._biped(x, swing_scale(s0, reach), lambda tree: stopped(tree, stop, signed))
+        return aimed(self.trees(x), s0, reach, stop, signed)
+
+    def _biped(self, x: np.ndarray, k: str | None = None, gate=lambda tree: tree) -> list[str]:
+        w, hip_a, hip_b, knee_a, knee_b, knee_p, ankle_a, ankle_b, ankle_p, k_ankle, k_hip, k_roll, k_hip_roll = (
+            float(v) for v in x)
+
+        def clock(a: float, b: float, p: float) -> str:
+            wave = f"(sin (+ {p:.3f} (* {w:.3f} t)))"
+            if k is None:
+                return gate(f"(ifltz {wave} {b - a:.3f} {b + a:.3f})")
+            return gate(f"(ifltz {wave} (- {b:.3f} (* {a:.3f} {k})) (+ {b:.3f} (* {a:.3f} {k})))")
+
+        trees = {}
+        for side in ("left", "right"):
+            role = {k: v.format(side=side) for k, v in BIPED.items()}
+            trees[role["hip"]] = f"(+ {clock(-hip_a, hip_b, 0.0)} (* {k_hip:.3f} pitch))"
+            trees[role["knee"]] = clock(knee_a, knee_b, knee_p)
+            trees[role["ankle"]] = f"(+ {clock(-ankle_a, ankle_b, ankle_p)} (* {k_ankle:.3f} pitch))"
+            trees[role["ankle_roll"]] = f"(* {k_roll:.3f} roll)"
+            trees[role["hip_roll"]] = f"(* {k_hip_roll:.3f} roll)"
+        return [trees.get(j, "0") for j in self.template.clocked]
 
     def context(self, trees: list[str]):
         return load_controller(self.template.controller(trees), base_dir=self.template.base_dir)
@@ -218,6 +288,11 @@ def main(argv=None) -> int:
     common.add_argument("--w", type=float, nargs=2, default=(5.0, 14.0), metavar=("LOW", "HIGH"),
                         help="the clock's frequency range, rad/s")
     common.add_argument("--seed", type=int, default=1)
+    common.add_argument("--family", choices=("clock", "biped"), default="clock",
+                        help="the gaits searched: a clock per joint or group, or a humanoid's balanced hop")
+    common.add_argument("--template", type=Path, default=None,
+                        help="a run config (or controller) whose settings the gaits are simulated with "
+                             "(default: the recipe's, clock_hop.TEMPLATE)")
     s = sub.add_parser("search", parents=[common], help="clocks that travel (and hop) without falling")
     s.add_argument("--goal", type=float, required=True, help="m: the long goal searched on")
     s.add_argument("--hops", action="store_true", help="reward the travel made in hops")
@@ -243,8 +318,10 @@ def main(argv=None) -> int:
     r.add_argument("--generations", type=int, default=15)
     r.add_argument("--sigma", type=float, default=0.05)
     args = ap.parse_args(argv)
-    lab = Lab(args.character, args.tie)
+    lab = Lab(args.character, args.tie, args.template, args.family)
     origin = {"run": f"tools/gait_search.py {args.step}", "character": args.character}
+    if args.family != "clock":
+        origin["family"] = args.family
     if args.tie is not None:
         origin["tie"] = " ".join(map(str, args.tie))
 
@@ -261,17 +338,18 @@ def main(argv=None) -> int:
         return 0
 
     goals = list(aim_goals(*args.range))
-    base = lab.trees(read_clock(args.clock))
+    clock_x = read_clock(args.clock)
     if args.step == "aim":
         reach = args.reach or [round(100 * args.range[1] * k, 1) for k in (0.25, 0.5, 0.75, 1.0)]
         grid = [args.s0, reach, args.stop]
         value = {}
         for cell in itertools.product(*grid):
-            value[cell] = verdict(lab, aimed(base, *cell, signed=not args.distance_gate), goals, args.hop_weight)
+            value[cell] = verdict(lab, lab.aimed(clock_x, *cell, signed=not args.distance_gate), goals,
+                                  args.hop_weight)
             print(f"  s0 {cell[0]:g}, reach {cell[1]:g} cm, stop {cell[2]:g} cm: {value[cell]:.2f}", flush=True)
 
         (s0, reach_cm, stop), _ = plateau(value, grid)
-        trees = aimed(base, s0, reach_cm, stop, signed=not args.distance_gate)
+        trees = lab.aimed(clock_x, s0, reach_cm, stop, signed=not args.distance_gate)
         if args.distance_gate:
             origin["gate"] = "distance"
     else:
@@ -280,7 +358,7 @@ def main(argv=None) -> int:
         high = np.r_[high, 1.0, 100 * args.range[1], 5.0]
 
         def make(x):
-            return aimed(lab.trees(x[:-3]), float(x[-3]), float(x[-2]), float(x[-1]))
+            return lab.aimed(x[:-3], float(x[-3]), float(x[-2]), float(x[-1]))
 
         rng = np.random.default_rng(args.seed)
         mean = np.r_[read_clock(args.clock), args.aim]

@@ -16,6 +16,7 @@
       (goal_sensor "allotment")
       (end_on_fall false)
       (pace 0.1)
+      (attitude false)
       (keys
         (-
           (t 0.4)
@@ -34,7 +35,9 @@
     (term_params
       (min_flight 0.1)
       (max_take_offs 10.0)
-      (lift 0.001)))
+      (lift 0.001)
+      (air "base")
+      (min_air 0.01)))
   (sim
     (backend "mujoco")
     (dt 0.004166666666666667)
