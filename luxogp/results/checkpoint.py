@@ -162,6 +162,8 @@ PARAMS_AT_THE_MOVE = {
     "limbo": ("pole_distance", "height_range", "pole_radius", "pole_length", "contact_links"),
     "goal_in_plane": ("bearing_range",), "keyframes": ("keys", "angle_scale", "distance_scale"),
 }
+#: The added term sets' parameters (``task.term_params``) at the move: the flight terms'.  Frozen, like :data:`LATER`.
+TERM_PARAMS_AT_THE_MOVE = ("min_flight", "max_take_offs", "lift")
 
 
 def _before_the_move(data: dict[str, Any]) -> dict[str, Any]:
@@ -174,6 +176,8 @@ def _before_the_move(data: dict[str, Any]) -> dict[str, Any]:
     known = PARAMS_AT_THE_MOVE.get(task.get("name"))
     if known is not None:
         params = {k: v for k, v in params.items() if k in known}
+    if isinstance(task.get("term_params"), dict):
+        task["term_params"] = {k: v for k, v in task["term_params"].items() if k in TERM_PARAMS_AT_THE_MOVE}
     return {**data, "task": {**task, "params": params}}
 
 
