@@ -3,8 +3,8 @@
 # hind legs on another), a tenth of the first generation -- with the stool's step at the X
 # (fitness.miss_weight: a goal that does not end within 1.5 cm pays 1 more, the cost of 10 cm), its flights
 # judged by the floor (task.params.air: floor: by the base test, standing a millimetre taller than at the start
-# is flight), and shuffle weighing four times its default. The swivel lamp's budget (at most 15,000 simulated
-# cases). Held out: 0.10:0.50:20.
+# is flight), shuffle weighing four times its default and still a fifth of it. The swivel lamp's budget (at
+# most 15,000 simulated cases). Held out: 0.10:0.50:20.
 name: solo_hop_aimed
 seed: 1
 character: solo
@@ -42,6 +42,7 @@ fitness:
   weights:
     fall: 3.0              # a fall costs what 30 cm of distance does
     shuffle: 2.0           # four times the default: at 0.5, seeds 1 and 2 traded the bound for a shuffle
+    still: 0.1             # a fifth of the default: at 0.5, seeds 2-4 traded the aim for less motion about the X
   miss_weight: 1.0         # the step at the X: ending within 1.5 cm is worth 10 cm of distance
 export:
   clips: [0.10, 0.30, 0.50]

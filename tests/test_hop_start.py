@@ -322,3 +322,15 @@ def test_the_biped_family_balances_both_legs_on_the_base_tilt_and_holds_the_rest
                               capture_output=True, text=True, cwd=ROOT, timeout=300)
         assert proc.returncode != 0 and message in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
     np.testing.assert_array_equal(low, lab.bounds(0.5, (5.0, 14.0))[0])  # the biped's box is its own
+
+
+def test_the_latch_holds_every_joint_once_the_goal_was_met():
+    import numpy as np
+
+    tool = gait_tool()
+    x = np.array([12.258369, 2.785382, -18.726468, 25.007408, 15.769904, 3.19303])  # the stool's published clock
+    free, latched = tool.Lab("stool", [0, 0, 1, 1]), tool.Lab("stool", [0, 0, 1, 1], latch=True)
+    for plain, held in zip(free.aimed(x, 1.0, 12.5, 2.5), latched.aimed(x, 1.0, 12.5, 2.5), strict=True):
+        assert held == f"(ifltz (- goal_met 0.5) {plain} 0)"
+    assert latched.context(latched.aimed(x, 1.0, 12.5, 2.5)).controller.joints == ("front_left_hip", "front_right_hip",
+                                                                                     "back_left_hip", "back_right_hip")

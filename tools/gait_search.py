@@ -104,8 +104,8 @@ class Lab:
     """
 
     def __init__(self, character: str, tie: list[int] | None = None, template: Path | None = None,
-                 family: str = "clock") -> None:
-        self.character, self.family = character, family
+                 family: str = "clock", latch: bool = False) -> None:
+        self.character, self.family, self.latch = character, family, latch
         self.template = Template(character) if template is None else Template(character, template)
         n = len(self.template.clocked)
         if family == "biped":
@@ -144,8 +144,12 @@ class Lab:
         ``stop`` cm of the X (or past it, ``signed``); the biped's balance terms stay on (a humanoid whose joints
         all go slack in mid-bounce falls)."""
         if self.family == "biped":
-            return self._biped(x, swing_scale(s0, reach), lambda tree: stopped(tree, stop, signed))
-        return aimed(self.trees(x), s0, reach, stop, signed)
+            trees = self._biped(x, swing_scale(s0, reach), lambda tree: stopped(tree, stop, signed))
+        else:
+            trees = aimed(self.trees(x), s0, reach, stop, signed)
+        if self.latch:  # neutral for good once the base has been within the hit tolerance: no hunting about the X
+            return [tree if tree == "0" else f"(ifltz (- goal_met 0.5) {tree} 0)" for tree in trees]
+        return trees
 
     def _biped(self, x: np.ndarray, k: str | None = None, gate=lambda tree: tree) -> list[str]:
         w, hip_a, hip_b, knee_a, knee_b, knee_p, ankle_a, ankle_b, ankle_p, k_ankle, k_hip, k_roll, k_hip_roll = (
@@ -306,6 +310,9 @@ def main(argv=None) -> int:
         p.add_argument("--clock", required=True, help="FILE:INDEX of a search's JSON, or a JSON list")
         p.add_argument("--range", type=float, nargs=2, required=True, metavar=("NEAR", "FAR"))
         p.add_argument("--hop-weight", type=float, default=1.0)
+        p.add_argument("--latch", action="store_true",
+                       help="every joint neutral for good once the base has come within the hit tolerance "
+                            "(goal_met), so that the gait does not hunt about the X")
         p.add_argument("--out", type=Path, required=True, help="the controller file to write")
     a = sub.choices["aim"]
     a.add_argument("--s0", type=float, nargs="+", default=[0.3, 0.45, 0.6, 0.75, 0.9])
@@ -318,10 +325,12 @@ def main(argv=None) -> int:
     r.add_argument("--generations", type=int, default=15)
     r.add_argument("--sigma", type=float, default=0.05)
     args = ap.parse_args(argv)
-    lab = Lab(args.character, args.tie, args.template, args.family)
+    lab = Lab(args.character, args.tie, args.template, args.family, getattr(args, "latch", False))
     origin = {"run": f"tools/gait_search.py {args.step}", "character": args.character}
     if args.family != "clock":
         origin["family"] = args.family
+    if getattr(args, "latch", False):
+        origin["latch"] = "goal_met"
     if args.tie is not None:
         origin["tie"] = " ".join(map(str, args.tie))
 
