@@ -43,7 +43,8 @@ def test_hop_with_the_flight_terms_added_is_hop_flight_bit_for_bit(backend):
 
 def test_a_directed_task_takes_the_flight_terms_after_its_own_columns():
     task = TaskConfig(name="limbo", duration=2.0, terms=["chatter", "shuffle"], term_params={"min_flight": 0.05})
-    assert task.term_params == {"min_flight": 0.05, "max_take_offs": 10.0, "lift": 0.001}  # completed
+    assert task.term_params == {"min_flight": 0.05, "max_take_offs": 10.0, "lift": 0.001, "air": "base",
+                                "min_air": 0.01}  # completed
     got, columns = rows(task, ((0.4, 0.25),))
     assert columns[-4:] == ("pole_distance", "pole", "chatter", "shuffle")
     plain, plain_columns = rows(TaskConfig(name="limbo", duration=2.0), ((0.4, 0.25),))

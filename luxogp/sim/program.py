@@ -135,7 +135,8 @@ def case_source(engine: EngineCode, task: StepCode, controller: ControllerCode, 
 def kernel_source(task: StepCode, n_joints: int) -> str:
     """Source of a generator ``kernel(<task args>)`` fed one raw state per step.
 
-    It is sent ``(t, q, dq, base_pos, base_vel, up_z, force, fall, touch, base_orientation, grounded)`` and yields
+    It is sent ``(t, q, dq, base_pos, base_vel, up_z, force, fall, touch, base_orientation, grounded)`` (grounded
+    may be left out: the floor on the base or a fall link then stands for it) and yields
     every sensor in the order of ``task.sensors``; sending ``None`` ends the
     case, and the generator returns ``(failed, outputs)`` as :func:`case_source` does.
     """
@@ -144,7 +145,8 @@ def kernel_source(task: StepCode, n_joints: int) -> str:
     lines = [f"def kernel({', '.join(task.args)}):", *_indent(task.init, 1), "    failed = False",
              "    raw = yield", "    while raw is not None:",
              f"        t, ({qs},), ({dqs},), (x, y, z), (vx, vy, vz), up_z, force, fall, touch, (ox, oy, oz, ow), "
-             "grounded = raw",
+             "*_said = raw",  # grounded last, or not said (a caller written before it): the base or a fall link down
+             "        grounded = _said[0] if _said else (force > 0.0 or fall)",
              *_indent(task.step, 2), f"        raw = yield ({', '.join(task.sensors.values())},)",
              f"    return failed, ({', '.join(task.outputs)},)"]
     return "\n".join(lines) + "\n"
