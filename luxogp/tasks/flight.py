@@ -110,9 +110,10 @@ class FlightTerms(TermSet):
             "was_air = air",
         )
         self._code = StepCode(
-            args=(), consts={"lift": p["lift"], "min_flight": p["min_flight"], "min_air": p["min_air"]},
+            args=(), consts={"lift": p["lift"], "min_flight": p["min_flight"],
+                             **({"min_air": p["min_air"]} if floor else {})},
             init=("sx = sy = z0 = hx = hy = hn = along = fl_t = fl_a = travel = approach = in_hops = 0.0",
-                  "fl_off_t, fl_off_a = -1.0, 0.0",
+                  *(("fl_off_t, fl_off_a = -1.0, 0.0",) if floor else ()),
                   "take_offs = 0", "started = arrived = was_air = air = landed = False"),
             step=step, sensors={}, outputs=("take_offs", "in_hops", "travel", "approach"))
 
