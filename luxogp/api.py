@@ -26,9 +26,11 @@ from luxogp.gp.controller import Controller
 from luxogp.pipeline import Problem, RunRecord
 from luxogp.pipeline.evolution import evolve
 from luxogp.pipeline.record import Hook
+from luxogp.pipeline.studio import Seen, rounds
 from luxogp.results.checkpoint import Checkpoint, read_checkpoint
 from luxogp.results.folder import CONFIG, RUNNING, claim, prepare_run_dir, remove_temporaries
 from luxogp.search.parallel import EvalSpec
+from luxogp.search.steer import Gallery, Picks
 from luxogp.tasks import Case
 from luxogp.tasks.fitness import cases_frame
 
@@ -57,12 +59,18 @@ def default_run_dir(config: RunConfig) -> Path:
 
 def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False, write: bool = True,
         hooks: Sequence[Hook] = (), base_dir: Path | None = None, source: str | None = None,
-        resume: Checkpoint | None = None, stop: Callable[[], bool] | None = None) -> RunResult:
+        resume: Checkpoint | None = None, stop: Callable[[], bool] | None = None,
+        studio: tuple[str, int] | None = None, picks: str | Path | None = None,
+        choose: Callable[[Gallery, list[Seen]], Picks] | None = None) -> RunResult:
     """Evolve a controller as the config says; write the run folder unless ``write=False``.
 
     The run folder gets a checkpoint after every generation; ``resume`` goes on
     from one (see :func:`resume_run`).  ``stop`` is asked after each checkpoint
     whether to end there, raising :class:`~luxogp.errors.Interrupted`.
+
+    The animator's rounds (``interactive:``): ``studio`` (host, port) serves the gallery and waits for a
+    person's picks; ``choose(gallery, seen)`` is a scripted animator; ``picks`` replays a journal of them
+    (``picks.jsonl``).  A resumed run reads its own journal, so it can finish unattended.
     """
     base_dir = base_dir if base_dir is not None else config.base_dir  # relative paths: from the config file
     problem = Problem.pose(config, base_dir, source, resume)  # every check, before anything is spent
@@ -74,7 +82,8 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     with running(run_dir, replace=None if resume is not None else force):
         record.start()  # the resolved config, first
         record.identify(machine_fingerprint(problem, resume))
-        evolution, best = evolve(problem, record, hooks, resume, stop)
+        with rounds(problem, run_dir, studio=studio, picks=picks, choose=choose, stop=stop) as steering:
+            evolution, best = evolve(problem, record, hooks, resume, stop, steering)
         controller = problem.controller(best.tokens(), (evolution.best_generation, evolution.best_final))
         log, cases, _ = record.finish(controller, best)  # the best controller first, then its cases and exports
         result = RunResult(config, run_dir, log, controller, cases, problem.schedule.pool, evolution.best_generation,
@@ -139,10 +148,11 @@ def simulation_fingerprint(spec: EvalSpec) -> str:
 
 
 def resume_run(run_dir: str | Path, overrides: Sequence[str] = (), hooks: Sequence[Hook] = (),
-               stop: Callable[[], bool] | None = None) -> RunResult:
+               stop: Callable[[], bool] | None = None, **rounds_: Any) -> RunResult:
     """Go on with the run in ``run_dir`` from its checkpoint, with the config it was started with.
 
-    ``overrides`` may change only what does not change results (``workers``,
+    ``rounds_`` (``studio``, ``picks``, ``choose``) as :func:`run` takes them; the run's own journal of picks is
+    read either way.  ``overrides`` may change only what does not change results (``workers``,
     ``parallel.*``); the checkpoint is refused if the config, the character or
     the library versions differ from those it was made with.
     """
@@ -152,7 +162,7 @@ def resume_run(run_dir: str | Path, overrides: Sequence[str] = (), hooks: Sequen
     remove_temporaries(run_dir)
     base_dir = Path(saved.identity.base_dir) if saved.identity.base_dir else None
     return run(config, run_dir, hooks=hooks, base_dir=base_dir, source=saved.identity.source, resume=saved,
-               stop=stop)
+               stop=stop, **rounds_)
 
 
 def run_config(run_dir: str | Path, overrides: Sequence[str] = ()) -> RunConfig:

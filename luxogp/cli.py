@@ -48,6 +48,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="evaluate on the Dask cluster at ADDR (tcp://host:8786); sets parallel.engine=dask")
     p.add_argument("--force", action="store_true", help="replace an existing run folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--interactive", action="store_true",
+                   help="the animator in the loop: serve a gallery every interactive.every generations and wait "
+                        "for picks (favourites, rejects, keeps) in the browser")
+    p.add_argument("--host", default="127.0.0.1", help="with --interactive: the address to serve on (default loopback)")
+    p.add_argument("--port", type=int, default=8765,
+                   help="with --interactive: the port (default 8765; 0: any free one)")
+    p.add_argument("--picks", type=Path, metavar="JOURNAL",
+                   help="replay the picks of a journal (a run folder's picks.jsonl) without a person")
 
     p = sub.add_parser("replay", help="simulate a controller for one goal and print the case's result")
     p.add_argument("controller", type=Path, help="controller file (.sexp)")
@@ -163,9 +171,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     from luxogp.results.signals import GracefulStop
 
     if args.resume is not None:
-        if args.config is not None or args.overrides or args.seed is not None or args.out or args.force:
-            raise LuxoError("--resume goes on with the run's own config: give only the run folder "
-                            "(and --workers, --scheduler, --quiet)")
+        if args.config is not None or args.overrides or args.seed is not None or args.out or args.force \
+                or args.picks:
+            raise LuxoError("--resume goes on with the run's own config and picks: give only the run folder "
+                            "(and --workers, --scheduler, --quiet, --interactive)")
         out = args.resume
         config = run_config(out, _speed_overrides(args))
     elif args.config is None:
@@ -173,15 +182,20 @@ def cmd_run(args: argparse.Namespace) -> int:
     else:
         config = _load(args)
         out = args.out or default_run_dir(config)
+    if args.interactive and args.picks:
+        raise LuxoError("--interactive asks a person for the picks, --picks replays them: give one")
+    if not 0 <= args.port <= 65535:
+        raise LuxoError(f"--port {args.port}: a port is 0-65535")
+    steer = {"studio": (args.host, args.port) if args.interactive else None, "picks": args.picks}
     bar = ProgressBar(config.gp.generations, enabled=not args.quiet, label=config.name)
     stop = GracefulStop()
     try:
         with stop:
             if args.resume is not None:
-                result = resume_run(out, _speed_overrides(args), hooks=[bar.update], stop=stop)
+                result = resume_run(out, _speed_overrides(args), hooks=[bar.update], stop=stop, **steer)
             else:
                 result = run(config, out=out, force=args.force, hooks=[bar.update], stop=stop,
-                             base_dir=args.config.parent, source=str(args.config))
+                             base_dir=args.config.parent, source=str(args.config), **steer)
     except (Interrupted, KeyboardInterrupt):
         bar.close()
         if (Path(out) / CHECKPOINT).is_file():

@@ -16,6 +16,7 @@ from pydantic import AfterValidator, Field, PrivateAttr, ValidationError, model_
 
 from luxogp import registry
 from luxogp.config.export import ExportConfig
+from luxogp.config.interactive import InteractiveConfig
 from luxogp.core.files import AliasBomb, load_yaml, read_user_text
 from luxogp.core.schema import (
     MAX_CASE_TIME,
@@ -430,6 +431,7 @@ class RunConfig(Section):
     parallel: ParallelConfig = Field(default_factory=ParallelConfig)
     output: OutputConfig = Field(default_factory=OutputConfig)
     export: ExportConfig = Field(default_factory=ExportConfig)
+    interactive: InteractiveConfig = Field(default_factory=InteractiveConfig)
     _base_dir: Path | None = PrivateAttr(default=None)  # the folder of the file it was loaded from
 
     @property

@@ -9,12 +9,14 @@ from luxogp.pipeline.record import Hook, RunRecord
 from luxogp.results.checkpoint import Checkpoint
 from luxogp.search.evolve import Evolution, Individual
 from luxogp.search.parallel import default_workers, make_evaluator
+from luxogp.search.steer import Steering
 
 
 def evolve(problem: Problem, record: RunRecord, hooks: Sequence[Hook] = (), resume: Checkpoint | None = None,
-           stop: Callable[[], bool] | None = None) -> tuple[Evolution, Individual]:
+           stop: Callable[[], bool] | None = None, steering: Steering | None = None) -> tuple[Evolution, Individual]:
     """Evolve from the first generation, or from ``resume``'s checkpoint (checked before anything is written);
-    the evaluator is closed however the search ends.  Returns the loop and its best of run."""
+    the evaluator is closed however the search ends.  Returns the loop and its best of run.  ``steering``: the
+    animator's rounds (:mod:`luxogp.pipeline.studio`)."""
     config, character, layout = problem.config, problem.character, problem.task.layout
     evaluator = make_evaluator(problem.spec, config.workers or default_workers(), config.parallel)
     try:
@@ -23,7 +25,7 @@ def evolve(problem: Problem, record: RunRecord, hooks: Sequence[Hook] = (), resu
                  if resume is not None else None)  # checked before writing
         evolution = Evolution(pset, character.n_joints, config.gp, config.fitness, evaluator.evaluate, config.seed,
                               problem.schedule, hooks=[*record.hooks, *hooks], checkpoint=record.checkpoint(),
-                              stop=stop, layout=layout, starts=problem.starts)
+                              stop=stop, layout=layout, starts=problem.starts, steering=steering)
         return evolution, evolution.run(start)
     finally:
         evaluator.close()

@@ -59,12 +59,14 @@ class RunsServer(ThreadingHTTPServer):
     #: seconds a read or write of a connection may stall
     client_timeout = 20.0
     max_clients = 32
+    #: the class that answers its requests (None: :class:`Handler`, defined below)
+    handler: type | None = None
 
     def __init__(self, root: Path, address: tuple[str, int], host: str | None = None) -> None:
         self.root = Path(os.path.realpath(root))
         if ":" in address[0]:
             self.address_family = socket.AF_INET6
-        super().__init__(address, Handler)
+        super().__init__(address, self.handler or Handler)
         self.allowed_hosts = allowed_hosts(host or address[0], self.server_address[0])
         self.clients = 0  # connections being answered, each by a thread
         self.clients_lock = threading.Lock()

@@ -125,6 +125,11 @@ def _section_defaults(config: RunConfig) -> dict[str, Any]:
     return out
 
 
+#: Sections added to the config since checkpoints began: one at its defaults was not in what an older checkpoint
+#: hashed, so it is left out whole.  Frozen, like :data:`LATER`.
+LATER_SECTIONS = ("interactive",)
+
+
 def _away_from_defaults(data: dict[str, Any], defaults: dict[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in data.items():
@@ -133,6 +138,8 @@ def _away_from_defaults(data: dict[str, Any], defaults: dict[str, Any]) -> dict[
         default = defaults[key]
         if isinstance(value, dict) and isinstance(default, dict):
             out[key] = {k: v for k, v in value.items() if default.get(k, _ABSENT) != v}
+            if key in LATER_SECTIONS and not out[key]:
+                del out[key]
         elif value != default:
             out[key] = value
     return out
@@ -227,6 +234,9 @@ def legacy_config_hash(config: RunConfig) -> str | None:
     settings the config had then (:data:`LEGACY_KEYS`); None when a setting added since is not at its default
     (no older checkpoint can have been made with it)."""
     data = {k: v for k, v in _before_the_move(_config_data(config)).items() if k not in UNHASHED}
+    if any(key in hashed_settings(config) for key in LATER_SECTIONS):
+        return None  # a section added since, away from its defaults: no older checkpoint can have it
+    data = {k: v for k, v in data.items() if k not in LATER_SECTIONS}
     current = _away_from_defaults(data, _defaults_before_the_move(config))  # the settings away from their defaults
     for section, value in list(data.items()):
         known = LEGACY_KEYS.get(section if isinstance(value, dict) else "", ())

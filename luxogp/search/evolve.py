@@ -64,6 +64,7 @@ from luxogp.registry import selections
 from luxogp.search.cache import CaseCache
 from luxogp.search.populations import Islands, islands, structure_for
 from luxogp.search.selection import mad_epsilons, select_proportionate
+from luxogp.search.steer import Steering
 from luxogp.search.tune import constants, tune_best, with_constants
 from luxogp.tasks.case import Case
 from luxogp.tasks.cases import CaseSchedule
@@ -194,8 +195,10 @@ class Evolution:
     def __init__(self, pset: gp.PrimitiveSet, n_trees: int, gp_cfg: GPConfig, fitness_cfg: FitnessConfig,
                  evaluate: Evaluate, seed: int, schedule: CaseSchedule, hooks: Sequence[Hook] = (),
                  checkpoint: Checkpoint | None = None, stop: Callable[[], bool] | None = None,
-                 layout: Layout | None = None, starts: Sequence[Sequence[Sequence[Token] | None]] = ()) -> None:
+                 layout: Layout | None = None, starts: Sequence[Sequence[Sequence[Token] | None]] = (),
+                 steering: Steering | None = None) -> None:
         self.pset = pset
+        self.steering = steering  # the animator's rounds (interactive:), or None
         self.starts = [list(s) for s in starts]  # gp.start_from's trees per joint (None: keep a random one)
         self.n_trees = n_trees
         self.cfg = gp_cfg
@@ -231,11 +234,13 @@ class Evolution:
             self.saved(population, 0)
         else:
             population, first = self.restore(start), start.next_generation
+            if self.steering is not None:
+                self.steering.restore(first, population)
         G = self.cfg.generations
         for g in range(first, G):
             begin = time.perf_counter()
             simulated, reused, simulations = self.assess(population, g)
-            final = [fitness(ind.cases, self.fitness_cfg, 1.0, self.layout) for ind in population]  # each at phi = 1
+            final = [self.judge(ind.cases, 1.0) for ind in population]  # each at phi = 1
             simulations += self.choose_best(population, final, g)
             last = g == G - 1 or self.budget_spent(simulations)
             if g == self.cfg.cull_after and not last:
@@ -250,8 +255,13 @@ class Evolution:
             if last:
                 self.saved(population, G)  # the last generation (of G, or of the budget)
                 break
+            steer = self.steering is not None and self.steering.due(g)
+            if steer:
+                population = self.steering.round(self, population, final, g)
             with stream(self.rng):
-                population = self.breed(population, g)
+                parents, population = population, self.breed(population, g)
+                if self.steering is not None:
+                    population = self.steering.after_breed(self, parents, population)
             self.saved(population, g + 1)
         assert self.best is not None
         self.best.cases, _ = self.case_rows([self.best], self.schedule.pool)[0]  # reported on every training goal
@@ -337,10 +347,27 @@ class Evolution:
         simulated = simulations = 0
         for ind, (cases, cost) in zip(population, self.case_rows(population, goals), strict=True):
             ind.cases = cases
-            ind.fitness.values = (fitness(cases, self.fitness_cfg, phi, self.layout),)
+            ind.fitness.values = (self.judge(cases, phi),)
             simulated += cost > 0
             simulations += cost
         return simulated, known / len(population), simulations
+
+    def judge(self, cases: np.ndarray, phi: float, cfg: FitnessConfig | None = None) -> float:
+        """An individual's fitness from its cases at phase ``phi``: the task's terms (``cfg``, default the run's),
+        and the animator's preference term once a favourite was picked (:mod:`luxogp.search.steer`)."""
+        value = fitness(cases, cfg or self.fitness_cfg, phi, self.layout)
+        if self.steering is not None and self.steering.active:
+            value += self.steering.preference(cases)
+        return value
+
+    def rejudge_best(self) -> None:
+        """The best of run judged again, by the preference as it now is (its cases are known: no simulation)."""
+        if self.best is None:
+            return
+        if self.schedule.validation:
+            (self.best_final,), _ = self.score([self.best], self.schedule.validation)
+        else:
+            self.best_final = self.judge(self.best.cases, 1.0)
 
     def phase(self, g: int) -> float:
         """phi for generation g: by generations (GP-97), or by the share of the budget spent before it."""
@@ -365,7 +392,7 @@ class Evolution:
                 ranked.append(population[i])
                 island_of.append(b)
         scored = self.case_rows(ranked, self.schedule.validation)
-        values = [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in scored]
+        values = [self.judge(cases, 1.0) for cases, _ in scored]
         if racing:
             self.island_best = self.island_best or [math.inf] * len(groups)
             for b, value in zip(island_of, values, strict=True):
@@ -394,7 +421,7 @@ class Evolution:
     def score(self, individuals: Sequence[Individual], goals: tuple[Case, ...]) -> tuple[list[float], int]:
         """Each one's fitness at phi = 1 on ``goals`` (simulating what the cache lacks), and the cases it cost."""
         rows = self.case_rows(individuals, goals)
-        return [fitness(cases, self.fitness_cfg, 1.0, self.layout) for cases, _ in rows], sum(c for _, c in rows)
+        return [self.judge(cases, 1.0) for cases, _ in rows], sum(c for _, c in rows)
 
     def examined(self, g: int, size: int) -> int:
         """Individuals examined by the end of generation g, whose population has ``size`` members."""

@@ -142,6 +142,8 @@ class TunedRun(Protocol):
 
     def individual(self, trees: Trees) -> Any: ...
 
+    def judge(self, cases: Any, phi: float, cfg: Any = None) -> float: ...
+
 
 def tune_best(run: TunedRun, population: list[Any], final: list[float]) -> int:
     """Tune the constants of the best of run and the next best of the last generation (``gp.tune_top``).
@@ -152,8 +154,6 @@ def tune_best(run: TunedRun, population: list[Any], final: list[float]) -> int:
     step at the X instead of the run's own; the best of run's value (the log's
     ``best_of_run``) stays in the run's fitness.  Returns the cases simulated.
     """
-    from luxogp.tasks.fitness import fitness
-
     assert run.best is not None
     cfg, pool, spent = run.cfg, run.schedule.pool, 0
     picks, seen = [run.best], {run.best.key()}
@@ -176,7 +176,7 @@ def tune_best(run: TunedRun, population: list[Any], final: list[float]) -> int:
         return [cases for cases, _ in rows]
 
     def scores(rows) -> list[float]:
-        return [fitness(cases, objective, 1.0, run.layout) for cases in rows]
+        return [run.judge(cases, 1.0, objective) for cases in rows]
 
     contenders = [run.best]
     for ind in picks:
@@ -187,6 +187,6 @@ def tune_best(run: TunedRun, population: list[Any], final: list[float]) -> int:
     judged = rows_of(contenders, judge)
     values = scores(judged)
     i = values.index(min(values))
-    run.best, run.best_final = contenders[i].clone(), fitness(judged[i], run.fitness_cfg, 1.0, run.layout)
+    run.best, run.best_final = contenders[i].clone(), run.judge(judged[i], 1.0)
     run.best.cases = judged[i]
     return spent

@@ -2,6 +2,7 @@
 // filtered, grouped by sweep, ticked to compare), and (when the page comes from `luxogp serve`)
 // updates as running runs finish generations.  Text from a run goes in with textContent only.
 import { lineChart } from './charts.js';
+import { startStudio } from './studio.js';
 import { MotionViewer, base64Buffer } from './viewer.js';
 
 const data = JSON.parse(document.getElementById('luxogp-data').textContent);
@@ -473,6 +474,8 @@ async function main() {
     drawCurves(data.log);
     await startViewer(data.motion);
     if (data.live && data.state === 'running') state.timer = setInterval(poll, data.interval || 2000);
+  } else if (data.kind === 'studio') {
+    await startStudio(data);
   } else if (data.kind === 'index' || data.kind === 'sweep') {
     setupList();
     setRuns(data.runs || []);

@@ -157,6 +157,15 @@ export class MotionViewer {
     this.index = index;
   }
 
+  /** Stop drawing and let the browser have its WebGL context back (a gallery's viewers, when a round goes). */
+  dispose() {
+    this.renderer.setAnimationLoop(null);
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.renderer.domElement.remove();
+  }
+
   /** Play the export's clip `index` (a fitness case). */
   select(index) {
     this.play(this.clips[index], index);
