@@ -29,6 +29,7 @@ from luxogp.pipeline.record import Hook
 from luxogp.pipeline.studio import Seen, rounds
 from luxogp.results.checkpoint import Checkpoint, read_checkpoint
 from luxogp.results.folder import CONFIG, RUNNING, claim, prepare_run_dir, remove_temporaries
+from luxogp.results.picks import PicksJournal
 from luxogp.search.parallel import EvalSpec
 from luxogp.search.steer import Gallery, Picks
 from luxogp.tasks import Case
@@ -74,6 +75,8 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
     """
     base_dir = base_dir if base_dir is not None else config.base_dir  # relative paths: from the config file
     problem = Problem.pose(config, base_dir, source, resume)  # every check, before anything is spent
+    if picks is not None:
+        PicksJournal(Path(picks), required=True).entries()  # a journal to replay is read before anything is written
     if resume is not None:
         run_dir: Path | None = resume.path.parent
     else:

@@ -39,7 +39,8 @@ def cli(*args, env_extra=None, cwd=None):
 
 def test_every_kind_has_its_builtins_with_a_description():
     expected = {"tasks": {"hop", "goal_in_plane", "keyframes", "limbo", "hop_flight"},
-                "terms": {"early", "still", "fall", "neutral", "keys", "pole", "chatter", "shuffle"},
+                "terms": {"early", "still", "fall", "neutral", "keys", "pole", "chatter", "shuffle", "apex", "landings",
+                              "airtime"},
                 "selections": {"tournament", "proportionate", "lexicase"}, "phases": {"sqrt", "linear", "constant"},
                 "samplers": {"poisson", "stratified"}, "backends": {"pybullet", "mujoco"},
                 "exporters": {"usda", "usdc", "usdz", "glb", "gltf", "bvh", "gif", "png"}}

@@ -570,3 +570,57 @@ def test_the_viewer_plays_a_skinned_gltf(browser, tmp_path):
         page.check_clean()
     finally:
         page.close()
+
+
+def test_the_studio_gallery_takes_picks_and_the_next_round_shows_them(browser, tmp_path):
+    """An interactive run's gallery in a real browser: every candidate playing in 3-D, picks clicked and sent,
+    and the next round's gallery leading with the favourite and without the reject."""
+    from test_studio import Served, rounds_of
+
+    served = Served(tmp_path)
+    origin = f"http://127.0.0.1:{served.port}"
+    served.waiting(1)
+    page = Page(browser, (origin, "data:", "blob:"))
+    try:
+        page.open(f"{origin}/studio/")
+        p = page.page
+        p.wait_for_function("() => document.querySelectorAll('#gallery .stage[data-loaded=true]').length === 4",
+                            timeout=60_000)
+        assert p.locator("#gallery .candidate").count() == 4
+        png = p.locator("#gallery .candidate").nth(0).locator("canvas").screenshot()
+        assert ImageStat.Stat(Image.open(io.BytesIO(png)).convert("L")).var[0] > 20.0, "a blank 3-D view"
+        assert p.locator("#gallery .candidate").nth(0).locator("select.clip option").count() == 1  # one goal
+        cards = p.locator("#gallery .candidate")
+        liked, rejected = cards.nth(1).get_attribute("data-digest"), cards.nth(3).get_attribute("data-digest")
+        cards.nth(1).locator("button.mark-favourite").click()
+        cards.nth(1).locator("button.mark-keep").click()
+        cards.nth(3).locator("button.mark-reject").click()
+        assert cards.nth(1).get_attribute("class").split().count("is-favourite") == 1
+        p.click("#send-picks")
+        p.wait_for_function("() => document.getElementById('picks-note').textContent.startsWith('sent')")
+        assert p.locator("#picks-note").inner_text() == "sent: 1 favourite(s), 1 reject(s), 1 kept"
+        # the next round, drawn without a reload
+        p.wait_for_function("() => document.getElementById('gallery').dataset.round === '2'", timeout=60_000)
+        p.wait_for_function("() => document.querySelectorAll('#gallery .stage[data-loaded=true]').length === 4",
+                            timeout=60_000)
+        first = p.locator("#gallery .candidate").nth(0)
+        assert first.get_attribute("data-digest") == liked
+        assert "your favourite before" in first.locator("h3").inner_text()
+        shown = {p.locator("#gallery .candidate").nth(i).get_attribute("data-digest") for i in range(4)}
+        assert rejected not in shown
+        entry = rounds_of(served.out)[0]
+        assert entry["by"] == "browser" and entry["candidates"][entry["favourites"][0]] == liked
+        assert entry["candidates"][entry["rejects"][0]] == rejected and entry["keep"] == entry["favourites"]
+        assert (served.out / "kept" / f"round-001-slot-{entry['keep'][0]}" / "skill.sexp").is_file()
+        p.click("#skip-round")  # round 2 without picks
+        p.wait_for_function("() => document.getElementById('gallery').dataset.round === '3'", timeout=60_000)
+        p.wait_for_function("() => document.querySelectorAll('#gallery .stage[data-loaded=true]').length === 4",
+                            timeout=60_000)
+        page.check_clean()
+        p.click("#skip-round")
+        p.wait_for_function("() => document.getElementById('picks-note').textContent.startsWith('sent')")
+    finally:
+        page.close()
+    served.thread.join(120)
+    assert served.error is None
+    assert [e["favourites"] for e in rounds_of(served.out)][1:] == [[], []]

@@ -24,7 +24,7 @@ from luxogp.config.interactive import InteractiveConfig
 from luxogp.errors import ConfigError, Interrupted, LuxoError
 from luxogp.results.picks import PICKS, PicksJournal, check_entry
 from luxogp.search.evolve import Individual
-from luxogp.search.steer import Picks, Steering, digest
+from luxogp.search.steer import Picks, Steering
 from luxogp.tasks.fitness import Layout
 
 STUDIO = {"task.terms": ["apex", "landings", "airtime"], "gp.generations": 4, "interactive.every": 1,
@@ -110,6 +110,11 @@ def test_a_journal_is_refused_by_a_run_it_was_not_made_by(tmp_path):
         luxogp.run(studio_config(seed=7), out=tmp_path / "other", picks=tmp_path / "picked" / PICKS)
     with pytest.raises(LuxoError, match="no such file"):
         luxogp.run(studio_config(), out=tmp_path / "none", picks=tmp_path / "missing.jsonl")
+    assert not (tmp_path / "none").exists()  # refused before anything was written
+    (tmp_path / "bad.jsonl").write_text("{}\n")
+    with pytest.raises(LuxoError, match="line 1"):
+        luxogp.run(studio_config(), out=tmp_path / "bad", picks=tmp_path / "bad.jsonl")
+    assert not (tmp_path / "bad").exists()
 
 
 GOOD = {"round": 1, "generation": 0, "by": "browser", "candidates": ["0123456789abcdef", "fedcba9876543210"],
@@ -334,3 +339,16 @@ def test_the_command_line_refuses_mixed_ways_of_picking(tmp_path, capsys):
     assert "give one" in capsys.readouterr().err
     assert main(["run", "--resume", str(tmp_path), "--picks", str(tmp_path / "p.jsonl")]) == 2
     assert main(["run", str(config), "--interactive", "--port", "70000"]) == 2
+
+
+def test_the_studio_config_without_picks_is_the_demo_bit_for_bit(tmp_path):
+    root = Path(__file__).resolve().parent.parent / "configs"
+    small = ["gp.population=20", "gp.generations=2", "workers=1", "export.enabled=false", "output.plots=false",
+             "output.report=false"]
+    for name in ("lamp_hop_quick", "lamp_hop_studio"):
+        luxogp.run(luxogp.load_config(root / f"{name}.yaml", overrides=small), out=tmp_path / name)
+    logs = [pd.read_csv(tmp_path / n / "log.csv").drop(columns="wall_s") for n in ("lamp_hop_quick", "lamp_hop_studio")]
+    pd.testing.assert_frame_equal(*logs, check_exact=True)
+    quick, studio = (pd.read_csv(tmp_path / n / "best_cases.csv") for n in ("lamp_hop_quick", "lamp_hop_studio"))
+    pd.testing.assert_frame_equal(quick, studio[quick.columns], check_exact=True)  # and the figures besides
+    assert {"apex", "landings", "airtime"} <= set(studio.columns)

@@ -93,3 +93,16 @@ def test_a_run_with_added_terms_writes_them_in_its_controller_and_replays_its_ca
     for column in ("final_distance", "chatter", "shuffle", "fitness"):
         assert again[column].tolist() == recorded[column].tolist()
     assert load_character("lamp").n_joints == 3
+
+
+@pytest.mark.parametrize("backend", ["pybullet", "mujoco"])
+def test_the_motion_figures_weigh_nothing_and_say_what_the_clip_shows(backend):
+    goals = (0.2, 0.35)
+    plain, plain_columns = rows(TaskConfig(name="hop", duration=2.0), goals, backend)
+    figured, columns = rows(TaskConfig(name="hop", duration=2.0, terms=["apex", "landings", "airtime"]), goals,
+                            backend)
+    assert columns == (*plain_columns, "apex", "landings", "airtime")
+    assert figured[:, : len(plain_columns)].tobytes() == plain.tobytes()  # the task's own columns, bit for bit
+    apex, landings, airtime = (figured[:, columns.index(c)] for c in ("apex", "landings", "airtime"))
+    assert (apex > 0.02).all() and (landings >= 2).all() and (airtime > 0.1).all()  # the clock hops
+    assert (airtime < landings * 1.0).all()  # no flight of a hop lasts a second

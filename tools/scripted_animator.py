@@ -86,12 +86,13 @@ def held_two_hops(controller: Path, goals) -> float:
     return sum(landings_to(m) == 2 for m in motions) / len(motions)
 
 
-def one_run(config: Path, arm: str, seed: int, out: Path, criterion: str, workers: int, heldout: str) -> dict:
+def one_run(config: Path, arm: str, seed: int, out: Path, criterion: str, workers: int, heldout: str,
+            settings: list[str] = ()) -> dict:
     folder = out / arm / f"seed{seed}"
     done = folder / "result.json"
     if done.is_file():
         return json.loads(done.read_text())
-    over = [f"seed={seed}", f"workers={workers}", "output.report=false"]
+    over = [*settings, f"seed={seed}", f"workers={workers}", "output.report=false"]
     if ARMS[arm] is not None:
         over.append(f"interactive.favourites_as={json.dumps(ARMS[arm])}")
     cfg = luxogp.load_config(config, overrides=over)
@@ -165,12 +166,14 @@ def main(argv=None) -> int:
     ap.add_argument("--criterion", default="apex", choices=["apex", "two_hops"])
     ap.add_argument("--heldout", default="0.10:0.40:10")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
+                    help="a config setting for every run (as luxogp run --set)")
     args = ap.parse_args(argv)
     rows = []
     for seed in seeds_of(args.seeds):
         for arm in args.arms:
             row = one_run(args.config, arm, seed, args.out / args.criterion, args.criterion, args.workers,
-                          args.heldout)
+                          args.heldout, args.settings)
             print(json.dumps(row), flush=True)
             rows.append(row)
     frame = pd.DataFrame(rows)

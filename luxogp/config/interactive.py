@@ -15,8 +15,11 @@ from pydantic import Field, model_validator
 from luxogp.core.schema import MAX_GOAL, Count, Probability, Quantity, Section
 
 #: the motion figures a candidate is known by, when the config names none: the per-case columns the
-#: ``motion`` term set adds (``task.terms: [apex, landings, airtime]``) and how far from the X the case ended
-FEATURES = ("apex", "landings", "airtime", "final_distance")
+#: ``motion`` term set adds (``task.terms: [apex, landings, airtime]``): how it moves, not how well it aims
+#: (the fitness says that: a favourite that misses must not pull the others off the X)
+FEATURES = ("apex", "landings", "airtime")
+#: what a task without them is known by: how it ends (the figures then pull towards the favourites' ends)
+FALLBACK_FEATURES = ("final_distance", "end_speed")
 #: what favourites do: become parents of the next generation, and pull every candidate towards them
 MECHANISMS = ("parents", "preference")
 
@@ -32,7 +35,8 @@ class InteractiveConfig(Section):
     # the goals (m) each candidate is shown on, the same for every one; null: the export's clips (its first 3
     # fitness cases if those are "cases")
     goals: Annotated[list[Quantity(0.0, MAX_GOAL, "m")], Field(min_length=1, max_length=6)] | None = None
-    # the per-case columns a candidate's motion is described by (null: those of FEATURES the task's rows have)
+    # the per-case columns a candidate's motion is described by (null: apex, landings and airtime, which
+    # task.terms adds; a task without them: final_distance and end_speed)
     features: Annotated[list[str], Field(min_length=1, max_length=20)] | None = None
     favourites_as: Annotated[list[Literal["parents", "preference"]], Field(max_length=2)] = \
         Field(default_factory=lambda: list(MECHANISMS))
@@ -54,4 +58,4 @@ class InteractiveConfig(Section):
         return self
 
 
-__all__ = ["FEATURES", "MECHANISMS", "InteractiveConfig"]
+__all__ = ["FALLBACK_FEATURES", "FEATURES", "MECHANISMS", "InteractiveConfig"]

@@ -6,7 +6,7 @@ and breeding the next, and hands :meth:`Steering.round` its population with each
 * **The gallery**: the last round's favourites still in the population first, then the best, then each time
   the one whose motion figures lie farthest from those chosen, among the ``pool`` best that move apart (two
   whose figures are the same are one motion, whatever their trees).  The figures are per-case columns
-  (``apex``, ``landings``, ``airtime``, ``final_distance``: ``interactive.features``) averaged over the
+  (``apex``, ``landings``, ``airtime``: ``interactive.features``) averaged over the
   generation's cases, each scaled by its spread over the pool.  No random number is drawn: the same
   population gives the same gallery, which is what lets a journal of picks be replayed.
 * **The picks** come from the run's journal when it has this round (a resume, or ``--picks``), else from the
@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from luxogp.config.interactive import FEATURES, InteractiveConfig
+from luxogp.config.interactive import FALLBACK_FEATURES, FEATURES, InteractiveConfig
 from luxogp.core.exact import mean
 from luxogp.errors import LuxoError
 from luxogp.tasks.fitness import Layout
@@ -139,7 +139,8 @@ def feature_columns(cfg: InteractiveConfig, layout: Layout) -> tuple[str, ...]:
     """The figures a run's candidates are described by: the config's, or those of :data:`FEATURES` in its rows."""
     if cfg.features is not None:
         return tuple(cfg.features)
-    return tuple(f for f in FEATURES if f in layout.columns)
+    return tuple(f for f in FEATURES if f in layout.columns) or tuple(f for f in FALLBACK_FEATURES
+                                                                       if f in layout.columns)
 
 
 def figures(cases: np.ndarray, index: Sequence[int]) -> tuple[float, ...]:
