@@ -352,3 +352,18 @@ def test_the_studio_config_without_picks_is_the_demo_bit_for_bit(tmp_path):
     quick, studio = (pd.read_csv(tmp_path / n / "best_cases.csv") for n in ("lamp_hop_quick", "lamp_hop_studio"))
     pd.testing.assert_frame_equal(quick, studio[quick.columns], check_exact=True)  # and the figures besides
     assert {"apex", "landings", "airtime"} <= set(studio.columns)
+
+
+def test_the_run_report_lists_the_rounds_and_shows_nothing_of_a_hostile_journal(tmp_path):
+    from luxogp.report import write_run_report
+
+    run = tmp_path / "picked"
+    luxogp.run(studio_config(**{"gp.generations": 2, "output.report": True}), out=run, choose=highest)
+    html = (run / "report.html").read_text()
+    assert '<table id="rounds">' in html and 'href="kept/round-001-slot-' in html
+    entry = rounds_of(run)[0]
+    hostile = {**entry, "by": "<script>alert(1)</script>"}
+    (run / PICKS).write_text(json.dumps(hostile) + "\n")
+    write_run_report(run)
+    html = (run / "report.html").read_text()
+    assert "picks.jsonl cannot be read" in html and "alert(1)" not in html

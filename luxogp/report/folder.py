@@ -146,6 +146,22 @@ class RunFolder:
     def cases(self) -> pd.DataFrame | None:
         return read_csv(self.path / BEST_CASES) if BEST_CASES in self.files else None
 
+    def rounds(self) -> list[dict[str, Any]] | None:
+        """An interactive run's journal of picks (``picks.jsonl``), each line checked; None if it has none, [] if it
+        cannot be read (a line that is not a round: nothing of it is shown)."""
+        import json
+
+        from luxogp.results.picks import PICKS, check_entry
+
+        data = self.read(PICKS, TEXT_LIMIT)
+        if data is None:
+            return None
+        try:
+            lines = data.decode("utf-8").split("\n")
+            return [check_entry(json.loads(line, parse_constant=_no_constant)) for line in lines[:-1] if line.strip()]
+        except (ValueError, UnicodeDecodeError, RecursionError):
+            return []
+
     def controller_text(self) -> str | None:
         try:
             return read_text(self.path / BEST) if BEST in self.files else None
@@ -378,6 +394,10 @@ def read_text(path: Path, limit: int = TEXT_LIMIT) -> str | None:
     """The text ``path`` if it lies inside its folder (:func:`read_bytes`), undecodable bytes replaced."""
     data = read_bytes(path.parent, path.name, limit)
     return None if data is None else data.decode("utf-8", errors="replace")
+
+
+def _no_constant(name: str) -> Any:
+    raise ValueError(name)
 
 
 def when(stamp: float) -> str:

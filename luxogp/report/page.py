@@ -124,6 +124,7 @@ def run_page(run: RunFolder, *, live: str | None = None, prefix: str = "") -> st
         viewer_section(run, motion, served=live is not None),
         charts_section(),
         cases_section(run),
+        rounds_section(run, prefix),
         filmstrip_section(run, prefix),
         files_section(run, prefix),
         text_section("The best controller", run.controller_text(), "controller"),
@@ -265,6 +266,29 @@ def gait_sentence(cases: pd.DataFrame) -> str:
             f'travel, {mean("take_offs_per_s"):.1f} take-offs a second, the highest flight '
             f'{100 * float(figures["highest_flight_m"].max()):.1f} cm up; {mean("high_freq"):.0%} of the joints\' '
             f'motion above 8 Hz, {mean("work_j"):.1f} J of work a case. {escape(verdict)}.</p>')
+
+
+def rounds_section(run: RunFolder, prefix: str) -> str:
+    """An interactive run's rounds (``picks.jsonl``): who picked what after which generation, and its kept skills."""
+    rounds = run.rounds()
+    if rounds is None:
+        return ""
+    if not rounds:
+        return '<section><h2>The animator\'s rounds</h2><p class="problem">picks.jsonl cannot be read</p></section>'
+    rows = []
+    for e in rounds:
+        slots = lambda key, e=e: ", ".join(str(s + 1) for s in e[key]) or "–"  # noqa: E731 - as the page counts
+        number = e["round"]
+        kept = " ".join(f'<a href="{escape(prefix + url_path(f"kept/round-{number:03d}-slot-{s}/skill.sexp"))}">'
+                        f'{s + 1}</a>' for s in e["keep"]) or "–"
+        rows.append(f"<tr><td>{e['round']}</td><td>{e['generation']}</td><td>{escape(e['by'])}</td>"
+                    f"<td>{len(e['candidates'])}</td><td>{slots('favourites')}</td><td>{slots('rejects')}</td>"
+                    f"<td>{kept}</td></tr>")
+    return ('<section><h2>The animator\'s rounds</h2><p>Each round\'s gallery, and the picks that steered the run '
+            '(candidates numbered as the studio showed them; <code>picks.jsonl</code> replays them).</p>'
+            '<div class="table-wrap"><table id="rounds"><thead><tr><th>round</th><th>after generation</th>'
+            '<th>picked by</th><th>shown</th><th>favourites</th><th>rejects</th><th>kept as skills</th></tr>'
+            f'</thead><tbody>{"".join(rows)}</tbody></table></div></section>')
 
 
 def filmstrip_section(run: RunFolder, prefix: str) -> str:
