@@ -5,9 +5,11 @@
 
 The animator prefers a hidden criterion the fitness does not contain, and sees only what a person sees: each
 round's gallery (the candidates' motion on the round's goals). With ``--criterion apex`` it wants the
-highest hop: a round, its favourite is the gallery's highest hop (the base's apex over the shown clips) and
-its two rejects the lowest, three picks a round. ``--criterion two_hops`` wants exactly two hops to the
-farthest shown goal: the favourite the closest to two landings there, the rejects the farthest from it.
+highest hop to the X: a round, its favourite is the highest hop (the base's apex, averaged over the shown
+clips) among the candidates that end within 5 cm of the X on every shown goal, and its two rejects the lowest
+hops of the others, three picks a round. ``--criterion two_hops`` wants exactly two hops to the farthest
+shown goal: the favourite the closest to two landings there (among those near the X), the rejects the
+farthest from it.
 
 Arms, all at the config's simulation budget: ``none`` (no picks: the run as the fitness alone makes it),
 ``parents`` (favourites bred from, rejects out), ``preference`` (the preference term, rejects out), ``both``.
@@ -54,18 +56,32 @@ def landings_to(motion) -> int:
     return int(np.sum(up[:-1] & ~up[1:]))
 
 
-def chooser(criterion: str):
-    """The scripted animator: the picks of a round from what it shows (:class:`luxogp.pipeline.studio.Seen`)."""
+#: the animator wants a hop to the X: a motion ending farther than this from it (on a shown clip) is not liked
+NEAR = 0.05
 
-    def score(seen) -> float:  # higher is liked more
+
+def chooser(criterion: str):
+    """The scripted animator: the picks of a round from what it shows (:class:`luxogp.pipeline.studio.Seen`).
+
+    As a person after a hop to the X would: its favourite is the candidate it likes most among those that end
+    within 5 cm of the X on every shown goal (the closest to the X if none does), its two rejects those it likes
+    least of the others."""
+
+    def liking(seen) -> float:  # higher is liked more
         if criterion == "apex":
-            return seen.apex
+            return sum(seen.apexes) / len(seen.apexes)
         far = max(seen.motions, key=lambda m: m.goal)
         return -abs(landings_to(far) - 2)
 
     def choose(gallery, seen):
-        order = sorted(range(len(seen)), key=lambda i: (-score(seen[i]), i))
-        return Picks(favourites=tuple(order[:1]), rejects=tuple(order[-2:]))
+        slots = range(len(seen))
+        near = [i for i in slots if max(seen[i].end_errors) <= NEAR]
+        if near:
+            favourite = max(near, key=lambda i: (liking(seen[i]), -i))
+        else:
+            favourite = min(slots, key=lambda i: (max(seen[i].end_errors), i))
+        rest = sorted((i for i in slots if i != favourite), key=lambda i: (liking(seen[i]), i))
+        return Picks(favourites=(favourite,), rejects=tuple(rest[:2]))
 
     return choose
 

@@ -51,10 +51,20 @@ class Seen:
     @property
     def apex(self) -> float:
         """The base's greatest height above its start over the clips, m."""
-        return max(_apex(m) for m in self.motions)
+        return max(self.apexes)
+
+    @property
+    def apexes(self) -> tuple[float, ...]:
+        """The base's greatest height above its start in each clip, m."""
+        return tuple(_apex(m) for m in self.motions)
+
+    @property
+    def end_errors(self) -> tuple[float, ...]:
+        """How far from the X the base ends each clip, m."""
+        return tuple(_end_error(m) for m in self.motions)
 
     def figures(self) -> dict[str, float]:
-        return {"apex_m": self.apex, "end_error_m": max(_end_error(m) for m in self.motions)}
+        return {"apex_m": self.apex, "end_error_m": max(self.end_errors)}
 
 
 def _root(m: Motion) -> int:
