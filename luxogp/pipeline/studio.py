@@ -215,9 +215,12 @@ def steering_for(problem: Problem, run_dir: Path | None, picker: Picker | None =
 
 
 def say(line: str) -> None:
+    """A line in the terminal, above the progress bar if one is drawn."""
     import sys
 
-    print(f"luxogp: {line}", file=sys.stderr, flush=True)
+    from tqdm import tqdm
+
+    tqdm.write(f"luxogp: {line}", file=sys.stderr)
 
 
 @contextlib.contextmanager
