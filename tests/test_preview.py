@@ -117,3 +117,25 @@ def test_cli_writes_previews_at_the_asked_size(tmp_path):
                  "--preview-size", "96x64"]) == 0
     assert Image.open(gif).size == (96, 64)
     assert Image.open(png).format == "PNG"
+
+
+def test_a_gif_rendered_on_two_processes_is_the_same_bytes(motions, monkeypatch):
+    import luxogp.export.preview as preview
+
+    monkeypatch.setattr(preview, "PARALLEL_FRAMES", 8)  # small frames: make the pool worth starting
+    serial = export_bytes(motions, ".gif", SMALL)
+    parallel = export_bytes(motions, ".gif", ExportOptions(width=120, height=80, workers=2))
+    assert parallel == serial
+
+
+def test_a_frame_a_rendering_process_could_not_render_is_rendered_here(motions, monkeypatch):
+    import luxogp.export.preview as preview
+
+    monkeypatch.setattr(preview, "PARALLEL_FRAMES", 8)
+    monkeypatch.setattr(preview, "_render_frame", _broken_render)
+    assert export_bytes(motions, ".gif", ExportOptions(width=120, height=80, workers=2)) == \
+        export_bytes(motions, ".gif", SMALL)
+
+
+def _broken_render(item):
+    raise RuntimeError("a renderer that fails")

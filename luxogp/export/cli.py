@@ -162,7 +162,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         raise LuxoError(f"--start-frame {args.start_frame} is outside -1000000–1000000")
     options = ExportOptions(physics=args.physics, ground=args.ground, goal_marker=args.goal_marker,
                             width=width, height=height, up_axis=args.up_axis, start_frame=args.start_frame,
-                            skeleton=args.skeleton, motion_set=args.motion_set)
+                            skeleton=args.skeleton, motion_set=args.motion_set, workers=preview_workers())
     goals = list(args.goal)
     if args.goals:
         from luxogp.analysis.evaluate import parse_goals
@@ -173,3 +173,10 @@ def cmd_export(args: argparse.Namespace) -> int:
     for path in written:
         print(f"wrote {path} ({path.stat().st_size / 1024:.0f} KiB)")
     return 0
+
+
+def preview_workers() -> int:
+    """The processes a preview is rendered on: this machine's cores (the same pixels on any number)."""
+    from luxogp.search.parallel import default_workers
+
+    return default_workers()

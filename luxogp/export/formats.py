@@ -37,6 +37,8 @@ class ExportOptions:
     start_frame: int = 0  # USD: the time code of a clip's first frame (studios start shots at 1 or 1001)
     #: each exporter's own settings (``export.format_params``), by format name (the suffix without the dot)
     format_params: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    #: processes the previews are rendered on (the same pixels whatever the number)
+    workers: int = 1
 
     def __post_init__(self) -> None:
         if self.skeleton is None:

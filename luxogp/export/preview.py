@@ -225,30 +225,87 @@ def frame_stride(motions: Sequence[Motion], width: int, height: int) -> int:
     return max(1, math.ceil(pixels / MAX_GIF_PIXELS))
 
 
+#: frames a preview must have before it is rendered on several processes (starting them costs about a second)
+PARALLEL_FRAMES = 96
+
+_renderer: tuple[_Scene, Sequence[Motion]] | None = None  # a rendering process's scene (_start_renderer)
+
+
+def _start_renderer(motions: Sequence[Motion], ground: bool, marker: bool) -> None:
+    global _renderer
+    _renderer = (_Scene(motions, ground, marker), motions)
+
+
+def _render_frame(item: tuple) -> np.ndarray:
+    """One GIF frame in a rendering process: (clip, frame, view, projection, width, height) -> RGB pixels."""
+    assert _renderer is not None
+    scene, motions = _renderer
+    clip, frame, view, projection, width, height = item
+    scene.pose(motions[clip], frame)
+    return scene.render(view, projection, width, height)[0]
+
+
+def _not_rendered(item: tuple, reason: str) -> None:
+    return None
+
+
+def render_frames(motions: Sequence[Motion], frames: Sequence[tuple[int, int]], view, projection, width: int,
+                  height: int, ground: bool, marker: bool, workers: int = 1) -> list[np.ndarray]:
+    """The pixels of ``frames`` ((clip, frame) pairs), on ``workers`` processes when there are enough frames to
+    be worth it: the same pixels either way (a frame a process failed to render is rendered here)."""
+    items = [(c, f, view, projection, width, height) for c, f in frames]
+    out: list[np.ndarray | None] = [None] * len(items)
+    if workers > 1 and len(items) >= PARALLEL_FRAMES:
+        from luxogp.search.pool import SupervisedPool, WorkerError
+
+        try:
+            pool = SupervisedPool(workers, _render_frame, _not_rendered, init=_start_renderer,
+                                  init_args=(list(motions), ground, marker), time_limit=120.0, retries=1)
+        except (WorkerError, OSError):
+            pool = None
+        if pool is not None:
+            try:
+                size = math.ceil(len(items) / workers)
+                out = pool.map(items, [list(range(i, min(i + size, len(items)))) for i in range(0, len(items), size)])
+            except WorkerError:
+                out = [None] * len(items)
+            finally:
+                pool.close()
+    missing = [i for i, image in enumerate(out) if image is None]
+    if missing:
+        scene = _Scene(motions, ground, marker)
+        try:
+            for i in missing:
+                clip, frame = frames[i]
+                scene.pose(motions[clip], frame)
+                out[i] = scene.render(view, projection, width, height)[0]
+        finally:
+            scene.close()
+    return out  # type: ignore[return-value]
+
+
 def gif_bytes(motions: Sequence[Motion], options: ExportOptions) -> bytes:
-    """An animated GIF of every clip in turn, captioned, looping (every k-th frame past :data:`MAX_GIF_PIXELS`)."""
+    """An animated GIF of every clip in turn, captioned, looping (every k-th frame past :data:`MAX_GIF_PIXELS`);
+    its frames rendered on ``options.workers`` processes."""
     from PIL import Image, ImageDraw
 
     width, height = options.width, options.height
     stride = frame_stride(motions, width, height)
     view, projection = perspective_camera(motions, width, height)
-    scene = _Scene(motions, options.ground, options.goal_marker)
     font = _font(max(11, height // 22))
+    wanted = [(c, f) for c, motion in enumerate(motions) for f in range(0, motion.n_frames, stride)]
+    pixels = render_frames(motions, wanted, view, projection, width, height, options.ground, options.goal_marker,
+                           options.workers)
     frames: list[Image.Image] = []
+    for (c, f), rgb in zip(wanted, pixels, strict=True):
+        image = Image.fromarray(rgb)
+        ImageDraw.Draw(image).text((8, 6), f"{motions[c].name}   t = {motions[c].times[f]:.2f} s",
+                                   fill=(30, 30, 30), font=font)
+        frames.append(image)
     delays: list[int] = []
-    try:
-        for motion in motions:
-            kept = range(0, motion.n_frames, stride)
-            for f in kept:
-                scene.pose(motion, f)
-                image = Image.fromarray(scene.render(view, projection, width, height)[0])
-                ImageDraw.Draw(image).text((8, 6), f"{motion.name}   t = {motion.times[f]:.2f} s",
-                                           fill=(30, 30, 30), font=font)
-                frames.append(image)
-            delays += _delays(motion.n_frames, motion.fps, stride)
-            delays[-1] += round(CLIP_PAUSE * 100) * 10
-    finally:
-        scene.close()
+    for motion in motions:
+        delays += _delays(motion.n_frames, motion.fps, stride)
+        delays[-1] += round(CLIP_PAUSE * 100) * 10
     # One palette for the whole animation, from frames sampled across it: no colour flicker
     # between frames, and mapping a frame onto a given palette is ~50x cheaper than a median cut.
     sample = frames[:: max(1, len(frames) // 16)]

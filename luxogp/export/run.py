@@ -11,12 +11,13 @@ from luxogp.export.motion import record_motions
 from luxogp.results.folder import FILMSTRIP, PREVIEW
 
 
-def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig | None = None) -> list[Path]:
+def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig | None = None,
+               workers: int = 1) -> list[Path]:
     """Write the best-of-run motion into a run folder, as the config's ``export:`` section says.
 
     ``ctx`` is the controller with what it needs to be simulated (a
     :class:`luxogp.api.ControllerContext`); ``goals`` are the run's fitness cases, used when
-    ``settings.clips`` is "cases".
+    ``settings.clips`` is "cases".  The preview is rendered on ``workers`` processes.
     """
     settings = settings or ExportConfig()
     run_dir = Path(run_dir)
@@ -25,7 +26,8 @@ def export_run(ctx, run_dir: str | Path, goals: Sequence, settings: ExportConfig
     width, height = settings.preview_size
     options = ExportOptions(physics=settings.physics, ground=settings.ground, goal_marker=settings.goal_marker,
                             width=width, height=height, format_params=settings.format_params,
-                            up_axis=settings.up_axis, start_frame=settings.start_frame, skeleton=settings.skeleton)
+                            up_axis=settings.up_axis, start_frame=settings.start_frame, skeleton=settings.skeleton,
+                            workers=workers)
     written: list[Path] = []
     for fmt in settings.formats:
         written += export(motions, run_dir / f"{settings.basename}.{fmt}", options)

@@ -101,9 +101,10 @@ class RunRecord:
             return []
         from luxogp.export.generations import export_generations
         from luxogp.export.run import export_run
+        from luxogp.search.parallel import default_workers
 
         goals = p.schedule.pool
-        written = export_run(found, run_dir, goals, p.config.export)
+        written = export_run(found, run_dir, goals, p.config.export, p.config.workers or default_workers())
         written += export_generations(run_dir, lambda path: load_controller(path, character=str(p.sidecar)),
                                       goals, p.config.export) or []
         return written
