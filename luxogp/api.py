@@ -90,7 +90,7 @@ def run(config: RunConfig, out: str | Path | None = None, *, force: bool = False
         controller = problem.controller(best.tokens(), (evolution.best_generation, evolution.best_final))
         log, cases, _ = record.finish(controller, best)  # the best controller first, then its cases and exports
         result = RunResult(config, run_dir, log, controller, cases, problem.schedule.pool, evolution.best_generation,
-                           extras={"population": evolution.population})
+                           extras={"population": evolution.population, "wall": dict(evolution.wall)})
     record.report()  # once the folder is no longer marked as running
     return result
 

@@ -23,7 +23,10 @@ Figures, on the lamp with a 3 s allotment at 240 Hz:
     trees, its throughput and projected Table-1 wall time;
   * the recipe (configs/lamp_hop.yaml) on each backend: the same trees on its own cases
     (allotments growing with the goal, a rest window), the cost per case and its wall time
-    projected from its cap of simulated cases, which most of its runs reach.
+    projected from its cap of simulated cases, which most of its runs reach;
+  * a whole short run of configs/lamp_hop_quick.yaml on 2 workers on each backend: its cost per
+    case against the evaluation path's on its own final population, and the parent's share of
+    its wall time broken down (breeding, keys and cache, fitness, pickling, checkpoints, hooks).
 """
 
 from __future__ import annotations
@@ -302,6 +305,56 @@ def recipe_figures(evolved, fig: dict[str, float], repeat: int) -> list[tuple[st
     return rows
 
 
+#: the parent's own work in a run (luxogp.search.evolve.WALL, and the pool's pickling), as the run row names it
+PARENT = (("breed", "breeding"), ("cache", "keys and cache"), ("fitness", "fitness"), ("send", "pickling out"),
+          ("receive", "unpickling back"), ("checkpoint", "checkpoints"), ("hooks", "log and kept bests"))
+
+
+def run_figures(fig: dict[str, float], quick: bool) -> list[tuple[str, str, str]]:
+    """A whole short run of configs/lamp_hop_quick.yaml on 2 workers, on each backend, against the cost per case
+    of the same evaluation path on the run's own final population (its trees and goals, the same 2 workers).
+
+    What is left of the run's wall time beside waiting for the workers is the parent's share: breeding, the
+    trees' keys and the cache, fitness, pickling the work out and the answers back, checkpoints, the hooks,
+    and the rest (the pool's start, the first population, the best's bookkeeping).
+    """
+    import tempfile
+
+    generations = 2 if quick else 4
+    rows = []
+    for backend in ("pybullet", "mujoco"):
+        config = load_config(ROOT / "configs" / "lamp_hop_quick.yaml", overrides={
+            "gp.generations": generations, "workers": 2, "sim.backend": backend, "export.enabled": False,
+            "output.report": False, "output.plots": False})
+        with tempfile.TemporaryDirectory() as folder:
+            result = luxogp.run(config, out=Path(folder) / "run")
+        wall, cases = result.extras["wall"], int(result.log["simulations"].sum())
+        run_ms = 1000 * wall["total"] / cases
+        trees = [ind.tokens() for ind in result.extras["population"]]
+        spec = EvalSpec(str(resolve_character(config.character)), config.sim, config.task, config.fitness,
+                        tuple(g.goal for g in result.goals))
+        pool = PoolEvaluator(spec, 2)
+        try:
+            pool.evaluate(trees[:4])  # warm up: worlds loaded
+            start = time.perf_counter()
+            pool.evaluate(trees)
+            bench_ms = 1000 * (time.perf_counter() - start) / (len(trees) * len(spec.goals))
+        finally:
+            pool.close()
+        own = {name: wall.get(key, 0.0) for key, name in PARENT}
+        rest = wall["total"] - wall["evaluate"] - sum(own.values())
+        fig[f"run_{backend}_case_ms"], fig[f"run_{backend}_bench_case_ms"] = run_ms, bench_ms
+        fig[f"run_{backend}_parent_share"] = (wall["total"] - wall["evaluate"]) / wall["total"]
+        parts = ", ".join(f"{name} {100 * v / wall['total']:.1f} %" for name, v in own.items())
+        rows.append((f"a run of lamp_hop_quick.yaml, {config.gp.population} x {generations}, on {backend}",
+                     f"{run_ms:7.2f} ms/case", f"{run_ms / bench_ms:.2f} x the bench's cost per case on its "
+                     f"trees ({bench_ms:.2f} ms), 2 workers"))
+        rows.append(("  of its wall time, the parent's own work",
+                     f"{100 * fig[f'run_{backend}_parent_share']:7.1f} %",
+                     f"{parts}, the rest {100 * rest / wall['total']:.1f} %"))
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer simulations, a short stand-in evolved run")
@@ -355,6 +408,8 @@ def main() -> None:
 
     mujoco_rows = mujoco_figures(config, ramped, evolved, fig, n_pop, repeat, reuse)
     recipe_rows = recipe_figures(evolved, fig, repeat)
+    print("a whole run on each backend...", flush=True)
+    run_rows = run_figures(fig, args.quick)
 
     floor = fig["floor_ms"]
     rows = [
@@ -377,7 +432,7 @@ def main() -> None:
         ("configs/lamp_hop_table1.yaml, projected", f"{fig['table1_projected_min']:7.1f} min", "2 workers"),
         ("configs/lamp_hop_tuned.yaml, projected", f"{fig['tuned_projected_min']:7.1f} min", "2 workers"),
     ]
-    rows += mujoco_rows + recipe_rows
+    rows += mujoco_rows + recipe_rows + run_rows
     width = max(len(r[0]) for r in rows)
     for name, value, ratio in rows:
         print(f"  {name:<{width}}  {value:>16}  {ratio}")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
 
 from luxogp.pipeline.problem import Problem
@@ -18,7 +19,9 @@ def evolve(problem: Problem, record: RunRecord, hooks: Sequence[Hook] = (), resu
     the evaluator is closed however the search ends.  Returns the loop and its best of run.  ``steering``: the
     animator's rounds (:mod:`luxogp.pipeline.studio`)."""
     config, character, layout = problem.config, problem.character, problem.task.layout
+    begin = time.perf_counter()
     evaluator = make_evaluator(problem.spec, config.workers or default_workers(), config.parallel)
+    evolution = None
     try:
         pset = problem.pset()
         start = (resume.state(pset, character.n_joints, len(layout.columns), len(layout.params))
@@ -28,4 +31,7 @@ def evolve(problem: Problem, record: RunRecord, hooks: Sequence[Hook] = (), resu
                               stop=stop, layout=layout, starts=problem.starts, steering=steering)
         return evolution, evolution.run(start)
     finally:
+        if evolution is not None:  # the parent's share (tools/bench.py): the pool's pickling, and the whole
+            evolution.wall.update(getattr(getattr(evaluator, "pool", None), "spent", {}))
+            evolution.wall["total"] = time.perf_counter() - begin
         evaluator.close()

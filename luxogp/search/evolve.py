@@ -189,6 +189,10 @@ Hook = Callable[[Generation, list[Individual]], None]
 Checkpoint = Callable[[EvolutionState], None]
 
 
+#: what :attr:`Evolution.wall` counts
+WALL = ("evaluate", "cache", "fitness", "breed", "checkpoint", "hooks", "rounds")
+
+
 class Evolution:
     """One GP run: initialise, then evaluate / record / breed for G generations."""
 
@@ -222,6 +226,9 @@ class Evolution:
         self._select = None  # the selection method, loaded on first use
         self.structure = structure_for(gp_cfg)  # islands (one: a single population) or age layers
         self.population: list[Individual] = []
+        #: s of this process's wall time by what it did (``evaluate``: waiting for the cases; ``cache``, ``fitness``,
+        #: ``breed``, ``checkpoint``, ``hooks``, ``rounds``: its own work), for the bench's run row
+        self.wall: dict[str, float] = dict.fromkeys(WALL, 0.0)
 
     # ------------------------------------------------------------------ the loop
 
@@ -249,19 +256,24 @@ class Evolution:
             if last and self.cfg.tune_top:
                 simulations += self.tune_best(population, final)
             record = self.record(population, final, g, simulated, reused, simulations, time.perf_counter() - begin)
+            clock = time.perf_counter()
             for hook in self.hooks:
                 hook(record, population)
+            self.wall["hooks"] += time.perf_counter() - clock
             self.spent += simulations
             if last:
                 self.saved(population, G)  # the last generation (of G, or of the budget)
                 break
-            steer = self.steering is not None and self.steering.due(g)
-            if steer:
+            clock = time.perf_counter()
+            if self.steering is not None and self.steering.due(g):
                 population = self.steering.round(self, population, final, g)
+            self.wall["rounds"] += time.perf_counter() - clock
+            clock = time.perf_counter()
             with stream(self.rng):
                 parents, population = population, self.breed(population, g)
                 if self.steering is not None:
                     population = self.steering.after_breed(self, parents, population)
+            self.wall["breed"] += time.perf_counter() - clock
             self.saved(population, g + 1)
         assert self.best is not None
         self.best.cases, _ = self.case_rows([self.best], self.schedule.pool)[0]  # reported on every training goal
@@ -271,7 +283,9 @@ class Evolution:
         """The end of a step: hand the state to the checkpoint, then stop if asked to."""
         self.population = population
         if self.checkpoint is not None:
+            clock = time.perf_counter()
             self.checkpoint(self.state(next_generation))
+            self.wall["checkpoint"] += time.perf_counter() - clock
         if self.stop is not None and next_generation < self.cfg.generations and self.stop():
             raise Interrupted(next_generation)
 
@@ -321,6 +335,7 @@ class Evolution:
 
     def case_rows(self, individuals: Sequence[Individual], goals: tuple[Case, ...]) -> list[tuple[np.ndarray, int]]:
         """Each individual's rows for ``goals`` (simulating only unknown ones) and the cases it cost."""
+        clock = time.perf_counter()
         todo: dict[str, tuple[Individual, tuple[Case, ...]]] = {}
         for ind in individuals:
             key = ind.key()
@@ -329,11 +344,17 @@ class Evolution:
                 if missing:
                     todo[key] = (ind, missing)
         keys = list(todo)
-        results = self.evaluate([todo[k][0].tokens() for k in keys], [todo[k][1] for k in keys])
+        batch = [todo[k][0].tokens() for k in keys]
+        waited = time.perf_counter()
+        results = self.evaluate(batch, [todo[k][1] for k in keys])
+        done = time.perf_counter()
         for key, cases in zip(keys, results, strict=True):
             self.cache.add(key, cases)
         cost = {k: len(todo[k][1]) for k in keys}
-        return [(self.cache.get(key, goals), cost.pop(key, 0)) for key in (ind.key() for ind in individuals)]
+        out = [(self.cache.get(key, goals), cost.pop(key, 0)) for key in (ind.key() for ind in individuals)]
+        self.wall["evaluate"] += done - waited
+        self.wall["cache"] += (waited - clock) + (time.perf_counter() - done)
+        return out
 
     def assess(self, population: list[Individual], g: int) -> tuple[int, float, int]:
         """Fill in every individual's cases for generation g's goals and its phased fitness.
@@ -355,9 +376,11 @@ class Evolution:
     def judge(self, cases: np.ndarray, phi: float, cfg: FitnessConfig | None = None) -> float:
         """An individual's fitness from its cases at phase ``phi``: the task's terms (``cfg``, default the run's),
         and the animator's preference term once a favourite was picked (:mod:`luxogp.search.steer`)."""
+        clock = time.perf_counter()
         value = fitness(cases, cfg or self.fitness_cfg, phi, self.layout)
         if self.steering is not None and self.steering.active:
             value += self.steering.preference(cases)
+        self.wall["fitness"] += time.perf_counter() - clock
         return value
 
     def rejudge_best(self) -> None:

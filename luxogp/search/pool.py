@@ -34,6 +34,7 @@ from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
+from time import perf_counter
 from typing import Any
 
 log = logging.getLogger("luxogp.search.pool")
@@ -102,6 +103,9 @@ class SupervisedPool:
         self.given_up = 0
         self._start_failures = 0
         self._round = 0
+        #: s the supervisor spent pickling and sending work (``send``) and receiving and unpickling answers
+        #: (``receive``): its own share of a map, beside the waiting
+        self.spent = {"send": 0.0, "receive": 0.0}
         self.slots = [self._spawn() for _ in range(workers)]
 
     # ------------------------------------------------------------------ workers
@@ -184,14 +188,18 @@ class SupervisedPool:
                 slot.todo = list(chunk)
                 slot.deadline = time.monotonic() + (self.time_limit or float("inf"))
                 # If it just died, its sentinel says so next and the chunk is sent again.
+                begin = perf_counter()
                 with contextlib.suppress(OSError):
                     slot.conn.send((self._round, [(i, items[i]) for i in chunk]))
+                self.spent["send"] += perf_counter() - begin
 
     def _read(self, slot: _Slot, finish: Callable[[int, Any], None]) -> bool:
         """Take every answer waiting on the slot's pipe; False if the worker is gone."""
         try:
             while slot.conn.poll():
+                begin = perf_counter()
                 kind, tag, value = slot.conn.recv()
+                self.spent["receive"] += perf_counter() - begin
                 if kind == "ready":
                     slot.ready, self._start_failures = True, 0
                     continue
