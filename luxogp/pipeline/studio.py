@@ -236,10 +236,11 @@ def rounds(problem: Problem, run_dir: Path | None, *, studio: tuple[str, int] | 
                             problem.source or "config")
         view = RoundView(problem, run_dir)
         if studio is not None:
+            from luxogp.report.serve import is_loopback
             from luxogp.report.studio import start_studio
 
             server = start_studio(run_dir, *studio)
-            if not _loopback(studio[0]):
+            if not is_loopback(studio[0]):
                 say(f"warning: the studio is open to the network on {studio[0]}: anyone who can reach this machine "
                     "and read its page can pick")
             say(f"the studio is at {server.studio_url} (a round every {problem.config.interactive.every} "
@@ -254,17 +255,6 @@ def rounds(problem: Problem, run_dir: Path | None, *, studio: tuple[str, int] | 
             server.finish()
             server.shutdown()
             server.server_close()
-
-
-def _loopback(host: str) -> bool:
-    import ipaddress
-
-    if host == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
 
 
 __all__ = ["KEPT", "ROUNDS", "BrowserPicker", "Keeper", "RoundView", "ScriptPicker", "Seen", "round_dir", "rounds",
