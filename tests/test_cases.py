@@ -76,6 +76,7 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     from luxogp.config import RunConfig, TaskConfig, load_config
     from luxogp.results.checkpoint import (
         LATER,
+        LATER_SECTIONS,
         LEGACY_KEYS,
         MOVED,
         UNHASHED,
@@ -100,7 +101,11 @@ def test_a_setting_added_later_keeps_old_checkpoints_resumable():
     assert later.to_dict()["task"]["new_knob"] == 0.5 and config_hash(later) == config_hash(config)
     assert config_hash(LaterRun.model_validate({**config.to_dict(), "task": {"new_knob": 1.0}})) != config_hash(config)
 
-    data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED}
+    # a section added later (interactive:) at its defaults is left out whole; away from them it counts
+    assert "interactive" not in hashed_settings(config)
+    picked = load_config(overrides={"interactive.every": 2})
+    assert config_hash(picked) != config_hash(config) and legacy_config_hash(picked) is None
+    data = {k: v for k, v in config.to_dict().items() if k not in UNHASHED and k not in LATER_SECTIONS}
     params = dict(data["task"]["params"])  # hop's own settings were task.* keys then
     data["task"] = {**data["task"], **{k: params.pop(k) for k in MOVED}, "params": params}
     data = {k: ({kk: vv for kk, vv in v.items() if kk in LEGACY_KEYS[k]} if isinstance(v, dict) else v)
