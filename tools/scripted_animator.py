@@ -142,27 +142,50 @@ def interval(diffs: list[float]) -> tuple[float, float, float]:
     return m, m - half, m + half
 
 
+def merged(parts: list[str], criterion: str) -> pd.DataFrame:
+    """The runs of several ``--out`` folders as one table: ``FOLDER`` or ``FOLDER=SUFFIX`` (the suffix goes on
+    its arms' names, so that one setting's arms stand beside another's against the first folder's ``none``)."""
+    frames = []
+    for part in parts:
+        folder, _, suffix = part.partition("=")
+        done = sorted((Path(folder) / criterion).glob("*/seed*/result.json"))  # runs.csv once all have run
+        frame = pd.DataFrame([json.loads(p.read_text()) for p in done]).sort_values(["seed", "arm"], kind="stable")
+        if suffix:
+            frame = frame[frame.arm != "none"].assign(arm=lambda f, s=suffix: f.arm + " " + s)
+        frames.append(frame)
+    return pd.concat(frames, ignore_index=True)
+
+
+def paired(mine: pd.DataFrame, base: pd.DataFrame, column: str, scale: float) -> tuple[str, list[float]]:
+    """The paired difference of ``column`` from the baseline over the seeds both have: mean and 95 % t interval."""
+    both = mine.index.intersection(base.index)
+    if not len(both):
+        return "–", []
+    d = [(mine.loc[s, column] - base.loc[s, column]) * scale for s in both]
+    m, lo, hi = interval(d)
+    return (f"{m:+.2f} [{lo:+.2f}, {hi:+.2f}]" if math.isfinite(lo) else f"{m:+.2f}"), d
+
+
 def table(rows: pd.DataFrame, criterion: str) -> str:
     unit, scale = ("cm", 100.0) if criterion == "apex" else ("% of goals", 100.0)
     base = rows[rows.arm == "none"].set_index("seed")
-    lines = [f"| arm | seeds | {criterion} on held-out goals (mean, {unit}) | difference from none, paired "
-             f"(mean, 95 % t interval, {unit}) | seeds better than none | mean final error (cm) | robust "
-             f"| falls | picks a run | fitness cases simulated (mean) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for arm in [a for a in ARMS if a in set(rows.arm)]:
+    lines = [f"| arm | seeds | {criterion} on held-out goals (mean, {unit}) | {criterion}: difference from none, "
+             f"paired (mean, 95 % t interval) | seeds better than none | mean final error (cm) | final error: "
+             f"difference from none (cm) | robust | falls | picks a run | fitness cases simulated (mean) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    present = list(dict.fromkeys(rows.arm))
+    for arm in [a for a in ARMS if a in present] + [a for a in present if a not in ARMS]:
         mine = rows[rows.arm == arm].set_index("seed")
-        both = mine.index.intersection(base.index)
-        if arm == "none" or not len(both):
-            diff = "–"
-            better = "–"
+        if arm == "none":
+            diff = better = error = "–"
         else:
-            d = [(mine.loc[s, "criterion"] - base.loc[s, "criterion"]) * scale for s in both]
-            m, lo, hi = interval(d)
-            diff = f"{m:+.2f} [{lo:+.2f}, {hi:+.2f}]" if math.isfinite(lo) else f"{m:+.2f}"
-            better = f"{sum(x > 0 for x in d)} of {len(d)}"
+            diff, d = paired(mine, base, "criterion", scale)
+            better = f"{sum(x > 0 for x in d)} of {len(d)}" if d else "–"
+            error, _ = paired(mine, base, "mean_final_error_m", 100.0)
         lines.append(f"| {arm} | {len(mine)} | {scale * mine.criterion.mean():.2f} | {diff} | {better} "
-                     f"| {100 * mine.mean_final_error_m.mean():.2f} | {int(mine.robust.sum())} of {len(mine)} "
-                     f"| {int(mine.falls.sum())} | {mine.picks.mean():.0f} | {mine.simulations.mean():.0f} |")
+                     f"| {100 * mine.mean_final_error_m.mean():.2f} | {error} | {int(mine.robust.sum())} of "
+                     f"{len(mine)} | {int(mine.falls.sum())} | {mine.picks.mean():.0f} "
+                     f"| {mine.simulations.mean():.0f} |")
     return "\n".join(lines)
 
 
@@ -176,7 +199,9 @@ def seeds_of(text: str) -> list[int]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--config", type=Path, default=ROOT / "configs" / "lamp_hop_studio.yaml")
-    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--out", type=Path)
+    ap.add_argument("--tables", nargs="+", metavar="FOLDER[=SUFFIX]",
+                    help="print one table of the runs already in these --out folders, and run nothing")
     ap.add_argument("--seeds", default="1-5")
     ap.add_argument("--arms", nargs="+", default=list(ARMS), choices=list(ARMS))
     ap.add_argument("--criterion", default="apex", choices=["apex", "two_hops"])
@@ -185,6 +210,11 @@ def main(argv=None) -> int:
     ap.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
                     help="a config setting for every run (as luxogp run --set)")
     args = ap.parse_args(argv)
+    if args.tables:
+        print(table(merged(args.tables, args.criterion), args.criterion))
+        return 0
+    if args.out is None:
+        ap.error("give --out (or --tables)")
     rows = []
     for seed in seeds_of(args.seeds):
         for arm in args.arms:
