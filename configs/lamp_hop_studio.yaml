@@ -39,5 +39,5 @@ interactive:
   timeout: 600             # s the run waits for picks, then goes on without
   goals: [0.15, 0.30]      # each candidate shown on these
   favourites_as: [parents, preference]
-  preference_weight: 1.0   # fitness units per unit of distance to the nearest favourite's figures
+  preference_weight: 0.3   # fitness units per unit of distance to the nearest favourite's figures
   parent_share: 0.2        # of the next generation: copies and children of the favourites

@@ -41,8 +41,9 @@ class InteractiveConfig(Section):
     favourites_as: Annotated[list[Literal["parents", "preference"]], Field(max_length=2)] = \
         Field(default_factory=lambda: list(MECHANISMS))
     # the preference term: this many fitness units per unit of a candidate's distance to its nearest favourite
-    # (the figures each scaled by their spread over the round's pool)
-    preference_weight: Quantity(0.0, 1e6) = 1.0
+    # (the figures each scaled by their spread over the round's pool); at 1 it cost the scripted animator's runs
+    # 2-3 cm of aim for no more height than 0.3 gave (docs/results.md, section 6)
+    preference_weight: Quantity(0.0, 1e6) = 0.3
     # the share of the next generation bred from the round's favourites (copies and children with the others)
     parent_share: Probability = 0.2
 
