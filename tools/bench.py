@@ -336,22 +336,29 @@ def run_figures(fig: dict[str, float], quick: bool) -> list[tuple[str, str, str]
         pool = PoolEvaluator(spec, 2)
         try:
             pool.evaluate(trees[:4])  # warm up: worlds loaded
-            start = time.perf_counter()
-            pool.evaluate(trees)
-            bench_ms = 1000 * (time.perf_counter() - start) / (len(trees) * len(spec.goals))
+            best = math.inf
+            for _ in range(3):  # the best of three, as the other rows
+                start = time.perf_counter()
+                pool.evaluate(trees)
+                best = min(best, time.perf_counter() - start)
+            bench_ms = 1000 * best / (len(trees) * len(spec.goals))
         finally:
             pool.close()
         own = {name: wall.get(key, 0.0) for key, name in PARENT}
-        rest = wall["total"] - wall["evaluate"] - sum(own.values())
+        inside = wall.get("send", 0.0) + wall.get("receive", 0.0)  # the pickling happens while it waits
+        rest = wall["total"] - wall["evaluate"] - (sum(own.values()) - inside)
         fig[f"run_{backend}_case_ms"], fig[f"run_{backend}_bench_case_ms"] = run_ms, bench_ms
-        fig[f"run_{backend}_parent_share"] = (wall["total"] - wall["evaluate"]) / wall["total"]
+        fig[f"run_{backend}_parent_share"] = (wall["total"] - wall["evaluate"] + inside) / wall["total"]
         parts = ", ".join(f"{name} {100 * v / wall['total']:.1f} %" for name, v in own.items())
         rows.append((f"a run of lamp_hop_quick.yaml, {config.gp.population} x {generations}, on {backend}",
                      f"{run_ms:7.2f} ms/case", f"{run_ms / bench_ms:.2f} x the bench's cost per case on its "
                      f"trees ({bench_ms:.2f} ms), 2 workers"))
         rows.append(("  of its wall time, the parent's own work",
                      f"{100 * fig[f'run_{backend}_parent_share']:7.1f} %",
-                     f"{parts}, the rest {100 * rest / wall['total']:.1f} %"))
+                     f"{parts}, the rest {100 * rest / wall['total']:.1f} % (the pool's start, the first population)"))
+        waiting = (wall["evaluate"] - inside) / wall["total"]
+        rows.append(("  of its wall time, waiting for the workers", f"{100 * waiting:7.1f} %",
+                     "their cases, and the ends of generations where one worker has finished before the other"))
     return rows
 
 
