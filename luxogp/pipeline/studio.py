@@ -110,7 +110,7 @@ class RoundView:
             out.append(Seen(slot, tuple(record_motions(found, self.goals, self.fps))))
         return out
 
-    def write(self, gallery: Gallery, seen: Sequence[Seen], favourites: set[str]) -> dict[str, Any]:
+    def write(self, gallery: Gallery, seen: Sequence[Seen]) -> dict[str, Any]:
         """The round's files (a ``.glb`` per candidate, ``round.json``); returns what the page is sent."""
         assert self.run_dir is not None
         folder = round_dir(self.run_dir, gallery.round)
@@ -124,7 +124,7 @@ class RoundView:
                 "slot": c.slot, "digest": c.digest, "fitness": _finite(c.fitness),
                 "figures": {name: _finite(v) for name, v in zip(gallery.features, c.figures, strict=True)},
                 "seen": {k: _finite(v) for k, v in s.figures().items()},
-                "favourite_before": c.digest in favourites,
+                "favourite_before": c.slot < gallery.earlier,
                 "motion": path.relative_to(self.run_dir).as_posix(),
                 "clips": [m.name for m in s.motions]})
         info = {"round": gallery.round, "generation": gallery.generation, "features": list(gallery.features),
@@ -167,19 +167,15 @@ class BrowserPicker:
     def __init__(self, view: RoundView, server, timeout: float | None, say: Callable[[str], None],
                  stop: Callable[[], bool] | None = None) -> None:
         self.view, self.server, self.timeout, self.say, self.stop = view, server, timeout, say, stop
-        self.favourites: set[str] = set()
 
     def __call__(self, gallery: Gallery, individuals: list[Individual]) -> Picks | None:
         seen = self.view.see(gallery, individuals)
-        info = self.view.write(gallery, seen, self.favourites)
+        info = self.view.write(gallery, seen)
         wait = "" if self.timeout is None else f" (for {self.timeout:g} s at most)"
         self.say(f"round {gallery.round}: {len(individuals)} candidates at {self.server.studio_url}; waiting for "
                  f"picks{wait}")
         picks = self.server.ask(info, len(individuals), self.timeout, self.stop)
-        if picks is None:
-            return Picks(by="timeout")
-        self.favourites |= {gallery.candidates[s].digest for s in picks.favourites}
-        return picks
+        return Picks(by="timeout") if picks is None else picks
 
 
 class ScriptPicker:

@@ -149,17 +149,14 @@ class RunFolder:
     def rounds(self) -> list[dict[str, Any]] | None:
         """An interactive run's journal of picks (``picks.jsonl``), each line checked; None if it has none, [] if it
         cannot be read (a line that is not a round: nothing of it is shown)."""
-        import json
-
-        from luxogp.results.picks import PICKS, check_entry
+        from luxogp.results.picks import PICKS, parse_entries
 
         data = self.read(PICKS, TEXT_LIMIT)
         if data is None:
             return None
         try:
-            lines = data.decode("utf-8").split("\n")
-            return [check_entry(json.loads(line, parse_constant=_no_constant)) for line in lines[:-1] if line.strip()]
-        except (ValueError, UnicodeDecodeError, RecursionError):
+            return parse_entries(data.decode("utf-8"))
+        except ValueError:  # UnicodeDecodeError is one
             return []
 
     def controller_text(self) -> str | None:
@@ -394,10 +391,6 @@ def read_text(path: Path, limit: int = TEXT_LIMIT) -> str | None:
     """The text ``path`` if it lies inside its folder (:func:`read_bytes`), undecodable bytes replaced."""
     data = read_bytes(path.parent, path.name, limit)
     return None if data is None else data.decode("utf-8", errors="replace")
-
-
-def _no_constant(name: str) -> Any:
-    raise ValueError(name)
 
 
 def when(stamp: float) -> str:

@@ -42,81 +42,6 @@ TOKEN_HEADER = "X-Luxogp-Token"
 MAX_BODY = 16 * 1024
 
 
-class StudioServer(RunsServer):
-    """A run folder's server with the gallery of its rounds; :meth:`ask` opens a round and waits for its picks."""
-
-    handler = None  # set below: StudioHandler
-
-    def __init__(self, run_dir: Path, address: tuple[str, int], host: str | None = None) -> None:
-        super().__init__(run_dir, address, host)
-        self.token = secrets.token_urlsafe(24)
-        self.round: dict[str, Any] | None = None  # the round shown: what /api/round says (without the token)
-        self.status = "starting"  # starting, waiting (a round is open), evolving, done
-        self.answer: Picks | None = None
-        self.answered: set[int] = set()
-        self.lock = threading.Condition()
-
-    @property
-    def studio_url(self) -> str:
-        return self.url.rstrip("/") + STUDIO
-
-    def origins(self) -> set[str]:
-        """The origins a page of this server has (``http://NAME:PORT`` for each name it answers to)."""
-        port = self.server_address[1]
-        names = set(self.allowed_hosts) | {"127.0.0.1", "::1", self.server_address[0]}
-        return {f"http://{f'[{n}]' if ':' in n else n}:{port}" for n in names}
-
-    def ask(self, info: dict[str, Any], size: int, timeout: float | None,
-            stop: Callable[[], bool] | None = None) -> Picks | None:
-        """Show a round (``info``: what the gallery draws) and wait up to ``timeout`` s for its picks (None if
-        none came); :class:`~luxogp.errors.Interrupted` as soon as ``stop()`` is true (Ctrl-C)."""
-        with self.lock:
-            self.round, self.size, self.answer, self.status = info, size, None, "waiting"
-            self.deadline = None if timeout is None else time.monotonic() + timeout
-            self.lock.notify_all()
-            end = self.deadline
-            while self.answer is None:
-                left = None if end is None else end - time.monotonic()
-                if left is not None and left <= 0:
-                    break
-                if stop is not None and stop():
-                    self.status = "evolving"
-                    raise Interrupted(info["generation"])
-                self.lock.wait(timeout=min(left, 0.25) if left is not None else 0.25)
-            picks, self.status = self.answer, "evolving"
-            self.answered.add(info["round"])
-            return picks
-
-    def finish(self) -> None:
-        with self.lock:
-            self.status = "done"
-
-    def state(self) -> dict[str, Any]:
-        with self.lock:
-            left = None
-            if self.status == "waiting" and self.deadline is not None:
-                left = max(0.0, self.deadline - time.monotonic())
-            return {"status": self.status, "round": self.round if self.status == "waiting" else None,
-                    "last_round": self.round["round"] if self.round else None, "seconds_left": left}
-
-    def take(self, data: Any) -> tuple[HTTPStatus, str]:
-        """A request's picks: accepted for the round that waits, or refused with a status and a reason."""
-        if not isinstance(data, dict) or type(data.get("round")) is not int:
-            return HTTPStatus.BAD_REQUEST, "the picks must name their round"
-        with self.lock:
-            if self.status != "waiting" or self.round is None or data["round"] != self.round["round"] \
-                    or self.answer is not None:
-                return HTTPStatus.CONFLICT, ("that round has been answered" if data["round"] in self.answered
-                                             or self.answer is not None else "no such round waits for picks")
-            try:
-                picks = Picks.of({k: v for k, v in data.items() if k != "round"}, self.size, "browser")
-            except ValueError as exc:
-                return HTTPStatus.BAD_REQUEST, str(exc)
-            self.answer = picks
-            self.lock.notify_all()
-        return HTTPStatus.OK, "taken"
-
-
 class StudioHandler(Handler):
     server: StudioServer
     server_version = "luxogp-studio"
@@ -187,7 +112,82 @@ class StudioHandler(Handler):
         self.wfile.write(data)
 
 
-StudioServer.handler = StudioHandler
+class StudioServer(RunsServer):
+    """A run folder's server with the gallery of its rounds; :meth:`ask` opens a round and waits for its picks."""
+
+    handler = StudioHandler
+
+    def __init__(self, run_dir: Path, address: tuple[str, int], host: str | None = None) -> None:
+        super().__init__(run_dir, address, host)
+        self.token = secrets.token_urlsafe(24)
+        self.round: dict[str, Any] | None = None  # the round shown: what /api/round says (without the token)
+        self.status = "starting"  # starting, waiting (a round is open), evolving, done
+        self.answer: Picks | None = None
+        self.size = 0  # the candidates of the round shown
+        self.deadline: float | None = None  # time.monotonic() when the round that waits goes on without picks
+        self.answered: set[int] = set()
+        self.lock = threading.Condition()
+
+    @property
+    def studio_url(self) -> str:
+        return self.url.rstrip("/") + STUDIO
+
+    def origins(self) -> set[str]:
+        """The origins a page of this server has (``http://NAME:PORT`` for each name it answers to)."""
+        port = self.server_address[1]
+        names = set(self.allowed_hosts) | {"127.0.0.1", "::1", self.server_address[0]}
+        return {f"http://{f'[{n}]' if ':' in n else n}:{port}" for n in names}
+
+    def ask(self, info: dict[str, Any], size: int, timeout: float | None,
+            stop: Callable[[], bool] | None = None) -> Picks | None:
+        """Show a round (``info``: what the gallery draws) and wait up to ``timeout`` s for its picks (None if
+        none came); :class:`~luxogp.errors.Interrupted` as soon as ``stop()`` is true (Ctrl-C)."""
+        with self.lock:
+            self.round, self.size, self.answer, self.status = info, size, None, "waiting"
+            self.deadline = None if timeout is None else time.monotonic() + timeout
+            self.lock.notify_all()
+            end = self.deadline
+            while self.answer is None:
+                left = None if end is None else end - time.monotonic()
+                if left is not None and left <= 0:
+                    break
+                if stop is not None and stop():
+                    self.status = "evolving"
+                    raise Interrupted(info["generation"])
+                self.lock.wait(timeout=min(left, 0.25) if left is not None else 0.25)
+            picks, self.status = self.answer, "evolving"
+            self.answered.add(info["round"])
+            return picks
+
+    def finish(self) -> None:
+        with self.lock:
+            self.status = "done"
+
+    def state(self) -> dict[str, Any]:
+        with self.lock:
+            left = None
+            if self.status == "waiting" and self.deadline is not None:
+                left = max(0.0, self.deadline - time.monotonic())
+            return {"status": self.status, "round": self.round if self.status == "waiting" else None,
+                    "last_round": self.round["round"] if self.round else None, "seconds_left": left}
+
+    def take(self, data: Any) -> tuple[HTTPStatus, str]:
+        """A request's picks: accepted for the round that waits, or refused with a status and a reason."""
+        if not isinstance(data, dict) or type(data.get("round")) is not int:
+            return HTTPStatus.BAD_REQUEST, "the picks must name their round"
+        with self.lock:
+            if self.status != "waiting" or self.round is None or data["round"] != self.round["round"] \
+                    or self.answer is not None:
+                return HTTPStatus.CONFLICT, ("that round has been answered" if data["round"] in self.answered
+                                             or self.answer is not None else "no such round waits for picks")
+            try:
+                picks = Picks.of({k: v for k, v in data.items() if k != "round"}, self.size, "browser")
+            except ValueError as exc:
+                return HTTPStatus.BAD_REQUEST, str(exc)
+            self.answer = picks
+            self.lock.notify_all()
+        return HTTPStatus.OK, "taken"
+
 
 
 def studio_page(server: StudioServer) -> str:

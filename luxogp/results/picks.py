@@ -21,11 +21,9 @@ from typing import Any
 from luxogp.core.files import read_user_text
 from luxogp.errors import LuxoError
 from luxogp.results.folder import fsync_folder
+from luxogp.search.steer import SOURCES
 
 PICKS = "picks.jsonl"
-#: the most a journal line may hold (a gallery of 12 with 20 figures is about 6 kB)
-MAX_LINE = 1 << 16
-SOURCES = ("browser", "script", "journal", "timeout")
 
 
 class PicksJournal:
@@ -43,23 +41,10 @@ class PicksJournal:
         """Its rounds, checked (LuxoError naming the file and the line otherwise); none if it does not exist."""
         if not self.required and not self.path.exists():
             return []
-        text = read_user_text(self.path, 64 << 20, LuxoError)
-        lines = text.split("\n")
-        if lines and lines[-1] != "":
-            lines = lines[:-1]  # the last line, cut short by a crash while it was written
-        out, seen = [], set()
-        for number, line in enumerate(lines, 1):
-            if not line.strip():
-                continue
-            try:
-                entry = check_entry(json.loads(line, parse_constant=_refuse))
-            except (ValueError, RecursionError) as exc:
-                raise LuxoError(f"line {number}: not a round of picks ({_reason(exc)})", self.path) from None
-            if entry["round"] in seen:
-                raise LuxoError(f"line {number}: round {entry['round']} is journaled twice", self.path)
-            seen.add(entry["round"])
-            out.append(entry)
-        return out
+        try:
+            return parse_entries(read_user_text(self.path, 64 << 20, LuxoError))
+        except ValueError as exc:
+            raise LuxoError(str(exc), self.path) from None
 
     def append(self, entry: dict[str, Any]) -> None:
         """One round, on disk before this returns."""
@@ -74,6 +59,25 @@ class PicksJournal:
             raise LuxoError(f"cannot write the picks journal: {exc.strerror or exc}", self.path) from None
         if new:
             fsync_folder(self.path.parent)
+
+
+def parse_entries(text: str) -> list[dict[str, Any]]:
+    """A journal's rounds from its text, each line checked; ValueError naming the line otherwise.  The last
+    line, if no newline ends it, was cut short by a crash and is left out."""
+    lines = text.split("\n")[:-1]
+    out, seen = [], set()
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            entry = check_entry(json.loads(line, parse_constant=_refuse))
+        except (ValueError, RecursionError) as exc:
+            raise ValueError(f"line {number}: not a round of picks ({_reason(exc)})") from None
+        if entry["round"] in seen:
+            raise ValueError(f"line {number}: round {entry['round']} is journaled twice")
+        seen.add(entry["round"])
+        out.append(entry)
+    return out
 
 
 def _refuse(name: str) -> Any:
@@ -136,4 +140,4 @@ def check_entry(entry: Any) -> dict[str, Any]:
     return entry
 
 
-__all__ = ["PICKS", "PicksJournal", "check_entry"]
+__all__ = ["PICKS", "PicksJournal", "check_entry", "parse_entries"]

@@ -28,7 +28,7 @@ import hashlib
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -72,6 +72,7 @@ class Gallery:
     features: tuple[str, ...]
     scales: tuple[float, ...]
     candidates: tuple[Candidate, ...]
+    earlier: int = 0  # the first this many are the last round's favourites, as they stand now
 
     @property
     def digests(self) -> list[str]:
@@ -125,14 +126,13 @@ Picker = Callable[[Gallery, list["Individual"]], Picks | None]
 OnKeep = Callable[[Gallery, int, "Individual"], None]
 
 
-class Journal:
-    """Where a run's picks are kept (the run folder's ``picks.jsonl``): what :class:`Steering` reads and writes."""
+class Journal(Protocol):
+    """Where a run's picks are kept (the run folder's ``picks.jsonl``, :class:`luxogp.results.picks.PicksJournal`):
+    what :class:`Steering` reads and writes."""
 
-    def entries(self) -> list[dict[str, Any]]:  # pragma: no cover - the interface
-        return []
+    def entries(self) -> list[dict[str, Any]]: ...
 
-    def append(self, entry: dict[str, Any]) -> None:  # pragma: no cover
-        pass
+    def append(self, entry: dict[str, Any]) -> None: ...
 
 
 def feature_columns(cfg: InteractiveConfig, layout: Layout) -> tuple[str, ...]:
@@ -281,7 +281,7 @@ class Steering:
             far = [min(distance(figs[i], figs[c], scales) for c in chosen) for i in left]
             chosen.append(left[far.index(max(far))])  # the first of the farthest: the fitter, pool being sorted
         candidates = tuple(Candidate(slot, population[i].key(), final[i], figs[i]) for slot, i in enumerate(chosen))
-        return Gallery(number, g, self.features, scales, candidates)
+        return Gallery(number, g, self.features, scales, candidates, len(earlier))
 
     # ------------------------------------------------------------------ a round
 
